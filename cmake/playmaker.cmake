@@ -1,0 +1,28 @@
+# Helpers shared by the module CMakeLists files.
+
+# playmaker_module(NAME DEPS <targets...>)
+# One static library per module, `playmaker_<NAME>`, from src/<NAME>/*.cpp, with the public headers
+# under include/playmaker/<NAME>/. DEPS lists the modules (as playmaker_<m>) and packages it uses.
+function(playmaker_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS;SOURCES" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_library(playmaker_${name} STATIC ${sources} ${ARG_SOURCES})
+  target_include_directories(playmaker_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(playmaker_${name} PUBLIC ${ARG_DEPS})
+  target_compile_definitions(playmaker_${name} PUBLIC
+    PLAYMAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_property(GLOBAL APPEND PROPERTY PLAYMAKER_LIBRARIES playmaker_${name})
+endfunction()
+
+# playmaker_test(NAME LIBS <targets...>)
+# One GoogleTest executable per test folder, `test_<NAME>`, from its *_test.cpp files.
+function(playmaker_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  add_executable(test_${name} ${sources})
+  target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE
+    PLAYMAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    PLAYMAKER_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()

@@ -1,0 +1,36 @@
+#pragma once
+// The physical robot: size, motion limits, kicker and dribbler, wheel geometry. Shared by the
+// simulator (which enforces the limits), motion control (which plans within them) and tactics
+// (which estimate times from them). Defaults: a typical 2002-era F180 robot, scaled to the
+// SSL rules' 180 mm × 150 mm envelope (ssl-protocols.md §4).
+
+#include <vector>
+
+#include "playmaker/core/config.h"
+
+namespace playmaker {
+
+struct RobotModel {
+  double radius_m = 0.09;          // of the round body
+  double front_distance_m = 0.07;  // centre to the flat front (kicker, dribbler)
+  double height_m = 0.15;
+  double mass_kg = 2.4;
+  double max_speed_mps = 2.0;  // translational
+  double max_accel_mps2 = 3.0;
+  double max_angular_speed_radps = 8.0;
+  double max_angular_accel_radps2 = 30.0;
+  double max_kick_speed_mps = 6.0;       // the SSL limit is 6.5 m/s
+  double kick_cooldown_s = 0.3;          // kicker recharge between kicks
+  double dribbler_hold_force_n = 0.6;    // the pull the dribbler resists before it loses the ball
+  double dribbler_max_turn_radps = 4.0;  // turn rate at which a dribbled ball is still held
+  // Omni wheels: angle of each wheel's axle position from the robot's +x, counter-clockwise.
+  std::vector<double> wheel_angles_deg{60.0, 135.0, 225.0, 300.0};
+  double wheel_radius_m = 0.025;
+  double wheel_distance_m = 0.08;  // centre to each wheel's contact point
+
+  bool operator==(const RobotModel&) const = default;
+};
+
+void read(config::Node& node, RobotModel& model);
+
+}  // namespace playmaker

@@ -1,0 +1,13 @@
+# The app: command line and the wiring of the seams. `playmaker_app` holds everything but main()
+# so that tests and benchmarks can run the same controller and match code.
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+get_property(module_libs GLOBAL PROPERTY PLAYMAKER_LIBRARIES)
+add_library(playmaker_app STATIC ${app_sources})
+target_include_directories(playmaker_app PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(playmaker_app PUBLIC ${module_libs} CLI11::CLI11 Threads::Threads)
+target_compile_definitions(playmaker_app PUBLIC PLAYMAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(playmaker main.cpp)
+target_link_libraries(playmaker PRIVATE playmaker_app)
+set_target_properties(playmaker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PLAYMAKER_BIN_DIR})

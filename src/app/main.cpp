@@ -1,0 +1,25 @@
+// playmaker: the team controller and the programs beside it, as subcommands.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Playmaker: a real-time team controller for RoboCup Small Size League soccer"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "playmaker 0.1");
+  int exit_code = 0;
+  playmaker::app::add_config_command(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "playmaker: error: %s\n", e.what());
+    return 1;
+  }
+  return exit_code;
+}

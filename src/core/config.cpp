@@ -1,0 +1,224 @@
+#include "playmaker/core/config.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace playmaker::config {
+namespace {
+
+std::string scalar_text(const YAML::Node& v) {
+  if (v.IsScalar()) return v.Scalar();
+  if (v.IsSequence()) return "a list";
+  if (v.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+std::string location(const std::string& file, int line, int column) {
+  if (line <= 0) return file;
+  return fmt::format("{}:{}:{}", file, line, column);
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string file, int line, int column, const std::string& message)
+    : std::runtime_error(location(file, line, column) + ": error: " + message),
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      message_(message) {}
+
+Node Node::load_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path.string(), 0, 0, "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_string(text.str(), path.string());
+}
+
+Node Node::load_string(std::string_view text, std::string name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(name, e.mark.line + 1, e.mark.column + 1, e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) {
+    throw ConfigError(name, root.Mark().line + 1, root.Mark().column + 1,
+                      "expected a mapping of keys at the top of the file");
+  }
+  return Node(root, std::move(name), "");
+}
+
+Node::Node(YAML::Node node, std::string file, std::string key_path)
+    : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)) {}
+
+bool Node::has(std::string_view key) const {
+  for (const auto& kv : node_) {
+    if (kv.first.Scalar() == key) return true;
+  }
+  return false;
+}
+
+std::optional<YAML::Node> Node::take(std::string_view key) {
+  for (const auto& kv : node_) {
+    if (kv.first.Scalar() == key) {
+      read_keys_.emplace_back(key);
+      return kv.second;
+    }
+  }
+  return std::nullopt;
+}
+
+Node& Node::get(std::string_view key, double& value, double lo, double hi) {
+  if (const auto v = take(key)) {
+    const double d = as_double(*this, *v, key);
+    if (d < lo || d > hi) {
+      throw error_at(*v, key, fmt::format("{} is out of range [{}, {}]", d, lo, hi));
+    }
+    value = d;
+  }
+  return *this;
+}
+
+Node& Node::get(std::string_view key, int& value, int lo, int hi) {
+  if (const auto v = take(key)) {
+    const int i = as_int(*this, *v, key);
+    if (i < lo || i > hi) {
+      throw error_at(*v, key, fmt::format("{} is out of range [{}, {}]", i, lo, hi));
+    }
+    value = i;
+  }
+  return *this;
+}
+
+std::optional<Node> Node::child(std::string_view key) {
+  const auto v = take(key);
+  if (!v) return std::nullopt;
+  if (v->IsScalar()) {
+    const std::filesystem::path path = folder() / v->Scalar();
+    try {
+      Node sub = load_file(path);
+      sub.key_path_ = qualified(key);
+      return sub;
+    } catch (const ConfigError& e) {
+      if (e.line() == 0) throw error_at(*v, key, "cannot open '" + path.string() + "'");
+      throw;
+    }
+  }
+  if (v->IsNull()) return Node(YAML::Node(YAML::NodeType::Map), file_, qualified(key));
+  if (!v->IsMap()) throw error_at(*v, key, "expected a mapping or the path of a YAML file");
+  return Node(*v, file_, qualified(key));
+}
+
+std::vector<Node> Node::children(std::string_view key) {
+  std::vector<Node> out;
+  const auto v = take(key);
+  if (!v || v->IsNull()) return out;
+  if (!v->IsSequence()) throw error_at(*v, key, "expected a list of mappings");
+  int index = 0;
+  for (const auto& e : *v) {
+    const std::string path = fmt::format("{}[{}]", qualified(key), index++);
+    if (!e.IsMap())
+      throw ConfigError(file_, e.Mark().line + 1, e.Mark().column + 1,
+                        path + ": expected a mapping");
+    out.emplace_back(e, file_, path);
+  }
+  return out;
+}
+
+void Node::finish() const {
+  for (const auto& kv : node_) {
+    const std::string& key = kv.first.Scalar();
+    if (std::find(read_keys_.begin(), read_keys_.end(), key) == read_keys_.end()) {
+      const auto mark = kv.first.Mark();
+      throw ConfigError(file_, mark.line + 1, mark.column + 1,
+                        "unknown key '" + qualified(key) + "'");
+    }
+  }
+}
+
+void Node::mark_all_read() {
+  for (const auto& kv : node_) read_keys_.push_back(kv.first.Scalar());
+}
+
+ConfigError Node::error(std::string_view key, const std::string& message) const {
+  for (const auto& kv : node_) {
+    if (kv.first.Scalar() == key) return error_at(kv.second, key, message);
+  }
+  return error_here(qualified(key) + ": " + message);
+}
+
+std::filesystem::path Node::folder() const {
+  return std::filesystem::path(file_).parent_path();
+}
+
+ConfigError Node::error_at(const YAML::Node& at, std::string_view key,
+                           const std::string& message) const {
+  const auto mark = at.Mark();
+  return ConfigError(file_, mark.line + 1, mark.column + 1, qualified(key) + ": " + message);
+}
+
+ConfigError Node::error_here(const std::string& message) const {
+  const auto mark = node_.Mark();
+  return ConfigError(file_, mark.line + 1, mark.column + 1, message);
+}
+
+std::string Node::fmt_missing(std::string_view key) const {
+  return "missing required key '" + qualified(key) + "'";
+}
+
+std::string Node::qualified(std::string_view key) const {
+  return key_path_.empty() ? std::string(key) : key_path_ + "." + std::string(key);
+}
+
+namespace {
+ConfigError located(const Node& owner, const YAML::Node& v, std::string_view key,
+                    const std::string& what) {
+  return owner.error_at(v, key, "expected " + what + ", saw " + scalar_text(v));
+}
+}  // namespace
+
+double as_double(const Node& owner, const YAML::Node& v, std::string_view key) {
+  if (!v.IsScalar()) throw located(owner, v, key, "a number");
+  try {
+    return v.as<double>();
+  } catch (const YAML::Exception&) {
+    throw owner.error_at(v, key, "expected a number, saw '" + v.Scalar() + "'");
+  }
+}
+
+int as_int(const Node& owner, const YAML::Node& v, std::string_view key) {
+  if (!v.IsScalar()) throw located(owner, v, key, "an integer");
+  try {
+    return v.as<int>();
+  } catch (const YAML::Exception&) {
+    throw owner.error_at(v, key, "expected an integer, saw '" + v.Scalar() + "'");
+  }
+}
+
+bool as_bool(const Node& owner, const YAML::Node& v, std::string_view key) {
+  if (!v.IsScalar()) throw located(owner, v, key, "true or false");
+  try {
+    return v.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw owner.error_at(v, key, "expected true or false, saw '" + v.Scalar() + "'");
+  }
+}
+
+std::string as_string(const Node& owner, const YAML::Node& v, std::string_view key) {
+  if (!v.IsScalar()) throw located(owner, v, key, "a string");
+  return v.Scalar();
+}
+
+Vec2 as_vec2(const Node& owner, const YAML::Node& v, std::string_view key) {
+  if (!v.IsSequence() || v.size() != 2) {
+    throw owner.error_at(v, key, "expected a pair [x, y]");
+  }
+  return {as_double(owner, v[0], key), as_double(owner, v[1], key)};
+}
+
+}  // namespace playmaker::config

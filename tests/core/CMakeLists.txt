@@ -1,0 +1,1 @@
+playmaker_test(core LIBS playmaker_core)

@@ -1,0 +1,127 @@
+#include "playmaker/core/config.h"
+
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+
+#include "playmaker/core/field.h"
+#include "playmaker/core/robot_model.h"
+#include "playmaker/core/team.h"
+
+namespace playmaker {
+namespace {
+
+struct BadConfig {
+  const char* what;
+  const char* text;
+  const char* expected;  // the whole error message, with file, line and column
+};
+
+std::string case_name(const ::testing::TestParamInfo<BadConfig>& info) {
+  std::string name = info.param.what;
+  for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name;
+}
+
+class ConfigErrors : public ::testing::TestWithParam<BadConfig> {};
+
+TEST_P(ConfigErrors, NameFileLineAndKey) {
+  const BadConfig& c = GetParam();
+  try {
+    config::Node n = config::Node::load_string(c.text, "robot.yaml");
+    RobotModel m;
+    read(n, m);
+    FAIL() << "no error for " << c.what;
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), c.expected) << c.what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, ConfigErrors,
+    ::testing::Values(
+        BadConfig{"unknown key", "radius_m: 0.09\nmax_sped_mps: 2\n",
+                  "robot.yaml:2:1: error: unknown key 'max_sped_mps'"},
+        BadConfig{"wrong type", "radius_m: 0.09\nmax_speed_mps: fast\n",
+                  "robot.yaml:2:16: error: max_speed_mps: expected a number, saw 'fast'"},
+        BadConfig{"out of range", "max_accel_mps2: -1\n",
+                  "robot.yaml:1:17: error: max_accel_mps2: -1 is out of range [0.05, 50]"},
+        BadConfig{"list expected", "wheel_angles_deg: 60\n",
+                  "robot.yaml:1:19: error: wheel_angles_deg: expected a list"},
+        BadConfig{"bad list element", "wheel_angles_deg: [60, x, 200]\n",
+                  "robot.yaml:1:24: error: wheel_angles_deg: expected a number, saw 'x'"},
+        BadConfig{"cross-field check", "radius_m: 0.05\nfront_distance_m: 0.08\n",
+                  "robot.yaml:2:19: error: front_distance_m: the flat front lies outside the "
+                  "robot's radius"},
+        BadConfig{"too few wheels", "wheel_angles_deg: [0, 180]\n",
+                  "robot.yaml:1:19: error: wheel_angles_deg: a holonomic robot needs at least "
+                  "three wheels"},
+        BadConfig{"yaml syntax", "radius_m: [0.09\n",
+                  "robot.yaml:2:1: error: end of sequence flow not found"},
+        BadConfig{"not a mapping", "- 1\n- 2\n",
+                  "robot.yaml:1:1: error: expected a mapping of keys at the top of the file"}),
+    case_name);
+
+TEST(Config, TeamErrors) {
+  const auto check = [](const char* text, const char* expected) {
+    try {
+      config::Node n = config::Node::load_string(text, "team.yaml");
+      TeamConfig t;
+      read(n, t);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+  };
+  check("color: green\n", "team.yaml:1:8: error: color: expected one of blue, yellow, saw 'green'");
+  check("robot_ids: [1, 1]\n", "team.yaml:1:12: error: robot_ids: robot id 1 is listed twice");
+  check("robot_ids: [1, 2]\ngoalie_id: 3\n",
+        "team.yaml:2:12: error: goalie_id: the goalie is not one of robot_ids");
+  check("goalie_id: 1.5\n", "team.yaml:1:12: error: goalie_id: expected an integer, saw '1.5'");
+}
+
+TEST(Config, ShippedFilesLoad) {
+  const std::filesystem::path dir = std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config";
+  for (const char* f : {"fields/f180_2002.yaml", "fields/div_b.yaml", "fields/div_a.yaml"}) {
+    config::Node n = config::Node::load_file(dir / f);
+    FieldGeometry g;
+    EXPECT_NO_THROW(read(n, g)) << f;
+  }
+  config::Node n = config::Node::load_file(dir / "robots/f180.yaml");
+  RobotModel m;
+  read(n, m);
+  EXPECT_EQ(m, RobotModel{});  // the file documents the defaults
+}
+
+TEST(Config, ChildFromAnotherFileAndInline) {
+  const auto dir = std::filesystem::temp_directory_path() / "playmaker_config_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "field.yaml") << "length_m: 9\nwidth_m: 6\ngoal_width_m: 1\n";
+  std::ofstream(dir / "top.yaml") << "field: field.yaml\nteam:\n  color: yellow\n";
+  config::Node top = config::Node::load_file(dir / "top.yaml");
+  FieldGeometry f;
+  config::Node field = *top.child("field");
+  read(field, f);
+  EXPECT_DOUBLE_EQ(f.length_m, 9.0);
+  TeamConfig t;
+  config::Node team = *top.child("team");
+  read(team, t);
+  EXPECT_EQ(t.color, TeamColor::kYellow);
+  EXPECT_NO_THROW(top.finish());
+  EXPECT_FALSE(top.child("missing"));
+
+  std::ofstream(dir / "broken.yaml") << "field: nowhere.yaml\n";
+  config::Node broken = config::Node::load_file(dir / "broken.yaml");
+  try {
+    (void)broken.child("field");
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_EQ(e.column(), 8);
+  }
+}
+
+}  // namespace
+}  // namespace playmaker
