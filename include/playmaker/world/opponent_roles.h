@@ -14,12 +14,12 @@
 namespace playmaker::world {
 
 enum class OpponentSelector {
-  kBestShot,        // widest open angle to our goal
-  kMostDownfield,   // largest x (nearest their goal... in our attack frame: deepest in their half)
-  kMostUpfield,     // smallest x
+  kBestShot,       // widest open angle to our goal
+  kMostDownfield,  // largest x (nearest their goal... in our attack frame: deepest in their half)
+  kMostUpfield,    // smallest x
   kClosestToBall,
-  kClosestToShot,   // nearest the segment ball -> their goal... (see the .cpp for the exact rule)
-  kBestPass,        // open angle > 0.2442 rad, then nearest the ball
+  kClosestToShot,  // nearest the segment ball -> their goal... (see the .cpp for the exact rule)
+  kBestPass,       // open angle > 0.2442 rad, then nearest the ball
   kGoalie,
 };
 

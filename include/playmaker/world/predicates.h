@@ -27,10 +27,10 @@ enum class Predicate {
   kTheirPenalty,
   kInOurCorner,
   kInTheirCorner,
-  kBallXGt,          // {ball_x_gt X}: X in metres (mm in the play file)
-  kBallXLt,          // {ball_x_lt X}
-  kBallAbsYGt,       // {ball_absy_gt Y}
-  kBallAbsYLt,       // {ball_absy_lt Y}
+  kBallXGt,            // {ball_x_gt X}: X in metres (mm in the play file)
+  kBallXLt,            // {ball_x_lt X}
+  kBallAbsYGt,         // {ball_absy_gt Y}
+  kBallAbsYLt,         // {ball_absy_lt Y}
   kNOpponentsOurSide,  // {n_opponents_our_side N}: a count
 };
 
@@ -68,7 +68,6 @@ inline constexpr std::array<PredicateInfo, 21> kPredicates{{
 
 [[nodiscard]] std::optional<PredicateInfo> find_predicate(std::string_view name);
 [[nodiscard]] std::string_view to_string(Predicate p);
-
 
 // True when `p` holds in `world`. `arg` is the predicate's argument in SI (metres, or a count);
 // ignored for predicates without one.

@@ -11,15 +11,16 @@
 #include "playmaker/core/geometry.h"
 #include "playmaker/core/referee.h"
 #include "playmaker/core/team.h"
+#include "playmaker/world/predicate_config.h"
 
 namespace playmaker::world {
 
 struct BallState {
   Vec2 pos_m{0.0, 0.0};
   Vec2 vel_mps{0.0, 0.0};
-  bool valid = false;          // a track exists (seen at least once and not expired)
-  bool visible = false;        // detected in the latest camera frame (else coasting)
-  double age_s = 0.0;          // since the last detection
+  bool valid = false;    // a track exists (seen at least once and not expired)
+  bool visible = false;  // detected in the latest camera frame (else coasting)
+  double age_s = 0.0;    // since the last detection
   // The robot holding the ball on its dribbler while the camera lost it, if any.
   std::optional<int> held_by_our_id;
 
@@ -27,13 +28,13 @@ struct BallState {
 };
 
 struct RobotState {
-  int id = -1;                 // pattern id
-  Pose2 pose;                  // pos_m, theta_rad in our attack frame
+  int id = -1;  // pattern id
+  Pose2 pose;   // pos_m, theta_rad in our attack frame
   Vec2 vel_mps{0.0, 0.0};
   double angular_radps = 0.0;
   bool visible = false;
   double age_s = 0.0;
-  bool has_ball = false;       // the ball is at its front (within the dribbler zone)
+  bool has_ball = false;  // the ball is at its front (within the dribbler zone)
 
   bool operator==(const RobotState&) const = default;
 };
@@ -54,12 +55,12 @@ enum class Side { kNone, kUs, kThem };
 
 struct GameState {
   GamePhase phase = GamePhase::kHalt;
-  Side restart_owner = Side::kNone;   // who takes the kickoff / free kick / penalty / placement
-  bool ready = false;                 // NORMAL_START given for a prepared kickoff or penalty
+  Side restart_owner = Side::kNone;  // who takes the kickoff / free kick / penalty / placement
+  bool ready = false;                // NORMAL_START given for a prepared kickoff or penalty
   RefereeStage stage = RefereeStage::kNormalFirstHalfPre;
   RefereeCommand last_command = RefereeCommand::kHalt;
   std::uint32_t command_counter = 0;
-  double since_command_s = 0.0;       // time since the last new command
+  double since_command_s = 0.0;  // time since the last new command
   int our_score = 0;
   int their_score = 0;
   int our_goalie_id = -1;
@@ -85,14 +86,14 @@ struct HighLevel {
   Possession possession = Possession::kLoose;
   Situation situation = Situation::kSpecial;
   FieldPosition field_position = FieldPosition::kMidfield;
-  double we_alone_at_ball_s = 0.0;    // how long only our robot has been within reach
+  double we_alone_at_ball_s = 0.0;  // how long only our robot has been within reach
   double they_alone_at_ball_s = 0.0;
 
   bool operator==(const HighLevel&) const = default;
 };
 
 struct World {
-  double t_s = 0.0;            // the time this world describes (the latest frame + latency)
+  double t_s = 0.0;  // the time this world describes (the latest frame + latency)
   FieldGeometry field;
   TeamColor our_color = TeamColor::kBlue;
   BallState ball;
@@ -100,6 +101,8 @@ struct World {
   std::vector<RobotState> them;  // sorted by id
   GameState game;
   HighLevel high_level;
+  // The thresholds the predicates use (the world model's config); see predicate_config.h.
+  PredicateConfig predicate_config;
 
   [[nodiscard]] const RobotState* find_us(int id) const {
     for (const auto& r : us)

@@ -1,0 +1,1 @@
+playmaker_module(world DEPS playmaker_core)
