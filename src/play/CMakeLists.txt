@@ -1,0 +1,1 @@
+playmaker_module(play DEPS playmaker_core playmaker_world)

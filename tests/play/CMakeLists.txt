@@ -1,0 +1,1 @@
+playmaker_test(play LIBS playmaker_play)
