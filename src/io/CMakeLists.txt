@@ -1,0 +1,1 @@
+playmaker_module(io DEPS playmaker_core)

@@ -1,0 +1,1 @@
+playmaker_test(io LIBS playmaker_io)
