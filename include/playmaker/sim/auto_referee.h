@@ -1,0 +1,87 @@
+#pragma once
+// The simulator's auto-referee: watches the true ball and issues game-controller commands
+// (ssl-protocols.md §2) — a kickoff at the start of each half, goals (STOP, score, kickoff for the
+// team that conceded), the ball leaving the field (STOP, placement, free kick for the other team),
+// no progress (STOP, a neutral spot, FORCE_START), halves and the end of the match.
+//
+// Ball placement is done by the simulator teleporting the ball ("restart placement") where
+// `update` says, instead of a robot carrying it as the game controller's BALL_PLACEMENT asks: it
+// keeps simulated matches moving and tests simple. No BALL_PLACEMENT command is issued; the free
+// kick's message carries the spot in designated_position_m.
+
+#include <optional>
+#include <vector>
+
+#include "playmaker/core/field.h"
+#include "playmaker/core/referee.h"
+#include "playmaker/core/team.h"
+#include "playmaker/sim/sim_config.h"
+#include "playmaker/sim/truth.h"
+
+namespace playmaker::sim {
+
+// Copyable value.
+class AutoReferee {
+ public:
+  AutoReferee(const RefereeConfig& config, const FieldGeometry& field, double ball_radius_m);
+
+  // The ball after a physics step. Returns the goal when the ball has just fully crossed a goal
+  // line inside the goal and the goal counts (in play; or always when the referee is off, once
+  // per entry into a goal).
+  std::optional<GoalEvent> observe_ball(double t_s, const Vec2& ball_m);
+  // A robot of `team` touched the ball (for free kicks after the ball out).
+  void touched(TeamColor team) { last_touch_ = team; }
+
+  // Once per control frame, after the physics. Returns where to place the ball when a restart
+  // needs it there now.
+  [[nodiscard]] std::optional<Vec2> update(double t_s, const Vec2& ball_m);
+
+  [[nodiscard]] std::vector<RefereeMessage> take_messages();
+  [[nodiscard]] const RefereeMessage& state() const { return state_; }
+  // The ball is in play (goals and the ball out count).
+  [[nodiscard]] bool in_play() const;
+  [[nodiscard]] bool match_over() const { return phase_ == Phase::kOver; }
+  // Which goal a team defends, in the vision frame.
+  [[nodiscard]] bool defends_positive_x(TeamColor team) const;
+
+ private:
+  enum class Phase {
+    kRunning,         // the ball is in play
+    kStopped,         // STOP, waiting for `restart_` at `restart_at_s_`
+    kPrepareKickoff,  // PREPARE_KICKOFF_*, until NORMAL_START at `restart_at_s_`
+    kKickoffReady,    // NORMAL_START, until the ball moves
+    kFreeKick,        // DIRECT_FREE_*, until the ball moves
+    kHalfTime,        // the break, until `restart_at_s_`
+    kOver,            // POST_GAME, HALT
+  };
+  enum class RestartKind { kKickoff, kFreeKick, kForceStart };
+  struct Restart {
+    RestartKind kind = RestartKind::kKickoff;
+    TeamColor team = TeamColor::kBlue;
+    Vec2 pos_m{0.0, 0.0};
+  };
+
+  void issue(double t_s, RefereeCommand command, std::optional<Vec2> designated = std::nullopt);
+  void stop_then(double t_s, const Restart& restart);
+  void ball_out(double t_s, const Vec2& ball_m);
+  [[nodiscard]] Vec2 neutral_spot(const Vec2& ball_m) const;
+
+  RefereeConfig config_;
+  FieldGeometry field_;
+  double ball_radius_m_;
+  RefereeMessage state_;
+  std::vector<RefereeMessage> outbox_;
+  Phase phase_ = Phase::kRunning;
+  Restart restart_;
+  double restart_at_s_ = 0.0;
+  double half_start_s_ = 0.0;
+  bool half_started_ = false;
+  bool goal_armed_ = true;  // re-armed when the ball is back on the field
+  std::optional<TeamColor> last_touch_;
+  Vec2 progress_anchor_m_{0.0, 0.0};  // where the ball was when it last made progress
+  double progress_anchor_s_ = 0.0;
+  Vec2 restart_spot_m_{0.0, 0.0};  // the ball's spot at a kickoff or free kick
+  bool started_ = false;
+};
+
+}  // namespace playmaker::sim

@@ -1,0 +1,47 @@
+#pragma once
+// What the simulator knows exactly (field frame = vision frame, metres): the ground truth that
+// the camera model observes with noise and that tests and the match runner check against.
+
+#include <vector>
+
+#include "playmaker/core/geometry.h"
+#include "playmaker/core/team.h"
+
+namespace playmaker::sim {
+
+struct RobotTruth {
+  TeamColor team = TeamColor::kBlue;
+  int id = -1;
+  Pose2 pose;
+  Vec2 vel_mps{0.0, 0.0};  // field frame
+  double angular_radps = 0.0;
+  bool has_ball = false;  // the dribbler holds the ball
+
+  bool operator==(const RobotTruth&) const = default;
+};
+
+struct BallTruth {
+  Vec2 pos_m{0.0, 0.0};
+  Vec2 vel_mps{0.0, 0.0};
+
+  bool operator==(const BallTruth&) const = default;
+};
+
+struct TruthState {
+  double t_s = 0.0;
+  BallTruth ball;
+  std::vector<RobotTruth> robots;  // blue first, then yellow, each by id
+
+  bool operator==(const TruthState&) const = default;
+};
+
+// A goal the simulator saw: the ball fully over the goal line inside the goal.
+struct GoalEvent {
+  TeamColor scored_by = TeamColor::kBlue;
+  double t_s = 0.0;
+  bool in_positive_x_goal = true;
+
+  bool operator==(const GoalEvent&) const = default;
+};
+
+}  // namespace playmaker::sim

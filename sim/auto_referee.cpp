@@ -1,0 +1,257 @@
+#include "playmaker/sim/auto_referee.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace playmaker::sim {
+namespace {
+
+// A kickoff or free kick is taken when the ball has moved this far from its spot (the rules'
+// 0.05 m).
+constexpr double kTakenDistance_m = 0.05;
+
+RefereeCommand kickoff_for(TeamColor t) {
+  return t == TeamColor::kBlue ? RefereeCommand::kPrepareKickoffBlue
+                               : RefereeCommand::kPrepareKickoffYellow;
+}
+RefereeCommand free_kick_for(TeamColor t) {
+  return t == TeamColor::kBlue ? RefereeCommand::kDirectFreeBlue
+                               : RefereeCommand::kDirectFreeYellow;
+}
+
+}  // namespace
+
+AutoReferee::AutoReferee(const RefereeConfig& config, const FieldGeometry& field,
+                         double ball_radius_m)
+    : config_(config), field_(field), ball_radius_m_(ball_radius_m) {
+  state_.blue_on_positive_half = config_.blue_defends_positive_x;
+  if (!config_.enabled) {
+    // No referee: the game is simply on, so that controllers reading the state play.
+    state_.stage = RefereeStage::kNormalFirstHalf;
+    state_.command = RefereeCommand::kForceStart;
+  }
+}
+
+bool AutoReferee::defends_positive_x(TeamColor team) const {
+  return (team == TeamColor::kBlue) == config_.blue_defends_positive_x;
+}
+
+bool AutoReferee::in_play() const {
+  return phase_ == Phase::kRunning || phase_ == Phase::kKickoffReady || phase_ == Phase::kFreeKick;
+}
+
+std::optional<GoalEvent> AutoReferee::observe_ball(double t_s, const Vec2& ball_m) {
+  const double hl = field_.half_length_m();
+  if (std::abs(ball_m.x()) < hl - ball_radius_m_) goal_armed_ = true;
+  if (!goal_armed_) return std::nullopt;
+  // Fully over the line (the whole ball behind it) and between the posts.
+  if (std::abs(ball_m.x()) <= hl + ball_radius_m_ ||
+      std::abs(ball_m.y()) >= 0.5 * field_.goal_width_m)
+    return std::nullopt;
+  goal_armed_ = false;
+  const bool positive = ball_m.x() > 0.0;
+  // The team that defends the other end scores.
+  const TeamColor scorer =
+      defends_positive_x(TeamColor::kBlue) == positive ? TeamColor::kYellow : TeamColor::kBlue;
+  if (config_.enabled) {
+    if (!in_play() || !started_) return std::nullopt;
+    (scorer == TeamColor::kBlue ? state_.score_blue : state_.score_yellow) += 1;
+    stop_then(t_s, {RestartKind::kKickoff, opponent(scorer), {0.0, 0.0}});
+  }
+  return GoalEvent{scorer, t_s, positive};
+}
+
+void AutoReferee::issue(double t_s, RefereeCommand command, std::optional<Vec2> designated) {
+  state_.t_s = t_s;
+  state_.command = command;
+  ++state_.command_counter;
+  state_.designated_position_m = designated;
+  outbox_.push_back(state_);
+}
+
+void AutoReferee::stop_then(double t_s, const Restart& restart) {
+  restart_ = restart;
+  restart_at_s_ = t_s + config_.stop_s;
+  phase_ = Phase::kStopped;
+  issue(t_s, RefereeCommand::kStop);
+}
+
+Vec2 AutoReferee::neutral_spot(const Vec2& ball_m) const {
+  // The four points at a quarter of the field's length and width from the centre lines: away from
+  // the goals and the walls, and the nearest keeps the game where it was.
+  const double x = 0.25 * field_.length_m, y = 0.25 * field_.width_m;
+  const std::array<Vec2, 4> spots{Vec2(x, y), Vec2(x, -y), Vec2(-x, y), Vec2(-x, -y)};
+  return *std::min_element(spots.begin(), spots.end(), [&](const Vec2& a, const Vec2& b) {
+    return (a - ball_m).squaredNorm() < (b - ball_m).squaredNorm();
+  });
+}
+
+void AutoReferee::ball_out(double t_s, const Vec2& ball_m) {
+  const double hl = field_.half_length_m(), hw = field_.half_width_m();
+  const double d = config_.restart_line_distance_m;
+  const double sy = ball_m.y() >= 0.0 ? 1.0 : -1.0;
+  if (std::abs(ball_m.y()) > hw + ball_radius_m_) {
+    // Over a touch line: a free kick for the other team where it left, inside the line.
+    const bool positive_half = ball_m.x() > 0.0;
+    // Nobody touched it yet: the team whose half it left by takes it.
+    const TeamColor defender = defends_positive_x(TeamColor::kBlue) == positive_half
+                                   ? TeamColor::kBlue
+                                   : TeamColor::kYellow;
+    const TeamColor kicker = last_touch_ ? opponent(*last_touch_) : defender;
+    const Vec2 spot(std::clamp(ball_m.x(), -hl + d, hl - d), sy * (hw - d));
+    stop_then(t_s, {RestartKind::kFreeKick, kicker, spot});
+    return;
+  }
+  // Over a goal line beside the goal: a corner for the attackers when a defender touched it last,
+  // else a goal kick for the defenders beside their defense area.
+  const double sx = ball_m.x() >= 0.0 ? 1.0 : -1.0;
+  const TeamColor defender =
+      defends_positive_x(TeamColor::kBlue) == (sx > 0.0) ? TeamColor::kBlue : TeamColor::kYellow;
+  if (last_touch_ == defender) {
+    stop_then(t_s, {RestartKind::kFreeKick, opponent(defender), {sx * (hl - d), sy * (hw - d)}});
+  } else {
+    const Vec2 spot(sx * std::max(0.0, hl - field_.defense_depth_m - d),
+                    sy * std::min(hw - d, 0.5 * field_.defense_width_m + d));
+    stop_then(t_s, {RestartKind::kFreeKick, defender, spot});
+  }
+}
+
+std::optional<Vec2> AutoReferee::update(double t_s, const Vec2& ball_m) {
+  state_.t_s = t_s;
+  if (!config_.enabled) return std::nullopt;
+  if (!started_) {
+    started_ = true;
+    if (config_.start_with_kickoff) {
+      state_.stage = RefereeStage::kNormalFirstHalfPre;
+      stop_then(t_s, {RestartKind::kKickoff, config_.first_kickoff, {0.0, 0.0}});
+    } else {
+      state_.stage = RefereeStage::kNormalFirstHalf;
+      half_start_s_ = t_s;
+      half_started_ = true;
+      phase_ = Phase::kRunning;
+      progress_anchor_m_ = ball_m;
+      progress_anchor_s_ = t_s;
+      issue(t_s, RefereeCommand::kForceStart);
+    }
+  }
+  if (phase_ == Phase::kOver) return std::nullopt;
+
+  const bool first_half = state_.stage == RefereeStage::kNormalFirstHalf;
+  if (half_started_ && (first_half || state_.stage == RefereeStage::kNormalSecondHalf)) {
+    const double left_s = config_.half_length_s - (t_s - half_start_s_);
+    state_.stage_time_left_s = std::max(0.0, left_s);
+    if (left_s <= 0.0) {
+      half_started_ = false;
+      if (first_half) {
+        state_.stage = RefereeStage::kNormalHalfTime;
+        state_.stage_time_left_s = config_.half_time_break_s;
+        phase_ = Phase::kHalfTime;
+        restart_at_s_ = t_s + config_.half_time_break_s;
+        issue(t_s, RefereeCommand::kStop);
+      } else {
+        state_.stage = RefereeStage::kPostGame;
+        state_.stage_time_left_s = 0.0;
+        phase_ = Phase::kOver;
+        issue(t_s, RefereeCommand::kHalt);
+      }
+      return std::nullopt;
+    }
+  }
+
+  switch (phase_) {
+    case Phase::kHalfTime:
+      state_.stage_time_left_s = std::max(0.0, restart_at_s_ - t_s);
+      if (t_s >= restart_at_s_) {
+        state_.stage = RefereeStage::kNormalSecondHalfPre;
+        state_.stage_time_left_s = 0.0;
+        stop_then(t_s, {RestartKind::kKickoff, opponent(config_.first_kickoff), {0.0, 0.0}});
+      }
+      return std::nullopt;
+    case Phase::kStopped: {
+      if (t_s < restart_at_s_) return std::nullopt;
+      restart_spot_m_ = restart_.pos_m;
+      progress_anchor_m_ = restart_.pos_m;
+      progress_anchor_s_ = t_s;
+      last_touch_.reset();
+      switch (restart_.kind) {
+        case RestartKind::kKickoff:
+          phase_ = Phase::kPrepareKickoff;
+          restart_at_s_ = t_s + config_.prepare_kickoff_s;
+          issue(t_s, kickoff_for(restart_.team));
+          break;
+        case RestartKind::kFreeKick:
+          phase_ = Phase::kFreeKick;
+          issue(t_s, free_kick_for(restart_.team), restart_.pos_m);
+          break;
+        case RestartKind::kForceStart:
+          phase_ = Phase::kRunning;
+          issue(t_s, RefereeCommand::kForceStart);
+          break;
+      }
+      return restart_.pos_m;
+    }
+    case Phase::kPrepareKickoff:
+      if (t_s >= restart_at_s_) {
+        if (state_.stage == RefereeStage::kNormalFirstHalfPre ||
+            state_.stage == RefereeStage::kNormalSecondHalfPre) {
+          state_.stage = state_.stage == RefereeStage::kNormalFirstHalfPre
+                             ? RefereeStage::kNormalFirstHalf
+                             : RefereeStage::kNormalSecondHalf;
+          half_start_s_ = t_s;
+          half_started_ = true;
+          state_.stage_time_left_s = config_.half_length_s;
+        }
+        phase_ = Phase::kKickoffReady;
+        progress_anchor_s_ = t_s;
+        issue(t_s, RefereeCommand::kNormalStart);
+      }
+      return std::nullopt;
+    case Phase::kKickoffReady:
+    case Phase::kFreeKick:
+      if ((ball_m - restart_spot_m_).norm() > kTakenDistance_m) {
+        phase_ = Phase::kRunning;
+        progress_anchor_m_ = ball_m;
+        progress_anchor_s_ = t_s;
+      } else if (t_s - progress_anchor_s_ > config_.no_progress_s) {
+        // Nobody took the restart: the game goes on from where the ball is.
+        phase_ = Phase::kRunning;
+        progress_anchor_s_ = t_s;
+        issue(t_s, RefereeCommand::kForceStart);
+        return std::nullopt;
+      }
+      break;
+    case Phase::kRunning:
+    case Phase::kOver:
+      break;
+  }
+  if (phase_ != Phase::kRunning && phase_ != Phase::kKickoffReady && phase_ != Phase::kFreeKick)
+    return std::nullopt;
+
+  const double hl = field_.half_length_m(), hw = field_.half_width_m();
+  const bool past_touch_line = std::abs(ball_m.y()) > hw + ball_radius_m_;
+  const bool past_goal_line = std::abs(ball_m.x()) > hl + ball_radius_m_ &&
+                              std::abs(ball_m.y()) >= 0.5 * field_.goal_width_m;
+  if (past_touch_line || past_goal_line) {
+    ball_out(t_s, ball_m);
+    return std::nullopt;
+  }
+  if (phase_ == Phase::kRunning) {
+    if ((ball_m - progress_anchor_m_).norm() > config_.no_progress_distance_m) {
+      progress_anchor_m_ = ball_m;
+      progress_anchor_s_ = t_s;
+    } else if (t_s - progress_anchor_s_ > config_.no_progress_s) {
+      stop_then(t_s,
+                {RestartKind::kForceStart, opponent(config_.first_kickoff), neutral_spot(ball_m)});
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<RefereeMessage> AutoReferee::take_messages() {
+  std::vector<RefereeMessage> out;
+  out.swap(outbox_);
+  return out;
+}
+
+}  // namespace playmaker::sim

@@ -1,0 +1,556 @@
+#include "playmaker/sim/simulator.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "playmaker/core/random.h"
+#include "playmaker/sim/auto_referee.h"
+#include "playmaker/sim/camera_model.h"
+
+namespace playmaker::sim {
+namespace {
+
+// Box2D 2.4 is tuned for objects of 0.1-10 units: its contact skin (b2_polygonRadius, 0.01) and
+// its restitution threshold (1 unit/s) would be a centimetre and 1 m/s on an SSL field. The world
+// is therefore built in decimetres: 1 m = 10 Box2D units, so the skin is 1 mm and the largest
+// move per step (b2_maxTranslation, 2 units) is 0.2 m, 48 m/s at 240 Hz.
+constexpr double kUnitsPerMetre = 10.0;
+constexpr double kWallThickness_m = 0.1;
+// Robots against robots and walls: plastic on plastic (no bounce).
+constexpr float kRobotFriction = 0.3f;
+
+// What a Box2D body is, in its user data.
+enum BodyTag : std::uintptr_t { kTagWall = 0, kTagBall = 1, kTagBlue = 2, kTagYellow = 3 };
+
+b2Vec2 to_b2(const Vec2& v_m) {
+  return {static_cast<float>(v_m.x() * kUnitsPerMetre),
+          static_cast<float>(v_m.y() * kUnitsPerMetre)};
+}
+Vec2 from_b2(const b2Vec2& v) {
+  return {v.x / kUnitsPerMetre, v.y / kUnitsPerMetre};
+}
+BodyTag tag_of(const b2Fixture* f) {
+  // b2Body::GetUserData has no const overload in Box2D 2.4.1.
+  return static_cast<BodyTag>(const_cast<b2Fixture*>(f)->GetBody()->GetUserData().pointer);
+}
+BodyTag team_tag(TeamColor t) {
+  return t == TeamColor::kBlue ? kTagBlue : kTagYellow;
+}
+
+struct SimRobot {
+  TeamColor team = TeamColor::kBlue;
+  int id = -1;
+  b2Body* body = nullptr;
+  RobotCommand command;
+  bool has_command = false;
+  double kick_ready_s = 0.0;  // the kicker is recharged from then on
+  bool holding = false;       // the dribbler holds the ball
+};
+
+bool robot_less(const SimRobot& a, TeamColor team, int id) {
+  return std::make_pair(static_cast<int>(a.team), a.id) <
+         std::make_pair(static_cast<int>(team), id);
+}
+
+}  // namespace
+
+// Contact callbacks: sets each pair's restitution and friction (Box2D's max/sqrt mixing cannot
+// express "the ball bounces off walls, robots do not") and records who touched the ball last.
+class SimContactListener final : public b2ContactListener {
+ public:
+  SimContactListener(const BallConfig& ball, AutoReferee* referee)
+      : ball_(ball), referee_(referee) {}
+
+  void BeginContact(b2Contact* contact) override {
+    const BodyTag a = tag_of(contact->GetFixtureA()), b = tag_of(contact->GetFixtureB());
+    const bool has_ball = a == kTagBall || b == kTagBall;
+    if (!has_ball) {
+      contact->SetRestitution(0.0f);
+      contact->SetFriction(kRobotFriction);
+      return;
+    }
+    const BodyTag other = a == kTagBall ? b : a;
+    contact->SetFriction(static_cast<float>(ball_.friction));
+    if (other == kTagWall) {
+      contact->SetRestitution(static_cast<float>(ball_.wall_restitution));
+    } else {
+      contact->SetRestitution(static_cast<float>(ball_.robot_restitution));
+      referee_->touched(other == kTagBlue ? TeamColor::kBlue : TeamColor::kYellow);
+    }
+  }
+
+ private:
+  BallConfig ball_;
+  AutoReferee* referee_;
+};
+
+struct Simulator::Impl {
+  Impl(const SimConfig& c, const FieldGeometry& f, const RobotModel& m, std::uint64_t seed)
+      : config(c),
+        field(f),
+        model(m),
+        rng(Rng(seed).fork(1)),
+        camera(c.camera, f, m, c.ball.radius_m, Rng(seed).fork(2)),
+        referee(c.referee, f, c.ball.radius_m),
+        listener(c.ball, &referee),
+        world(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+    world->SetContactListener(&listener);
+    world->SetAllowSleeping(false);
+    world->SetContinuousPhysics(true);
+    build_walls();
+    build_ball();
+  }
+
+  void build_walls();
+  void build_ball();
+  void add_box(b2Body* body, const Vec2& min_m, const Vec2& max_m);
+  [[nodiscard]] Pose2 pose_of(const b2Body* b) const {
+    return {from_b2(b->GetPosition()), static_cast<double>(b->GetAngle())};
+  }
+  [[nodiscard]] Vec2 ball_pos() const { return from_b2(ball->GetPosition()); }
+  [[nodiscard]] Vec2 ball_vel() const { return from_b2(ball->GetLinearVelocity()); }
+  [[nodiscard]] bool ball_at_front(const SimRobot& r) const;
+  [[nodiscard]] Vec2 held_ball_point(const Pose2& robot) const {
+    return robot_to_field_point(robot, {model.front_distance_m + config.ball.radius_m, 0.0});
+  }
+  SimRobot* find(TeamColor team, int id);
+  void release_ball() {
+    for (SimRobot& r : robots) r.holding = false;
+  }
+  void set_ball(const Vec2& pos_m, const Vec2& vel_mps) {
+    ball->SetTransform(to_b2(pos_m), 0.0f);
+    ball->SetLinearVelocity(to_b2(vel_mps));
+    ball->SetAwake(true);
+    sliding = false;
+    release_ball();
+  }
+  void clear_spot(const Vec2& spot_m);
+  void drive(SimRobot& r, double dt_s);
+  void dribble(SimRobot& r, double dt_s);
+  void roll_ball(double dt_s);
+  void kick_and_capture();
+  void substep(const Simulator& owner);
+  [[nodiscard]] TruthState truth() const;
+
+  SimConfig config;
+  FieldGeometry field;
+  RobotModel model;
+  Rng rng;  // physics randomness (kick speed spread)
+  CameraModel camera;
+  AutoReferee referee;
+  // Declared before the world so that it outlives the world's last callback.
+  SimContactListener listener;
+  std::unique_ptr<b2World> world;
+  b2Body* ball = nullptr;
+  b2Body* walls = nullptr;
+  std::vector<SimRobot> robots;  // sorted by (team, id): a fixed order keeps runs repeatable
+  double t_s = 0.0;
+  std::uint64_t frame = 0;
+  bool sliding = false;           // the ball slides after a kick until it rolls
+  double rolling_from_mps = 0.0;  // the speed at which it starts rolling
+  std::vector<GoalEvent> goals;
+  std::vector<RefereeMessage> referee_messages;
+  std::function<void(const Simulator&)> observer;
+};
+
+void Simulator::Impl::add_box(b2Body* body, const Vec2& min_m, const Vec2& max_m) {
+  b2PolygonShape box;
+  const Vec2 half = 0.5 * (max_m - min_m), centre = 0.5 * (max_m + min_m);
+  box.SetAsBox(static_cast<float>(half.x() * kUnitsPerMetre),
+               static_cast<float>(half.y() * kUnitsPerMetre), to_b2(centre), 0.0f);
+  b2FixtureDef fd;
+  fd.shape = &box;
+  fd.friction = kRobotFriction;
+  fd.restitution = 0.0f;
+  body->CreateFixture(&fd);
+}
+
+void Simulator::Impl::build_walls() {
+  b2BodyDef bd;
+  bd.type = b2_staticBody;
+  bd.userData.pointer = kTagWall;
+  walls = world->CreateBody(&bd);
+  const double hl = field.half_length_m(), hw = field.half_width_m();
+  const double b = field.boundary_width_m, t = kWallThickness_m;
+  const double gw = 0.5 * field.goal_width_m, gd = field.goal_depth_m;
+  const double gt = field.goal_wall_thickness_m;
+  const double xo = hl + b, yo = hw + b;  // inner faces of the field walls
+  // Touch-line walls, long enough to close the corners.
+  add_box(walls, {-xo - t, yo}, {xo + t, yo + t});
+  add_box(walls, {-xo - t, -yo - t}, {xo + t, -yo});
+  for (const double s : {-1.0, 1.0}) {
+    const auto box = [&](double x0, double y0, double x1, double y1) {
+      add_box(walls, {std::min(s * x0, s * x1), y0}, {std::max(s * x0, s * x1), y1});
+    };
+    // End wall; open behind the goal when the goal reaches through it.
+    if (b < gd + gt) {
+      box(xo, gw + gt, xo + t, yo);
+      box(xo, -yo, xo + t, -gw - gt);
+    } else {
+      box(xo, -yo, xo + t, yo);
+    }
+    // The goal: two side walls from the goal line to the back, and the back wall.
+    box(hl, gw, hl + gd + gt, gw + gt);
+    box(hl, -gw - gt, hl + gd + gt, -gw);
+    box(hl + gd, -gw - gt, hl + gd + gt, gw + gt);
+  }
+}
+
+void Simulator::Impl::build_ball() {
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.bullet = true;         // continuous collision against robots, not only walls
+  bd.fixedRotation = true;  // a top-down disc's spin means nothing; friction acts on its speed
+  bd.userData.pointer = kTagBall;
+  ball = world->CreateBody(&bd);
+  b2CircleShape c;
+  c.m_radius = static_cast<float>(config.ball.radius_m * kUnitsPerMetre);
+  b2FixtureDef fd;
+  fd.shape = &c;
+  const double r_u = config.ball.radius_m * kUnitsPerMetre;
+  fd.density = static_cast<float>(config.ball.mass_kg / (kPi * r_u * r_u));
+  fd.friction = static_cast<float>(config.ball.friction);
+  fd.restitution = 0.0f;  // per contact in SimContactListener
+  // Bounces below 5 cm/s are inelastic (Box2D's threshold would be 10 cm/s in decimetres).
+  fd.restitutionThreshold = static_cast<float>(0.05 * kUnitsPerMetre);
+  ball->CreateFixture(&fd);
+}
+
+SimRobot* Simulator::Impl::find(TeamColor team, int id) {
+  for (SimRobot& r : robots)
+    if (r.team == team && r.id == id) return &r;
+  return nullptr;
+}
+
+bool Simulator::Impl::ball_at_front(const SimRobot& r) const {
+  const Vec2 b = field_to_robot_point(pose_of(r.body), ball_pos());
+  const double contact_x = model.front_distance_m + config.ball.radius_m;
+  const double half_front_m = std::sqrt(std::max(
+      0.0, model.radius_m * model.radius_m - model.front_distance_m * model.front_distance_m));
+  // A little behind the contact point too: the solver lets bodies overlap by up to half a mm.
+  return b.x() >= contact_x - 0.005 && b.x() <= contact_x + config.robot.kicker_zone_depth_m &&
+         std::abs(b.y()) <= half_front_m;
+}
+
+void Simulator::Impl::clear_spot(const Vec2& spot_m) {
+  // A placed ball must not appear inside a robot: robots on the spot are moved straight away from
+  // it until they clear it (the game controller would make them keep away; this is the fallback).
+  const double clear_m = model.radius_m + config.ball.radius_m + 0.005;
+  for (SimRobot& r : robots) {
+    const Pose2 p = pose_of(r.body);
+    Vec2 d = p.pos_m - spot_m;
+    if (d.norm() >= clear_m) continue;
+    if (d.norm() < 1e-6) d = Vec2(0.0, 1.0);
+    r.body->SetTransform(to_b2(spot_m + d.normalized() * clear_m), static_cast<float>(p.theta_rad));
+  }
+}
+
+void Simulator::Impl::drive(SimRobot& r, double dt_s) {
+  // Holonomic drive within the robot model's limits: the wheels' grip on the carpet gives at most
+  // max_accel, which is also what holds a robot against a push. The force is the one that reaches
+  // the commanded velocity in this step, capped at that acceleration; Box2D then adds contacts.
+  b2Body* b = r.body;
+  const double theta = b->GetAngle();
+  Vec2 target = r.has_command ? rotate(r.command.vel_robot_mps, theta) : Vec2(0.0, 0.0);
+  if (target.norm() > model.max_speed_mps) target *= model.max_speed_mps / target.norm();
+  Vec2 dv = target - from_b2(b->GetLinearVelocity());
+  const double max_dv = model.max_accel_mps2 * dt_s;
+  if (dv.norm() > max_dv) dv *= max_dv / dv.norm();
+  b->ApplyForceToCenter(to_b2(dv * (b->GetMass() / dt_s)), true);
+
+  const double w_target = std::clamp(r.has_command ? r.command.angular_radps : 0.0,
+                                     -model.max_angular_speed_radps, model.max_angular_speed_radps);
+  const double max_dw = model.max_angular_accel_radps2 * dt_s;
+  const double dw = std::clamp(w_target - b->GetAngularVelocity(), -max_dw, max_dw);
+  b->ApplyTorque(static_cast<float>(dw * b->GetInertia() / dt_s), true);
+}
+
+void Simulator::Impl::dribble(SimRobot& r, double dt_s) {
+  if (!r.holding) return;
+  const RobotCommand& c = r.command;
+  const Pose2 p = pose_of(r.body);
+  const double w = r.body->GetAngularVelocity();
+  const Vec2 target = held_ball_point(p);
+  const Vec2 ball_m = ball_pos();
+  // Small tolerance: a turn commanded at exactly the limit is held.
+  const bool too_fast = std::abs(w) > model.dribbler_max_turn_radps * 1.02 + 0.01;
+  if (!r.has_command || c.dribbler <= 0.0 || too_fast ||
+      (ball_m - target).norm() > config.robot.dribbler_release_distance_m) {
+    r.holding = false;
+    return;
+  }
+  // A stiff spring-damper pulls the ball to the front, moving with it (the front point's
+  // velocity and centripetal acceleration fed forward), capped at the dribbler's hold force:
+  // a harder pull (a collision, another robot) takes the ball away. 60 rad/s natural frequency,
+  // critically damped: stable at 240 Hz (kd·dt = 0.5) and quicker than any robot motion.
+  constexpr double kOmega = 60.0;
+  const Vec2 lever = target - p.pos_m;
+  const Vec2 v_target = from_b2(r.body->GetLinearVelocity()) + w * perp(lever);
+  const Vec2 accel =
+      kOmega * kOmega * (target - ball_m) + 2.0 * kOmega * (v_target - ball_vel()) - w * w * lever;
+  Vec2 force_n = config.ball.mass_kg * accel;
+  const double max_n = model.dribbler_hold_force_n * std::min(1.0, c.dribbler);
+  if (force_n.norm() > max_n) force_n *= max_n / force_n.norm();
+  ball->ApplyForceToCenter(to_b2(force_n * kUnitsPerMetre), true);
+  r.body->ApplyForce(to_b2(-force_n * kUnitsPerMetre), to_b2(target), true);
+  (void)dt_s;
+}
+
+void Simulator::Impl::roll_ball(double dt_s) {
+  // Floor friction as a constant deceleration (Coulomb rolling resistance), which stops the ball
+  // at v^2 / (2 a) as on a carpet; Box2D's linear damping would be proportional to speed instead.
+  const Vec2 v = ball_vel();
+  const double speed = v.norm();
+  if (speed <= 0.0) return;
+  if (sliding && speed <= rolling_from_mps) sliding = false;
+  const double decel = sliding ? config.ball.sliding_decel_mps2 : config.ball.rolling_decel_mps2;
+  const double new_speed = std::max(0.0, speed - decel * dt_s);
+  ball->SetLinearVelocity(to_b2(v * (new_speed / speed)));
+}
+
+void Simulator::Impl::kick_and_capture() {
+  bool held = false;
+  for (const SimRobot& r : robots) held = held || r.holding;
+  for (SimRobot& r : robots) {
+    if (!r.has_command) continue;
+    const RobotCommand& c = r.command;
+    const bool kick = c.kick_speed_mps > 0.0 && t_s >= r.kick_ready_s;
+    const bool capture = !held && c.dribbler > 0.0 &&
+                         std::abs(r.body->GetAngularVelocity()) <= model.dribbler_max_turn_radps;
+    if (r.holding) {
+      if (!kick) continue;  // a held ball is at the front: the kicker fires when armed
+    } else {
+      if (!kick && !capture) continue;
+      if (!ball_at_front(r)) continue;
+    }
+    referee.touched(r.team);
+    if (kick) {
+      // A flat kick (chip kicks are flat too: the simulation is 2-D): the ball leaves along the
+      // heading at the commanded speed, from just in front of the robot.
+      double speed = std::min(c.kick_speed_mps, model.max_kick_speed_mps);
+      if (config.robot.kick_speed_sigma_mps > 0.0)
+        speed = std::max(0.0, speed + rng.gaussian(config.robot.kick_speed_sigma_mps));
+      const Pose2 p = pose_of(r.body);
+      const Vec2 heading = unit_vector(p.theta_rad);
+      const Vec2 b = field_to_robot_point(p, ball_pos());
+      const double min_x = model.front_distance_m + config.ball.radius_m + 0.001;
+      if (b.x() < min_x) ball->SetTransform(to_b2(robot_to_field_point(p, {min_x, b.y()})), 0.0f);
+      ball->SetLinearVelocity(to_b2(heading * speed));
+      release_ball();
+      sliding = config.ball.sliding_decel_mps2 > 0.0;
+      rolling_from_mps = speed * config.ball.rolling_speed_ratio;
+      r.kick_ready_s = t_s + model.kick_cooldown_s;
+      return;  // one kick per step
+    }
+    r.holding = true;
+    held = true;
+  }
+}
+
+void Simulator::Impl::substep(const Simulator& owner) {
+  const double dt_s = config.physics_dt_s();
+  for (SimRobot& r : robots) drive(r, dt_s);
+  for (SimRobot& r : robots) dribble(r, dt_s);
+  roll_ball(dt_s);
+  world->Step(static_cast<float>(dt_s), config.physics.velocity_iterations,
+              config.physics.position_iterations);
+  t_s += dt_s;
+  kick_and_capture();
+  if (auto goal = referee.observe_ball(t_s, ball_pos())) goals.push_back(*goal);
+  if (observer) observer(owner);
+}
+
+TruthState Simulator::Impl::truth() const {
+  TruthState s;
+  s.t_s = t_s;
+  s.ball = {ball_pos(), ball_vel()};
+  s.robots.reserve(robots.size());
+  for (const SimRobot& r : robots) {
+    s.robots.push_back({r.team, r.id, pose_of(r.body), from_b2(r.body->GetLinearVelocity()),
+                        static_cast<double>(r.body->GetAngularVelocity()), r.holding});
+  }
+  return s;
+}
+
+Simulator::Simulator(const SimConfig& config, const FieldGeometry& field, const RobotModel& robot,
+                     std::uint64_t seed) {
+  if (config.physics.substeps < 1 || config.physics.frame_dt_s <= 0.0)
+    throw std::invalid_argument("Simulator: frame_dt_s must be > 0 and substeps >= 1");
+  if (robot.front_distance_m > robot.radius_m)
+    throw std::invalid_argument("Simulator: the robot's front lies outside its radius");
+  impl_ = std::make_unique<Impl>(config, field, robot, seed);
+}
+
+Simulator::~Simulator() = default;
+Simulator::Simulator(Simulator&&) noexcept = default;
+Simulator& Simulator::operator=(Simulator&&) noexcept = default;
+
+void Simulator::add_robot(TeamColor team, int id, const Pose2& pose) {
+  if (id < 0 || id > 15)
+    throw std::invalid_argument("Simulator::add_robot: id " + std::to_string(id) +
+                                " is not a pattern id 0..15");
+  Impl& s = *impl_;
+  if (s.find(team, id))
+    throw std::invalid_argument("Simulator::add_robot: " + std::string(to_string(team)) +
+                                " robot " + std::to_string(id) + " is already on the field");
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position = to_b2(pose.pos_m);
+  bd.angle = static_cast<float>(pose.theta_rad);
+  bd.userData.pointer = team_tag(team);
+  b2Body* body = s.world->CreateBody(&bd);
+  // The SSL robot's outline: a circle cut by the flat front at front_distance_m, as two convex
+  // halves of 8 vertices (Box2D's limit), each arc in 6 chords (at most 2 mm inside the circle).
+  // Shrunk by Box2D's 1 mm contact skin so that contacts happen at the true outline.
+  const double skin_m = b2_polygonRadius / kUnitsPerMetre;
+  const double r = s.model.radius_m - skin_m, f = s.model.front_distance_m - skin_m;
+  const double a0 = std::acos(std::clamp(f / r, -1.0, 1.0));
+  constexpr int kArcPoints = 7;
+  for (const double side : {1.0, -1.0}) {
+    b2Vec2 v[8];
+    v[0] = to_b2({f, 0.0});
+    for (int i = 0; i < kArcPoints; ++i) {
+      const double a = a0 + (kPi - a0) * i / (kArcPoints - 1);
+      v[1 + i] = to_b2({r * std::cos(a), side * r * std::sin(a)});
+    }
+    b2PolygonShape half;
+    half.Set(v, 8);
+    b2FixtureDef fd;
+    fd.shape = &half;
+    fd.density = 1.0f;
+    fd.friction = kRobotFriction;
+    body->CreateFixture(&fd);
+  }
+  // Mass at the centre with a uniform disc's inertia, so that a robot turns about its centre.
+  b2MassData mass;
+  mass.mass = static_cast<float>(s.model.mass_kg);
+  mass.center = b2Vec2(0.0f, 0.0f);
+  const double r_u = s.model.radius_m * kUnitsPerMetre;
+  mass.I = static_cast<float>(0.5 * s.model.mass_kg * r_u * r_u);
+  body->SetMassData(&mass);
+
+  SimRobot robot;
+  robot.team = team;
+  robot.id = id;
+  robot.body = body;
+  const auto it = std::lower_bound(s.robots.begin(), s.robots.end(), std::make_pair(team, id),
+                                   [](const SimRobot& a, const std::pair<TeamColor, int>& k) {
+                                     return robot_less(a, k.first, k.second);
+                                   });
+  s.robots.insert(it, robot);
+}
+
+void Simulator::remove_robot(TeamColor team, int id) {
+  Impl& s = *impl_;
+  for (auto it = s.robots.begin(); it != s.robots.end(); ++it) {
+    if (it->team == team && it->id == id) {
+      s.world->DestroyBody(it->body);
+      s.robots.erase(it);
+      return;
+    }
+  }
+}
+
+bool Simulator::has_robot(TeamColor team, int id) const {
+  return impl_->find(team, id) != nullptr;
+}
+
+void Simulator::place_robot(TeamColor team, int id, const Pose2& pose, const Vec2& vel_mps,
+                            double angular_radps) {
+  SimRobot* r = impl_->find(team, id);
+  if (!r)
+    throw std::invalid_argument("Simulator::place_robot: no " + std::string(to_string(team)) +
+                                " robot " + std::to_string(id));
+  r->body->SetTransform(to_b2(pose.pos_m), static_cast<float>(pose.theta_rad));
+  r->body->SetLinearVelocity(to_b2(vel_mps));
+  r->body->SetAngularVelocity(static_cast<float>(angular_radps));
+  r->holding = false;
+}
+
+void Simulator::place_ball(const Vec2& pos_m, const Vec2& vel_mps) {
+  impl_->set_ball(pos_m, vel_mps);
+}
+
+void Simulator::set_commands(const TeamCommands& commands) {
+  for (SimRobot& r : impl_->robots) {
+    if (r.team != commands.team) continue;
+    r.has_command = false;
+    for (const RobotCommand& c : commands.robots) {
+      if (c.id == r.id) {
+        r.command = c;
+        r.has_command = true;
+      }
+    }
+  }
+}
+
+void Simulator::step() {
+  Impl& s = *impl_;
+  for (int i = 0; i < s.config.physics.substeps; ++i) s.substep(*this);
+  ++s.frame;
+  if (const auto spot = s.referee.update(s.t_s, s.ball_pos())) {
+    s.clear_spot(*spot);
+    s.set_ball(*spot, {0.0, 0.0});
+  }
+  for (RefereeMessage& m : s.referee.take_messages()) s.referee_messages.push_back(std::move(m));
+  s.camera.observe(s.truth());
+}
+
+double Simulator::time_s() const {
+  return impl_->t_s;
+}
+std::uint64_t Simulator::frame_number() const {
+  return impl_->frame;
+}
+TruthState Simulator::truth() const {
+  return impl_->truth();
+}
+BallTruth Simulator::ball() const {
+  return {impl_->ball_pos(), impl_->ball_vel()};
+}
+
+std::optional<RobotTruth> Simulator::robot(TeamColor team, int id) const {
+  for (const RobotTruth& r : impl_->truth().robots)
+    if (r.team == team && r.id == id) return r;
+  return std::nullopt;
+}
+
+std::vector<DetectionFrame> Simulator::take_detections() {
+  return impl_->camera.take(impl_->t_s);
+}
+
+std::vector<RefereeMessage> Simulator::take_referee_messages() {
+  std::vector<RefereeMessage> out;
+  out.swap(impl_->referee_messages);
+  return out;
+}
+
+const RefereeMessage& Simulator::referee() const {
+  return impl_->referee.state();
+}
+bool Simulator::match_over() const {
+  return impl_->referee.match_over();
+}
+const std::vector<GoalEvent>& Simulator::goals() const {
+  return impl_->goals;
+}
+
+void Simulator::set_substep_observer(std::function<void(const Simulator&)> observer) {
+  impl_->observer = std::move(observer);
+}
+
+const SimConfig& Simulator::config() const {
+  return impl_->config;
+}
+const FieldGeometry& Simulator::field() const {
+  return impl_->field;
+}
+const RobotModel& Simulator::robot_model() const {
+  return impl_->model;
+}
+
+}  // namespace playmaker::sim

@@ -1,0 +1,1 @@
+playmaker_test(sim LIBS playmaker_sim)
