@@ -1,0 +1,158 @@
+#pragma once
+// ERRT path planning (Bruce & Veloso, "Real-Time Randomized Path Planning for Robot Navigation",
+// IROS 2002): an RRT that extends toward the goal with probability p_goal, toward a random point of
+// a cache of waypoints from earlier successful plans with probability p_waypoint, and toward a
+// uniformly random point otherwise. Defaults are CMDragons'02's (play-language-facts.md §1.11).
+//
+// On top of the paper, as SSL teams do: the straight line is tried first; the previous frame's
+// path is kept while it stays collision-free; every new node also tries to connect straight to the
+// goal; the found path is shortcut and its corners are cut; a path much longer than the straight
+// line is re-planned a few times and the shortest kept.
+//
+// The planner works on a plain PlanRequest of core types, so that it is testable without a World.
+// Collision model (the configuration space of a disc robot of radius robot_radius_m):
+//   - circle obstacle c: the robot's centre keeps |p - c.center| >= c.radius_m + robot_radius_m
+//     (+ a margin that grows with our own speed, ErrtConfig::own_speed_margin_s);
+//   - rectangle obstacle r: the centre stays outside r grown by robot_radius_m (square corners,
+//     slightly conservative), i.e. the robot's body never touches r;
+//   - bounds: the centre stays inside bounds shrunk by robot_radius_m, i.e. the body stays inside.
+
+#include <cstdint>
+#include <vector>
+
+#include "playmaker/core/config.h"
+#include "playmaker/core/geometry.h"
+#include "playmaker/core/random.h"
+
+namespace playmaker::nav {
+
+struct ErrtConfig {
+  // ERRT itself (§1.11: path[i].init(400, 100, 0.15, 0.75, 100)).
+  int max_nodes = 400;            // tree size limit per attempt
+  int waypoint_cache_size = 100;  // points kept from earlier plans
+  double p_goal = 0.15;           // probability of extending toward the goal
+  double p_waypoint = 0.75;       // probability of extending toward a cached waypoint
+  double step_m = 0.1;            // extension length
+  // Extension attempts per tree before giving up (failed extensions add no node). 3 × max_nodes:
+  // in the 10,000-scene test no successful plan needed more than ~1,000.
+  int max_extend_attempts = 1200;
+
+  // SSL improvements.
+  bool reuse_previous_path = true;
+  // The previous path is reused only while the goal stays this close to the previous goal.
+  double reuse_goal_tolerance_m = 0.1;
+  // While reusing, a fresh plan is tried every this many frames and taken when it is shorter
+  // than the reused path by at least switch_gain (relative); 0 disables the refresh.
+  int refresh_period_frames = 15;
+  double switch_gain = 0.1;
+  // Corner-cutting passes after the shortcut (each pass: cut every corner as far as it is free,
+  // then shortcut again). 3 passes bring paths to within a few % of the taut path; more gain <1 %.
+  int smoothing_passes = 3;
+  // A smoothed path longer than quality_ratio × the straight-line distance may be improvable:
+  // plan up to quality_retries more times without the waypoint bias and keep the shortest.
+  double quality_ratio = 1.25;
+  int quality_retries = 3;
+  // Our own speed inflates every circle obstacle by speed × own_speed_margin_s, at most
+  // max_own_speed_margin_m, so that a fast robot keeps further away (it cannot swerve as quickly).
+  double own_speed_margin_s = 0.02;
+  double max_own_speed_margin_m = 0.04;
+
+  bool operator==(const ErrtConfig&) const = default;
+};
+
+// Reads the keys of ErrtConfig (same names) from `node`; unknown keys are errors.
+void read(config::Node& node, ErrtConfig& cfg);
+
+struct PlanRequest {
+  Vec2 start_m{0.0, 0.0};        // robot centre now, field frame
+  Vec2 goal_m{0.0, 0.0};         // where the centre should go
+  Vec2 start_vel_mps{0.0, 0.0};  // current velocity, field frame (for the speed margin)
+  std::vector<Circle> circles;   // robots (radius incl. their speed margin), the ball when asked
+  std::vector<Rect> rects;       // defense areas, goals
+  // The area the body must stay in (the walled area, or the playing area plus a margin). Random
+  // samples are drawn from it, so it must be the real field. Default: the F180-2002 walled area.
+  Rect bounds{{-1.4, -1.2}, {1.4, 1.2}};
+  double robot_radius_m = 0.09;
+
+  bool operator==(const PlanRequest&) const = default;
+};
+
+enum class PlanStatus {
+  kStraight,  // the straight line to the goal is free
+  kReused,    // the previous frame's path, still free
+  kPlanned,   // a new ERRT plan reaches the goal
+  kPartial,   // no path: the path toward the tree node closest to the goal
+  kStopped,   // no path and no progress: stay (waypoints is just the start)
+};
+
+struct PlanResult {
+  // waypoints[0] is the start; the last one is the goal (when found), or where the partial path
+  // ends. Every segment is collision-free, except the first one when the start was inside an
+  // obstacle (it is then the shortest way out).
+  std::vector<Vec2> waypoints;
+  bool found = false;  // reaches goal_m (which may have been moved out of an obstacle)
+  PlanStatus status = PlanStatus::kStopped;
+  bool start_in_obstacle = false;  // the first segment leaves an obstacle
+  bool goal_moved = false;         // the requested goal was inside an obstacle
+  Vec2 goal_m{0.0, 0.0};           // the goal actually planned to
+  double length_m = 0.0;           // along the waypoints
+  int nodes = 0;                   // tree nodes built this call (all attempts)
+
+  bool operator==(const PlanResult&) const = default;
+};
+
+// One per robot: it owns the waypoint cache and the previous path, so that the plan of one frame
+// carries over to the next. Copyable: a copy continues with the same cache, previous path and
+// random sequence (a seeded run repeats exactly). Not thread-safe; distinct planners are
+// independent. After construction, plan() does not allocate unless a request has more obstacles
+// or a longer path than any before it.
+class PathPlanner {
+ public:
+  explicit PathPlanner(const ErrtConfig& cfg = {}, std::uint64_t seed = 1);
+
+  // Plans from req.start_m to req.goal_m. Never throws; a request with NaNs or an empty bounds
+  // rectangle gives kStopped.
+  [[nodiscard]] PlanResult plan(const PlanRequest& req);
+  // As plan(), into `out`, reusing its storage.
+  void plan(const PlanRequest& req, PlanResult& out);
+
+  // Forgets the previous path (e.g. when the robot's tactic changes); keeps the waypoint cache.
+  void clear_previous_path();
+  [[nodiscard]] const ErrtConfig& config() const { return cfg_; }
+  [[nodiscard]] const std::vector<Vec2>& waypoint_cache() const { return cache_; }
+
+ private:
+  // The collision model of the current request (see the top of this file).
+  [[nodiscard]] bool point_free(const Vec2& p) const;
+  [[nodiscard]] bool segment_free(const Vec2& a, const Vec2& b) const;
+  void build_obstacles(const PlanRequest& req);
+  [[nodiscard]] Vec2 nearest_free_point(const Vec2& p) const;
+  // One ERRT tree from `start` to `goal`; the tree path (start first) into raw_. Returns true
+  // when it reaches the goal; otherwise raw_ ends at the node closest to the goal.
+  bool run_errt(const Vec2& start, const Vec2& goal, bool use_cache, int& nodes);
+  // Shortcuts and corner-cuts `path` in place (path[0] and the last point stay).
+  void smooth(std::vector<Vec2>& path);
+  void shortcut(std::vector<Vec2>& path);
+  // The previous path from `start` on, if still free and toward nearly the same goal, into tmp_.
+  bool try_reuse(const Vec2& start, const Vec2& goal);
+  void add_to_cache(const std::vector<Vec2>& path);
+
+  ErrtConfig cfg_;
+  Rng rng_;
+  std::vector<Vec2> cache_;  // up to cfg_.waypoint_cache_size points
+  std::vector<Vec2> previous_path_;
+  Vec2 previous_goal_m_{0.0, 0.0};
+  int frames_since_plan_ = 0;
+
+  // Scratch, kept between calls only to avoid allocation.
+  std::vector<double> cx_, cy_, cr2_;                     // inflated circles (SoA)
+  std::vector<double> rx0_, ry0_, rx1_, ry1_;             // grown rectangles (SoA)
+  double bx0_ = 0.0, by0_ = 0.0, bx1_ = 0.0, by1_ = 0.0;  // shrunk bounds
+  std::vector<double> nx_, ny_;                           // tree nodes (SoA)
+  std::vector<int> parent_;
+  std::vector<Vec2> raw_, tmp_, best_, work_;
+};
+
+[[nodiscard]] double path_length(const std::vector<Vec2>& waypoints);
+
+}  // namespace playmaker::nav

@@ -1,0 +1,1 @@
+playmaker_module(nav DEPS playmaker_core)

@@ -1,0 +1,473 @@
+#include "playmaker/nav/path_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace playmaker::nav {
+namespace {
+
+// Obstacles are inflated by this much so that a path the planner calls free passes a check with
+// `distance >= radius` exactly, despite rounding.
+constexpr double kInflate_m = 1e-6;
+// How far beyond an obstacle's boundary an escape point or a moved goal is put.
+constexpr double kExit_m = 1e-3;
+// Bisection steps when cutting a corner: the cut is within 1/64 of the shorter leg of the best.
+constexpr int kCutBisections = 6;
+
+[[nodiscard]] bool finite(const Vec2& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y());
+}
+
+}  // namespace
+
+void read(config::Node& n, ErrtConfig& c) {
+  n.get("max_nodes", c.max_nodes, 2, 100000);
+  n.get("waypoint_cache_size", c.waypoint_cache_size, 0, 100000);
+  n.get("p_goal", c.p_goal, 0.0, 1.0);
+  n.get("p_waypoint", c.p_waypoint, 0.0, 1.0);
+  n.get("step_m", c.step_m, 0.001, 10.0);
+  n.get("max_extend_attempts", c.max_extend_attempts, 1, 10000000);
+  n.get("reuse_previous_path", c.reuse_previous_path);
+  n.get("reuse_goal_tolerance_m", c.reuse_goal_tolerance_m, 0.0, 10.0);
+  n.get("refresh_period_frames", c.refresh_period_frames, 0, 100000);
+  n.get("switch_gain", c.switch_gain, 0.0, 1.0);
+  n.get("smoothing_passes", c.smoothing_passes, 0, 100);
+  n.get("quality_ratio", c.quality_ratio, 1.0, 100.0);
+  n.get("quality_retries", c.quality_retries, 0, 100);
+  n.get("own_speed_margin_s", c.own_speed_margin_s, 0.0, 10.0);
+  n.get("max_own_speed_margin_m", c.max_own_speed_margin_m, 0.0, 10.0);
+  n.finish();
+  if (c.p_goal + c.p_waypoint > 1.0)
+    throw n.error("p_waypoint", "p_goal + p_waypoint must not exceed 1");
+}
+
+double path_length(const std::vector<Vec2>& w) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < w.size(); ++i) len += (w[i] - w[i - 1]).norm();
+  return len;
+}
+
+PathPlanner::PathPlanner(const ErrtConfig& cfg, std::uint64_t seed) : cfg_(cfg), rng_(seed) {
+  cfg_.max_nodes = std::max(2, cfg_.max_nodes);
+  cfg_.waypoint_cache_size = std::max(0, cfg_.waypoint_cache_size);
+  cache_.reserve(cfg_.waypoint_cache_size);
+  nx_.reserve(cfg_.max_nodes + 1);
+  ny_.reserve(cfg_.max_nodes + 1);
+  parent_.reserve(cfg_.max_nodes + 1);
+  for (auto* v : {&raw_, &tmp_, &best_, &work_, &previous_path_}) v->reserve(64);
+  for (auto* v : {&cx_, &cy_, &cr2_, &rx0_, &ry0_, &rx1_, &ry1_}) v->reserve(32);
+}
+
+void PathPlanner::clear_previous_path() {
+  previous_path_.clear();
+  frames_since_plan_ = 0;
+}
+
+void PathPlanner::build_obstacles(const PlanRequest& req) {
+  const double speed = finite(req.start_vel_mps) ? req.start_vel_mps.norm() : 0.0;
+  const double own_margin = std::min(cfg_.max_own_speed_margin_m, speed * cfg_.own_speed_margin_s);
+  const double rr = std::max(0.0, req.robot_radius_m);
+  cx_.clear();
+  cy_.clear();
+  cr2_.clear();
+  for (const Circle& c : req.circles) {
+    const double r = c.radius_m + rr + own_margin + kInflate_m;
+    if (!(r > 0.0) || !finite(c.center)) continue;
+    cx_.push_back(c.center.x());
+    cy_.push_back(c.center.y());
+    cr2_.push_back(r * r);
+  }
+  rx0_.clear();
+  ry0_.clear();
+  rx1_.clear();
+  ry1_.clear();
+  const double g = rr + kInflate_m;
+  for (const Rect& r : req.rects) {
+    if (!finite(r.min) || !finite(r.max) || r.min.x() > r.max.x() || r.min.y() > r.max.y())
+      continue;
+    rx0_.push_back(r.min.x() - g);
+    ry0_.push_back(r.min.y() - g);
+    rx1_.push_back(r.max.x() + g);
+    ry1_.push_back(r.max.y() + g);
+  }
+  bx0_ = req.bounds.min.x() + g;
+  by0_ = req.bounds.min.y() + g;
+  bx1_ = req.bounds.max.x() - g;
+  by1_ = req.bounds.max.y() - g;
+}
+
+bool PathPlanner::point_free(const Vec2& p) const {
+  const double x = p.x(), y = p.y();
+  if (!(x >= bx0_ && x <= bx1_ && y >= by0_ && y <= by1_)) return false;
+  const std::size_t nc = cx_.size();
+  bool hit = false;
+  for (std::size_t i = 0; i < nc; ++i) {
+    const double dx = cx_[i] - x, dy = cy_[i] - y;
+    hit |= dx * dx + dy * dy < cr2_[i];
+  }
+  const std::size_t nr = rx0_.size();
+  for (std::size_t i = 0; i < nr; ++i)
+    hit |= x >= rx0_[i] && x <= rx1_[i] && y >= ry0_[i] && y <= ry1_[i];
+  return !hit;
+}
+
+bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
+  const double ax = a.x(), ay = a.y();
+  const double dx = b.x() - ax, dy = b.y() - ay;
+  // The bounds are convex: the segment is inside when both ends are.
+  if (!(ax >= bx0_ && ax <= bx1_ && ay >= by0_ && ay <= by1_)) return false;
+  if (!(b.x() >= bx0_ && b.x() <= bx1_ && b.y() >= by0_ && b.y() <= by1_)) return false;
+  const double dd = dx * dx + dy * dy;
+  const double inv_dd = dd > 0.0 ? 1.0 / dd : 0.0;
+  // Branch-free over the SoA arrays so that the compiler vectorises it.
+  const std::size_t nc = cx_.size();
+  bool hit = false;
+  for (std::size_t i = 0; i < nc; ++i) {
+    const double fx = cx_[i] - ax, fy = cy_[i] - ay;
+    const double t = std::clamp((fx * dx + fy * dy) * inv_dd, 0.0, 1.0);
+    const double ex = fx - t * dx, ey = fy - t * dy;
+    hit |= ex * ex + ey * ey < cr2_[i];
+  }
+  if (hit) return false;
+  // Rectangles: the slab test (Liang-Barsky); touching counts as a hit.
+  const std::size_t nr = rx0_.size();
+  for (std::size_t i = 0; i < nr; ++i) {
+    double t0 = 0.0, t1 = 1.0;
+    if (dx != 0.0) {
+      const double inv = 1.0 / dx;
+      double u0 = (rx0_[i] - ax) * inv, u1 = (rx1_[i] - ax) * inv;
+      if (u0 > u1) std::swap(u0, u1);
+      t0 = std::max(t0, u0);
+      t1 = std::min(t1, u1);
+    } else if (ax < rx0_[i] || ax > rx1_[i]) {
+      continue;
+    }
+    if (dy != 0.0) {
+      const double inv = 1.0 / dy;
+      double u0 = (ry0_[i] - ay) * inv, u1 = (ry1_[i] - ay) * inv;
+      if (u0 > u1) std::swap(u0, u1);
+      t0 = std::max(t0, u0);
+      t1 = std::min(t1, u1);
+    } else if (ay < ry0_[i] || ay > ry1_[i]) {
+      continue;
+    }
+    if (t0 <= t1) return false;
+  }
+  return true;
+}
+
+Vec2 PathPlanner::nearest_free_point(const Vec2& p) const {
+  // Candidates: the projection of p out of every obstacle that holds it, and out of the obstacles
+  // that hold those (two overlapping obstacles); the nearest free one wins.
+  Vec2 best = p;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  const auto consider = [&](const Vec2& q) {
+    const double d2 = (q - p).squaredNorm();
+    if (d2 < best_d2 && point_free(q)) {
+      best = q;
+      best_d2 = d2;
+    }
+  };
+  const auto for_each_exit = [&](const Vec2& q, const auto& f) {
+    for (std::size_t i = 0; i < cx_.size(); ++i) {
+      const Vec2 c(cx_[i], cy_[i]);
+      const Vec2 d = q - c;
+      if (d.squaredNorm() >= cr2_[i]) continue;
+      const double n = d.norm();
+      const Vec2 dir = n > 1e-12 ? Vec2(d / n) : Vec2(1.0, 0.0);
+      f(Vec2(c + dir * (std::sqrt(cr2_[i]) + kExit_m)));
+    }
+    for (std::size_t i = 0; i < rx0_.size(); ++i) {
+      if (!(q.x() >= rx0_[i] && q.x() <= rx1_[i] && q.y() >= ry0_[i] && q.y() <= ry1_[i])) continue;
+      f(Vec2(rx0_[i] - kExit_m, q.y()));
+      f(Vec2(rx1_[i] + kExit_m, q.y()));
+      f(Vec2(q.x(), ry0_[i] - kExit_m));
+      f(Vec2(q.x(), ry1_[i] + kExit_m));
+    }
+    if (!(q.x() >= bx0_ && q.x() <= bx1_ && q.y() >= by0_ && q.y() <= by1_)) {
+      const double m = std::min(kExit_m, 0.25 * std::min(bx1_ - bx0_, by1_ - by0_));
+      f(Vec2(std::clamp(q.x(), bx0_ + m, bx1_ - m), std::clamp(q.y(), by0_ + m, by1_ - m)));
+    }
+  };
+  for_each_exit(p, [&](const Vec2& q1) {
+    consider(q1);
+    if (!point_free(q1)) for_each_exit(q1, consider);
+  });
+  if (best_d2 < std::numeric_limits<double>::infinity()) return best;
+  // Crowded: rings of growing radius, the first free point found.
+  constexpr int kDirections = 32;
+  const double reach = std::max(bx1_ - bx0_, by1_ - by0_);
+  for (double r = 0.01; r <= reach; r += 0.01) {
+    for (int k = 0; k < kDirections; ++k) {
+      const Vec2 q = p + r * unit_vector(2.0 * kPi * k / kDirections);
+      consider(q);
+    }
+    if (best_d2 < std::numeric_limits<double>::infinity()) return best;
+  }
+  return p;
+}
+
+bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, bool use_cache, int& nodes) {
+  nx_.clear();
+  ny_.clear();
+  parent_.clear();
+  nx_.push_back(start.x());
+  ny_.push_back(start.y());
+  parent_.push_back(-1);
+  int closest = 0;
+  double closest_d2 = (start - goal).squaredNorm();
+  bool found = false;
+  const double step = cfg_.step_m;
+  const bool cache = use_cache && !cache_.empty();
+  for (int attempt = 0; attempt < cfg_.max_extend_attempts; ++attempt) {
+    const double r = rng_.uniform();
+    Vec2 target;
+    if (r < cfg_.p_goal) {
+      target = goal;
+    } else if (cache && r < cfg_.p_goal + cfg_.p_waypoint) {
+      target = cache_[rng_.uniform_int(0, static_cast<int>(cache_.size()) - 1)];
+    } else {
+      const double x = rng_.uniform(bx0_, bx1_);
+      target = {x, rng_.uniform(by0_, by1_)};
+    }
+    // Nearest node: a linear scan over at most max_nodes points in SoA, faster than a KD-tree at
+    // this size (400) and free of rebuilding.
+    const std::size_t n = nx_.size();
+    std::size_t near = 0;
+    double near_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = nx_[i] - target.x(), dy = ny_[i] - target.y();
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < near_d2) {
+        near_d2 = d2;
+        near = i;
+      }
+    }
+    if (near_d2 < 1e-18) continue;
+    const Vec2 from(nx_[near], ny_[near]);
+    const double dist = std::sqrt(near_d2);
+    const Vec2 next = dist <= step ? target : Vec2(from + (target - from) * (step / dist));
+    if (!segment_free(from, next)) continue;
+    nx_.push_back(next.x());
+    ny_.push_back(next.y());
+    parent_.push_back(static_cast<int>(near));
+    const int idx = static_cast<int>(nx_.size()) - 1;
+    const double d2 = (next - goal).squaredNorm();
+    if (d2 < closest_d2) {
+      closest_d2 = d2;
+      closest = idx;
+    }
+    // Greedy connection: a node that sees the goal ends the search (the smoothing straightens
+    // what the tree found; waiting for a node to land near the goal only costs time).
+    if (d2 < 1e-18 || segment_free(next, goal)) {
+      if (d2 >= 1e-18) {
+        nx_.push_back(goal.x());
+        ny_.push_back(goal.y());
+        parent_.push_back(idx);
+      }
+      closest = static_cast<int>(nx_.size()) - 1;
+      found = true;
+      break;
+    }
+    if (static_cast<int>(nx_.size()) >= cfg_.max_nodes) break;
+  }
+  nodes += static_cast<int>(nx_.size());
+  raw_.clear();
+  for (int i = closest; i >= 0; i = parent_[i]) raw_.emplace_back(nx_[i], ny_[i]);
+  std::reverse(raw_.begin(), raw_.end());
+  return found;
+}
+
+void PathPlanner::shortcut(std::vector<Vec2>& path) {
+  if (path.size() <= 2) return;
+  work_.clear();
+  work_.push_back(path.front());
+  std::size_t i = 0;
+  const std::size_t last = path.size() - 1;
+  while (i < last) {
+    std::size_t j = last;
+    while (j > i + 1 && !segment_free(path[i], path[j])) --j;
+    work_.push_back(path[j]);
+    i = j;
+  }
+  path.swap(work_);
+}
+
+void PathPlanner::smooth(std::vector<Vec2>& path) {
+  shortcut(path);
+  for (int pass = 0; pass < cfg_.smoothing_passes && path.size() > 2; ++pass) {
+    // Cut each corner v (between a and b) by the largest fraction t with the segment
+    // v + t(a - v) -> v + t(b - v) free; a -> v and v -> b are free, so the rest stays free.
+    work_.clear();
+    work_.push_back(path.front());
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+      const Vec2 a = work_.back(), v = path[i], b = path[i + 1];
+      if (segment_free(a, b)) continue;  // the corner is not needed any more
+      double lo = 0.0, hi = 1.0;
+      for (int k = 0; k < kCutBisections; ++k) {
+        const double t = 0.5 * (lo + hi);
+        if (segment_free(v + t * (a - v), v + t * (b - v))) {
+          lo = t;
+        } else {
+          hi = t;
+        }
+      }
+      if (lo > 0.0) {
+        work_.push_back(v + lo * (a - v));
+        work_.push_back(v + lo * (b - v));
+      } else {
+        work_.push_back(v);
+      }
+    }
+    work_.push_back(path.back());
+    path.swap(work_);
+    shortcut(path);
+  }
+}
+
+bool PathPlanner::try_reuse(const Vec2& start, const Vec2& goal) {
+  const std::size_t n = previous_path_.size();
+  if (n < 2 || (goal - previous_goal_m_).norm() > cfg_.reuse_goal_tolerance_m) return false;
+  const auto point = [&](std::size_t j) { return j == n - 1 ? goal : previous_path_[j]; };
+  // The furthest waypoint the robot sees from where it is now: the ones before it are passed.
+  std::size_t j = n - 1;
+  while (j >= 1 && !segment_free(start, point(j))) --j;
+  if (j == 0) return false;
+  tmp_.clear();
+  tmp_.push_back(start);
+  for (std::size_t k = j; k < n; ++k) {
+    if (k > j && !segment_free(point(k - 1), point(k))) return false;
+    tmp_.push_back(point(k));
+  }
+  return true;
+}
+
+void PathPlanner::add_to_cache(const std::vector<Vec2>& path) {
+  const std::size_t cap = static_cast<std::size_t>(cfg_.waypoint_cache_size);
+  if (cap == 0) return;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (cache_.size() < cap) {
+      cache_.push_back(path[i]);
+    } else {
+      cache_[rng_.uniform_int(0, static_cast<int>(cap) - 1)] = path[i];
+    }
+  }
+}
+
+PlanResult PathPlanner::plan(const PlanRequest& req) {
+  PlanResult out;
+  plan(req, out);
+  return out;
+}
+
+void PathPlanner::plan(const PlanRequest& req, PlanResult& out) {
+  out.waypoints.clear();
+  out.found = false;
+  out.status = PlanStatus::kStopped;
+  out.start_in_obstacle = false;
+  out.goal_moved = false;
+  out.goal_m = req.goal_m;
+  out.length_m = 0.0;
+  out.nodes = 0;
+  const Vec2 start = req.start_m;
+  if (!finite(start)) return;  // nowhere to stop at: no waypoints
+  out.waypoints.push_back(start);
+  if (!finite(req.goal_m) || !finite(req.bounds.min) || !finite(req.bounds.max) ||
+      !std::isfinite(req.robot_radius_m)) {
+    previous_path_.clear();
+    return;
+  }
+  build_obstacles(req);
+  if (!(bx0_ <= bx1_ && by0_ <= by1_)) {
+    previous_path_.clear();
+    return;
+  }
+
+  Vec2 from = start;
+  if (!point_free(start)) {
+    from = nearest_free_point(start);
+    out.start_in_obstacle = true;
+    out.waypoints.push_back(from);
+  }
+  Vec2 goal = req.goal_m;
+  if (!point_free(goal)) {
+    goal = nearest_free_point(goal);
+    out.goal_moved = true;
+  }
+  out.goal_m = goal;
+
+  const std::vector<Vec2>* chosen = nullptr;
+  if (segment_free(from, goal)) {
+    tmp_.clear();
+    tmp_.push_back(from);
+    tmp_.push_back(goal);
+    chosen = &tmp_;
+    out.status = PlanStatus::kStraight;
+    out.found = true;
+    frames_since_plan_ = 0;
+  } else {
+    const bool reused = cfg_.reuse_previous_path && try_reuse(from, goal);
+    ++frames_since_plan_;
+    if (reused &&
+        (cfg_.refresh_period_frames == 0 || frames_since_plan_ < cfg_.refresh_period_frames)) {
+      chosen = &tmp_;
+      out.status = PlanStatus::kReused;
+      out.found = true;
+    } else {
+      frames_since_plan_ = 0;
+      int nodes = 0;
+      bool found = run_errt(from, goal, true, nodes);
+      best_.assign(raw_.begin(), raw_.end());
+      if (found) add_to_cache(raw_);
+      smooth(best_);
+      // The straight line is a lower bound of the shortest path: a path within quality_ratio of
+      // it is good enough; a longer one may have gone around the wrong side of something.
+      const double bound = cfg_.quality_ratio * (goal - from).norm();
+      double best_len = path_length(best_);
+      for (int k = 0; found && k < cfg_.quality_retries && best_len > bound; ++k) {
+        if (!run_errt(from, goal, false, nodes)) continue;
+        add_to_cache(raw_);
+        smooth(raw_);
+        const double len = path_length(raw_);
+        if (len < best_len) {
+          best_.swap(raw_);
+          best_len = len;
+        }
+      }
+      out.nodes = nodes;
+      if (found) {
+        out.found = true;
+        out.status = PlanStatus::kPlanned;
+        chosen = &best_;
+        if (reused && path_length(tmp_) * (1.0 - cfg_.switch_gain) <= best_len) {
+          chosen = &tmp_;
+          out.status = PlanStatus::kReused;
+        }
+      } else if (reused) {
+        chosen = &tmp_;
+        out.found = true;
+        out.status = PlanStatus::kReused;
+      } else if (best_.size() >= 2 && (best_.back() - from).squaredNorm() > 1e-12) {
+        chosen = &best_;
+        out.status = PlanStatus::kPartial;
+      }
+    }
+  }
+
+  if (out.found) {
+    previous_path_.assign(chosen->begin(), chosen->end());
+    previous_goal_m_ = goal;
+  } else {
+    previous_path_.clear();
+  }
+  if (chosen != nullptr) {
+    for (std::size_t i = 1; i < chosen->size(); ++i) {
+      if (((*chosen)[i] - out.waypoints.back()).squaredNorm() > 1e-18)
+        out.waypoints.push_back((*chosen)[i]);
+    }
+  }
+  out.length_m = path_length(out.waypoints);
+}
+
+}  // namespace playmaker::nav
