@@ -17,12 +17,10 @@ fs::path reference_plays() {
   return fs::path(PLAYMAKER_REFERENCE_DIR) / "cmdragons-2002" / "plays";
 }
 
-#define SKIP_WITHOUT_REFERENCE()                                                         \
-  if (!fs::is_directory(reference_plays()))                                              \
-    GTEST_SKIP() << "the CMDragons 2002 plays are not at " << reference_plays().string() \
-                 << " (they are GPL and not part of the repository)";                    \
-  }                                                                                      \
-  static_assert(true)
+#define SKIP_WITHOUT_REFERENCE()                                                       \
+  if (!fs::is_directory(reference_plays()))                                            \
+  GTEST_SKIP() << "the CMDragons 2002 plays are not at " << reference_plays().string() \
+               << " (they are GPL and not part of the repository)"
 
 std::string joined(const std::vector<Diagnostic>& diags) {
   std::string s;
@@ -38,7 +36,9 @@ TEST(CmdragonsPlays, EveryShippedPlayParsesWithoutError) {
     ++count;
     const auto result = load_play(entry.path());
     EXPECT_TRUE(result.ok()) << joined(result.diagnostics);
-    if (result.value) EXPECT_EQ(result.value->roles.size(), 4u) << entry.path();
+    if (result.value) {
+      EXPECT_EQ(result.value->roles.size(), 4u) << entry.path();
+    }
   }
   EXPECT_EQ(count, 25);
 }
