@@ -83,9 +83,23 @@ class SimContactListener final : public b2ContactListener {
     }
   }
 
+  // A held ball does not bounce off its dribbler: the spinning bar soaks the bounce up.
+  void PreSolve(b2Contact* contact, const b2Manifold*) override {
+    if (holder_ == nullptr) return;
+    const b2Body* a = contact->GetFixtureA()->GetBody();
+    const b2Body* b = contact->GetFixtureB()->GetBody();
+    if (a == holder_ || b == holder_) {
+      const BodyTag other = tag_of(a == holder_ ? contact->GetFixtureB() : contact->GetFixtureA());
+      if (other == kTagBall) contact->SetRestitution(0.0f);
+    }
+  }
+  // The robot whose dribbler holds the ball, or null.
+  void set_holder(const b2Body* holder) { holder_ = holder; }
+
  private:
   BallConfig ball_;
   AutoReferee* referee_;
+  const b2Body* holder_ = nullptr;
 };
 
 struct Simulator::Impl {
@@ -295,8 +309,8 @@ void Simulator::Impl::dribble(SimRobot& r, double dt_s) {
   Vec2 force_n = config.ball.mass_kg * accel;
   const double max_n = model.dribbler_hold_force_n * std::min(1.0, c.dribbler);
   if (force_n.norm() > max_n) force_n *= max_n / force_n.norm();
-  ball->ApplyForceToCenter(to_b2(force_n * kUnitsPerMetre), true);
-  r.body->ApplyForce(to_b2(-force_n * kUnitsPerMetre), to_b2(target), true);
+  ball->ApplyForceToCenter(to_b2(force_n), true);  // N to kg·units/s²: the same factor
+  r.body->ApplyForce(to_b2(-force_n), to_b2(target), true);
   (void)dt_s;
 }
 
@@ -356,6 +370,13 @@ void Simulator::Impl::substep(const Simulator& owner) {
   for (SimRobot& r : robots) drive(r, dt_s);
   for (SimRobot& r : robots) dribble(r, dt_s);
   roll_ball(dt_s);
+  const b2Body* holder = nullptr;
+  for (const SimRobot& r : robots)
+    if (r.holding) holder = r.body;
+  listener.set_holder(holder);
+  // A held ball moves with its robot: continuous collision between the two would rewind the robot
+  // to the time of impact in every step (Box2D's TOI sub-stepping) and shake its turn.
+  ball->SetBullet(holder == nullptr);
   world->Step(static_cast<float>(dt_s), config.physics.velocity_iterations,
               config.physics.position_iterations);
   t_s += dt_s;
