@@ -1,0 +1,102 @@
+#pragma once
+// A calibrated pinhole camera with OpenCV-style lens distortion, shared by the vision (pixel →
+// field) and the simulator's renderer (field → pixel). Pure Eigen: the pose solver (solvePnP)
+// lives in vision, which has OpenCV.
+//
+// Frames: the field frame is the vision (SSL-Vision) frame in metres, z up from the floor. The
+// camera frame is OpenCV's: +x to the image right, +y to the image bottom, +z along the optical
+// axis. The pose maps field to camera: p_cam = rotation * p_field + translation_m.
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "playmaker/core/config.h"
+#include "playmaker/core/geometry.h"
+
+namespace playmaker {
+
+using Vec3 = Eigen::Vector3d;
+
+struct CameraIntrinsics {
+  double fx_px = 900.0;  // focal lengths in pixels
+  double fy_px = 900.0;
+  double cx_px = 390.0;  // principal point
+  double cy_px = 290.0;
+
+  bool operator==(const CameraIntrinsics&) const = default;
+};
+
+// OpenCV's five-coefficient model (radial k1, k2, k3; tangential p1, p2), on normalised image
+// coordinates (x/z, y/z).
+struct LensDistortion {
+  double k1 = 0.0;
+  double k2 = 0.0;
+  double p1 = 0.0;
+  double p2 = 0.0;
+  double k3 = 0.0;
+
+  [[nodiscard]] bool is_zero() const {
+    return k1 == 0.0 && k2 == 0.0 && p1 == 0.0 && p2 == 0.0 && k3 == 0.0;
+  }
+  // Normalised undistorted → normalised distorted.
+  [[nodiscard]] Vec2 distort(const Vec2& xy) const;
+  // Normalised distorted → normalised undistorted (Newton iterations; converges for the
+  // distortions of real lenses inside the image). Returns the best estimate even when it did not
+  // converge to 1e-12.
+  [[nodiscard]] Vec2 undistort(const Vec2& xy_distorted) const;
+
+  bool operator==(const LensDistortion&) const = default;
+};
+
+// World (field) → camera. Rotation is orthonormal.
+struct CameraPose {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Vec3 translation_m = Vec3::Zero();
+
+  // Where the camera's optical centre is in the field frame.
+  [[nodiscard]] Vec3 position_m() const { return -rotation.transpose() * translation_m; }
+
+  // A camera at `position_m` looking at `target_m`; `yaw_rad` is the field direction (in the floor
+  // plane) that the image's +x axis points to. Throws std::invalid_argument when the camera looks
+  // along `yaw` or position equals target.
+  [[nodiscard]] static CameraPose look_at(const Vec3& position_m, const Vec3& target_m,
+                                          double yaw_rad = 0.0);
+  // From OpenCV's rvec (Rodrigues axis × angle) and tvec.
+  [[nodiscard]] static CameraPose from_rodrigues(const Vec3& rvec, const Vec3& tvec_m);
+  [[nodiscard]] Vec3 rodrigues() const;
+
+  bool operator==(const CameraPose&) const = default;
+};
+
+struct CameraCalibration {
+  int camera_id = 0;
+  int image_width_px = 780;
+  int image_height_px = 580;
+  CameraIntrinsics intrinsics;
+  LensDistortion distortion;
+  CameraPose pose = CameraPose::look_at({0.0, 0.0, 4.0}, {0.0, 0.0, 0.0});
+
+  // Field point → pixel, with distortion; nullopt when the point is behind the camera. The pixel
+  // may lie outside the image.
+  [[nodiscard]] std::optional<Vec2> project(const Vec3& field_point_m) const;
+  // Pixel → the field point on the horizontal plane z = height_m seen through that pixel;
+  // nullopt when the ray does not meet the plane in front of the camera.
+  [[nodiscard]] std::optional<Vec2> unproject(const Vec2& pixel, double height_m = 0.0) const;
+  // The unit viewing ray through a pixel, in the field frame (from position_m()).
+  [[nodiscard]] Vec3 ray_field(const Vec2& pixel) const;
+  [[nodiscard]] bool in_image(const Vec2& pixel, double margin_px = 0.0) const {
+    return pixel.x() >= -margin_px && pixel.y() >= -margin_px &&
+           pixel.x() <= image_width_px + margin_px && pixel.y() <= image_height_px + margin_px;
+  }
+
+  bool operator==(const CameraCalibration&) const = default;
+};
+
+// Reads one camera: `id`, `image_size_px: [w, h]`, `fx_px`, `fy_px`, `cx_px`, `cy_px`,
+// `distortion: [k1, k2, p1, p2, k3]` and `pose:` with either `rvec` + `tvec_m` (OpenCV) or
+// `position_m: [x, y, z]`, optional `look_at_m: [x, y, z]` (default: straight below) and
+// `yaw_deg`. Calls node.finish(): a caller that reads more keys of the same mapping reads them
+// first.
+void read(config::Node& node, CameraCalibration& calibration);
+
+}  // namespace playmaker
