@@ -88,6 +88,9 @@ struct HighLevel {
   FieldPosition field_position = FieldPosition::kMidfield;
   double we_alone_at_ball_s = 0.0;  // how long only our robot has been within reach
   double they_alone_at_ball_s = 0.0;
+  // Whether each team's nearest robot is at the ball (possession radius, with its hysteresis).
+  bool we_at_ball = false;
+  bool they_at_ball = false;
 
   bool operator==(const HighLevel&) const = default;
 };

@@ -1,0 +1,1 @@
+playmaker_test(world LIBS playmaker_world)
