@@ -1,5 +1,5 @@
 # playmaker_sim_render: the simulator's rendered overhead camera. Depends on core and OpenCV only.
-# Added by sim/CMakeLists.txt (add_subdirectory(render)); until that exists, by the top level.
+# Added by sim/CMakeLists.txt (add_subdirectory(render)).
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(playmaker_sim_render STATIC ${sources})
 target_include_directories(playmaker_sim_render PUBLIC ${CMAKE_SOURCE_DIR}/include)

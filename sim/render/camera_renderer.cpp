@@ -15,10 +15,22 @@ namespace {
 constexpr std::array<std::array<double, 2>, 4> kDotOffsetsM{
     {{0.035, 0.054772}, {0.035, -0.054772}, {-0.054772, 0.035}, {-0.054772, -0.035}}};
 constexpr std::array<std::array<bool, 4>, 16> kPink{{
-    {1, 1, 0, 1}, {0, 1, 0, 1}, {0, 0, 0, 1}, {1, 0, 0, 1},
-    {1, 1, 1, 0}, {0, 1, 1, 0}, {0, 0, 1, 0}, {1, 0, 1, 0},
-    {0, 0, 0, 0}, {1, 1, 1, 1}, {1, 1, 0, 0}, {0, 0, 1, 1},
-    {0, 1, 0, 0}, {0, 1, 1, 1}, {1, 0, 0, 0}, {1, 0, 1, 1},
+    {1, 1, 0, 1},
+    {0, 1, 0, 1},
+    {0, 0, 0, 1},
+    {1, 0, 0, 1},
+    {1, 1, 1, 0},
+    {0, 1, 1, 0},
+    {0, 0, 1, 0},
+    {1, 0, 1, 0},
+    {0, 0, 0, 0},
+    {1, 1, 1, 1},
+    {1, 1, 0, 0},
+    {0, 0, 1, 1},
+    {0, 1, 0, 0},
+    {0, 1, 1, 1},
+    {1, 0, 0, 0},
+    {1, 0, 1, 1},
 }};
 constexpr double kCenterDotRadiusM = 0.025;
 constexpr double kIdDotRadiusM = 0.020;
@@ -41,7 +53,8 @@ bool pixel_box(const CameraCalibration& cam, const Vec2& c, double radius_m, dou
   for (int k = 0; k < 16; ++k) {
     const double a = k * kPi / 8.0;
     for (const double z : {z0_m, z1_m}) {
-      const auto p = cam.project({c.x() + radius_m * std::cos(a), c.y() + radius_m * std::sin(a), z});
+      const auto p =
+          cam.project({c.x() + radius_m * std::cos(a), c.y() + radius_m * std::sin(a), z});
       if (!p) return false;
       lo_x = std::min(lo_x, p->x()), hi_x = std::max(hi_x, p->x());
       lo_y = std::min(lo_y, p->y()), hi_y = std::max(hi_y, p->y());
@@ -93,8 +106,9 @@ CameraRenderer::CameraRenderer(CameraCalibration camera, FieldGeometry field, Re
       const std::size_t i = static_cast<std::size_t>(y) * w + x;
       const Vec3 d = camera_.ray_field({static_cast<double>(x), static_cast<double>(y)});
       rays_[i] = {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())};
-      const double gx = config_.light_gain_left +
-                        (config_.light_gain_right - config_.light_gain_left) * x / std::max(1, w - 1);
+      const double gx =
+          config_.light_gain_left +
+          (config_.light_gain_right - config_.light_gain_left) * x / std::max(1, w - 1);
       const double r2 = ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / r2_max;
       gain_[i] = static_cast<float>(gx * (1.0 - config_.vignette * r2));
       Bgr c = config_.floor;
@@ -124,8 +138,8 @@ Bgr CameraRenderer::field_color(double x, double y) const {
   const Rect walled = f.walled_area();
   if (!walled.contains({x, y})) return config_.floor;
   // Lines, centred on their nominal positions.
-  const bool on_boundary = (std::abs(ax - hl) <= lw && ay <= hw + lw) ||
-                           (std::abs(ay - hw) <= lw && ax <= hl + lw);
+  const bool on_boundary =
+      (std::abs(ax - hl) <= lw && ay <= hw + lw) || (std::abs(ay - hw) <= lw && ax <= hl + lw);
   const bool on_halfway = std::abs(x) <= lw && ay <= hw;
   const double r = std::hypot(x, y);
   const bool on_circle = std::abs(r - f.center_circle_radius_m) <= lw;

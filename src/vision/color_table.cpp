@@ -1,0 +1,81 @@
+#include "playmaker/vision/color_table.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace playmaker::vision {
+
+Yuv bgr_to_yuv(int b, int g, int r) {
+  // BT.601 full range in 14-bit fixed point (OpenCV's COLOR_BGR2YUV to within one level).
+  const int y = (4899 * r + 9617 * g + 1868 * b + 8192) >> 14;
+  const int u = std::clamp(((b - y) * 9241 + (128 << 14) + 8192) >> 14, 0, 255);
+  const int v = std::clamp(((r - y) * 11682 + (128 << 14) + 8192) >> 14, 0, 255);
+  return {std::clamp(y, 0, 255), u, v};
+}
+
+ColorTable::ColorTable(const ColorConfig& config)
+    : config_(config), yuv_(kSize, 0), bgr_(kSize, 0) {
+  const int step = 1 << (8 - kBits);
+  const int half = step / 2;
+  auto classify = [&](int y, int u, int v) -> std::uint8_t {
+    for (int c = 1; c < kColorClassCount; ++c)
+      if (config_.classes[c].contains(y, u, v)) return static_cast<std::uint8_t>(c);
+    return 0;
+  };
+  // Each cell is classified at its centre.
+  for (int a = 0; a < 256; a += step) {
+    for (int b = 0; b < 256; b += step) {
+      for (int c = 0; c < 256; c += step) {
+        const int i = index(a, b, c);
+        yuv_[i] = classify(a + half, b + half, c + half);
+        const Yuv yuv = bgr_to_yuv(a + half, b + half, c + half);
+        bgr_[i] = classify(yuv.y, yuv.u, yuv.v);
+      }
+    }
+  }
+}
+
+namespace {
+
+std::array<int, 2> read_range(config::Node& n, std::string_view key, std::array<int, 2> range) {
+  std::vector<int> v;
+  n.get(key, v);
+  if (v.empty()) return range;
+  if (v.size() != 2 || v[0] < 0 || v[1] > 255 || v[0] > v[1])
+    throw n.error(key, "expected [lo, hi] with 0 <= lo <= hi <= 255");
+  return {v[0], v[1]};
+}
+
+}  // namespace
+
+void read(config::Node& n, ColorConfig& colors) {
+  for (int c = 1; c < kColorClassCount; ++c) {
+    const std::string_view name = kColorClassNames[c];
+    auto child = n.child(name);
+    if (!child) continue;
+    ColorThresholds& t = colors.classes[c];
+    child->get("enabled", t.enabled);
+    t.y = read_range(*child, "y", t.y);
+    t.u = read_range(*child, "u", t.u);
+    t.v = read_range(*child, "v", t.v);
+    child->get("min_area_px", t.min_area_px, 1, 1000000);
+    child->finish();
+  }
+  n.finish();
+}
+
+std::string to_yaml(const ColorConfig& colors, int indent) {
+  const std::string pad(indent, ' ');
+  std::string out;
+  for (int c = 1; c < kColorClassCount; ++c) {
+    const ColorThresholds& t = colors.classes[c];
+    out += fmt::format(
+        "{}{}: {{enabled: {}, y: [{}, {}], u: [{}, {}], v: [{}, {}], min_area_px: {}}}\n", pad,
+        kColorClassNames[c], t.enabled ? "true" : "false", t.y[0], t.y[1], t.u[0], t.u[1], t.v[0],
+        t.v[1], t.min_area_px);
+  }
+  return out;
+}
+
+}  // namespace playmaker::vision

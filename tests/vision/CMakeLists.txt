@@ -1,0 +1,1 @@
+playmaker_test(vision LIBS playmaker_vision playmaker_sim_render)
