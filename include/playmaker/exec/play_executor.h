@@ -1,0 +1,172 @@
+#pragma once
+// The play executor (the seed paper, section 3.3; play-language-facts.md §1.8, CMDragons
+// PlayExecutor): turns the running play into one tactic per robot, every frame.
+//
+// - Role assignment in priority order by the tactics' estimated times (greedy, or Hungarian within
+//   priority tiers), reassigned every frame with a bias toward the current holder; a tactic that
+//   reports kBusy keeps its robot; FIXEDROLES when dynamic assignment is off.
+// - The goalie (World::game.our_goalie_id) is outside the play. Fewer field robots than roles:
+//   the lowest-priority roles are unfilled. More: the extra robots run a safe default.
+// - Sequencing: when an active tactic succeeds or completes, every role moves to its next tactic
+//   together; a shorter list keeps its last tactic (the same instance, state and all); an active
+//   tactic that fails or aborts aborts the play.
+// - Opportunism: shoot in offense, clear in defense, for a robot that can within 0.5 s.
+// - Who moves: nobody in Halt/Timeout; on our restart only the highest-priority role (and the
+//   goalie) until the kick; the goalie not on a neutral restart.
+// - Termination: DONE conditions, TIMEOUT (counted only while the game runs), an aborted active
+//   tactic, and (optionally) the end of the sequence. Goals and referee restarts are the
+//   Strategy's business (they need credit across plays).
+//
+// Owns its tactics. Movable, not copyable.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "playmaker/core/log.h"
+#include "playmaker/exec/strategy_config.h"
+#include "playmaker/play/ast.h"
+#include "playmaker/tactics/tactic.h"
+#include "playmaker/world/world.h"
+
+namespace playmaker::exec {
+
+// Makes a tactic from a play's call; tactics::make_tactic in the controller. Tests may pass
+// their own to control statuses and costs. nullptr: unknown tactic (the robot then stops).
+using TacticFactory = std::function<std::unique_ptr<tactics::Tactic>(const play::TacticCall& call)>;
+
+// Parses one tactic line of the play language ("shoot A", "block 400 1000 1") with the play
+// parser; nullopt and `*error` set (file:line:col form, `where` as the file) when it is not one.
+[[nodiscard]] std::optional<play::TacticCall> parse_tactic_text(const std::string& text,
+                                                                const std::string& where,
+                                                                std::string* error);
+
+// What a robot does this frame and why.
+enum class Job {
+  kRole,    // holds play role `role_index`
+  kGoalie,  // the goalie, outside the play
+  kExtra,   // a field robot without a role (the safe default)
+};
+[[nodiscard]] std::string_view to_string(Job job);
+
+struct RobotOutput {
+  int robot_id = -1;
+  tactics::Intent intent;  // kStop when held
+  std::string tactic;      // the tactic that ran ("" when none ran)
+  Job job = Job::kExtra;
+  int role_index = -1;       // 0-based play role (kRole), else -1
+  bool opportunist = false;  // ran the opportunity tactic instead of its own
+  bool held = false;         // not allowed to move this frame (halt, restart)
+  tactics::Status status = tactics::Status::kInProgress;
+};
+
+// How a play ended by itself.
+struct PlayEnd {
+  play::Outcome outcome = play::Outcome::kAborted;
+  std::string reason;
+};
+
+class PlayExecutor {
+ public:
+  // `tactics_config` must outlive the executor (main owns it). Throws std::invalid_argument when a
+  // tactic text of `cfg` does not parse (a load-time error; read() reports it located).
+  PlayExecutor(const ExecutorConfig& cfg, const tactics::TacticsConfig& tactics_config, Logger log,
+               TacticFactory factory);
+  PlayExecutor(const PlayExecutor&) = delete;
+  PlayExecutor& operator=(const PlayExecutor&) = delete;
+  PlayExecutor(PlayExecutor&&) noexcept;
+  PlayExecutor& operator=(PlayExecutor&&) noexcept;
+  ~PlayExecutor();
+
+  // Begins `play` (copied) at time `t_s`: step 0, a fresh tactic per role, no robots yet.
+  void start(const play::Play& play, double t_s);
+  // No play: every field robot runs the default, the goalie the goalie tactic.
+  void clear();
+
+  // Once per frame, before update(): advances the play's clocks to `world.t_s` and checks how it
+  // ends by itself (in this order: an active tactic that failed last frame, DONE, TIMEOUT, the end
+  // of the sequence when end_on_sequence_completion). nullopt: it goes on (or there is no play).
+  [[nodiscard]] std::optional<PlayEnd> check_end(const world::World& world);
+
+  // One frame: assigns roles, runs every robot's tactic, sequences. One output per robot of
+  // `world.us`, in that order.
+  [[nodiscard]] std::vector<RobotOutput> update(const world::World& world);
+
+  void set_tactics_config(const tactics::TacticsConfig& tactics_config);
+
+  [[nodiscard]] bool has_play() const { return play_.has_value(); }
+  [[nodiscard]] const play::Play* play() const { return play_ ? &*play_ : nullptr; }
+  [[nodiscard]] int step() const { return step_; }
+  [[nodiscard]] bool sequence_completed() const { return completed_; }
+  // Time the game has been running since start(), and time since start() on the world clock.
+  [[nodiscard]] double running_time_s() const { return running_time_s_; }
+  [[nodiscard]] double elapsed_s() const { return elapsed_s_; }
+  // The robot id holding each role (-1: unfilled), as of the last update().
+  [[nodiscard]] const std::vector<int>& role_robot_ids() const { return role_robot_ids_; }
+  [[nodiscard]] int opportunist_id() const { return opportunist_id_; }
+
+ private:
+  struct RoleState {
+    std::unique_ptr<tactics::Tactic> tactic;  // nullptr: no tactic (empty list or unknown name)
+    std::string tactic_name;
+    bool busy = false;  // the tactic reported kBusy last frame
+  };
+  struct ExtraState {
+    int robot_id = -1;
+    std::size_t variant = 0;
+    std::unique_ptr<tactics::Tactic> tactic;
+  };
+
+  [[nodiscard]] std::unique_ptr<tactics::Tactic> make(const play::TacticCall& call) const;
+  void make_step_tactics(bool first);
+  void assign_roles(const world::World& world, const std::vector<const world::RobotState*>& field);
+  void choose_opportunist(const world::World& world,
+                          const std::vector<const world::RobotState*>& field);
+  void advance_sequence(const std::string& why);
+  [[nodiscard]] tactics::Context context(const world::World& world, int role_index) const;
+  [[nodiscard]] double effective_timeout_s() const;
+
+  ExecutorConfig cfg_;
+  const tactics::TacticsConfig* tactics_config_;
+  Logger log_;
+  TacticFactory factory_;
+  play::TacticCall goalie_call_;
+  play::TacticCall offense_call_;
+  play::TacticCall defense_call_;
+  std::vector<play::TacticCall> extra_calls_;
+
+  std::optional<play::Play> play_;
+  std::vector<RoleState> roles_;
+  std::vector<int> role_robot_ids_;
+  std::vector<world::OpponentSelector> opponent_selectors_;
+  std::vector<int> opponent_ids_;
+  int step_ = 0;
+  int n_steps_ = 0;
+  bool completed_ = false;
+  std::optional<PlayEnd> pending_end_;  // found while running the tactics, reported next frame
+  double start_t_s_ = 0.0;
+  double last_t_s_ = 0.0;
+  double running_time_s_ = 0.0;
+  double elapsed_s_ = 0.0;
+  int tactic_errors_logged_ = 0;
+
+  int goalie_id_ = -1;
+  std::unique_ptr<tactics::Tactic> goalie_tactic_;
+  std::vector<ExtraState> extras_;
+
+  int opportunist_id_ = -1;
+  world::Situation opportunist_situation_ = world::Situation::kSpecial;
+  std::unique_ptr<tactics::Tactic> opportunity_offense_;  // prototypes, cloned per opportunist
+  std::unique_ptr<tactics::Tactic> opportunity_defense_;
+  std::unique_ptr<tactics::Tactic> opportunist_tactic_;
+  bool opportunist_busy_ = false;
+
+  // Scratch, kept to avoid allocating every frame.
+  std::vector<const world::RobotState*> field_;
+  std::vector<int> pinned_;
+};
+
+}  // namespace playmaker::exec

@@ -1,0 +1,49 @@
+#pragma once
+// Assigning play roles to robots from a cost matrix (the seed paper, section 3.3;
+// play-language-facts.md §1.8). The cost of a robot for a role is the role's tactic's estimated
+// time to carry it out, with the role-switching bias already subtracted for the current holder.
+// Pure functions: the executor builds the matrix, these pick.
+
+#include <span>
+#include <vector>
+
+namespace playmaker::exec {
+
+// Role-major: cost(r, k) is robot k's cost for role r. Roles are in priority order.
+struct CostMatrix {
+  int roles = 0;
+  int robots = 0;
+  std::vector<double> cost;  // roles * robots
+
+  CostMatrix() = default;
+  CostMatrix(int n_roles, int n_robots)
+      : roles(n_roles), robots(n_robots), cost(static_cast<std::size_t>(n_roles * n_robots), 0.0) {}
+  [[nodiscard]] double& at(int r, int k) { return cost[static_cast<std::size_t>(r * robots + k)]; }
+  [[nodiscard]] double at(int r, int k) const {
+    return cost[static_cast<std::size_t>(r * robots + k)];
+  }
+};
+
+// Both methods: `pinned[r]` (when not -1) is the robot role r keeps whatever it costs (a busy
+// tactic); `pinned` may be empty. Of the other roles, the first ones in priority order are filled,
+// as many as there are robots left, and the rest stay unfilled (-1). Returns the robot of each
+// role.
+
+// CMDragons: each role in priority order takes the cheapest robot left (ties: the lower index).
+[[nodiscard]] std::vector<int> assign_greedy(const CostMatrix& m, std::span<const int> pinned);
+
+// Within priority tiers, the assignment of least total cost (Hungarian method). `tier_ends` are
+// role counts closing each tier (e.g. {1}: role 1 alone first, then the rest together), in
+// increasing order; a tier takes its robots before the next tier is solved, so a higher tier's
+// choice never depends on a lower one. With one role per tier this is assign_greedy.
+[[nodiscard]] std::vector<int> assign_optimal(const CostMatrix& m, std::span<const int> pinned,
+                                              std::span<const int> tier_ends);
+
+// The least-total-cost assignment of every role (row) to a distinct robot (column), for
+// roles <= robots. Non-finite costs count as very large. Returns the robot of each role.
+[[nodiscard]] std::vector<int> hungarian(const CostMatrix& m);
+
+// Sum of the costs of the filled roles of `assignment`.
+[[nodiscard]] double total_cost(const CostMatrix& m, std::span<const int> assignment);
+
+}  // namespace playmaker::exec

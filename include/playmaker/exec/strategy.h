@@ -1,0 +1,137 @@
+#pragma once
+// One team's strategy: play selection, the play executor, credit and adaptation (the seed paper,
+// sections 3.3-4; play-language-facts.md §1.8-§1.9). The integrator calls update() once per frame
+// between WorldModel::update and navigation.
+//
+// Each frame:
+// 1. Referee events. A goal for us credits Succeeded, against us Failed; a restart credits
+//    (penalty ours Succeeded, theirs Failed; any other restart ours Completed, theirs Aborted) —
+//    once per stoppage, to the responsible play: the current play if it had run for
+//    responsible_min_runtime_s (2 s) when the game stopped, else the last play if it ended less
+//    than responsible_max_runtime_s (4 s) before. A goal, a restart, or any change into a special
+//    state (kickoff, free kick, penalty, placement) ends the current play and re-selects.
+// 2. The current play may end by itself (PlayExecutor::check_end); it is credited with its
+//    outcome.
+// 3. Credit changes weights only for a run longer than credit_min_runtime_s (1 s).
+// 4. Selection when there is no play, after the events of 1, or when the play ended and the game
+//    is not stopped (in Stop/Halt an ended play keeps running until the game goes on).
+// 5. The executor runs the play.
+// Weights are saved (atomically, .plb) when the game enters Stop or Halt and on destruction, when
+// StrategyConfig::weights_path is set, and loaded from there at construction.
+//
+// Nothing thrown escapes update(): on an exception the team stops for the frame, the play is
+// dropped without credit and a new one is selected next frame. Movable, not copyable.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "playmaker/core/log.h"
+#include "playmaker/core/random.h"
+#include "playmaker/exec/play_executor.h"
+#include "playmaker/exec/strategy_config.h"
+#include "playmaker/play/ast.h"
+#include "playmaker/play/selection.h"
+#include "playmaker/play/weights.h"
+#include "playmaker/world/world.h"
+
+namespace playmaker::exec {
+
+struct StrategyOutput {
+  std::vector<RobotOutput> robots;  // one per World::us robot, in the same (id) order
+  std::string play;                 // the play being executed ("" when none)
+  int step = 0;                     // its sequence step, 0-based
+
+  [[nodiscard]] const RobotOutput* find(int robot_id) const {
+    for (const auto& r : robots)
+      if (r.robot_id == robot_id) return &r;
+    return nullptr;
+  }
+};
+
+// For the match report.
+struct PlayStats {
+  std::string name;
+  int selections = 0;
+  // Credited outcomes (those that changed the weight).
+  int succeeded = 0;
+  int completed = 0;
+  int aborted = 0;
+  int failed = 0;
+  int uncredited = 0;  // ends that ran too briefly for credit, or were interrupted
+  double weight = 0.0;
+  bool operator==(const PlayStats&) const = default;
+};
+
+class Strategy {
+ public:
+  // `tactics_config` must outlive the Strategy. Throws std::invalid_argument when a tactic text of
+  // `cfg` does not parse. `factory` defaults to tactics::make_tactic.
+  Strategy(const StrategyConfig& cfg, play::Playbook playbook,
+           const tactics::TacticsConfig& tactics_config, Logger log, std::uint64_t seed,
+           TacticFactory factory = {});
+  Strategy(const Strategy&) = delete;
+  Strategy& operator=(const Strategy&) = delete;
+  Strategy(Strategy&&) noexcept;
+  Strategy& operator=(Strategy&&) noexcept;
+  // Saves the weights when weights_path is set.
+  ~Strategy();
+
+  [[nodiscard]] StrategyOutput update(const world::World& world);
+
+  // A new playbook (reload between games): plays with the same name keep their learned weight and
+  // statistics, new plays start from their playbook weight. The current play is dropped without
+  // credit; selection happens on the next update().
+  void replace_playbook(play::Playbook playbook);
+  void set_tactics_config(const tactics::TacticsConfig& tactics_config);
+
+  // Writes the current weights to `path` atomically (.plb). Logged; never throws.
+  [[nodiscard]] play::WriteResult save_weights(const std::filesystem::path& path) const;
+  // Takes the weights of the plays that `path` names (others keep theirs). False when the file
+  // cannot be read; bad lines are logged and skipped.
+  bool load_weights(const std::filesystem::path& path);
+
+  [[nodiscard]] std::string current_play() const;
+  [[nodiscard]] std::vector<PlayStats> stats() const;
+  [[nodiscard]] const std::vector<double>& weights() const { return weights_; }
+  [[nodiscard]] const play::Playbook& playbook() const { return playbook_; }
+  [[nodiscard]] const PlayExecutor& executor() const { return executor_; }
+
+ private:
+  struct Run {
+    std::size_t entry = 0;
+    double start_t_s = 0.0;
+    double probability = 1.0;  // with which it was selected
+    std::optional<double> end_t_s;
+    bool credited = false;
+  };
+
+  StrategyOutput update_unguarded(const world::World& world);
+  void handle_referee(const world::World& world, bool* reselect);
+  void credit(Run& run, play::Outcome outcome, const std::string& reason, double until_t_s);
+  void credit_stoppage(play::Outcome outcome, const std::string& reason, double stoppage_t_s);
+  void end_current(std::optional<play::Outcome> outcome, const std::string& reason, double t_s);
+  void select(const world::World& world);
+  [[nodiscard]] std::vector<play::WeightEntry> weight_entries() const;
+
+  StrategyConfig cfg_;
+  play::Playbook playbook_;
+  Logger log_;
+  Rng rng_;
+  PlayExecutor executor_;
+  std::vector<double> weights_;   // per playbook entry
+  std::vector<PlayStats> stats_;  // per playbook entry
+  std::vector<std::uint8_t> applicable_;
+
+  std::optional<Run> current_;
+  std::optional<Run> last_;
+  std::optional<world::GameState> prev_game_;
+  double last_running_t_s_ = 0.0;
+  bool stoppage_credit_pending_ = false;  // the game ran since the last credit for a stoppage
+  std::optional<std::size_t> executing_;  // the entry the executor runs (maybe ended, in Stop)
+  bool logged_nothing_ = false;           // "nothing applicable" was logged and still holds
+};
+
+}  // namespace playmaker::exec

@@ -1,0 +1,527 @@
+#include "playmaker/exec/play_executor.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "playmaker/exec/role_assignment.h"
+#include "playmaker/play/conditions.h"
+#include "playmaker/play/parser.h"
+#include "playmaker/world/opponent_roles.h"
+
+namespace playmaker::exec {
+namespace {
+
+constexpr std::string_view kLog = "exec";
+// A frame longer than this (a pause, a replay jump) is not counted whole toward a play's clocks.
+constexpr double kMaxFrameDtS = 1.0;
+// Errors from tactics that are logged per play (the loop goes on; a tactic that throws every
+// frame must not flood the log).
+constexpr int kMaxTacticErrorsLogged = 10;
+
+[[nodiscard]] bool is_restart_phase(world::GamePhase p) {
+  return p == world::GamePhase::kKickoff || p == world::GamePhase::kFreeKick ||
+         p == world::GamePhase::kPenalty || p == world::GamePhase::kBallPlacement;
+}
+[[nodiscard]] bool finished_well(tactics::Status s) {
+  return s == tactics::Status::kSucceeded || s == tactics::Status::kCompleted;
+}
+[[nodiscard]] bool finished_badly(tactics::Status s) {
+  return s == tactics::Status::kFailed || s == tactics::Status::kAborted;
+}
+[[nodiscard]] play::Outcome map_done(play::Outcome o, bool map) {
+  if (!map) return o;
+  if (o == play::Outcome::kSucceeded) return play::Outcome::kCompleted;
+  if (o == play::Outcome::kFailed) return play::Outcome::kAborted;
+  return o;
+}
+
+[[nodiscard]] play::TacticCall parse_or_throw(const std::string& text, const std::string& where) {
+  std::string error;
+  auto call = parse_tactic_text(text, where, &error);
+  if (!call) throw std::invalid_argument(error);
+  return *call;
+}
+
+}  // namespace
+
+std::optional<play::TacticCall> parse_tactic_text(const std::string& text, const std::string& where,
+                                                  std::string* error) {
+  const std::string source = "PLAY " + where + "\nROLE 1\n" + text + "\n";
+  const auto parsed = play::parse_play(source, where);
+  const auto fail = [&](const std::string& message) -> std::optional<play::TacticCall> {
+    if (error) *error = fmt::format("{}: error: '{}': {}", where, text, message);
+    return std::nullopt;
+  };
+  if (!parsed.ok()) {
+    std::string message;
+    for (const auto& d : parsed.diagnostics) message += (message.empty() ? "" : "; ") + d.message;
+    return fail(message.empty() ? "not a tactic line" : message);
+  }
+  const play::Play& p = *parsed.value;
+  if (p.roles.size() != 1 || p.roles[0].tactics.size() != 1) return fail("expected one tactic");
+  return p.roles[0].tactics[0];
+}
+
+std::string_view to_string(Job job) {
+  switch (job) {
+    case Job::kRole:
+      return "role";
+    case Job::kGoalie:
+      return "goalie";
+    case Job::kExtra:
+      return "extra";
+  }
+  return "?";
+}
+
+PlayExecutor::PlayExecutor(const ExecutorConfig& cfg, const tactics::TacticsConfig& tactics_config,
+                           Logger log, TacticFactory factory)
+    : cfg_(cfg),
+      tactics_config_(&tactics_config),
+      log_(std::move(log)),
+      factory_(std::move(factory)) {
+  goalie_call_ = parse_or_throw(cfg_.goalie_tactic, "executor.goalie_tactic");
+  offense_call_ = parse_or_throw(cfg_.offense_opportunity, "executor.offense_opportunity");
+  defense_call_ = parse_or_throw(cfg_.defense_opportunity, "executor.defense_opportunity");
+  for (const auto& text : cfg_.extra_robot_tactics)
+    extra_calls_.push_back(parse_or_throw(text, "executor.extra_robot_tactics"));
+  if (extra_calls_.empty()) extra_calls_.push_back(parse_or_throw("stop", "executor"));
+  opportunity_offense_ = make(offense_call_);
+  opportunity_defense_ = make(defense_call_);
+}
+
+PlayExecutor::PlayExecutor(PlayExecutor&&) noexcept = default;
+PlayExecutor& PlayExecutor::operator=(PlayExecutor&&) noexcept = default;
+PlayExecutor::~PlayExecutor() = default;
+
+void PlayExecutor::set_tactics_config(const tactics::TacticsConfig& tactics_config) {
+  tactics_config_ = &tactics_config;
+}
+
+std::unique_ptr<tactics::Tactic> PlayExecutor::make(const play::TacticCall& call) const {
+  if (!factory_) return nullptr;
+  auto t = factory_(call);
+  if (!t) log_.warn(kLog, "no tactic '{}' (line {}): its robot stops", call.name, call.span.line);
+  return t;
+}
+
+double PlayExecutor::effective_timeout_s() const {
+  if (!play_) return cfg_.default_timeout_s;
+  return play_->timeout_s == play::kDefaultTimeoutS ? cfg_.default_timeout_s : play_->timeout_s;
+}
+
+void PlayExecutor::start(const play::Play& play, double t_s) {
+  play_ = play;
+  const std::size_t n = play_->roles.size();
+  roles_.clear();
+  roles_.resize(n);
+  role_robot_ids_.assign(n, -1);
+  n_steps_ = 0;
+  for (const auto& r : play_->roles)
+    n_steps_ = std::max(n_steps_, static_cast<int>(r.tactics.size()));
+  step_ = 0;
+  completed_ = false;
+  pending_end_.reset();
+  start_t_s_ = t_s;
+  last_t_s_ = t_s;
+  running_time_s_ = 0.0;
+  elapsed_s_ = 0.0;
+  tactic_errors_logged_ = 0;
+  opponent_selectors_.clear();
+  for (const auto& o : play_->opponent_roles) opponent_selectors_.push_back(o.selector);
+  opponent_ids_.assign(opponent_selectors_.size(), -1);
+  make_step_tactics(true);
+}
+
+void PlayExecutor::clear() {
+  play_.reset();
+  roles_.clear();
+  role_robot_ids_.clear();
+  opponent_selectors_.clear();
+  opponent_ids_.clear();
+  step_ = 0;
+  n_steps_ = 0;
+  completed_ = false;
+  pending_end_.reset();
+}
+
+void PlayExecutor::make_step_tactics(bool first) {
+  for (std::size_t r = 0; r < roles_.size(); ++r) {
+    const auto& calls = play_->roles[r].tactics;
+    if (calls.empty()) continue;
+    // A role whose list is shorter keeps its last tactic: the same instance, with its state.
+    if (!first && static_cast<std::size_t>(step_) >= calls.size()) continue;
+    const auto& call = calls[std::min(static_cast<std::size_t>(step_), calls.size() - 1)];
+    roles_[r].tactic = make(call);
+    roles_[r].tactic_name = call.name;
+    roles_[r].busy = false;
+  }
+}
+
+std::optional<PlayEnd> PlayExecutor::check_end(const world::World& world) {
+  if (!play_) return std::nullopt;
+  const double dt = std::clamp(world.t_s - last_t_s_, 0.0, kMaxFrameDtS);
+  last_t_s_ = world.t_s;
+  elapsed_s_ += dt;
+  if (world.game.running()) running_time_s_ += dt;
+
+  if (pending_end_) {
+    auto end = std::move(pending_end_);
+    pending_end_.reset();
+    return end;
+  }
+  for (const auto& d : play_->done) {
+    if (play::holds(d.terms, world)) {
+      const play::Outcome o = map_done(d.outcome, cfg_.map_done_outcomes);
+      return PlayEnd{
+          o, fmt::format("DONE {} (line {}) holds{}", play::outcome_name(d.outcome), d.span.line,
+                         o != d.outcome ? fmt::format(", credited as {}", play::outcome_name(o))
+                                        : std::string())};
+    }
+  }
+  const double timeout_s = effective_timeout_s();
+  if (world.game.running() && running_time_s_ >= timeout_s) {
+    return PlayEnd{completed_ ? play::Outcome::kCompleted : play::Outcome::kAborted,
+                   fmt::format("TIMEOUT {:g} s, sequence {}", timeout_s,
+                               completed_ ? "completed" : "not completed")};
+  }
+  return std::nullopt;
+}
+
+tactics::Context PlayExecutor::context(const world::World& world, int role_index) const {
+  return tactics::Context{world, *tactics_config_, role_robot_ids_, opponent_ids_, role_index};
+}
+
+void PlayExecutor::assign_roles(const world::World& world,
+                                const std::vector<const world::RobotState*>& field) {
+  const int n = static_cast<int>(roles_.size());
+  const int k_count = static_cast<int>(field.size());
+  const int fill = std::min(n, k_count);
+  const auto index_of = [&](int id) {
+    for (int k = 0; k < k_count; ++k)
+      if (field[static_cast<std::size_t>(k)]->id == id) return k;
+    return -1;
+  };
+
+  std::vector<int> assignment(static_cast<std::size_t>(n), -1);
+  if (cfg_.fixed_roles) {
+    // Static: role r -> slot FIXEDROLES[r] (or r); the first `fill` roles are filled, from the
+    // robots left over where a slot is missing or taken.
+    std::vector<char> used(static_cast<std::size_t>(k_count), 0);
+    for (int r = 0; r < fill; ++r) {
+      const int slot = r < static_cast<int>(play_->fixed_roles.size())
+                           ? play_->fixed_roles[static_cast<std::size_t>(r)]
+                           : r;
+      if (slot >= 0 && slot < k_count && !used[static_cast<std::size_t>(slot)]) {
+        assignment[static_cast<std::size_t>(r)] = slot;
+        used[static_cast<std::size_t>(slot)] = 1;
+      }
+    }
+    for (int r = 0; r < fill; ++r) {
+      if (assignment[static_cast<std::size_t>(r)] >= 0) continue;
+      for (int k = 0; k < k_count; ++k) {
+        if (used[static_cast<std::size_t>(k)]) continue;
+        assignment[static_cast<std::size_t>(r)] = k;
+        used[static_cast<std::size_t>(k)] = 1;
+        break;
+      }
+    }
+  } else {
+    // Is the current assignment still whole? (Needed when role switching is off.)
+    std::vector<int> current(static_cast<std::size_t>(n), -1);
+    bool whole = true;
+    for (int r = 0; r < n; ++r) {
+      const int id = role_robot_ids_[static_cast<std::size_t>(r)];
+      current[static_cast<std::size_t>(r)] = id >= 0 ? index_of(id) : -1;
+      if ((r < fill) != (current[static_cast<std::size_t>(r)] >= 0)) whole = false;
+    }
+    if (!cfg_.role_switching && whole) return;
+
+    pinned_.assign(static_cast<std::size_t>(n), -1);
+    for (int r = 0; r < n; ++r) {
+      const int k = current[static_cast<std::size_t>(r)];
+      // A busy tactic keeps its robot; without role switching every present holder keeps it.
+      if (k >= 0 && (roles_[static_cast<std::size_t>(r)].busy || !cfg_.role_switching))
+        pinned_[static_cast<std::size_t>(r)] = k;
+    }
+    CostMatrix costs(n, k_count);
+    for (int r = 0; r < n; ++r) {
+      const auto& tactic = roles_[static_cast<std::size_t>(r)].tactic;
+      if (pinned_[static_cast<std::size_t>(r)] >= 0) continue;
+      const tactics::Context ctx = context(world, r);
+      for (int k = 0; k < k_count; ++k) {
+        double c =
+            tactic ? tactic->estimated_time_s(ctx, *field[static_cast<std::size_t>(k)]) : 0.0;
+        if (k == current[static_cast<std::size_t>(r)]) c -= cfg_.role_switch_bias_s;
+        costs.at(r, k) = c;
+      }
+    }
+    assignment = cfg_.assignment == AssignmentMethod::kOptimal
+                     ? assign_optimal(costs, pinned_, cfg_.optimal_tier_ends)
+                     : assign_greedy(costs, pinned_);
+  }
+
+  std::vector<int> ids(static_cast<std::size_t>(n), -1);
+  for (int r = 0; r < n; ++r) {
+    const int k = assignment[static_cast<std::size_t>(r)];
+    if (k >= 0) ids[static_cast<std::size_t>(r)] = field[static_cast<std::size_t>(k)]->id;
+  }
+  if (ids != role_robot_ids_ && log_.enabled(LogLevel::kInfo)) {
+    std::string changes;
+    for (int r = 0; r < n; ++r) {
+      const int before = role_robot_ids_[static_cast<std::size_t>(r)];
+      const int after = ids[static_cast<std::size_t>(r)];
+      if (before == after) continue;
+      const auto robot = [](int id) { return id >= 0 ? fmt::format("robot {}", id) : "nobody"; };
+      changes +=
+          fmt::format("{}role {} ({}): {} -> {}", changes.empty() ? "" : "; ", r + 1,
+                      roles_[static_cast<std::size_t>(r)].tactic_name, robot(before), robot(after));
+    }
+    log_.info(kLog, "{}: {}", play_->name, changes);
+  }
+  role_robot_ids_ = std::move(ids);
+}
+
+void PlayExecutor::choose_opportunist(const world::World& world,
+                                      const std::vector<const world::RobotState*>& field) {
+  const world::Situation situation = world.high_level.situation;
+  const tactics::Tactic* proto =
+      situation == world::Situation::kOffense   ? opportunity_offense_.get()
+      : situation == world::Situation::kDefense ? opportunity_defense_.get()
+                                                : nullptr;
+  const auto reset = [&] {
+    if (opportunist_id_ >= 0) log_.debug(kLog, "opportunist: none (was robot {})", opportunist_id_);
+    opportunist_id_ = -1;
+    opportunist_tactic_.reset();
+    opportunist_busy_ = false;
+  };
+  if (situation != opportunist_situation_) reset();
+  opportunist_situation_ = situation;
+  if (!proto) {
+    reset();
+    return;
+  }
+  const auto role_of = [&](int id) {
+    for (std::size_t r = 0; r < role_robot_ids_.size(); ++r)
+      if (role_robot_ids_[r] == id) return static_cast<int>(r);
+    return -1;
+  };
+  // Mid-kick: stay the opportunist.
+  if (opportunist_busy_ && opportunist_tactic_) {
+    for (const auto* robot : field)
+      if (robot->id == opportunist_id_) return;
+  }
+  int best_id = -1;
+  double best_s = std::numeric_limits<double>::infinity();
+  for (const auto* robot : field) {
+    const int r = role_of(robot->id);
+    if (r >= 0) {
+      const auto& role = roles_[static_cast<std::size_t>(r)];
+      // Busy robots keep their tactic; a robot already running the same tactic needs no override.
+      if (role.busy || (role.tactic && role.tactic->name() == proto->name())) continue;
+    }
+    double t = proto->estimated_time_s(context(world, r), *robot);
+    if (robot->id == opportunist_id_) t -= cfg_.opportunism_bias_s;
+    if (t < best_s) {
+      best_s = t;
+      best_id = robot->id;
+    }
+  }
+  if (best_id < 0 || !(best_s < cfg_.opportunism_time_s)) {
+    reset();
+    return;
+  }
+  if (best_id != opportunist_id_ || !opportunist_tactic_) {
+    log_.info(kLog, "opportunist: robot {} runs {} (can within {:.2f} s; was {})", best_id,
+              proto->name(), best_s,
+              opportunist_id_ >= 0 ? fmt::format("robot {}", opportunist_id_) : "nobody");
+    opportunist_tactic_ = proto->clone();
+    opportunist_busy_ = false;
+  }
+  opportunist_id_ = best_id;
+}
+
+void PlayExecutor::advance_sequence(const std::string& why) {
+  if (step_ + 1 < n_steps_) {
+    ++step_;
+    make_step_tactics(false);
+    log_.info(kLog, "{}: step {} of {} ({})", play_->name, step_ + 1, n_steps_, why);
+  } else if (!completed_) {
+    completed_ = true;
+    log_.info(kLog, "{}: sequence completed ({})", play_->name, why);
+    if (cfg_.end_on_sequence_completion)
+      pending_end_ = PlayEnd{play::Outcome::kCompleted, "sequence completed (" + why + ")"};
+  }
+}
+
+std::vector<RobotOutput> PlayExecutor::update(const world::World& world) {
+  std::vector<RobotOutput> out(world.us.size());
+
+  // The goalie and the field robots (sorted by id, as World::us is).
+  const int goalie_id = world.find_us(world.game.our_goalie_id) ? world.game.our_goalie_id : -1;
+  if (goalie_id != goalie_id_ || (goalie_id >= 0 && !goalie_tactic_)) {
+    goalie_id_ = goalie_id;
+    goalie_tactic_ = goalie_id >= 0 ? make(goalie_call_) : nullptr;
+  }
+  field_.clear();
+  for (const auto& r : world.us)
+    if (r.id != goalie_id_) field_.push_back(&r);
+
+  // Who may move (§1.8).
+  const world::GamePhase phase = world.game.phase;
+  const bool halted = phase == world::GamePhase::kHalt || phase == world::GamePhase::kTimeout;
+  const bool restart = is_restart_phase(phase);
+  const bool our_restart_kick = restart && world.game.restart_owner == world::Side::kUs &&
+                                (phase == world::GamePhase::kFreeKick ||
+                                 phase == world::GamePhase::kBallPlacement || world.game.ready);
+  const bool neutral_restart = restart && world.game.restart_owner == world::Side::kNone;
+
+  if (play_) {
+    if (!opponent_selectors_.empty())
+      opponent_ids_ = world::assign_opponent_roles(world, opponent_selectors_);
+    assign_roles(world, field_);
+  }
+  const bool ball_in_play = world.game.running() && world.ball.valid;
+  if (cfg_.opportunism && ball_in_play && !halted) {
+    choose_opportunist(world, field_);
+  } else if (opportunist_id_ >= 0) {
+    opportunist_id_ = -1;
+    opportunist_tactic_.reset();
+    opportunist_busy_ = false;
+  }
+
+  int top_role = -1;
+  for (std::size_t r = 0; r < role_robot_ids_.size(); ++r) {
+    if (role_robot_ids_[r] >= 0) {
+      top_role = static_cast<int>(r);
+      break;
+    }
+  }
+  const auto role_of = [&](int id) {
+    for (std::size_t r = 0; r < role_robot_ids_.size(); ++r)
+      if (role_robot_ids_[r] == id) return static_cast<int>(r);
+    return -1;
+  };
+
+  // Robots that run the safe default: extras, and holders of a role without a tactic. The k-th
+  // (by id) runs variant k; an instance is kept while its robot and variant stay the same.
+  std::size_t n_default = 0;
+  const auto default_tactic = [&](int id) -> tactics::Tactic* {
+    const std::size_t variant = n_default++ % extra_calls_.size();
+    for (auto& e : extras_)
+      if (e.robot_id == id && e.variant == variant) return e.tactic.get();
+    for (auto& e : extras_) {
+      if (e.robot_id == id) {
+        e.variant = variant;
+        e.tactic = make(extra_calls_[variant]);
+        return e.tactic.get();
+      }
+    }
+    extras_.push_back({id, variant, make(extra_calls_[variant])});
+    return extras_.back().tactic.get();
+  };
+  const auto run = [&](tactics::Tactic* tactic, int role_index, const world::RobotState& robot,
+                       RobotOutput& o) {
+    if (!tactic) return;
+    o.tactic = tactic->name();
+    try {
+      tactics::Result res = tactic->run(context(world, role_index), robot);
+      o.intent = res.intent;
+      o.status = res.status;
+    } catch (const std::exception& e) {
+      o.intent = tactics::Intent{};
+      o.status = tactics::Status::kAborted;
+      if (tactic_errors_logged_++ < kMaxTacticErrorsLogged)
+        log_.error(kLog, "tactic {} on robot {} threw: {}", tactic->name(), robot.id, e.what());
+    }
+  };
+
+  bool advance = false;
+  std::string advance_why;
+  std::optional<PlayEnd> failure;
+  for (std::size_t i = 0; i < world.us.size(); ++i) {
+    const world::RobotState& robot = world.us[i];
+    RobotOutput& o = out[i];
+    o.robot_id = robot.id;
+    if (robot.id == goalie_id_) {
+      o.job = Job::kGoalie;
+      o.held = halted || (neutral_restart && cfg_.goalie_stops_on_neutral_restart);
+      if (o.held) {
+        o.tactic = goalie_tactic_ ? std::string(goalie_tactic_->name()) : "";
+      } else {
+        run(goalie_tactic_.get(), -1, robot, o);
+      }
+      continue;
+    }
+    const int r = role_of(robot.id);
+    if (r < 0) {
+      o.job = Job::kExtra;
+      o.held = halted || our_restart_kick;
+      tactics::Tactic* t = default_tactic(robot.id);
+      if (o.held) {
+        if (t) o.tactic = t->name();
+      } else if (robot.id == opportunist_id_ && opportunist_tactic_) {
+        o.opportunist = true;
+        run(opportunist_tactic_.get(), -1, robot, o);
+        opportunist_busy_ = o.status == tactics::Status::kBusy;
+      } else {
+        run(t, -1, robot, o);
+      }
+      continue;
+    }
+    o.job = Job::kRole;
+    o.role_index = r;
+    RoleState& role = roles_[static_cast<std::size_t>(r)];
+    o.held = halted || (our_restart_kick && r != top_role);
+    if (o.held) {
+      o.tactic = role.tactic_name;
+      role.busy = false;
+      continue;
+    }
+    if (robot.id == opportunist_id_ && opportunist_tactic_) {
+      o.opportunist = true;
+      run(opportunist_tactic_.get(), r, robot, o);
+      opportunist_busy_ = o.status == tactics::Status::kBusy;
+      role.busy = false;
+      continue;
+    }
+    if (!role.tactic) {
+      run(default_tactic(robot.id), r, robot, o);
+      continue;
+    }
+    run(role.tactic.get(), r, robot, o);
+    role.busy = o.status == tactics::Status::kBusy;
+    if (role.tactic->active()) {
+      if (finished_badly(o.status) && !failure) {
+        failure = PlayEnd{
+            play::Outcome::kAborted,
+            fmt::format("role {} {} {}", r + 1, role.tactic_name, tactics::to_string(o.status))};
+      } else if (finished_well(o.status)) {
+        advance = true;
+        advance_why =
+            fmt::format("role {} {} {}", r + 1, role.tactic_name, tactics::to_string(o.status));
+      }
+    }
+  }
+  // Forget default tactics of robots that no longer run one.
+  std::erase_if(extras_, [&](const ExtraState& e) {
+    for (const auto& o : out)
+      if (o.robot_id == e.robot_id) return false;
+    return true;
+  });
+
+  if (play_) {
+    if (failure) {
+      pending_end_ = std::move(failure);
+    } else if (advance) {
+      advance_sequence(advance_why);
+    }
+  }
+  return out;
+}
+
+}  // namespace playmaker::exec

@@ -1,0 +1,342 @@
+#include "playmaker/exec/strategy.h"
+
+#include <fmt/format.h>
+
+#include <exception>
+#include <system_error>
+
+#include "playmaker/play/adaptation.h"
+#include "playmaker/play/conditions.h"
+
+namespace playmaker::exec {
+namespace {
+
+constexpr std::string_view kLog = "strategy";
+
+[[nodiscard]] bool is_restart_phase(world::GamePhase p) {
+  return p == world::GamePhase::kKickoff || p == world::GamePhase::kFreeKick ||
+         p == world::GamePhase::kPenalty || p == world::GamePhase::kBallPlacement;
+}
+
+[[nodiscard]] std::string_view phase_name(world::GamePhase p) {
+  switch (p) {
+    case world::GamePhase::kHalt:
+      return "halt";
+    case world::GamePhase::kStop:
+      return "stop";
+    case world::GamePhase::kRunning:
+      return "running";
+    case world::GamePhase::kKickoff:
+      return "kickoff";
+    case world::GamePhase::kFreeKick:
+      return "free kick";
+    case world::GamePhase::kPenalty:
+      return "penalty";
+    case world::GamePhase::kBallPlacement:
+      return "ball placement";
+    case world::GamePhase::kTimeout:
+      return "timeout";
+  }
+  return "?";
+}
+
+[[nodiscard]] TacticFactory default_factory(TacticFactory factory) {
+  if (factory) return factory;
+  return [](const play::TacticCall& call) { return tactics::make_tactic(call); };
+}
+
+}  // namespace
+
+Strategy::Strategy(const StrategyConfig& cfg, play::Playbook playbook,
+                   const tactics::TacticsConfig& tactics_config, Logger log, std::uint64_t seed,
+                   TacticFactory factory)
+    : cfg_(cfg),
+      playbook_(std::move(playbook)),
+      log_(log),
+      rng_(seed),
+      executor_(cfg.executor, tactics_config, log, default_factory(std::move(factory))) {
+  for (const auto& e : playbook_.entries) {
+    weights_.push_back(e.weight);
+    stats_.push_back(PlayStats{.name = e.name, .weight = e.weight});
+  }
+  play::keep_in_range(cfg_.adaptation, weights_);
+  if (!cfg_.weights_path.empty() && cfg_.load_weights_at_start) {
+    std::error_code ec;
+    if (std::filesystem::exists(cfg_.weights_path, ec)) load_weights(cfg_.weights_path);
+  }
+}
+
+Strategy::Strategy(Strategy&&) noexcept = default;
+Strategy& Strategy::operator=(Strategy&&) noexcept = default;
+
+Strategy::~Strategy() {
+  // A moved-from Strategy has no weights left and saves nothing.
+  if (cfg_.weights_path.empty() || weights_.empty()) return;
+  try {
+    (void)save_weights(cfg_.weights_path);
+  } catch (...) {
+    // Never from a destructor.
+  }
+}
+
+void Strategy::set_tactics_config(const tactics::TacticsConfig& tactics_config) {
+  executor_.set_tactics_config(tactics_config);
+}
+
+std::string Strategy::current_play() const {
+  return executing_ && *executing_ < playbook_.entries.size() ? playbook_.entries[*executing_].name
+                                                              : std::string();
+}
+
+std::vector<PlayStats> Strategy::stats() const {
+  std::vector<PlayStats> out = stats_;
+  for (std::size_t i = 0; i < out.size() && i < weights_.size(); ++i) out[i].weight = weights_[i];
+  return out;
+}
+
+std::vector<play::WeightEntry> Strategy::weight_entries() const {
+  std::vector<play::WeightEntry> out;
+  for (std::size_t i = 0; i < playbook_.entries.size() && i < weights_.size(); ++i)
+    out.push_back({playbook_.entries[i].name, weights_[i]});
+  return out;
+}
+
+play::WriteResult Strategy::save_weights(const std::filesystem::path& path) const {
+  play::WriteResult r;
+  try {
+    r = play::save_weights(
+        path, weight_entries(),
+        fmt::format("Playmaker: play weights learned with the {} rule (a playbook: weight name).",
+                    play::to_string(cfg_.adaptation.rule)));
+  } catch (const std::exception& e) {
+    r.ok = false;
+    r.error = e.what();
+  }
+  if (r.ok)
+    log_.info(kLog, "weights saved to {}", path.string());
+  else
+    log_.error(kLog, "weights not saved: {}", r.error);
+  return r;
+}
+
+bool Strategy::load_weights(const std::filesystem::path& path) {
+  const auto parsed = play::load_weights(path);
+  if (!parsed) {
+    log_.warn(kLog, "{}: cannot read the weights", path.string());
+    return false;
+  }
+  for (const auto& e : parsed->errors) log_.warn(kLog, "{}", e);
+  int taken = 0;
+  for (const auto& w : parsed->entries) {
+    for (std::size_t i = 0; i < playbook_.entries.size(); ++i) {
+      if (playbook_.entries[i].name != w.name) continue;
+      weights_[i] = w.weight;
+      ++taken;
+    }
+  }
+  play::keep_in_range(cfg_.adaptation, weights_);
+  log_.info(kLog, "{}: {} play weights loaded", path.string(), taken);
+  return true;
+}
+
+void Strategy::replace_playbook(play::Playbook playbook) {
+  std::vector<double> weights;
+  std::vector<PlayStats> stats;
+  for (const auto& e : playbook.entries) {
+    double w = e.weight;
+    PlayStats s{.name = e.name, .weight = e.weight};
+    for (std::size_t i = 0; i < playbook_.entries.size(); ++i) {
+      if (playbook_.entries[i].name != e.name) continue;
+      w = weights_[i];
+      s = stats_[i];
+    }
+    weights.push_back(w);
+    stats.push_back(s);
+  }
+  if (current_) log_.info(kLog, "{}: dropped for a new playbook (no credit)", current_play());
+  playbook_ = std::move(playbook);
+  weights_ = std::move(weights);
+  stats_ = std::move(stats);
+  play::keep_in_range(cfg_.adaptation, weights_);
+  executor_.clear();
+  current_.reset();
+  last_.reset();
+  executing_.reset();
+  logged_nothing_ = false;
+  log_.info(kLog, "playbook {} with {} plays", playbook_.file, playbook_.entries.size());
+}
+
+void Strategy::credit(Run& run, play::Outcome outcome, const std::string& reason,
+                      double until_t_s) {
+  if (run.entry >= playbook_.entries.size()) return;
+  const std::string& name = playbook_.entries[run.entry].name;
+  const double ran_s = until_t_s - run.start_t_s;
+  PlayStats& s = stats_[run.entry];
+  if (!(ran_s > cfg_.credit.credit_min_runtime_s)) {
+    log_.info(kLog, "{}: {} ({}) after {:.2f} s: no credit (under {:g} s)", name,
+              play::outcome_name(outcome), reason, ran_s, cfg_.credit.credit_min_runtime_s);
+    return;
+  }
+  const double before = weights_[run.entry];
+  play::adapt(cfg_.adaptation, weights_, run.entry, run.probability, outcome);
+  run.credited = true;
+  switch (outcome) {
+    case play::Outcome::kSucceeded:
+      ++s.succeeded;
+      break;
+    case play::Outcome::kCompleted:
+      ++s.completed;
+      break;
+    case play::Outcome::kAborted:
+      ++s.aborted;
+      break;
+    case play::Outcome::kFailed:
+      ++s.failed;
+      break;
+  }
+  log_.info(kLog, "{}: {} ({}) after {:.2f} s; weight {:.4g} -> {:.4g} (selected with p={:.3f})",
+            name, play::outcome_name(outcome), reason, ran_s, before, weights_[run.entry],
+            run.probability);
+}
+
+void Strategy::credit_stoppage(play::Outcome outcome, const std::string& reason,
+                               double stoppage_t_s) {
+  stoppage_credit_pending_ = false;
+  if (current_ && stoppage_t_s - current_->start_t_s > cfg_.credit.responsible_min_runtime_s) {
+    credit(*current_, outcome, reason, stoppage_t_s);
+  } else if (last_ && last_->end_t_s &&
+             stoppage_t_s - *last_->end_t_s < cfg_.credit.responsible_max_runtime_s) {
+    credit(*last_, outcome, reason + ", the last play being responsible", *last_->end_t_s);
+  } else {
+    log_.info(kLog, "{}: no play responsible", reason);
+  }
+}
+
+void Strategy::end_current(std::optional<play::Outcome> outcome, const std::string& reason,
+                           double t_s) {
+  if (!current_) return;
+  if (outcome) {
+    credit(*current_, *outcome, reason, t_s);
+  } else {
+    log_.info(kLog, "{}: ended ({}) after {:.2f} s", playbook_.entries[current_->entry].name,
+              reason, t_s - current_->start_t_s);
+  }
+  if (!current_->credited) ++stats_[current_->entry].uncredited;
+  last_ = current_;
+  last_->end_t_s = t_s;
+  current_.reset();
+}
+
+void Strategy::handle_referee(const world::World& world, bool* reselect) {
+  const world::GameState& g = world.game;
+  if (!prev_game_) return;
+  const world::GameState& p = *prev_game_;
+  const double stoppage_t_s = g.running() ? world.t_s : last_running_t_s_;
+  std::string why;
+  if (g.our_score > p.our_score) {
+    credit_stoppage(play::Outcome::kSucceeded, "goal for us", stoppage_t_s);
+    why = "goal for us";
+  } else if (g.their_score > p.their_score) {
+    credit_stoppage(play::Outcome::kFailed, "goal against us", stoppage_t_s);
+    why = "goal against us";
+  }
+  const bool entered_restart =
+      is_restart_phase(g.phase) && (g.phase != p.phase || g.restart_owner != p.restart_owner);
+  if (entered_restart) {
+    const bool ours = g.restart_owner == world::Side::kUs;
+    const bool theirs = g.restart_owner == world::Side::kThem;
+    // Placement precedes the free kick that credits; a restart after a goal was credited as the
+    // goal.
+    if (stoppage_credit_pending_ && g.phase != world::GamePhase::kBallPlacement &&
+        (ours || theirs)) {
+      const bool penalty = g.phase == world::GamePhase::kPenalty;
+      const play::Outcome o = penalty
+                                  ? (ours ? play::Outcome::kSucceeded : play::Outcome::kFailed)
+                                  : (ours ? play::Outcome::kCompleted : play::Outcome::kAborted);
+      credit_stoppage(o, fmt::format("{} for {}", phase_name(g.phase), ours ? "us" : "them"),
+                      stoppage_t_s);
+    }
+    if (why.empty())
+      why = fmt::format("{} for {}", phase_name(g.phase), ours ? "us" : theirs ? "them" : "nobody");
+  }
+  if (!why.empty()) {
+    end_current(std::nullopt, why, world.t_s);
+    *reselect = true;
+  }
+}
+
+void Strategy::select(const world::World& world) {
+  applicable_.assign(playbook_.entries.size(), 0);
+  for (std::size_t i = 0; i < playbook_.entries.size(); ++i)
+    applicable_[i] = play::applicable(playbook_.entries[i].play, world) ? 1 : 0;
+  const play::Selection sel = play::select_play(weights_, applicable_, rng_);
+  if (!sel.chosen) {
+    if (!logged_nothing_)
+      log_.warn(kLog, "select: {}; every robot runs the default", play::describe(sel, playbook_));
+    logged_nothing_ = true;
+    executor_.clear();
+    executing_.reset();
+    current_.reset();
+    return;
+  }
+  logged_nothing_ = false;
+  log_.info(kLog, "select: {}", play::describe(sel, playbook_));
+  const std::size_t i = *sel.chosen;
+  ++stats_[i].selections;
+  current_ = Run{.entry = i, .start_t_s = world.t_s, .probability = sel.probability};
+  executing_ = i;
+  executor_.start(playbook_.entries[i].play, world.t_s);
+}
+
+StrategyOutput Strategy::update_unguarded(const world::World& world) {
+  const world::GameState& g = world.game;
+  if (g.running()) {
+    last_running_t_s_ = world.t_s;
+    stoppage_credit_pending_ = true;
+  }
+  bool reselect = false;
+  handle_referee(world, &reselect);
+
+  if (prev_game_ && !prev_game_->stopped() && g.stopped() && !cfg_.weights_path.empty())
+    (void)save_weights(cfg_.weights_path);
+
+  if (current_ && executor_.has_play()) {
+    if (auto end = executor_.check_end(world)) end_current(end->outcome, end->reason, world.t_s);
+  } else if (executor_.has_play()) {
+    // An ended play still running in Stop: keep its clocks.
+    (void)executor_.check_end(world);
+  }
+  if (reselect || !executor_.has_play() || (!current_ && !g.stopped())) select(world);
+
+  StrategyOutput out;
+  out.robots = executor_.update(world);
+  out.play = current_play();
+  out.step = executor_.step();
+  prev_game_ = g;
+  return out;
+}
+
+StrategyOutput Strategy::update(const world::World& world) {
+  try {
+    return update_unguarded(world);
+  } catch (const std::exception& e) {
+    log_.error(kLog, "frame at t={:.3f} s failed: {}; the team stops, the play is dropped",
+               world.t_s, e.what());
+  } catch (...) {
+    log_.error(kLog, "frame at t={:.3f} s failed; the team stops, the play is dropped", world.t_s);
+  }
+  try {
+    executor_.clear();
+    current_.reset();
+    executing_.reset();
+    prev_game_ = world.game;
+    StrategyOutput out;
+    for (const auto& r : world.us)
+      out.robots.push_back(RobotOutput{.robot_id = r.id, .held = true});
+    return out;
+  } catch (...) {
+    return {};
+  }
+}
+
+}  // namespace playmaker::exec

@@ -1,0 +1,3 @@
+if(TARGET playmaker_exec)
+  playmaker_test(exec LIBS playmaker_exec)
+endif()
