@@ -45,8 +45,10 @@ std::optional<GoalEvent> AutoReferee::observe_ball(double t_s, const Vec2& ball_
   const double hl = field_.half_length_m();
   if (std::abs(ball_m.x()) < hl - ball_radius_m_) goal_armed_ = true;
   if (!goal_armed_) return std::nullopt;
-  // Fully over the line (the whole ball behind it) and between the posts.
+  // Fully over the line (the whole ball behind it), between the posts and not behind the goal's
+  // back wall (where a ball can be when there is a boundary).
   if (std::abs(ball_m.x()) <= hl + ball_radius_m_ ||
+      std::abs(ball_m.x()) > hl + field_.goal_depth_m ||
       std::abs(ball_m.y()) >= 0.5 * field_.goal_width_m)
     return std::nullopt;
   goal_armed_ = false;

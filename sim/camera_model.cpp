@@ -44,7 +44,9 @@ void CameraModel::observe(const TruthState& truth) {
   constexpr double kEpsilon_s = 1e-9;
   if (truth.t_s + kEpsilon_s < next_capture_s_) return;
   const double period_s = 1.0 / config_.rate_hz;
-  next_capture_s_ += period_s;
+  // On the camera's own clock from its first picture; when the caller's frames are slower than
+  // the camera, it takes one picture per call.
+  next_capture_s_ = frame_number_ == 0 ? truth.t_s + period_s : next_capture_s_ + period_s;
   if (next_capture_s_ <= truth.t_s) next_capture_s_ = truth.t_s + period_s;
   for (int camera = 0; camera < config_.count; ++camera) queue_.push_back(capture(camera, truth));
   ++frame_number_;

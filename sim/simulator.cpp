@@ -424,27 +424,34 @@ void Simulator::add_robot(TeamColor team, int id, const Pose2& pose) {
   bd.angle = static_cast<float>(pose.theta_rad);
   bd.userData.pointer = team_tag(team);
   b2Body* body = s.world->CreateBody(&bd);
-  // The SSL robot's outline: a circle cut by the flat front at front_distance_m, as two convex
-  // halves of 8 vertices (Box2D's limit), each arc in 6 chords (at most 2 mm inside the circle).
+  // The SSL robot's outline: a circle cut by the flat front at front_distance_m. Box2D polygons
+  // have at most 8 vertices, so it is a fan of convex pieces about the centre: the front triangle,
+  // and four arc pieces of six chords each (11.75 degrees, at most 0.5 mm inside the circle).
   // Shrunk by Box2D's 1 mm contact skin so that contacts happen at the true outline.
   const double skin_m = b2_polygonRadius / kUnitsPerMetre;
   const double r = s.model.radius_m - skin_m, f = s.model.front_distance_m - skin_m;
   const double a0 = std::acos(std::clamp(f / r, -1.0, 1.0));
-  constexpr int kArcPoints = 7;
-  for (const double side : {1.0, -1.0}) {
-    b2Vec2 v[8];
-    v[0] = to_b2({f, 0.0});
-    for (int i = 0; i < kArcPoints; ++i) {
-      const double a = a0 + (kPi - a0) * i / (kArcPoints - 1);
-      v[1 + i] = to_b2({r * std::cos(a), side * r * std::sin(a)});
-    }
-    b2PolygonShape half;
-    half.Set(v, 8);
+  const auto add_piece = [&](const b2Vec2* v, int n) {
+    b2PolygonShape piece;
+    piece.Set(v, n);
     b2FixtureDef fd;
-    fd.shape = &half;
+    fd.shape = &piece;
     fd.density = 1.0f;
     fd.friction = kRobotFriction;
     body->CreateFixture(&fd);
+  };
+  const b2Vec2 front[3] = {to_b2({0.0, 0.0}), to_b2({f, -r * std::sin(a0)}),
+                           to_b2({f, r * std::sin(a0)})};
+  add_piece(front, 3);
+  constexpr int kPieces = 4, kChords = 6;
+  for (int p = 0; p < kPieces; ++p) {
+    b2Vec2 v[kChords + 2];
+    v[0] = to_b2({0.0, 0.0});
+    for (int i = 0; i <= kChords; ++i) {
+      const double a = a0 + (2.0 * kPi - 2.0 * a0) * (p * kChords + i) / (kPieces * kChords);
+      v[1 + i] = to_b2({r * std::cos(a), r * std::sin(a)});
+    }
+    add_piece(v, kChords + 2);
   }
   // Mass at the centre with a uniform disc's inertia, so that a robot turns about its centre.
   b2MassData mass;
@@ -511,6 +518,9 @@ void Simulator::set_commands(const TeamCommands& commands) {
 
 void Simulator::step() {
   Impl& s = *impl_;
+  // The referee starts the game (its first command) before the first physics step, so that a
+  // goal in the very first frame of a running start counts.
+  if (s.frame == 0) (void)s.referee.update(s.t_s, s.ball_pos());
   for (int i = 0; i < s.config.physics.substeps; ++i) s.substep(*this);
   ++s.frame;
   if (const auto spot = s.referee.update(s.t_s, s.ball_pos())) {

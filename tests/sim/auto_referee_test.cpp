@@ -1,0 +1,237 @@
+// The auto-referee's game: kickoffs, goals, the ball out, no progress, halves.
+
+#include <gtest/gtest.h>
+
+#include "playmaker/sim/auto_referee.h"
+#include "playmaker/sim/simulator.h"
+
+namespace playmaker::sim {
+namespace {
+
+constexpr double kBallRadius_m = 0.0215;
+constexpr double kFrame_s = 1.0 / 60.0;
+
+FieldGeometry div_b() {
+  FieldGeometry f;
+  f.length_m = 9.0;
+  f.width_m = 6.0;
+  f.goal_width_m = 1.0;
+  f.defense_depth_m = 1.0;
+  f.defense_width_m = 2.0;
+  f.boundary_width_m = 0.3;
+  return f;
+}
+
+// Drives an AutoReferee frame by frame with the ball where the test puts it, collecting the
+// messages and placements.
+struct Harness {
+  explicit Harness(const RefereeConfig& c, const FieldGeometry& f = div_b())
+      : referee(c, f, kBallRadius_m) {
+    // As the simulator does: the referee starts the game at 0 s.
+    (void)referee.update(0.0, ball);
+    for (const RefereeMessage& m : referee.take_messages()) messages.push_back(m);
+  }
+
+  // Runs until `until_s` with the ball at `ball` (moved to any placement).
+  void run_until(double until_s) {
+    while (t_s < until_s - 1e-9) {
+      t_s += kFrame_s;
+      (void)referee.observe_ball(t_s, ball);
+      if (const auto spot = referee.update(t_s, ball)) {
+        ball = *spot;
+        placements.push_back(*spot);
+      }
+      for (const RefereeMessage& m : referee.take_messages()) messages.push_back(m);
+    }
+  }
+  std::optional<GoalEvent> ball_to(const Vec2& p) {
+    ball = p;
+    t_s += kFrame_s;
+    auto goal = referee.observe_ball(t_s, ball);
+    (void)referee.update(t_s, ball);
+    for (const RefereeMessage& m : referee.take_messages()) messages.push_back(m);
+    return goal;
+  }
+  [[nodiscard]] std::vector<RefereeCommand> commands() const {
+    std::vector<RefereeCommand> out;
+    for (const RefereeMessage& m : messages) out.push_back(m.command);
+    return out;
+  }
+
+  AutoReferee referee;
+  double t_s = 0.0;
+  Vec2 ball{0.0, 0.0};
+  std::vector<RefereeMessage> messages;
+  std::vector<Vec2> placements;
+};
+
+using C = RefereeCommand;
+
+TEST(AutoReferee, StartsWithAKickoffForTheFirstTeam) {
+  RefereeConfig config;
+  Harness h(config);
+  h.run_until(config.stop_s + config.prepare_kickoff_s + 0.1);
+  EXPECT_EQ(h.commands(), (std::vector<C>{C::kStop, C::kPrepareKickoffBlue, C::kNormalStart}));
+  EXPECT_EQ(h.messages[0].stage, RefereeStage::kNormalFirstHalfPre);
+  EXPECT_EQ(h.messages[2].stage, RefereeStage::kNormalFirstHalf);
+  EXPECT_EQ(h.messages[0].t_s, 0.0);
+  // In the first frame at or after the due time (frame times are sums of 1/60 s).
+  EXPECT_NEAR(h.messages[1].t_s, config.stop_s, 1.01 * kFrame_s);
+  EXPECT_NEAR(h.messages[2].t_s, config.stop_s + config.prepare_kickoff_s, 2.01 * kFrame_s);
+  ASSERT_EQ(h.placements.size(), 1u);
+  EXPECT_EQ(h.placements[0], Vec2(0.0, 0.0));
+  for (std::size_t i = 1; i < h.messages.size(); ++i)
+    EXPECT_EQ(h.messages[i].command_counter, h.messages[i - 1].command_counter + 1);
+}
+
+TEST(AutoReferee, GoalStopsScoresAndGivesTheKickoffToTheTeamThatConceded) {
+  RefereeConfig config;  // blue defends -x
+  Harness h(config);
+  h.run_until(6.0);
+  h.messages.clear();
+  h.placements.clear();
+  h.ball_to({1.0, 0.0});  // kicked off
+  h.run_until(7.0);
+  const auto goal = h.ball_to({4.5 + kBallRadius_m + 0.01, 0.2});  // into the +x (yellow) goal
+  ASSERT_TRUE(goal);
+  EXPECT_EQ(goal->scored_by, TeamColor::kBlue);
+  EXPECT_TRUE(goal->in_positive_x_goal);
+  ASSERT_FALSE(h.messages.empty());
+  EXPECT_EQ(h.messages.back().command, C::kStop);
+  EXPECT_EQ(h.messages.back().score_blue, 1);
+  EXPECT_EQ(h.messages.back().score_yellow, 0);
+  // Still in the goal a frame later: not a second goal.
+  EXPECT_FALSE(h.ball_to({4.5 + kBallRadius_m + 0.05, 0.2}));
+  h.run_until(h.t_s + config.stop_s + config.prepare_kickoff_s + 0.1);
+  EXPECT_EQ(h.commands(), (std::vector<C>{C::kStop, C::kPrepareKickoffYellow, C::kNormalStart}));
+  ASSERT_EQ(h.placements.size(), 1u);
+  EXPECT_EQ(h.placements[0], Vec2(0.0, 0.0));
+  EXPECT_EQ(h.referee.state().score_blue, 1);
+}
+
+TEST(AutoReferee, BallOverTheTouchLineIsAFreeKickForTheOtherTeamAtThePlacedSpot) {
+  RefereeConfig config;
+  config.start_with_kickoff = false;
+  Harness h(config);
+  h.run_until(0.5);
+  h.referee.touched(TeamColor::kBlue);
+  h.ball_to({1.2, 3.0 + kBallRadius_m + 0.02});
+  EXPECT_EQ(h.messages.back().command, C::kStop);
+  h.run_until(h.t_s + config.stop_s + 0.1);
+  EXPECT_EQ(h.messages.back().command, C::kDirectFreeYellow);
+  ASSERT_EQ(h.placements.size(), 1u);
+  EXPECT_NEAR(h.placements[0].x(), 1.2, 1e-9);
+  EXPECT_NEAR(h.placements[0].y(), 3.0 - config.restart_line_distance_m, 1e-9);
+  ASSERT_TRUE(h.messages.back().designated_position_m);
+  EXPECT_EQ(*h.messages.back().designated_position_m, h.placements[0]);
+}
+
+TEST(AutoReferee, BallOverTheGoalLineIsACornerOrAGoalKick) {
+  RefereeConfig config;
+  config.start_with_kickoff = false;
+  {
+    Harness h(config);
+    h.run_until(0.5);
+    h.referee.touched(TeamColor::kYellow);  // yellow defends +x: a corner for blue
+    h.ball_to({4.5 + kBallRadius_m + 0.02, -1.5});
+    h.run_until(h.t_s + config.stop_s + 0.1);
+    EXPECT_EQ(h.messages.back().command, C::kDirectFreeBlue);
+    ASSERT_EQ(h.placements.size(), 1u);
+    EXPECT_NEAR(h.placements[0].x(), 4.5 - 0.2, 1e-9);
+    EXPECT_NEAR(h.placements[0].y(), -3.0 + 0.2, 1e-9);
+  }
+  {
+    Harness h(config);
+    h.run_until(0.5);
+    h.referee.touched(TeamColor::kBlue);  // the attacker: a goal kick for yellow
+    h.ball_to({4.5 + kBallRadius_m + 0.02, 1.5});
+    h.run_until(h.t_s + config.stop_s + 0.1);
+    EXPECT_EQ(h.messages.back().command, C::kDirectFreeYellow);
+    ASSERT_EQ(h.placements.size(), 1u);
+    EXPECT_GT(h.placements[0].x(), 0.0);
+    EXPECT_GT(h.placements[0].y(), 0.0);
+  }
+}
+
+TEST(AutoReferee, BallWithoutProgressIsRestartedAtANeutralSpot) {
+  RefereeConfig config;
+  config.start_with_kickoff = false;
+  config.no_progress_s = 5.0;
+  Harness h(config);
+  h.ball = Vec2(3.9, 2.8);  // pinned in a corner
+  h.run_until(5.0 + 0.1);
+  EXPECT_EQ(h.messages.back().command, C::kStop);
+  h.run_until(h.t_s + config.stop_s + 0.1);
+  EXPECT_EQ(h.messages.back().command, C::kForceStart);
+  ASSERT_EQ(h.placements.size(), 1u);
+  EXPECT_EQ(h.placements[0], Vec2(9.0 / 4.0, 6.0 / 4.0));
+}
+
+TEST(AutoReferee, PlaysTwoHalvesWithABreakAndEndsTheMatch) {
+  RefereeConfig config;
+  config.half_length_s = 20.0;
+  config.half_time_break_s = 3.0;
+  config.no_progress_s = 1000.0;
+  Harness h(config);
+  const double kickoff_s = config.stop_s + config.prepare_kickoff_s;
+  h.run_until(kickoff_s + 10.0);
+  EXPECT_NEAR(h.referee.state().stage_time_left_s, 10.0, 4 * kFrame_s);
+  h.run_until(kickoff_s + 20.0 + 0.1);
+  EXPECT_EQ(h.referee.state().stage, RefereeStage::kNormalHalfTime);
+  EXPECT_EQ(h.referee.state().command, C::kStop);
+  h.run_until(h.t_s + 3.0 + kickoff_s + 0.1);
+  EXPECT_EQ(h.referee.state().stage, RefereeStage::kNormalSecondHalf);
+  EXPECT_FALSE(h.referee.match_over());
+  h.run_until(h.t_s + 20.0);
+  EXPECT_TRUE(h.referee.match_over());
+  EXPECT_EQ(h.referee.state().stage, RefereeStage::kPostGame);
+  EXPECT_EQ(h.referee.state().command, C::kHalt);
+  EXPECT_EQ(h.commands(),
+            (std::vector<C>{C::kStop, C::kPrepareKickoffBlue, C::kNormalStart, C::kStop, C::kStop,
+                            C::kPrepareKickoffYellow, C::kNormalStart, C::kHalt}));
+}
+
+TEST(AutoReferee, SwitchedOffItIssuesNothingButStillSeesGoals) {
+  RefereeConfig config;
+  config.enabled = false;
+  Harness h(config);
+  h.run_until(5.0);
+  EXPECT_TRUE(h.messages.empty());
+  EXPECT_TRUE(h.ball_to({-4.6 - kBallRadius_m, 0.0}));    // yellow scores
+  EXPECT_FALSE(h.ball_to({-4.65 - kBallRadius_m, 0.0}));  // still in: once
+  EXPECT_FALSE(h.ball_to({-4.0, 0.0}));
+  EXPECT_TRUE(h.ball_to({-4.6 - kBallRadius_m, 0.0}));  // in again
+  EXPECT_TRUE(h.messages.empty());
+}
+
+TEST(AutoReferee, SimulatorPlacesTheBallForTheKickoffAfterAGoal) {
+  SimConfig config;
+  config.referee.start_with_kickoff = false;
+  const RobotModel model;
+  Simulator sim(config, FieldGeometry{}, model, 1);
+  sim.add_robot(TeamColor::kBlue, 0, {{0.8, 0.0}, 0.0});
+  sim.place_ball({0.8 + model.front_distance_m + config.ball.radius_m + 0.002, 0.0});
+  TeamCommands blue{TeamColor::kBlue, 0.0, {}};
+  RobotCommand kick;
+  kick.id = 0;
+  kick.kick_speed_mps = 4.0;
+  blue.robots.push_back(kick);
+  sim.set_commands(blue);
+  for (int i = 0; i < 60; ++i) sim.step();
+  ASSERT_EQ(sim.goals().size(), 1u);
+  EXPECT_EQ(sim.goals()[0].scored_by, TeamColor::kBlue);
+  EXPECT_EQ(sim.referee().score_blue, 1);
+  EXPECT_EQ(sim.referee().command, C::kStop);
+  blue.robots.clear();
+  sim.set_commands(blue);
+  for (int i = 0; i < static_cast<int>(config.referee.stop_s * 60) + 2; ++i) sim.step();
+  EXPECT_EQ(sim.referee().command, C::kPrepareKickoffYellow);
+  EXPECT_NEAR(sim.ball().pos_m.norm(), 0.0, 1e-6);
+  const std::vector<RefereeMessage> messages = sim.take_referee_messages();
+  ASSERT_GE(messages.size(), 3u);
+  EXPECT_EQ(messages[0].command, C::kForceStart);
+  EXPECT_TRUE(sim.take_referee_messages().empty());
+}
+
+}  // namespace
+}  // namespace playmaker::sim
