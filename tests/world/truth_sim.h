@@ -197,18 +197,25 @@ class Harness {
   using Controller = std::function<TeamCommands(const World&, double now_s)>;
 
   Harness(double vision_latency_s, double actuation_latency_s, std::uint64_t seed,
-          WorldConfig config = {}, TeamConfig team = {}, FieldGeometry field = {})
+          WorldConfig config = {}, TeamConfig team = {}, FieldGeometry field = {},
+          Logger logger = Logger::null())
       : vision_latency_s_(vision_latency_s),
         actuation_latency_s_(actuation_latency_s),
         rng_(seed),
         team_(team),
         config_(with_latency(config, vision_latency_s + actuation_latency_s)),
-        model_(config_, field, team, RobotModel{}, Logger::null()) {}
+        model_(config_, field, team, RobotModel{}, logger) {}
 
   TruthSim sim;
   CameraNoise noise;
   Controller controller;
   bool camera_on = true;
+  // Cameras that all see the whole field (an overlap everywhere), each with its own noise; the
+  // capture of camera k is k * camera_skew_s after camera 0's.
+  int cameras = 1;
+  double camera_skew_s = 0.0;
+  // Called on each captured frame before it is sent (to inject bad or spurious detections).
+  std::function<void(DetectionFrame&)> tamper;
   std::vector<DetectionFrame> last_delivered;
   std::vector<RefereeMessage> referee;  // sent with the next step, then cleared
 
@@ -219,8 +226,12 @@ class Harness {
     now_s_ += kFrameS;
     sim.step_to(now_s_);
     if (camera_on) {
-      DetectionFrame f = capture(sim, rng_, noise, 0, frame_number_++);
-      pending_.push_back(std::move(f));
+      for (int cam = 0; cam < cameras; ++cam) {
+        DetectionFrame f = capture(sim, rng_, noise, cam, frame_number_++);
+        f.t_capture_s += cam * camera_skew_s;
+        if (tamper) tamper(f);
+        pending_.push_back(std::move(f));
+      }
     }
     last_delivered.clear();
     while (!pending_.empty() && pending_.front().t_capture_s + vision_latency_s_ <= now_s_ + 1e-9) {

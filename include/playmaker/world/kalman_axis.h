@@ -16,18 +16,22 @@ class KalmanAxis {
     p_ << pos_var, 0.0, 0.0, vel_var;
   }
 
-  // Advances the covariance by dt_s under white-noise acceleration of deviation accel_sigma, and
-  // the mean with constant velocity. Callers that model a known acceleration (a command, rolling
-  // friction) then set the mean with set_mean.
+  // Advances the covariance by dt_s under continuous white-noise acceleration, and the mean with
+  // constant velocity. Callers that model a known acceleration (a command, rolling friction) then
+  // set the mean with set_mean. `accel_sigma` is the deviation of the acceleration averaged over
+  // one kNominalStepS (a 60 Hz camera frame): the spectral density is accel_sigma² ·
+  // kNominalStepS, so the filter behaves the same whether frames come at 60 Hz or, from two
+  // unsynchronised cameras, at 120 Hz.
+  static constexpr double kNominalStepS = 1.0 / 60.0;
   void predict(double dt_s, double accel_sigma) {
     if (dt_s <= 0.0) return;
     x_(0) += x_(1) * dt_s;
     Eigen::Matrix2d f;
     f << 1.0, dt_s, 0.0, 1.0;
-    const double q = accel_sigma * accel_sigma;
+    const double q = accel_sigma * accel_sigma * kNominalStepS;
     const double dt2 = dt_s * dt_s;
     Eigen::Matrix2d qm;
-    qm << 0.25 * dt2 * dt2 * q, 0.5 * dt2 * dt_s * q, 0.5 * dt2 * dt_s * q, dt2 * q;
+    qm << dt2 * dt_s * q / 3.0, 0.5 * dt2 * q, 0.5 * dt2 * q, dt_s * q;
     p_ = f * p_ * f.transpose() + qm;
   }
 
