@@ -1,0 +1,96 @@
+#pragma once
+// Evaluations the tactics decide with (play-language-facts.md §1.7 "evaluation"): the open angle
+// and best aim point on a target segment past the robots in the way, pass-lane clearance, where a
+// rolling ball will be and where a robot can meet it, and how long a robot needs to reach a point.
+// Pure functions on core types and the World; nothing here allocates.
+
+#include <array>
+#include <span>
+
+#include "playmaker/core/geometry.h"
+#include "playmaker/core/robot_model.h"
+#include "playmaker/world/world.h"
+
+namespace playmaker::tactics {
+
+// A fixed-capacity set of disc obstacles (robots), so that per-frame code does not allocate.
+struct Obstacles {
+  static constexpr int kMax = 32;
+  std::array<Circle, kMax> circles{};
+  int count = 0;
+
+  void add(const Circle& c) {
+    if (count < kMax) circles[static_cast<std::size_t>(count++)] = c;
+  }
+  [[nodiscard]] std::span<const Circle> view() const {
+    return {circles.data(), static_cast<std::size_t>(count)};
+  }
+};
+
+// Every robot of both teams as a disc of radius `radius_m` (usually the robot radius plus the
+// ball's and a margin), except our robot `exclude_our_id` and their robot `exclude_their_id`
+// (-1: none excluded).
+[[nodiscard]] Obstacles robot_obstacles(const world::World& world, double radius_m,
+                                        int exclude_our_id = -1, int exclude_their_id = -1);
+
+// Where to aim on `target` from `from_m`: the centre of the widest angular interval of the
+// segment that no obstacle disc covers as seen from `from_m` (obstacles behind the target line
+// do not block). open_angle_rad is that interval's width, 0 when the target is fully blocked;
+// then point_m is the segment's midpoint. total_angle_rad is what the segment subtends.
+struct Aim {
+  Vec2 point_m{0.0, 0.0};
+  double open_angle_rad = 0.0;
+  double total_angle_rad = 0.0;
+};
+[[nodiscard]] Aim best_aim(const Vec2& from_m, const Segment& target,
+                           std::span<const Circle> obstacles);
+[[nodiscard]] inline double open_angle_rad(const Vec2& from_m, const Segment& target,
+                                           std::span<const Circle> obstacles) {
+  return best_aim(from_m, target, obstacles).open_angle_rad;
+}
+
+// The smallest gap between the straight lane from -> to and an obstacle disc's edge (negative
+// when a disc overlaps the lane); +infinity without obstacles. Obstacles containing `from` or
+// `to` (the passer and the receiver) should be left out by the caller.
+[[nodiscard]] double pass_lane_clearance_m(const Vec2& from_m, const Vec2& to_m,
+                                           std::span<const Circle> obstacles);
+[[nodiscard]] inline bool pass_lane_clear(const Vec2& from_m, const Vec2& to_m,
+                                          std::span<const Circle> obstacles,
+                                          double min_clearance_m = 0.0) {
+  return pass_lane_clearance_m(from_m, to_m, obstacles) > min_clearance_m;
+}
+
+// A rolling ball under constant deceleration `decel_mps2` (no walls): when it stops, and where it
+// is after `t_s` seconds.
+[[nodiscard]] double ball_stop_time_s(const Vec2& vel_mps, double decel_mps2);
+[[nodiscard]] Vec2 ball_position_at(const Vec2& pos_m, const Vec2& vel_mps, double decel_mps2,
+                                    double t_s);
+
+// Time for `robot` to come to rest at `target_m` (trapezoidal profile from its current velocity,
+// core/motion_profile.h), and with a heading: the larger of that and the time to turn, since a
+// holonomic robot turns while it drives.
+[[nodiscard]] double time_to_reach_s(const world::RobotState& robot, const Vec2& target_m,
+                                     const RobotModel& model);
+[[nodiscard]] double time_to_reach_s(const world::RobotState& robot, const Pose2& target,
+                                     const RobotModel& model);
+[[nodiscard]] double time_to_turn_s(const world::RobotState& robot, double heading_rad,
+                                    const RobotModel& model);
+
+// Where `robot` can first meet a ball rolling from `ball_pos_m` at `ball_vel_mps`: the earliest
+// time t at which the robot reaches the ball's position at t, its centre standing `reach_m` back
+// along the ball's path (its front distance plus the ball radius, to take the ball on the front).
+// Searched up to the ball's stop or its leaving `area`. When the robot cannot catch the ball
+// before then, the point where the ball stops (or leaves the area) with the robot's time to get
+// there. A ball slower than `still_speed_mps` is met where it lies.
+struct Interception {
+  Vec2 ball_m{0.0, 0.0};       // where the ball is met
+  Vec2 robot_m{0.0, 0.0};      // where the robot's centre stands for it
+  double t_s = 0.0;            // when
+  bool caught_moving = false;  // met before the ball stops or leaves the area
+};
+[[nodiscard]] Interception intercept_ball(const world::RobotState& robot, const Vec2& ball_pos_m,
+                                          const Vec2& ball_vel_mps, double decel_mps2,
+                                          const RobotModel& model, const Rect& area, double reach_m,
+                                          double still_speed_mps = 0.1);
+
+}  // namespace playmaker::tactics

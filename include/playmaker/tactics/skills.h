@@ -1,0 +1,95 @@
+#pragma once
+// The skills beneath the tactics: go to a pose, capture the ball onto the dribbler, aim and kick,
+// receive a moving ball. Each fills an Intent for one robot and one frame; the ones that keep
+// state between frames (which phase of an approach) are small classes a tactic owns.
+
+#include <optional>
+
+#include "playmaker/tactics/evaluation.h"
+#include "playmaker/tactics/tactic.h"
+#include "playmaker/tactics/tactics_config.h"
+
+namespace playmaker::tactics {
+
+// Drive to `target` (kPosition), arriving with `target_vel_mps`.
+[[nodiscard]] Intent go_to_pose(const Pose2& target, const Vec2& target_vel_mps = {0.0, 0.0});
+// Within `pos_tol_m` of the target position and, when heading_tol_rad >= 0, of its heading.
+[[nodiscard]] bool at_pose(const world::RobotState& robot, const Pose2& target, double pos_tol_m,
+                           double heading_tol_rad = -1.0);
+
+// The heading from `from` toward `to` (0 when they coincide).
+[[nodiscard]] double facing(const Vec2& from_m, const Vec2& to_m);
+
+// Where the robot's centre is when the ball touches the middle of its front, facing `dir`.
+[[nodiscard]] Vec2 contact_point(const Vec2& ball_m, const Vec2& dir, const TacticsConfig& cfg);
+
+// True when the ball is on the robot's front: the world says so, or the ball lies within
+// `tolerance_m` of the front's middle.
+[[nodiscard]] bool ball_on_front(const world::RobotState& robot, const world::BallState& ball,
+                                 const TacticsConfig& cfg, double tolerance_m = 0.03);
+
+// How to kick once the ball is lined up.
+struct KickOrder {
+  double speed_mps = 0.0;
+  double aim_tolerance_rad = 0.04;
+  double lateral_tolerance_m = 0.015;
+  double abort_heading_rad = 0.2;
+  double abort_lateral_m = 0.05;
+  double approach_distance_m = 0.1;
+  double run_speed_mps = 0.8;
+};
+
+// Gets behind the ball relative to a target point and then either kicks it at the target
+// (with a KickOrder) or takes it onto the dribbler and holds it facing the target.
+//   approach: to the point `approach_distance` behind the contact point, facing the target, going
+//             around the ball;
+//   final:    straight into the ball at low speed, dribbler on; the kicker is armed only while
+//             the heading and the lateral offset are within the order's tolerances;
+//   holding:  the ball on the front: turn about the ball toward the target (in small heading
+//             steps, so the dribbler keeps it) and kick when aligned.
+// Movable and copyable (a tactic clones it).
+class BallSkill {
+ public:
+  enum class Phase { kApproach, kFinal, kHolding };
+  struct Out {
+    Intent intent;
+    bool holding = false;    // the ball is on the front
+    bool committed = false;  // in the kick run with the kicker armed (the tactic is Busy)
+    bool kicked = false;     // the ball left at speed toward the target (stays true)
+  };
+
+  [[nodiscard]] Out run(const Context& ctx, const world::RobotState& robot, const Vec2& target_m,
+                        const std::optional<KickOrder>& kick);
+  [[nodiscard]] Phase phase() const { return phase_; }
+  [[nodiscard]] bool kicked() const { return kicked_; }
+  void reset() { *this = BallSkill{}; }
+
+ private:
+  Phase phase_ = Phase::kApproach;
+  bool kicked_ = false;
+  double armed_until_t_s_ = -1.0;  // kicks are detected until this world time after arming
+  Vec2 kick_dir_{1.0, 0.0};
+};
+
+// Dribbles a held ball to `target` facing `heading_rad` (slowly, dribbler on).
+[[nodiscard]] Intent dribble_to(const Context& ctx, const world::RobotState& robot,
+                                const Pose2& target);
+
+// Receives a moving ball: to the interception point on its line, facing the ball, dribbler on.
+// With `kick_at` the kicker is armed and the robot faces between the ball and that point (a
+// deflection). Falls back to meeting a slow ball where it will stop.
+struct ReceiveOut {
+  Intent intent;
+  Interception meet;
+  bool received = false;  // the ball is on the front
+};
+[[nodiscard]] ReceiveOut receive_ball(const Context& ctx, const world::RobotState& robot,
+                                      const std::optional<Vec2>& kick_at = std::nullopt,
+                                      double kick_speed_mps = 0.0);
+
+// Estimated time for `robot` to get the ball onto its front facing `target_m` (interception plus
+// turning): the role-assignment cost of every ball-handling tactic.
+[[nodiscard]] double time_to_ball_s(const Context& ctx, const world::RobotState& robot,
+                                    const Vec2& target_m);
+
+}  // namespace playmaker::tactics

@@ -1,0 +1,1 @@
+playmaker_module(tactics DEPS playmaker_play playmaker_world playmaker_core)

@@ -1,0 +1,185 @@
+#include "playmaker/tactics/evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "playmaker/core/motion_profile.h"
+
+namespace playmaker::tactics {
+
+Obstacles robot_obstacles(const world::World& world, double radius_m, int exclude_our_id,
+                          int exclude_their_id) {
+  Obstacles out;
+  for (const auto& r : world.us)
+    if (r.id != exclude_our_id) out.add({r.pose.pos_m, radius_m});
+  for (const auto& r : world.them)
+    if (r.id != exclude_their_id) out.add({r.pose.pos_m, radius_m});
+  return out;
+}
+
+Aim best_aim(const Vec2& from_m, const Segment& target, std::span<const Circle> obstacles) {
+  Aim out;
+  const Vec2 mid = 0.5 * (target.a + target.b);
+  out.point_m = mid;
+  const Vec2 line = target.b - target.a;
+  if ((mid - from_m).norm() < 1e-9 || line.norm() < 1e-9) return out;
+  // Angles relative to the direction of the segment's midpoint, so that the segment's interval
+  // never wraps around +-pi.
+  const double ref = angle_of(mid - from_m);
+  const double ta = angle_diff(angle_of(target.a - from_m), ref);
+  const double tb = angle_diff(angle_of(target.b - from_m), ref);
+  const double lo = std::min(ta, tb), hi = std::max(ta, tb);
+  out.total_angle_rad = hi - lo;
+
+  std::array<std::pair<double, double>, Obstacles::kMax> blocked{};
+  int n = 0;
+  const double side_from = cross(line, from_m - target.a);
+  const double line_len = line.norm();
+  for (const Circle& c : obstacles) {
+    if (n >= Obstacles::kMax) break;
+    const Vec2 rel = c.center - from_m;
+    const double d = rel.norm();
+    if (d <= c.radius_m) return out;  // we stand inside it: nothing is open
+    // A disc entirely beyond the target line cannot be in the way.
+    const double side_c = cross(line, c.center - target.a);
+    if (side_c * side_from < 0.0 && std::abs(side_c) / line_len > c.radius_m) continue;
+    const double phi = angle_diff(angle_of(rel), ref);
+    const double half = std::asin(std::min(1.0, c.radius_m / d));
+    const double b0 = std::max(lo, phi - half), b1 = std::min(hi, phi + half);
+    if (b0 >= b1) continue;
+    // Insertion keeps the intervals sorted by their start (a handful of robots).
+    int k = n++;
+    while (k > 0 && blocked[static_cast<std::size_t>(k - 1)].first > b0) {
+      blocked[static_cast<std::size_t>(k)] = blocked[static_cast<std::size_t>(k - 1)];
+      --k;
+    }
+    blocked[static_cast<std::size_t>(k)] = {b0, b1};
+  }
+  double cur = lo, best_w = 0.0, best_c = 0.0;
+  auto consider = [&](double a, double b) {
+    if (b - a > best_w) {
+      best_w = b - a;
+      best_c = 0.5 * (a + b);
+    }
+  };
+  for (int i = 0; i < n; ++i) {
+    const auto& [b0, b1] = blocked[static_cast<std::size_t>(i)];
+    if (b0 > cur) consider(cur, b0);
+    cur = std::max(cur, b1);
+  }
+  if (hi > cur) consider(cur, hi);
+  out.open_angle_rad = best_w;
+  if (best_w <= 0.0) return out;
+  if (const auto p = intersect_lines(from_m, unit_vector(ref + best_c), target.a, line))
+    out.point_m = *p;
+  return out;
+}
+
+double pass_lane_clearance_m(const Vec2& from_m, const Vec2& to_m,
+                             std::span<const Circle> obstacles) {
+  double best = std::numeric_limits<double>::infinity();
+  const Segment lane{from_m, to_m};
+  for (const Circle& c : obstacles) best = std::min(best, distance(lane, c.center) - c.radius_m);
+  return best;
+}
+
+double ball_stop_time_s(const Vec2& vel_mps, double decel_mps2) {
+  return vel_mps.norm() / std::max(1e-6, decel_mps2);
+}
+
+Vec2 ball_position_at(const Vec2& pos_m, const Vec2& vel_mps, double decel_mps2, double t_s) {
+  const double speed = vel_mps.norm();
+  if (speed < 1e-9 || t_s <= 0.0) return pos_m;
+  const double a = std::max(1e-6, decel_mps2);
+  const double t = std::min(t_s, speed / a);
+  return pos_m + vel_mps / speed * (speed * t - 0.5 * a * t * t);
+}
+
+double time_to_reach_s(const world::RobotState& robot, const Vec2& target_m,
+                       const RobotModel& model) {
+  const Vec2 delta = target_m - robot.pose.pos_m;
+  const double d = delta.norm();
+  const double vmax = model.max_speed_mps, amax = model.max_accel_mps2;
+  if (d < 1e-9) return robot.vel_mps.norm() / amax;
+  const Vec2 dir = delta / d;
+  const double v_along = robot.vel_mps.dot(dir);
+  const double v_across = std::abs(cross(dir, robot.vel_mps));
+  // The sideways velocity has to be cancelled as well; the two run at once on a holonomic robot.
+  return std::max(time_to_stop_at(d, v_along, vmax, amax), v_across / amax);
+}
+
+double time_to_turn_s(const world::RobotState& robot, double heading_rad, const RobotModel& model) {
+  const double err = angle_diff(heading_rad, robot.pose.theta_rad);
+  const double w_toward = err >= 0.0 ? robot.angular_radps : -robot.angular_radps;
+  return time_to_stop_at(std::abs(err), w_toward, model.max_angular_speed_radps,
+                         model.max_angular_accel_radps2);
+}
+
+double time_to_reach_s(const world::RobotState& robot, const Pose2& target,
+                       const RobotModel& model) {
+  return std::max(time_to_reach_s(robot, target.pos_m, model),
+                  time_to_turn_s(robot, target.theta_rad, model));
+}
+
+Interception intercept_ball(const world::RobotState& robot, const Vec2& ball_pos_m,
+                            const Vec2& ball_vel_mps, double decel_mps2, const RobotModel& model,
+                            const Rect& area, double reach_m, double still_speed_mps) {
+  Interception out;
+  const double speed = ball_vel_mps.norm();
+  auto still_meet = [&](const Vec2& ball) {
+    Vec2 away = robot.pose.pos_m - ball;
+    const double n = away.norm();
+    away = n > 1e-9 ? Vec2(away / n) : Vec2(-1.0, 0.0);
+    Interception r;
+    r.ball_m = ball;
+    r.robot_m = ball + away * reach_m;
+    r.t_s = time_to_reach_s(robot, r.robot_m, model);
+    return r;
+  };
+  if (speed < still_speed_mps) return still_meet(ball_pos_m);
+
+  const Vec2 dir = ball_vel_mps / speed;
+  const double t_stop = ball_stop_time_s(ball_vel_mps, decel_mps2);
+  // The robot stands on the ball's path, in front of it, facing it.
+  auto robot_at = [&](double t) {
+    return Vec2(ball_position_at(ball_pos_m, ball_vel_mps, decel_mps2, t) + dir * reach_m);
+  };
+  auto slack = [&](double t) { return t - time_to_reach_s(robot, robot_at(t), model); };
+
+  constexpr double kStepS = 0.02;
+  constexpr double kHorizonS = 6.0;
+  const double horizon = std::min(t_stop, kHorizonS);
+  double prev_t = 0.0;
+  double last_inside_t = 0.0;
+  for (double t = 0.0; t <= horizon + 1e-9; t += kStepS) {
+    const Vec2 b = ball_position_at(ball_pos_m, ball_vel_mps, decel_mps2, t);
+    if (!area.contains(b)) break;
+    last_inside_t = t;
+    if (slack(t) >= 0.0) {
+      // Bisect between the last miss and this hit for a precise meeting time.
+      double t0 = prev_t, t1 = t;
+      if (t > 0.0) {
+        for (int i = 0; i < 8; ++i) {
+          const double tm = 0.5 * (t0 + t1);
+          (slack(tm) >= 0.0 ? t1 : t0) = tm;
+        }
+      }
+      out.t_s = t1;
+      out.ball_m = ball_position_at(ball_pos_m, ball_vel_mps, decel_mps2, t1);
+      out.robot_m = robot_at(t1);
+      out.caught_moving = true;
+      return out;
+    }
+    prev_t = t;
+  }
+  // Not caught while it rolls: meet it where it stops (or where it was last inside the area).
+  const double t_end = last_inside_t < horizon - kStepS ? last_inside_t : t_stop;
+  const Vec2 end = ball_position_at(ball_pos_m, ball_vel_mps, decel_mps2, t_end);
+  out = still_meet(end);
+  out.t_s = std::max(out.t_s, t_end);
+  return out;
+}
+
+}  // namespace playmaker::tactics

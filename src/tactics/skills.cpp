@@ -1,0 +1,231 @@
+#include "playmaker/tactics/skills.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace playmaker::tactics {
+namespace {
+
+Vec2 unit_or(const Vec2& v, const Vec2& fallback) {
+  const double n = v.norm();
+  return n > 1e-9 ? Vec2(v / n) : fallback;
+}
+
+double reach_m(const TacticsConfig& cfg) {
+  return cfg.robot.front_distance_m + cfg.common.ball_radius_m;
+}
+
+// A held ball stays on the dribbler while the robot turns slower than the dribbler's limit; a
+// heading target only this far ahead keeps the trapezoidal turn under it (peak speed
+// sqrt(2 * alpha * step) = 3 rad/s for the default 30 rad/s^2).
+constexpr double kHoldingTurnStepRad = 0.15;
+
+}  // namespace
+
+Intent go_to_pose(const Pose2& target, const Vec2& target_vel_mps) {
+  Intent i;
+  i.mode = Intent::Mode::kPosition;
+  i.target = target;
+  i.target_vel_mps = target_vel_mps;
+  return i;
+}
+
+bool at_pose(const world::RobotState& robot, const Pose2& target, double pos_tol_m,
+             double heading_tol_rad) {
+  if ((robot.pose.pos_m - target.pos_m).norm() > pos_tol_m) return false;
+  return heading_tol_rad < 0.0 ||
+         std::abs(angle_diff(target.theta_rad, robot.pose.theta_rad)) <= heading_tol_rad;
+}
+
+double facing(const Vec2& from_m, const Vec2& to_m) {
+  const Vec2 d = to_m - from_m;
+  return d.squaredNorm() > 1e-12 ? angle_of(d) : 0.0;
+}
+
+Vec2 contact_point(const Vec2& ball_m, const Vec2& dir, const TacticsConfig& cfg) {
+  return ball_m - dir * reach_m(cfg);
+}
+
+bool ball_on_front(const world::RobotState& robot, const world::BallState& ball,
+                   const TacticsConfig& cfg, double tolerance_m) {
+  if (robot.has_ball) return true;
+  if (!ball.valid) return false;
+  const Vec2 front = robot.pose.pos_m + unit_vector(robot.pose.theta_rad) * reach_m(cfg);
+  return (ball.pos_m - front).norm() <= tolerance_m;
+}
+
+BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot,
+                              const Vec2& target_m, const std::optional<KickOrder>& kick) {
+  const TacticsConfig& cfg = ctx.config;
+  const world::BallState& ball = ctx.world.ball;
+  const double reach = reach_m(cfg);
+  Out out;
+
+  // Kick detection: shortly after the kicker was armed at the ball, the ball leaves fast along
+  // the kick direction and away from us.
+  if (!kicked_ && ctx.world.t_s <= armed_until_t_s_ && ball.valid) {
+    const Vec2 away = ball.pos_m - robot.pose.pos_m;
+    if (ball.vel_mps.dot(kick_dir_) > cfg.common.kick_detect_speed_mps &&
+        ball.vel_mps.dot(away) > 0.0)
+      kicked_ = true;
+  }
+  if (kicked_) {
+    out.kicked = true;
+    out.intent = go_to_pose(robot.pose);  // stay; the play moves on
+    return out;
+  }
+
+  // The ball where we will meet it: a far rolling ball at its interception point, a near one a
+  // little ahead of where it is now.
+  Vec2 ball_ref = ball.pos_m;
+  const double speed = ball.vel_mps.norm();
+  if (speed > cfg.common.ball_still_speed_mps) {
+    if ((ball.pos_m - robot.pose.pos_m).norm() > reach + 0.3) {
+      ball_ref = intercept_ball(robot, ball.pos_m, ball.vel_mps, cfg.common.ball_rolling_decel_mps2,
+                                cfg.robot, ctx.world.field.walled_area(), reach,
+                                cfg.common.ball_still_speed_mps)
+                     .ball_m;
+    } else {
+      ball_ref = ball.pos_m + ball.vel_mps * cfg.capture.lead_time_s;
+    }
+  }
+  const Vec2 dir = unit_or(target_m - ball_ref, unit_vector(robot.pose.theta_rad));
+  const double dir_rad = angle_of(dir);
+  const Vec2 contact = ball_ref - dir * reach;
+  const Vec2 rel = robot.pose.pos_m - ball_ref;
+  const double along = rel.dot(dir);
+  const double lateral = std::abs(cross(dir, rel));
+  const double heading_err = std::abs(angle_diff(dir_rad, robot.pose.theta_rad));
+  const bool holding = ball_on_front(robot, ball, cfg);
+
+  const double aim_tol = kick ? kick->aim_tolerance_rad : 2.0 * cfg.common.heading_tolerance_rad;
+  const double lat_tol = kick ? kick->lateral_tolerance_m : 0.03;
+  const double abort_heading = kick ? kick->abort_heading_rad : 0.4;
+  const double abort_lateral = kick ? kick->abort_lateral_m : 0.06;
+  const double approach = kick ? kick->approach_distance_m : cfg.capture.approach_distance_m;
+
+  if (holding) {
+    phase_ = Phase::kHolding;
+  } else {
+    if (phase_ == Phase::kHolding) phase_ = Phase::kFinal;  // lost it: try the final run again
+    if (phase_ == Phase::kApproach) {
+      if (lateral < 2.0 * lat_tol && heading_err < 2.0 * aim_tol && along < -reach + 0.01 &&
+          along > -(reach + approach + 0.05))
+        phase_ = Phase::kFinal;
+    } else if (phase_ == Phase::kFinal) {
+      if (lateral > abort_lateral || heading_err > abort_heading || along > -0.5 * reach ||
+          along < -(reach + approach + 0.15))
+        phase_ = Phase::kApproach;
+    }
+  }
+
+  Intent& in = out.intent;
+  bool armed = false;
+  switch (phase_) {
+    case Phase::kApproach: {
+      in = go_to_pose({contact - dir * approach, dir_rad});
+      in.avoid_ball = true;
+      break;
+    }
+    case Phase::kFinal: {
+      armed = kick.has_value() && heading_err < aim_tol && lateral < lat_tol;
+      if (armed) {
+        // Through the ball: the kicker fires on contact.
+        in = go_to_pose({ball_ref + dir * 0.05, dir_rad}, dir * kick->run_speed_mps);
+        in.max_speed_mps = kick->run_speed_mps;
+      } else {
+        // Onto the dribbler, gently.
+        in = go_to_pose({contact + dir * 0.01, dir_rad});
+        in.max_speed_mps = cfg.capture.final_approach_speed_mps;
+      }
+      in.avoid_ball = false;
+      in.dribbler = cfg.capture.dribbler;
+      break;
+    }
+    case Phase::kHolding: {
+      out.holding = true;
+      const double err = angle_diff(dir_rad, robot.pose.theta_rad);
+      const double step = std::clamp(err, -kHoldingTurnStepRad, kHoldingTurnStepRad);
+      const double heading = robot.pose.theta_rad + step;
+      // Turn about the ball, not about the robot's centre.
+      in = go_to_pose({ball.pos_m - unit_vector(heading) * reach, heading});
+      in.avoid_ball = false;
+      in.dribbler = cfg.capture.dribbler;
+      armed = kick.has_value() && std::abs(err) < aim_tol;
+      if (armed) {
+        in.target.pos_m = ball.pos_m + dir * 0.05;
+        in.target_vel_mps = dir * kick->run_speed_mps;
+        in.max_speed_mps = kick->run_speed_mps;
+      }
+      break;
+    }
+  }
+  if (armed) {
+    in.kick_speed_mps = kick->speed_mps;
+    out.committed = true;
+    kick_dir_ = dir;
+    armed_until_t_s_ = ctx.world.t_s + 0.3;
+  }
+  return out;
+}
+
+Intent dribble_to(const Context& ctx, const world::RobotState& robot, const Pose2& target) {
+  Intent in = go_to_pose(target);
+  in.avoid_ball = false;
+  in.dribbler = ctx.config.dribble.dribbler;
+  in.max_speed_mps = ctx.config.dribble.max_speed_mps;
+  // Keep turns slow enough for the dribbler (see kHoldingTurnStepRad).
+  const double err = angle_diff(target.theta_rad, robot.pose.theta_rad);
+  in.target.theta_rad =
+      robot.pose.theta_rad + std::clamp(err, -kHoldingTurnStepRad, kHoldingTurnStepRad);
+  return in;
+}
+
+ReceiveOut receive_ball(const Context& ctx, const world::RobotState& robot,
+                        const std::optional<Vec2>& kick_at, double kick_speed_mps) {
+  const TacticsConfig& cfg = ctx.config;
+  const world::BallState& ball = ctx.world.ball;
+  const double reach = reach_m(cfg);
+  ReceiveOut out;
+  out.received = ball_on_front(robot, ball, cfg, cfg.receive.received_distance_m);
+  out.meet =
+      intercept_ball(robot, ball.pos_m, ball.vel_mps, cfg.common.ball_rolling_decel_mps2, cfg.robot,
+                     ctx.world.field.walled_area(), reach, cfg.common.ball_still_speed_mps);
+  double heading = facing(out.meet.robot_m, out.meet.ball_m);
+  if (ball.vel_mps.norm() > cfg.common.ball_still_speed_mps) heading = angle_of(-ball.vel_mps);
+  Vec2 centre = out.meet.robot_m;
+  if (kick_at) {
+    // Face the target, unless the ball would then come in from the side or behind: then face
+    // halfway between the ball and the target.
+    const double to_target = facing(out.meet.ball_m, *kick_at);
+    if (std::abs(angle_diff(to_target, heading)) > 1.0)
+      heading = angle_of(unit_vector(to_target) + unit_vector(heading));
+    else
+      heading = to_target;
+    centre = out.meet.ball_m - unit_vector(heading) * reach;
+  }
+  out.intent = go_to_pose({centre, heading});
+  out.intent.avoid_ball = false;
+  out.intent.dribbler = cfg.receive.dribbler;
+  if (kick_at) out.intent.kick_speed_mps = kick_speed_mps;
+  return out;
+}
+
+double time_to_ball_s(const Context& ctx, const world::RobotState& robot, const Vec2& target_m) {
+  const TacticsConfig& cfg = ctx.config;
+  const world::BallState& ball = ctx.world.ball;
+  const double reach = reach_m(cfg);
+  const Interception meet =
+      intercept_ball(robot, ball.pos_m, ball.vel_mps, cfg.common.ball_rolling_decel_mps2, cfg.robot,
+                     ctx.world.field.walled_area(), reach, cfg.common.ball_still_speed_mps);
+  const Vec2 dir = unit_or(target_m - meet.ball_m, {1.0, 0.0});
+  const Pose2 contact{meet.ball_m - dir * reach, angle_of(dir)};
+  double t = std::max(meet.t_s, time_to_reach_s(robot, contact, cfg.robot));
+  // On the wrong side of the ball the robot has to go around it: about half a circle of radius
+  // `reach` plus the approach, at full speed.
+  if ((robot.pose.pos_m - meet.ball_m).dot(dir) > 0.0)
+    t += (kPi * reach + cfg.capture.approach_distance_m) / cfg.robot.max_speed_mps;
+  return t;
+}
+
+}  // namespace playmaker::tactics

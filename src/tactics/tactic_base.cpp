@@ -1,0 +1,141 @@
+#include "tactic_base.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace playmaker::tactics {
+
+std::string_view to_string(Status s) {
+  switch (s) {
+    case Status::kInProgress:
+      return "in_progress";
+    case Status::kCompleted:
+      return "completed";
+    case Status::kSucceeded:
+      return "succeeded";
+    case Status::kFailed:
+      return "failed";
+    case Status::kAborted:
+      return "aborted";
+    case Status::kBusy:
+      return "busy";
+  }
+  return "?";
+}
+
+namespace {
+
+// Out of one rectangle through its nearest side that faces the field (never past the goal line).
+Vec2 out_of(const Rect& r, const Vec2& p, bool goal_at_min_x) {
+  if (!r.contains(p)) return p;
+  const double to_front = goal_at_min_x ? r.max.x() - p.x() : p.x() - r.min.x();
+  const double to_low = p.y() - r.min.y();
+  const double to_high = r.max.y() - p.y();
+  Vec2 q = p;
+  if (to_front <= to_low && to_front <= to_high)
+    q.x() = goal_at_min_x ? r.max.x() : r.min.x();
+  else if (to_low <= to_high)
+    q.y() = r.min.y();
+  else
+    q.y() = r.max.y();
+  return q;
+}
+
+bool their_restart_pending(const world::GameState& g) {
+  using world::GamePhase;
+  if (g.restart_owner != world::Side::kThem) return false;
+  return g.phase == GamePhase::kKickoff || g.phase == GamePhase::kFreeKick ||
+         g.phase == GamePhase::kPenalty || g.phase == GamePhase::kBallPlacement;
+}
+
+}  // namespace
+
+Vec2 outside_defense_areas(const FieldGeometry& field, const Vec2& p, double grow_m) {
+  Vec2 q = out_of(field.our_defense_area().grown(grow_m), p, true);
+  return out_of(field.their_defense_area().grown(grow_m), q, false);
+}
+
+Vec2 inside_our_defense_area(const FieldGeometry& field, const Vec2& p, double margin_m) {
+  const Rect r = field.our_defense_area();
+  const Vec2 lo = r.min + Vec2(margin_m, margin_m);
+  const Vec2 hi = r.max - Vec2(margin_m, margin_m);
+  return p.cwiseMax(lo).cwiseMin(hi.cwiseMax(lo));
+}
+
+Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r, AreaRule rule) {
+  const world::GameState& game = ctx.world.game;
+  const TacticsConfig& cfg = ctx.config;
+  Intent& in = r.intent;
+  if (game.phase == world::GamePhase::kHalt) {
+    in = Intent{};
+    return r;
+  }
+  const bool stop = game.phase == world::GamePhase::kStop;
+  if ((stop || their_restart_pending(game)) && ctx.world.ball.valid) {
+    in.ball_clearance_m = std::max(in.ball_clearance_m, cfg.common.stop_ball_clearance_m);
+    in.avoid_ball = true;
+    in.kick_speed_mps = 0.0;
+    in.dribbler = 0.0;
+    if (in.mode == Intent::Mode::kPosition) {
+      // Out of the circle the robot's body must keep clear of, with the defense-area margin.
+      const double keep =
+          cfg.common.stop_ball_clearance_m + cfg.robot.radius_m + cfg.common.defense_area_margin_m;
+      const Vec2 ball = ctx.world.ball.pos_m;
+      Vec2 d = in.target.pos_m - ball;
+      if (d.norm() < keep) {
+        if (d.norm() < 1e-6) d = robot.pose.pos_m - ball;
+        if (d.norm() < 1e-6) d = Vec2(-1.0, 0.0);
+        in.target.pos_m = ball + d.normalized() * keep;
+        in.target_vel_mps = Vec2::Zero();
+      }
+    }
+  }
+  if (stop) {
+    in.max_speed_mps = in.max_speed_mps > 0.0
+                           ? std::min(in.max_speed_mps, cfg.common.stop_max_speed_mps)
+                           : cfg.common.stop_max_speed_mps;
+    if (in.mode == Intent::Mode::kVelocity && in.vel_mps.norm() > cfg.common.stop_max_speed_mps)
+      in.vel_mps = in.vel_mps.normalized() * cfg.common.stop_max_speed_mps;
+  }
+  if (rule == AreaRule::kGoalie) {
+    in.may_enter_our_defense_area = true;
+    if (in.mode == Intent::Mode::kPosition)
+      in.target.pos_m = inside_our_defense_area(ctx.world.field, in.target.pos_m,
+                                                cfg.common.goalie_area_margin_m);
+  } else {
+    in.may_enter_our_defense_area = false;
+    if (in.mode == Intent::Mode::kPosition) {
+      const Vec2 moved = outside_defense_areas(
+          ctx.world.field, in.target.pos_m, cfg.robot.radius_m + cfg.common.defense_area_margin_m);
+      if (moved != in.target.pos_m) {
+        in.target.pos_m = moved;
+        in.target_vel_mps = Vec2::Zero();
+        in.kick_speed_mps = 0.0;  // it cannot reach the ball there
+      }
+    }
+  }
+  return r;
+}
+
+const world::RobotState* teammate(const Context& ctx, int role) {
+  if (role < 0 || static_cast<std::size_t>(role) >= ctx.role_robot_ids.size()) return nullptr;
+  const int id = ctx.role_robot_ids[static_cast<std::size_t>(role)];
+  return id < 0 ? nullptr : ctx.world.find_us(id);
+}
+
+const world::RobotState* opponent(const Context& ctx, int orole) {
+  if (orole < 0 || static_cast<std::size_t>(orole) >= ctx.opponent_ids.size()) return nullptr;
+  const int id = ctx.opponent_ids[static_cast<std::size_t>(orole)];
+  return id < 0 ? nullptr : ctx.world.find_them(id);
+}
+
+Segment their_goal_target(const Context& ctx) {
+  Segment s = ctx.world.field.their_goal_line();
+  const double inset = ctx.config.common.ball_radius_m + 0.01;
+  s.a.y() += inset;
+  s.b.y() -= inset;
+  return s;
+}
+
+}  // namespace playmaker::tactics

@@ -1,0 +1,59 @@
+#pragma once
+// What every tactic shares: the rules applied to each Intent (defense areas, the goalie's area,
+// STOP and HALT), the look-ups of teammates by play role and opponents by OROLE, and a base that
+// gives clone() from the tactic's parameters. Internal to the tactics module.
+
+#include <memory>
+#include <string_view>
+#include <utility>
+
+#include "playmaker/tactics/evaluation.h"
+#include "playmaker/tactics/skills.h"
+#include "playmaker/tactics/tactic.h"
+#include "playmaker/tactics/tactics_config.h"
+
+namespace playmaker::tactics {
+
+enum class AreaRule { kFieldRobot, kGoalie };
+
+// The rules of the game on an Intent (run() calls it last):
+// - HALT: stop;
+// - STOP, and the opponents' restarts before their kick: keep stop_ball_clearance_m from the ball
+//   (the target is pushed out of that circle), and in STOP at most stop_max_speed_mps, no kick;
+// - field robots: never into either defense area (the target moves out of it by the robot radius
+//   plus a margin, and may_enter_our_defense_area is false);
+// - the goalie: its target is clamped into our defense area.
+[[nodiscard]] Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
+                                 AreaRule rule);
+
+// Moves `p` out of both defense areas grown by `grow_m`, to the nearest edge inside the field.
+[[nodiscard]] Vec2 outside_defense_areas(const FieldGeometry& field, const Vec2& p, double grow_m);
+// Clamps `p` into our defense area shrunk by `margin_m`.
+[[nodiscard]] Vec2 inside_our_defense_area(const FieldGeometry& field, const Vec2& p,
+                                           double margin_m);
+
+// The robot holding play role `role` (nullptr when unfilled or not seen).
+[[nodiscard]] const world::RobotState* teammate(const Context& ctx, int role);
+// The opponent OROLE `orole` picked (nullptr when none).
+[[nodiscard]] const world::RobotState* opponent(const Context& ctx, int orole);
+
+// The goal we attack, narrowed by the ball's radius at each post so that an aim inside it scores.
+[[nodiscard]] Segment their_goal_target(const Context& ctx);
+
+// clone() from the parameters: each tactic keeps its parameters in `P` and its per-run state in
+// members of its own, so a clone starts fresh (Tactic's contract).
+template <typename Derived, typename P>
+class TacticWith : public Tactic {
+ public:
+  explicit TacticWith(P params) : p_(std::move(params)) {}
+  [[nodiscard]] std::unique_ptr<Tactic> clone() const override {
+    return std::make_unique<Derived>(p_);
+  }
+
+ protected:
+  P p_;
+};
+
+struct NoParams {};
+
+}  // namespace playmaker::tactics

@@ -1,0 +1,1 @@
+playmaker_test(tactics LIBS playmaker_tactics)

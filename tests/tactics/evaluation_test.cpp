@@ -1,0 +1,146 @@
+#include "playmaker/tactics/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include "playmaker/core/motion_profile.h"
+#include "test_world.h"
+
+namespace playmaker::tactics {
+namespace {
+
+using testing::robot_at;
+
+const Segment kTheirGoal{{1.4, -0.3}, {1.4, 0.3}};
+
+TEST(BestAim, OpenGoalAimsAtItsMiddleWithTheWholeAngle) {
+  const Aim a = best_aim({0.4, 0.0}, kTheirGoal, {});
+  EXPECT_NEAR(a.point_m.y(), 0.0, 1e-9);
+  EXPECT_NEAR(a.point_m.x(), 1.4, 1e-9);
+  EXPECT_NEAR(a.open_angle_rad, 2.0 * std::atan(0.3 / 1.0), 1e-9);
+  EXPECT_NEAR(a.open_angle_rad, a.total_angle_rad, 1e-12);
+}
+
+TEST(BestAim, PicksTheOpenSidePastAGoalie) {
+  // A goalie a little to the +y side of the centre: the open side is -y.
+  const std::array<Circle, 1> goalie{{{{1.3, 0.08}, 0.12}}};
+  const Aim a = best_aim({0.4, 0.0}, kTheirGoal, goalie);
+  EXPECT_LT(a.point_m.y(), -0.1);
+  EXPECT_GT(a.point_m.y(), -0.3);
+  EXPECT_GT(a.open_angle_rad, 0.05);
+  EXPECT_LT(a.open_angle_rad, a.total_angle_rad);
+  // The ray to the aim point misses the goalie.
+  EXPECT_GT(pass_lane_clearance_m({0.4, 0.0}, a.point_m, goalie), 0.0);
+}
+
+TEST(BestAim, OpenAngleIsZeroWhenBlocked) {
+  // A robot right in front of the ball covers the whole goal.
+  const std::array<Circle, 1> wall{{{{0.6, 0.0}, 0.12}}};
+  const Aim a = best_aim({0.4, 0.0}, kTheirGoal, wall);
+  EXPECT_EQ(a.open_angle_rad, 0.0);
+  EXPECT_NEAR(a.point_m.y(), 0.0, 1e-9);
+}
+
+TEST(BestAim, IgnoresRobotsBehindTheTarget) {
+  const std::array<Circle, 1> behind{{{{1.6, 0.0}, 0.12}}};
+  const Aim a = best_aim({0.4, 0.0}, kTheirGoal, behind);
+  EXPECT_NEAR(a.open_angle_rad, a.total_angle_rad, 1e-12);
+}
+
+TEST(BestAim, TwoRobotsLeaveTheWidestGapBetweenOrBeside) {
+  const std::array<Circle, 2> two{{{{1.2, 0.2}, 0.1}, {{1.2, -0.2}, 0.1}}};
+  const Aim a = best_aim({0.0, 0.0}, kTheirGoal, two);
+  EXPECT_GT(a.open_angle_rad, 0.0);
+  EXPECT_NEAR(a.point_m.y(), 0.0, 0.05);  // the gap in the middle is the widest
+}
+
+TEST(PassLane, BlockedByARobotOnTheLine) {
+  const std::array<Circle, 1> r{{{{0.75, 0.02}, 0.11}}};
+  EXPECT_FALSE(pass_lane_clear({0.0, 0.0}, {1.5, 0.0}, r));
+  EXPECT_LT(pass_lane_clearance_m({0.0, 0.0}, {1.5, 0.0}, r), 0.0);
+}
+
+TEST(PassLane, ClearWhenRobotsAreAside) {
+  const std::array<Circle, 2> r{{{{0.75, 0.4}, 0.11}, {{0.3, -0.3}, 0.11}}};
+  EXPECT_TRUE(pass_lane_clear({0.0, 0.0}, {1.5, 0.0}, r));
+  EXPECT_NEAR(pass_lane_clearance_m({0.0, 0.0}, {1.5, 0.0}, r), 0.3 - 0.11, 1e-9);
+  EXPECT_FALSE(pass_lane_clear({0.0, 0.0}, {1.5, 0.0}, r, 0.25));
+}
+
+TEST(BallMotion, StopsAfterVSquaredOverTwoA) {
+  const Vec2 end = ball_position_at({0.0, 0.0}, {2.0, 0.0}, 0.4, 100.0);
+  EXPECT_NEAR(end.x(), 2.0 * 2.0 / (2.0 * 0.4), 1e-9);
+  EXPECT_NEAR(ball_stop_time_s({2.0, 0.0}, 0.4), 5.0, 1e-9);
+  EXPECT_NEAR(ball_position_at({0.0, 0.0}, {2.0, 0.0}, 0.4, 1.0).x(), 2.0 - 0.2, 1e-9);
+}
+
+TEST(TimeToReach, MatchesTheTrapezoidFromRest) {
+  const RobotModel m;
+  const auto r = robot_at(0, {0.0, 0.0});
+  EXPECT_NEAR(time_to_reach_s(r, Vec2{1.0, 0.0}, m),
+              time_to_stop_at(1.0, 0.0, m.max_speed_mps, m.max_accel_mps2), 1e-12);
+  // Turning half a circle takes longer than driving 1 cm.
+  EXPECT_GT(time_to_reach_s(r, Pose2{{0.01, 0.0}, kPi}, m), time_to_reach_s(r, Vec2{0.01, 0.0}, m));
+}
+
+TEST(TimeToReach, MovingTowardTheTargetIsFaster) {
+  const RobotModel m;
+  auto r = robot_at(0, {0.0, 0.0});
+  const double rest = time_to_reach_s(r, Vec2{1.0, 0.0}, m);
+  r.vel_mps = {1.0, 0.0};
+  EXPECT_LT(time_to_reach_s(r, Vec2{1.0, 0.0}, m), rest);
+  r.vel_mps = {-1.0, 0.0};
+  EXPECT_GT(time_to_reach_s(r, Vec2{1.0, 0.0}, m), rest);
+}
+
+TEST(Intercept, MeetsARollingBallOnItsLine) {
+  const RobotModel m;
+  const FieldGeometry f;
+  const auto r = robot_at(0, {0.8, 0.5});
+  const Vec2 p0{-0.8, 0.0}, v0{2.0, 0.0};
+  const double reach = m.front_distance_m + 0.0215;
+  const Interception i = intercept_ball(r, p0, v0, 0.4, m, f.walled_area(), reach);
+  ASSERT_TRUE(i.caught_moving);
+  EXPECT_NEAR(i.ball_m.y(), 0.0, 1e-9);
+  EXPECT_GT(i.ball_m.x(), p0.x());
+  EXPECT_LT(i.ball_m.x(), 1.4);
+  // The robot stands in front of the ball on its path, and gets there in time, but not much
+  // earlier than needed (the earliest meeting).
+  EXPECT_NEAR((i.robot_m - i.ball_m).norm(), reach, 1e-9);
+  EXPECT_GT(i.robot_m.x(), i.ball_m.x());
+  EXPECT_LE(time_to_reach_s(r, i.robot_m, m), i.t_s + 1e-3);
+  EXPECT_NEAR((ball_position_at(p0, v0, 0.4, i.t_s) - i.ball_m).norm(), 0.0, 1e-9);
+  const double earlier = i.t_s - 0.05;
+  EXPECT_GT(time_to_reach_s(r, Vec2(ball_position_at(p0, v0, 0.4, earlier) + Vec2(reach, 0.0)), m),
+            earlier);
+}
+
+TEST(Intercept, AStillBallIsMetWhereItLies) {
+  const RobotModel m;
+  const FieldGeometry f;
+  const auto r = robot_at(0, {-0.5, 0.0});
+  const Interception i = intercept_ball(r, {0.3, 0.2}, {0.0, 0.0}, 0.4, m, f.walled_area(), 0.09);
+  EXPECT_FALSE(i.caught_moving);
+  EXPECT_NEAR((i.ball_m - Vec2(0.3, 0.2)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((i.robot_m - i.ball_m).norm(), 0.09, 1e-9);
+}
+
+TEST(Intercept, AnUncatchableBallIsMetWhereItStops) {
+  const RobotModel m;
+  const FieldGeometry f;
+  const auto r = robot_at(0, {-1.2, 1.0});
+  // Slow ball rolling away; it stops after 0.5^2 / 0.8 = 0.3125 m.
+  const Interception i = intercept_ball(r, {1.0, -1.0}, {0.5, 0.0}, 0.4, m, f.walled_area(), 0.09);
+  EXPECT_NEAR(i.ball_m.x(), 1.3125, 1e-6);
+}
+
+TEST(RobotObstacles, LeavesOutTheExcludedRobots) {
+  world::World w = testing::running_world();
+  w.us = {robot_at(0, {0.0, 0.0}), robot_at(1, {1.0, 0.0})};
+  w.them = {robot_at(0, {0.5, 0.5})};
+  EXPECT_EQ(robot_obstacles(w, 0.1).count, 3);
+  EXPECT_EQ(robot_obstacles(w, 0.1, 0).count, 2);
+  EXPECT_EQ(robot_obstacles(w, 0.1, 0, 0).count, 1);
+}
+
+}  // namespace
+}  // namespace playmaker::tactics
