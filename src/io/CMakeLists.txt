@@ -1,1 +1,1 @@
-playmaker_module(io DEPS playmaker_core)
+playmaker_module(io DEPS playmaker_vision playmaker_core playmaker_ssl_proto)

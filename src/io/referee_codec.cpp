@@ -1,0 +1,86 @@
+#include "playmaker/io/referee_codec.h"
+
+#include "ssl_gc_referee.pb.h"
+
+namespace playmaker::io {
+
+std::optional<RefereeMessage> decode_referee(std::span<const std::uint8_t> bytes, double now_s,
+                                             std::string* error) {
+  ssl::Referee packet;
+  // ParsePartial, then the check of required fields ourselves: protobuf's own check would also
+  // print to stderr for every bad packet.
+  if (!packet.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    *error = "malformed Referee message (" + std::to_string(bytes.size()) + " bytes)";
+    return std::nullopt;
+  }
+  if (!packet.IsInitialized()) {
+    *error = "incomplete Referee message (" + std::to_string(bytes.size()) + " bytes): missing " +
+             packet.InitializationErrorString();
+    return std::nullopt;
+  }
+  RefereeMessage m;
+  m.t_s = now_s;
+  m.stage = static_cast<RefereeStage>(packet.stage());
+  m.stage_time_left_s = static_cast<double>(packet.stage_time_left()) * 1e-6;
+  m.command = static_cast<RefereeCommand>(packet.command());
+  m.command_counter = packet.command_counter();
+  m.score_blue = static_cast<int>(packet.blue().score());
+  m.score_yellow = static_cast<int>(packet.yellow().score());
+  m.goalie_blue = static_cast<int>(packet.blue().goalkeeper());
+  m.goalie_yellow = static_cast<int>(packet.yellow().goalkeeper());
+  if (packet.has_designated_position()) {
+    m.designated_position_m =
+        Vec2(packet.designated_position().x() * 1e-3, packet.designated_position().y() * 1e-3);
+  }
+  if (packet.has_blue_team_on_positive_half()) {
+    m.blue_on_positive_half = packet.blue_team_on_positive_half();
+  }
+  return m;
+}
+
+std::vector<std::uint8_t> encode_referee(const RefereeMessage& m) {
+  ssl::Referee packet;
+  packet.set_packet_timestamp(static_cast<std::uint64_t>(m.t_s * 1e6));
+  packet.set_stage(static_cast<ssl::Referee::Stage>(m.stage));
+  packet.set_stage_time_left(static_cast<std::int64_t>(m.stage_time_left_s * 1e6));
+  packet.set_command(static_cast<ssl::Referee::Command>(m.command));
+  packet.set_command_counter(m.command_counter);
+  packet.set_command_timestamp(static_cast<std::uint64_t>(m.t_s * 1e6));
+  for (auto [info, score, goalie, name] :
+       {std::tuple{packet.mutable_blue(), m.score_blue, m.goalie_blue, "blue"},
+        std::tuple{packet.mutable_yellow(), m.score_yellow, m.goalie_yellow, "yellow"}}) {
+    info->set_name(name);
+    info->set_score(static_cast<std::uint32_t>(score));
+    info->set_red_cards(0);
+    info->set_yellow_cards(0);
+    info->set_timeouts(4);
+    info->set_timeout_time(300'000'000);
+    info->set_goalkeeper(static_cast<std::uint32_t>(std::max(goalie, 0)));
+  }
+  if (m.designated_position_m) {
+    packet.mutable_designated_position()->set_x(
+        static_cast<float>(m.designated_position_m->x() * 1e3));
+    packet.mutable_designated_position()->set_y(
+        static_cast<float>(m.designated_position_m->y() * 1e3));
+  }
+  if (m.blue_on_positive_half) packet.set_blue_team_on_positive_half(*m.blue_on_positive_half);
+  const std::string bytes = packet.SerializeAsString();
+  return {bytes.begin(), bytes.end()};
+}
+
+std::optional<LegacyRefereePacket> decode_legacy_referee(std::span<const std::uint8_t> b,
+                                                         std::string* error) {
+  if (b.size() != 6) {
+    *error = "a legacy referee packet has 6 bytes, this one " + std::to_string(b.size());
+    return std::nullopt;
+  }
+  LegacyRefereePacket p;
+  p.command = static_cast<char>(b[0]);
+  p.counter = b[1];
+  p.goals_blue = b[2];
+  p.goals_yellow = b[3];
+  p.time_left_s = (b[4] << 8) | b[5];
+  return p;
+}
+
+}  // namespace playmaker::io

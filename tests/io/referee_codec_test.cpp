@@ -1,0 +1,75 @@
+#include "playmaker/io/referee_codec.h"
+
+#include <gtest/gtest.h>
+
+namespace playmaker::io {
+namespace {
+
+RefereeMessage sample() {
+  RefereeMessage m;
+  m.t_s = 12.5;
+  m.stage = RefereeStage::kNormalSecondHalf;
+  m.stage_time_left_s = 123.25;
+  m.command = RefereeCommand::kBallPlacementBlue;
+  m.command_counter = 77;
+  m.score_blue = 3;
+  m.score_yellow = 1;
+  m.goalie_blue = 4;
+  m.goalie_yellow = 0;
+  m.designated_position_m = Vec2(1.25, -0.5);
+  m.blue_on_positive_half = true;
+  return m;
+}
+
+TEST(RefereeCodec, RoundTripsInOurUnits) {
+  const auto bytes = encode_referee(sample());
+  std::string error;
+  const auto m = decode_referee(bytes, 99.0, &error);
+  ASSERT_TRUE(m) << error;
+  RefereeMessage expected = sample();
+  expected.t_s = 99.0;  // the arrival time, not the packet's timestamp
+  EXPECT_EQ(m->command, expected.command);
+  EXPECT_EQ(m->stage, expected.stage);
+  EXPECT_NEAR(m->stage_time_left_s, 123.25, 1e-6);
+  EXPECT_EQ(m->command_counter, 77u);
+  EXPECT_EQ(m->score_blue, 3);
+  EXPECT_EQ(m->score_yellow, 1);
+  EXPECT_EQ(m->goalie_blue, 4);
+  ASSERT_TRUE(m->designated_position_m);
+  EXPECT_NEAR(m->designated_position_m->x(), 1.25, 1e-6);  // mm on the wire
+  EXPECT_EQ(m->blue_on_positive_half, std::optional<bool>(true));
+}
+
+TEST(RefereeCodec, RejectsBrokenPackets) {
+  const auto good = encode_referee(sample());
+  std::string error;
+  // A truncated packet is rejected, unless the cut falls just before optional trailing fields:
+  // then it is a complete message without them, and what it has is right.
+  int rejected = 0;
+  for (std::size_t n = 0; n < good.size(); ++n) {
+    const auto m = decode_referee(std::span(good).first(n), 0.0, &error);
+    if (!m) {
+      ++rejected;
+      continue;
+    }
+    EXPECT_EQ(m->command, RefereeCommand::kBallPlacementBlue) << n << " bytes";
+    EXPECT_EQ(m->score_blue, 3) << n << " bytes";
+  }
+  EXPECT_GE(rejected, static_cast<int>(good.size()) - 3);
+  std::vector<std::uint8_t> garbage(good.size(), 0xFF);
+  EXPECT_FALSE(decode_referee(garbage, 0.0, &error));
+  EXPECT_FALSE(error.empty());
+}
+
+TEST(RefereeCodec, LegacyPacket) {
+  const std::vector<std::uint8_t> bytes{'K', 5, 2, 1, 0x01, 0x2C};
+  std::string error;
+  const auto p = decode_legacy_referee(bytes, &error);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(*p, (LegacyRefereePacket{'K', 5, 2, 1, 300}));
+  EXPECT_FALSE(decode_legacy_referee(std::span(bytes).first(5), &error));
+  EXPECT_EQ(error, "a legacy referee packet has 6 bytes, this one 5");
+}
+
+}  // namespace
+}  // namespace playmaker::io
