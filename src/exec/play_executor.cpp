@@ -184,7 +184,8 @@ std::optional<PlayEnd> PlayExecutor::check_end(const world::World& world) {
     }
   }
   const double timeout_s = effective_timeout_s();
-  if (world.game.running() && running_time_s_ >= timeout_s) {
+  // The epsilon: a clock summed from frame periods (0.1 s twenty times) lands a hair below 2 s.
+  if (world.game.running() && running_time_s_ >= timeout_s - 1e-9) {
     return PlayEnd{completed_ ? play::Outcome::kCompleted : play::Outcome::kAborted,
                    fmt::format("TIMEOUT {:g} s, sequence {}", timeout_s,
                                completed_ ? "completed" : "not completed")};

@@ -1,0 +1,558 @@
+#include "playmaker/exec/play_executor.h"
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace playmaker::exec {
+namespace {
+
+using tactics::Status;
+using testing::find;
+using testing::parse;
+using testing::robot;
+using testing::running_world;
+using testing::Script;
+
+ExecutorConfig quiet_config() {
+  ExecutorConfig cfg;
+  cfg.opportunism = false;  // on only in the opportunism tests
+  return cfg;
+}
+
+const char* kFarPositions = R"(PLAY far
+ROLE 1
+position {0 0}
+none
+ROLE 2
+position {0 -1000}
+none
+ROLE 3
+position {-1000 800}
+none
+ROLE 4
+position {-1000 -800}
+none
+)";
+
+TEST(PlayExecutor, AssignsRolesInPriorityOrderFromAllFieldRobots) {
+  // Robot 1 is nearest to both role 1's and role 2's points: role 1 (first) takes it.
+  const play::Play p = parse(R"(PLAY priority
+ROLE 1
+position {0 0}
+none
+ROLE 2
+position {100 0}
+none
+ROLE 3
+position {-800 600}
+none
+ROLE 4
+position {-800 -600}
+none
+)");
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  *find(w, 0) = robot(0, 0.5, 0.0);   // second nearest to roles 1 and 2
+  *find(w, 1) = robot(1, 0.05, 0.0);  // nearest to roles 1 and 2
+  *find(w, 2) = robot(2, -0.8, 0.5);
+  *find(w, 3) = robot(3, -0.8, -0.5);
+  ex.start(p, w.t_s);
+  const auto out = ex.update(w);
+  EXPECT_EQ(ex.role_robot_ids(), (std::vector<int>{1, 0, 2, 3}));
+  EXPECT_EQ(find(out, 1)->role_index, 0);
+  EXPECT_EQ(find(out, 0)->role_index, 1);
+  EXPECT_EQ(find(out, 4)->job, Job::kGoalie);
+  EXPECT_EQ(find(out, 4)->tactic, "goalie");
+  EXPECT_EQ(find(out, 1)->tactic, "position");
+}
+
+TEST(PlayExecutor, FewerFieldRobotsThanRolesLeavesTheLowestPriorityRolesUnfilled) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world(2);
+  ex.start(parse(kFarPositions), w.t_s);
+  const auto out = ex.update(w);
+  ASSERT_EQ(ex.role_robot_ids().size(), 4u);
+  EXPECT_GE(ex.role_robot_ids()[0], 0);
+  EXPECT_GE(ex.role_robot_ids()[1], 0);
+  EXPECT_EQ(ex.role_robot_ids()[2], -1);
+  EXPECT_EQ(ex.role_robot_ids()[3], -1);
+  EXPECT_EQ(out.size(), 3u);
+  EXPECT_EQ(find(out, 4)->job, Job::kGoalie);
+}
+
+TEST(PlayExecutor, ExtraRobotsRunTheSafeDefault) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world(6);
+  ex.start(parse(kFarPositions), w.t_s);
+  const auto out = ex.update(w);
+  int extras = 0;
+  for (const auto& o : out) {
+    if (o.job != Job::kExtra) continue;
+    ++extras;
+    EXPECT_EQ(o.tactic, "block");
+    EXPECT_EQ(o.intent.mode, tactics::Intent::Mode::kPosition);
+  }
+  EXPECT_EQ(extras, 2);
+}
+
+TEST(PlayExecutor, NoPlayMeansEveryFieldRobotDefendsAndTheGoalieKeepsGoal) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  const auto out = ex.update(running_world());
+  for (const auto& o : out) EXPECT_EQ(o.tactic, o.job == Job::kGoalie ? "goalie" : "block");
+}
+
+// Two robots equally far from role 1's point, one of them 1 cm nearer on alternate frames.
+int role1_changes(double bias_s, double jitter_m, int frames) {
+  ExecutorConfig cfg = quiet_config();
+  cfg.role_switch_bias_s = bias_s;
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  ex.start(parse(kFarPositions), w.t_s);
+  int changes = 0;
+  int holder = -2;
+  for (int f = 0; f < frames; ++f) {
+    const double e = (f % 2 == 0 ? 1 : -1) * jitter_m;
+    *find(w, 0) = robot(0, 0.5 + e, 0.0, kPi);
+    *find(w, 1) = robot(1, -0.5 + e, 0.0, 0.0);
+    *find(w, 2) = robot(2, 0.0, -1.0);
+    *find(w, 3) = robot(3, -1.0, 0.8);
+    w.t_s += 1.0 / 60;
+    (void)ex.update(w);
+    const int now = ex.role_robot_ids()[0];
+    if (holder != -2 && now != holder) ++changes;
+    holder = now;
+  }
+  return changes;
+}
+
+TEST(PlayExecutor, WithoutTheBiasRolesFollowEveryCentimetre) {
+  EXPECT_GE(role1_changes(0.0, 0.01, 20), 15);
+}
+
+TEST(PlayExecutor, TheHolderBiasStopsOscillationBetweenEquallyPlacedRobots) {
+  EXPECT_EQ(role1_changes(0.3, 0.01, 20), 0);
+  // Exactly equal costs and no bias: the tie goes the same way every frame.
+  EXPECT_EQ(role1_changes(0.0, 0.0, 20), 0);
+}
+
+TEST(PlayExecutor, TheBiasGivesWayToAClearlyBetterRobot) {
+  ExecutorConfig cfg = quiet_config();
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  ex.start(parse(kFarPositions), w.t_s);
+  *find(w, 0) = robot(0, 0.3, 0.0, kPi);
+  *find(w, 1) = robot(1, -0.6, 0.0);
+  (void)ex.update(w);
+  EXPECT_EQ(ex.role_robot_ids()[0], 0);
+  *find(w, 0) = robot(0, 1.3, 0.0, kPi);  // far now
+  *find(w, 1) = robot(1, -0.1, 0.0);
+  (void)ex.update(w);
+  EXPECT_EQ(ex.role_robot_ids()[0], 1);
+}
+
+const char* kBusyPlay = R"(PLAY busy
+ROLE 1
+charge_ball
+none
+ROLE 2
+stop
+none
+ROLE 3
+stop
+none
+ROLE 4
+stop
+none
+)";
+
+int holder_after_move(bool busy) {
+  std::map<std::string, Script> scripts;
+  scripts["charge_ball"] =
+      Script{.active = true, .status = [busy](int n, const world::RobotState&) {
+               return busy && n >= 1 ? Status::kBusy : Status::kInProgress;
+             }};
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::scripted_factory(&scripts));
+  world::World w = running_world();
+  *find(w, 0) = robot(0, 0.1, 0.0);
+  *find(w, 1) = robot(1, 1.0, 0.0);
+  ex.start(parse(kBusyPlay), w.t_s);
+  (void)ex.update(w);
+  EXPECT_EQ(ex.role_robot_ids()[0], 0);
+  (void)ex.update(w);  // run 1: busy (mid-kick)
+  *find(w, 0) = robot(0, 2.0, 0.0);
+  *find(w, 1) = robot(1, 0.1, 0.0);
+  (void)ex.update(w);
+  return ex.role_robot_ids()[0];
+}
+
+TEST(PlayExecutor, ABusyTacticKeepsItsRobot) {
+  EXPECT_EQ(holder_after_move(true), 0);
+  EXPECT_EQ(holder_after_move(false), 1);
+}
+
+TEST(PlayExecutor, FixedRolesGiveTheStaticAssignmentWhenOn) {
+  const char* text = R"(PLAY fixed
+FIXEDROLES 1 3 4 2
+ROLE 1
+stop
+none
+ROLE 2
+stop
+none
+ROLE 3
+stop
+none
+ROLE 4
+stop
+none
+)";
+  ExecutorConfig cfg = quiet_config();
+  cfg.fixed_roles = true;
+  tactics::TacticsConfig tcfg;
+  PlayExecutor fixed(cfg, tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  fixed.start(parse(text), w.t_s);
+  (void)fixed.update(w);
+  // Field robots 0, 1, 2, 3 are slots 1..4: role 1 -> slot 1, role 2 -> slot 3, ...
+  EXPECT_EQ(fixed.role_robot_ids(), (std::vector<int>{0, 2, 3, 1}));
+
+  PlayExecutor dynamic(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  dynamic.start(parse(text), w.t_s);
+  (void)dynamic.update(w);
+  EXPECT_EQ(dynamic.role_robot_ids(), (std::vector<int>{0, 1, 2, 3}));  // stop costs 0: ties
+}
+
+TEST(PlayExecutor, OptimalAssignmentBeatsGreedyWithinATier) {
+  // The costs of RoleAssignment.HungarianWithinATierBeatsGreedyWhereGreedyIsShortSighted, by robot.
+  const auto by_id = [](std::vector<double> c) {
+    return [c](const world::World&, const world::RobotState& r) { return c.at(r.id); };
+  };
+  std::map<std::string, Script> scripts;
+  scripts["stop"] = Script{.cost = by_id({0.0, 3.0, 3.0, 3.0})};
+  scripts["position_for_kick"] = Script{.cost = by_id({9.0, 1.0, 1.1, 9.0})};
+  scripts["position_for_penalty"] = Script{.cost = by_id({9.0, 1.2, 5.0, 9.0})};
+  scripts["charge_ball"] = Script{.cost = by_id({9.0, 9.0, 9.0, 0.0})};
+  const play::Play p = parse(R"(PLAY tiers
+ROLE 1
+stop
+ROLE 2
+position_for_kick
+ROLE 3
+position_for_penalty
+ROLE 4
+charge_ball
+)");
+  tactics::TacticsConfig tcfg;
+  const world::World w = running_world();
+  PlayExecutor greedy(quiet_config(), tcfg, Logger::null(), testing::scripted_factory(&scripts));
+  greedy.start(p, w.t_s);
+  (void)greedy.update(w);
+  EXPECT_EQ(greedy.role_robot_ids(), (std::vector<int>{0, 1, 2, 3}));  // total 0+1+5+0 = 6
+
+  ExecutorConfig cfg = quiet_config();
+  cfg.assignment = AssignmentMethod::kOptimal;
+  PlayExecutor optimal(cfg, tcfg, Logger::null(), testing::scripted_factory(&scripts));
+  optimal.start(p, w.t_s);
+  (void)optimal.update(w);
+  EXPECT_EQ(optimal.role_robot_ids(), (std::vector<int>{0, 2, 1, 3}));  // 0+1.1+1.2+0 = 2.3
+}
+
+TEST(PlayExecutor, SequencingMovesEveryRoleOnTogetherAndShortListsKeepTheirTactic) {
+  int block_made = 0;
+  std::map<std::string, Script> scripts;
+  scripts["success"] = Script{.active = true, .status = [](int n, const world::RobotState&) {
+                                return n >= 2 ? Status::kCompleted : Status::kInProgress;
+                              }};
+  scripts["complete"] = Script{.active = true};
+  scripts["block"] = Script{.made = &block_made};
+  const play::Play p = parse(R"(PLAY seq
+ROLE 1
+success
+complete
+none
+ROLE 2
+stop
+position {0 0}
+none
+ROLE 3
+block 400 1000 1
+none
+ROLE 4
+stop
+none
+)");
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::scripted_factory(&scripts));
+  world::World w = running_world();
+  ex.start(p, w.t_s);
+  for (int f = 0; f < 3; ++f) {
+    ASSERT_FALSE(ex.check_end(w));
+    const auto out = ex.update(w);
+    EXPECT_EQ(find(out, ex.role_robot_ids()[0])->tactic, "success");
+    EXPECT_EQ(find(out, ex.role_robot_ids()[1])->tactic, "stop");
+  }
+  EXPECT_EQ(ex.step(), 1);  // role 1 completed on its third run
+  const auto out = ex.update(w);
+  EXPECT_EQ(find(out, ex.role_robot_ids()[0])->tactic, "complete");
+  EXPECT_EQ(find(out, ex.role_robot_ids()[1])->tactic, "position");
+  EXPECT_EQ(find(out, ex.role_robot_ids()[2])->tactic, "block");
+  EXPECT_EQ(block_made, 1) << "the shorter list keeps the same tactic instance";
+  EXPECT_FALSE(ex.sequence_completed());
+}
+
+TEST(PlayExecutor, AFailingActiveTacticAbortsThePlay) {
+  std::map<std::string, Script> scripts;
+  scripts["success"] = Script{.active = true, .status = [](int n, const world::RobotState&) {
+                                return n >= 1 ? Status::kFailed : Status::kInProgress;
+                              }};
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::scripted_factory(&scripts));
+  world::World w = running_world();
+  ex.start(parse("PLAY f\nROLE 1\nsuccess\nROLE 2\nstop\n"), w.t_s);
+  (void)ex.update(w);
+  EXPECT_FALSE(ex.check_end(w));
+  (void)ex.update(w);
+  const auto end = ex.check_end(w);
+  ASSERT_TRUE(end);
+  EXPECT_EQ(end->outcome, play::Outcome::kAborted);
+  EXPECT_NE(end->reason.find("failed"), std::string::npos) << end->reason;
+}
+
+TEST(PlayExecutor, OnlyActiveTacticsAdvanceTheSequence) {
+  std::map<std::string, Script> scripts;
+  scripts["stop"] =
+      Script{.status = [](int, const world::RobotState&) { return Status::kCompleted; }};
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::scripted_factory(&scripts));
+  world::World w = running_world();
+  ex.start(parse("PLAY n\nROLE 1\nstop\nposition {0 0}\nROLE 2\nstop\n"), w.t_s);
+  for (int f = 0; f < 5; ++f) (void)ex.update(w);
+  EXPECT_EQ(ex.step(), 0);
+}
+
+TEST(PlayExecutor, ACompletedSequenceKeepsRunningUnlessConfiguredToEnd) {
+  for (const bool end_on_completion : {false, true}) {
+    ExecutorConfig cfg = quiet_config();
+    cfg.end_on_sequence_completion = end_on_completion;
+    tactics::TacticsConfig tcfg;
+    PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
+    world::World w = running_world();
+    ex.start(parse("PLAY c\nROLE 1\ncomplete\nROLE 2\nstop\n"), w.t_s);
+    (void)ex.update(w);  // the real `complete` reports Completed at once
+    EXPECT_TRUE(ex.sequence_completed());
+    const auto end = ex.check_end(w);
+    EXPECT_EQ(end.has_value(), end_on_completion);
+    if (end) EXPECT_EQ(end->outcome, play::Outcome::kCompleted);
+  }
+}
+
+TEST(PlayExecutor, DoneConditionsUseThe2002MappingUnlessTurnedOff) {
+  const play::Play p = parse("PLAY d\nDONE succeeded offense\nROLE 1\nstop\n");
+  for (const bool map : {true, false}) {
+    ExecutorConfig cfg = quiet_config();
+    cfg.map_done_outcomes = map;
+    tactics::TacticsConfig tcfg;
+    PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
+    world::World w = running_world();
+    w.high_level.situation = world::Situation::kDefense;
+    ex.start(p, w.t_s);
+    EXPECT_FALSE(ex.check_end(w));
+    w.high_level.situation = world::Situation::kOffense;
+    const auto end = ex.check_end(w);
+    ASSERT_TRUE(end);
+    EXPECT_EQ(end->outcome, map ? play::Outcome::kCompleted : play::Outcome::kSucceeded);
+    EXPECT_NE(end->reason.find("DONE succeeded"), std::string::npos) << end->reason;
+  }
+}
+
+TEST(PlayExecutor, TimeoutCountsOnlyWhileTheGameRuns) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  ex.start(parse("PLAY t\nTIMEOUT 2\nROLE 1\nstop\n"), w.t_s);
+  const auto frames = [&](int n, world::GamePhase phase) {
+    w.game.phase = phase;
+    for (int i = 0; i < n; ++i) {
+      w.t_s += 0.1;
+      if (auto end = ex.check_end(w)) return end;
+      (void)ex.update(w);
+    }
+    return std::optional<PlayEnd>{};
+  };
+  EXPECT_FALSE(frames(10, world::GamePhase::kRunning));  // 1 s
+  EXPECT_FALSE(frames(30, world::GamePhase::kStop));     // 3 s that do not count
+  EXPECT_FALSE(frames(9, world::GamePhase::kRunning));   // 1.9 s
+  const auto end = frames(2, world::GamePhase::kRunning);
+  ASSERT_TRUE(end);
+  EXPECT_EQ(end->outcome, play::Outcome::kAborted);  // the sequence never completed
+  EXPECT_NE(end->reason.find("TIMEOUT"), std::string::npos);
+  EXPECT_NEAR(ex.running_time_s(), 2.0, 1e-9);
+}
+
+TEST(PlayExecutor, TimeoutAfterACompletedSequenceIsCompleted) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  ex.start(parse("PLAY t\nTIMEOUT 1\nROLE 1\ncomplete\n"), w.t_s);
+  std::optional<PlayEnd> end;
+  for (int i = 0; i < 20 && !end; ++i) {
+    w.t_s += 0.1;
+    end = ex.check_end(w);
+    if (!end) (void)ex.update(w);
+  }
+  ASSERT_TRUE(end);
+  EXPECT_EQ(end->outcome, play::Outcome::kCompleted);
+}
+
+TEST(PlayExecutor, TimeoutZeroEndsARestartPlayWhenTheGameResumes) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  w.game.phase = world::GamePhase::kKickoff;
+  w.game.restart_owner = world::Side::kUs;
+  ex.start(parse("PLAY k\nTIMEOUT 0\nROLE 1\nstop\n"), w.t_s);
+  for (int i = 0; i < 30; ++i) {
+    w.t_s += 0.1;
+    ASSERT_FALSE(ex.check_end(w));
+    (void)ex.update(w);
+  }
+  w.game.phase = world::GamePhase::kRunning;
+  w.t_s += 0.1;
+  EXPECT_TRUE(ex.check_end(w));
+}
+
+TEST(PlayExecutor, OnOurRestartOnlyTheHighestPriorityRoleMoves) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  ex.start(parse(kFarPositions), w.t_s);
+  const auto held = [&](world::GamePhase phase, world::Side owner, bool ready) {
+    w.game.phase = phase;
+    w.game.restart_owner = owner;
+    w.game.ready = ready;
+    const auto out = ex.update(w);
+    std::vector<int> ids;
+    for (const auto& o : out)
+      if (o.held) ids.push_back(o.robot_id);
+    return ids;
+  };
+  const int top = [&] {
+    (void)ex.update(w);
+    return ex.role_robot_ids()[0];
+  }();
+  std::vector<int> others;
+  for (int id : {0, 1, 2, 3})
+    if (id != top) others.push_back(id);
+  EXPECT_EQ(held(world::GamePhase::kFreeKick, world::Side::kUs, false), others);
+  EXPECT_EQ(held(world::GamePhase::kKickoff, world::Side::kUs, false), std::vector<int>{});
+  EXPECT_EQ(held(world::GamePhase::kKickoff, world::Side::kUs, true), others);
+  EXPECT_EQ(held(world::GamePhase::kPenalty, world::Side::kThem, true), std::vector<int>{});
+  EXPECT_EQ(held(world::GamePhase::kFreeKick, world::Side::kThem, false), std::vector<int>{});
+  EXPECT_EQ(held(world::GamePhase::kFreeKick, world::Side::kNone, false), std::vector<int>{4});
+  EXPECT_EQ(held(world::GamePhase::kHalt, world::Side::kNone, false),
+            (std::vector<int>{0, 1, 2, 3, 4}));
+  for (const auto& o : ex.update(w)) EXPECT_EQ(o.intent.mode, tactics::Intent::Mode::kStop);
+}
+
+// The ball at (0.5, 0); robot 0 just behind it facing their goal, the others far from it.
+world::World opportunity_world() {
+  world::World w = running_world();
+  w.ball.pos_m = {0.5, 0.0};
+  *find(w, 0) = robot(0, 0.4, 0.0, 0.0);
+  *find(w, 1) = robot(1, -1.0, 0.8);
+  *find(w, 2) = robot(2, -1.0, -0.8);
+  *find(w, 3) = robot(3, 0.0, -1.0);
+  return w;
+}
+
+TEST(PlayExecutor, OpportunismShootsInOffenseAndClearsInDefense) {
+  ExecutorConfig cfg;  // opportunism on
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
+  world::World w = opportunity_world();
+  ex.start(parse(kFarPositions), w.t_s);
+  auto out = ex.update(w);
+  EXPECT_EQ(ex.opportunist_id(), 0);
+  EXPECT_TRUE(find(out, 0)->opportunist);
+  EXPECT_EQ(find(out, 0)->tactic, "shoot");
+  EXPECT_EQ(find(out, 0)->job, Job::kRole);
+  EXPECT_FALSE(find(out, 1)->opportunist);
+
+  w.high_level.situation = world::Situation::kDefense;
+  out = ex.update(w);
+  EXPECT_EQ(find(out, 0)->tactic, "clear");
+
+  w.game.phase = world::GamePhase::kStop;  // the ball is out of play
+  out = ex.update(w);
+  EXPECT_EQ(ex.opportunist_id(), -1);
+  EXPECT_EQ(find(out, 0)->tactic, "position");
+}
+
+TEST(PlayExecutor, NoOpportunityWhenNobodyCanShootSoon) {
+  ExecutorConfig cfg;
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
+  world::World w = opportunity_world();
+  *find(w, 0) = robot(0, -1.2, 1.0);
+  ex.start(parse(kFarPositions), w.t_s);
+  (void)ex.update(w);
+  EXPECT_EQ(ex.opportunist_id(), -1);
+}
+
+TEST(PlayExecutor, TheCurrentOpportunistKeepsItWithinTheHysteresis) {
+  std::vector<double> shoot_s{0.4, 0.45, 9.0, 9.0};
+  std::map<std::string, Script> scripts;
+  scripts["shoot"] = Script{
+      .active = true,
+      .cost = [&](const world::World&, const world::RobotState& r) { return shoot_s.at(r.id); }};
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(ExecutorConfig{}, tcfg, Logger::null(), testing::scripted_factory(&scripts));
+  world::World w = running_world();
+  ex.start(parse(kFarPositions), w.t_s);
+  (void)ex.update(w);
+  EXPECT_EQ(ex.opportunist_id(), 0);
+  shoot_s = {0.5, 0.35, 9.0, 9.0};  // 0.5 - 0.2 < 0.35: robot 0 keeps it
+  (void)ex.update(w);
+  EXPECT_EQ(ex.opportunist_id(), 0);
+  shoot_s = {0.5, 0.25, 9.0, 9.0};
+  (void)ex.update(w);
+  EXPECT_EQ(ex.opportunist_id(), 1);
+  shoot_s = {0.6, 0.6, 9.0, 9.0};  // robot 1 at 0.4 with its bias: still within 0.5
+  (void)ex.update(w);
+  EXPECT_EQ(ex.opportunist_id(), 1);
+  shoot_s = {0.8, 0.8, 9.0, 9.0};
+  (void)ex.update(w);
+  EXPECT_EQ(ex.opportunist_id(), -1);
+}
+
+TEST(PlayExecutor, RoleChangesAreLoggedWithTheRobots) {
+  std::vector<LogRecord> records;
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::capture(&records), testing::real_factory());
+  world::World w = running_world();
+  ex.start(parse(kFarPositions), w.t_s);
+  (void)ex.update(w);
+  bool found = false;
+  for (const auto& r : records)
+    found |= r.message.find("role 1 (position): nobody -> robot") != std::string::npos;
+  EXPECT_TRUE(found);
+}
+
+TEST(PlayExecutor, BadTacticTextInTheConfigIsALoadError) {
+  ExecutorConfig cfg;
+  cfg.goalie_tactic = "goalkeeper";
+  tactics::TacticsConfig tcfg;
+  EXPECT_THROW(PlayExecutor(cfg, tcfg, Logger::null(), testing::real_factory()),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace playmaker::exec
