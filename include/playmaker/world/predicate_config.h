@@ -16,8 +16,8 @@ struct PredicateConfig {
   // (2002: 180 mm).
   double possession_radius_m = 0.18;
   // A team stays at the ball until its nearest robot is farther than possession_radius_m plus
-  // this. Not in 2002: without it a robot standing at 180 mm flips possession with every
-  // millimetre of camera noise. 20 mm is ten times the tracked position noise.
+  // this. Not in 2002: it keeps a robot hovering at the radius from resetting its alone-time with
+  // every millimetre of tracking drift. 20 mm is ten times the tracked position noise.
   double possession_hysteresis_m = 0.02;
   // How long we (they) must be alone at the ball before it is our (their) ball (2002: 0.2 s and
   // 0.3 s; the asymmetry makes us claim the ball sooner than we concede it).
