@@ -57,6 +57,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 template <typename Range, typename Name>
 std::string suggestion(std::string_view word, const Range& candidates, Name name_of) {
   std::string_view best;
+  if (word.size() < 3) return {};  // one or two letters: any guess is noise
   std::size_t best_d = std::max<std::size_t>(1, word.size() / 3) + 1;
   for (const auto& c : candidates) {
     const std::string_view n = name_of(c);
@@ -77,6 +78,21 @@ std::string join(std::span<const std::string_view> words, std::string_view last_
   }
   return s;
 }
+
+// "unknown <what> 'word'", then "; did you mean 'x'?" when a name is close, else the list of
+// names when it is short enough to read ("; expected a, b or c").
+template <typename Range, typename Name>
+std::string unknown(std::string_view what, std::string_view word, const Range& candidates,
+                    Name name_of, bool list, std::string_view context = "") {
+  std::string msg = fmt::format("unknown {} '{}'{}", what, word, context);
+  const std::string hint = suggestion(word, candidates, name_of);
+  if (!hint.empty()) return msg + hint;
+  if (!list) return msg;
+  std::vector<std::string_view> names;
+  for (const auto& c : candidates) names.push_back(name_of(c));
+  return msg + "; expected " + join(names, " or ");
+}
+constexpr auto kSame = [](std::string_view s) { return s; };
 
 std::string describe_kind(const ParamSpec& spec) {
   switch (spec.kind) {
@@ -153,7 +169,10 @@ class Diagnostics {
                       fmt::format("too many errors ({}); the rest of the file is not checked",
                                   kMaxErrorsPerFile)});
   }
-  void error(const Token& t, std::string message) { error(t.line, t.column, std::move(message)); }
+  // An error that points at a malformed token says what is wrong with the token instead.
+  void error(const Token& t, std::string message) {
+    error(t.line, t.column, t.kind == Token::Kind::kBad ? t.problem : std::move(message));
+  }
   void error(const SourceSpan& s, std::string message) {
     error(s.line, s.column, std::move(message));
   }
@@ -161,6 +180,7 @@ class Diagnostics {
     out_.insert(out_.end(), more.begin(), more.end());
   }
   [[nodiscard]] bool full() const { return count_ >= kMaxErrorsPerFile; }
+  [[nodiscard]] int count() const { return count_; }
   [[nodiscard]] bool empty() const { return out_.empty(); }
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] std::vector<Diagnostic> take() { return std::move(out_); }
@@ -247,9 +267,7 @@ class PlayParser {
                    fmt::format("tactic '{}' before the first ROLE: write 'ROLE 1' above it", kw));
       return;
     }
-    diags_.error(first, fmt::format("unknown keyword '{}'{}", kw,
-                                    suggestion(kw, kPlayKeywords, [](auto s) { return s; })) +
-                            "; expected " + join(kPlayKeywords, " or "));
+    diags_.error(first, unknown("keyword", kw, kPlayKeywords, kSame, true));
   }
 
   [[nodiscard]] bool in_roles() const { return !play_.roles.empty(); }
@@ -296,10 +314,7 @@ class PlayParser {
     else if (status.text == "completed")
       d.outcome = Outcome::kCompleted;
     else {
-      diags_.error(status,
-                   fmt::format("unknown DONE status '{}'{}; expected {}", status.text,
-                               suggestion(status.text, kDoneStatuses, [](auto s) { return s; }),
-                               join(kDoneStatuses, " or ")));
+      diags_.error(status, unknown("DONE status", status.text, kDoneStatuses, kSame, true));
       return;
     }
     if (auto c = conjunction(lex, kw)) {
@@ -382,11 +397,9 @@ class PlayParser {
     }
     const auto selector = world::find_opponent_selector(sel.text);
     if (!selector) {
-      std::vector<std::string_view> names;
-      for (const auto& s : world::kOpponentSelectors) names.push_back(s.name);
-      diags_.error(sel, fmt::format("unknown opponent selector '{}'{}; expected {}", sel.text,
-                                    suggestion(sel.text, names, [](auto s) { return s; }),
-                                    join(names, " or ")));
+      diags_.error(sel, unknown(
+                            "opponent selector", sel.text, world::kOpponentSelectors,
+                            [](const auto& s) { return s.name; }, true));
       return;
     }
     play_.opponent_roles.push_back({static_cast<int>(n.number), *selector, span_of(kw)});
@@ -408,11 +421,17 @@ class PlayParser {
     Role r;
     r.span = span_of(kw);
     play_.roles.push_back(std::move(r));
+    role_had_error_.push_back(false);
     role_ended_ = false;
   }
 
   // tactic-line := tactic-name params... | "none"
   void tactic_line(Lexer& lex) {
+    const int before = diags_.count();
+    tactic_call(lex);
+    if (diags_.count() != before) role_had_error_.back() = true;
+  }
+  void tactic_call(Lexer& lex) {
     const Token name = lex.next();
     Role& role = play_.roles.back();
     const int role_index = static_cast<int>(play_.roles.size()) - 1;
@@ -429,9 +448,10 @@ class PlayParser {
     }
     const TacticInfo* info = find_tactic(name.text);
     if (info == nullptr) {
-      diags_.error(name, fmt::format("unknown tactic '{}'{}", name.text,
-                                     suggestion(name.text, tactic_registry(),
-                                                [](const TacticInfo& t) { return t.name; })));
+      diags_.error(name, unknown(
+                             "tactic", name.text, tactic_registry(),
+                             [](const TacticInfo& t) { return t.name; }, false) +
+                             " (plays/README.md lists the tactics)");
       return;
     }
     TacticCall call;
@@ -511,9 +531,7 @@ class PlayParser {
         const Token t = lex.next();
         if (t.kind != TK::kWord) return expected(t), std::nullopt;
         if (std::find(spec.keywords.begin(), spec.keywords.end(), t.text) == spec.keywords.end()) {
-          diags_.error(t, fmt::format("unknown keyword '{}' for {}{}; expected {}", t.text, what,
-                                      suggestion(t.text, spec.keywords, [](auto s) { return s; }),
-                                      join(spec.keywords, " or ")));
+          diags_.error(t, unknown("keyword", t.text, spec.keywords, kSame, true, " for " + what));
           return std::nullopt;
         }
         p.keyword = std::string(t.text);
@@ -718,9 +736,10 @@ class PlayParser {
     }
     const auto info = world::find_predicate(name.text);
     if (!info) {
-      diags_.error(name, fmt::format("unknown predicate '{}'{}", name.text,
-                                     suggestion(name.text, world::kPredicates,
-                                                [](const auto& p) { return p.name; })));
+      diags_.error(name, unknown(
+                             "predicate", name.text, world::kPredicates,
+                             [](const auto& p) { return p.name; }, false) +
+                             " (plays/README.md lists the predicates)");
       return std::nullopt;
     }
     term.predicate = info->predicate;
@@ -776,7 +795,7 @@ class PlayParser {
       return;
     }
     for (std::size_t i = 0; i < play_.roles.size(); ++i)
-      if (play_.roles[i].tactics.empty())
+      if (play_.roles[i].tactics.empty() && !role_had_error_[i])
         diags_.error(play_.roles[i].span,
                      fmt::format("ROLE {} has no tactic: a role runs at least one", i + 1));
     const int n_roles = static_cast<int>(play_.roles.size());
@@ -796,15 +815,17 @@ class PlayParser {
                      n_oroles == 0
                          ? fmt::format("'{}' refers to OROLE {}, but the play declares no OROLE",
                                        ref.tactic, ref.index)
-                         : fmt::format("'{}' refers to OROLE {}, but the play declares OROLE 0 to "
-                                       "{}",
-                                       ref.tactic, ref.index, n_oroles - 1));
+                         : fmt::format("'{}' refers to OROLE {}, but the play declares {}",
+                                       ref.tactic, ref.index,
+                                       n_oroles == 1 ? std::string("only OROLE 0")
+                                                     : fmt::format("OROLE 0 to {}", n_oroles - 1)));
     }
     if (!play_.fixed_roles.empty()) {
       if (static_cast<int>(play_.fixed_roles.size()) != n_roles) {
         diags_.error(fixedroles_span_,
-                     fmt::format("FIXEDROLES lists {} robot slots but the play has {} roles",
-                                 play_.fixed_roles.size(), n_roles));
+                     fmt::format("FIXEDROLES lists {} robot slot{} but the play has {} role{}",
+                                 play_.fixed_roles.size(), play_.fixed_roles.size() == 1 ? "" : "s",
+                                 n_roles, n_roles == 1 ? "" : "s"));
       } else {
         std::vector<bool> seen(n_roles, false);
         for (int slot : play_.fixed_roles) {
@@ -825,6 +846,7 @@ class PlayParser {
   bool play_seen_ = false;
   bool missing_play_reported_ = false;
   bool role_ended_ = false;
+  std::vector<bool> role_had_error_;  // per role: a tactic line failed (no "has no tactic" then)
   SourceSpan timeout_span_;
   SourceSpan fixedroles_span_;
   std::vector<IndexRef> role_refs_;
