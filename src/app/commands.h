@@ -8,5 +8,6 @@ namespace playmaker::app {
 
 void add_config_command(CLI::App& app, int* exit_code);
 void add_check_command(CLI::App& app, int* exit_code);
+void add_sim_command(CLI::App& app, int* exit_code);
 
 }  // namespace playmaker::app

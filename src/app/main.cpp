@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   playmaker::app::add_config_command(app, &exit_code);
   playmaker::app::add_check_command(app, &exit_code);
+  playmaker::app::add_sim_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
