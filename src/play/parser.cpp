@@ -28,7 +28,11 @@ std::string Diagnostic::to_string() const {
 
 namespace {
 
-constexpr double kMmToM = 0.001;
+// Millimetres to metres. A division, so that 1400 mm is exactly the double nearest 1.4 m (as the
+// literal 1.4 is); multiplying by 0.001 is one ulp off for many values.
+double mm_to_m(double mm) {
+  return mm / 1000.0;
+}
 // Play and playbook files are small text; anything bigger is not one.
 constexpr std::uintmax_t kMaxFileBytes = 1 << 20;
 
@@ -506,7 +510,7 @@ class PlayParser {
       case Param::Kind::kLength: {
         const Token t = lex.next();
         if (t.kind != TK::kNumber) return expected(t), std::nullopt;
-        p.number = spec.kind == Param::Kind::kLength ? t.number * kMmToM : t.number;
+        p.number = spec.kind == Param::Kind::kLength ? mm_to_m(t.number) : t.number;
         return p;
       }
       case Param::Kind::kInteger:
@@ -642,7 +646,7 @@ class PlayParser {
     const auto y = number(lex, fmt::format("the y of {} (mm)", what));
     if (!y) return std::nullopt;
     if (braced && !close_brace(lex, open, "the coordinate")) return std::nullopt;
-    c.vec_m = Vec2(*x, *y) * kMmToM;
+    c.vec_m = Vec2(mm_to_m(*x), mm_to_m(*y));
     return c;
   }
 
@@ -697,7 +701,7 @@ class PlayParser {
                                   rect ? "half-width" : "radius", describe(t)));
       return std::nullopt;
     }
-    (rect ? r.half_width_m : r.radius_m) = t.number * kMmToM;
+    (rect ? r.half_width_m : r.radius_m) = mm_to_m(t.number);
     if (braced && !close_brace(lex, open, "the region")) return std::nullopt;
     return r;
   }
@@ -756,7 +760,7 @@ class PlayParser {
                                     count ? "a count of robots" : "a length in mm", describe(a)));
         return std::nullopt;
       }
-      term.arg = count ? a.number : a.number * kMmToM;
+      term.arg = count ? a.number : mm_to_m(a.number);
     }
     if (braced) {
       const Token t = lex.next();
