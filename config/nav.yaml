@@ -13,7 +13,8 @@ errt:
   switch_gain: 0.1           # "much shorter": by this fraction
   smoothing_passes: 3
   quality_ratio: 1.25        # re-plan paths longer than this × the straight-line distance...
-  quality_retries: 3         # ...up to this many times, keeping the shortest
+  quality_retries: 4         # ...up to this many times, keeping the shortest
+  failure_retries: 2         # no path: this many more trees sampling along the obstacles
   own_speed_margin_s: 0.02   # our speed × this widens every circle obstacle...
   max_own_speed_margin_m: 0.04  # ...up to this
 obstacles:

@@ -14,6 +14,7 @@ constexpr double kInflate_m = 1e-6;
 constexpr double kExit_m = 1e-3;
 // Bisection steps when cutting a corner: the cut is within 1/64 of the shorter leg of the best.
 constexpr int kCutBisections = 6;
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
 [[nodiscard]] bool finite(const Vec2& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
@@ -35,6 +36,7 @@ void read(config::Node& n, ErrtConfig& c) {
   n.get("smoothing_passes", c.smoothing_passes, 0, 100);
   n.get("quality_ratio", c.quality_ratio, 1.0, 100.0);
   n.get("quality_retries", c.quality_retries, 0, 100);
+  n.get("failure_retries", c.failure_retries, 0, 100);
   n.get("own_speed_margin_s", c.own_speed_margin_s, 0.0, 10.0);
   n.get("max_own_speed_margin_m", c.max_own_speed_margin_m, 0.0, 10.0);
   n.finish();
@@ -54,6 +56,7 @@ PathPlanner::PathPlanner(const ErrtConfig& cfg, std::uint64_t seed) : cfg_(cfg),
   cache_.reserve(cfg_.waypoint_cache_size);
   nx_.reserve(cfg_.max_nodes + 1);
   ny_.reserve(cfg_.max_nodes + 1);
+  cost_.reserve(cfg_.max_nodes + 1);
   parent_.reserve(cfg_.max_nodes + 1);
   for (auto* v : {&raw_, &tmp_, &best_, &work_, &previous_path_}) v->reserve(64);
   for (auto* v : {&cx_, &cy_, &cr2_, &rx0_, &ry0_, &rx1_, &ry1_}) v->reserve(32);
@@ -86,11 +89,12 @@ void PathPlanner::build_obstacles(const PlanRequest& req) {
   for (const Rect& r : req.rects) {
     if (!finite(r.min) || !finite(r.max) || r.min.x() > r.max.x() || r.min.y() > r.max.y())
       continue;
-    rx0_.push_back(r.min.x() - g);
-    ry0_.push_back(r.min.y() - g);
-    rx1_.push_back(r.max.x() + g);
-    ry1_.push_back(r.max.y() + g);
+    rx0_.push_back(r.min.x());
+    ry0_.push_back(r.min.y());
+    rx1_.push_back(r.max.x());
+    ry1_.push_back(r.max.y());
   }
+  rg_ = g;
   bx0_ = req.bounds.min.x() + g;
   by0_ = req.bounds.min.y() + g;
   bx1_ = req.bounds.max.x() - g;
@@ -107,8 +111,12 @@ bool PathPlanner::point_free(const Vec2& p) const {
     hit |= dx * dx + dy * dy < cr2_[i];
   }
   const std::size_t nr = rx0_.size();
-  for (std::size_t i = 0; i < nr; ++i)
-    hit |= x >= rx0_[i] && x <= rx1_[i] && y >= ry0_[i] && y <= ry1_[i];
+  const double g2 = rg_ * rg_;
+  for (std::size_t i = 0; i < nr; ++i) {
+    const double ex = std::max({rx0_[i] - x, 0.0, x - rx1_[i]});
+    const double ey = std::max({ry0_[i] - y, 0.0, y - ry1_[i]});
+    hit |= ex * ex + ey * ey < g2;
+  }
   return !hit;
 }
 
@@ -130,29 +138,45 @@ bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
     hit |= ex * ex + ey * ey < cr2_[i];
   }
   if (hit) return false;
-  // Rectangles: the slab test (Liang-Barsky); touching counts as a hit.
-  const std::size_t nr = rx0_.size();
-  for (std::size_t i = 0; i < nr; ++i) {
+  // Rectangles, grown by the robot radius with rounded corners: a slab test (Liang-Barsky)
+  // against the square-cornered growth rejects most; a hit there is a hit when it is in the
+  // cross of the two one-axis growths or near a corner.
+  const auto slab = [&](double x0, double y0, double x1, double y1) {
     double t0 = 0.0, t1 = 1.0;
     if (dx != 0.0) {
       const double inv = 1.0 / dx;
-      double u0 = (rx0_[i] - ax) * inv, u1 = (rx1_[i] - ax) * inv;
+      double u0 = (x0 - ax) * inv, u1 = (x1 - ax) * inv;
       if (u0 > u1) std::swap(u0, u1);
       t0 = std::max(t0, u0);
       t1 = std::min(t1, u1);
-    } else if (ax < rx0_[i] || ax > rx1_[i]) {
-      continue;
+    } else if (ax < x0 || ax > x1) {
+      return false;
     }
     if (dy != 0.0) {
       const double inv = 1.0 / dy;
-      double u0 = (ry0_[i] - ay) * inv, u1 = (ry1_[i] - ay) * inv;
+      double u0 = (y0 - ay) * inv, u1 = (y1 - ay) * inv;
       if (u0 > u1) std::swap(u0, u1);
       t0 = std::max(t0, u0);
       t1 = std::min(t1, u1);
-    } else if (ay < ry0_[i] || ay > ry1_[i]) {
-      continue;
+    } else if (ay < y0 || ay > y1) {
+      return false;
     }
-    if (t0 <= t1) return false;
+    return t0 <= t1;
+  };
+  const auto near_corner = [&](double px, double py) {
+    const double fx = px - ax, fy = py - ay;
+    const double t = std::clamp((fx * dx + fy * dy) * inv_dd, 0.0, 1.0);
+    const double ex = fx - t * dx, ey = fy - t * dy;
+    return ex * ex + ey * ey < rg_ * rg_;
+  };
+  const double g = rg_;
+  const std::size_t nr = rx0_.size();
+  for (std::size_t i = 0; i < nr; ++i) {
+    const double x0 = rx0_[i], y0 = ry0_[i], x1 = rx1_[i], y1 = ry1_[i];
+    if (!slab(x0 - g, y0 - g, x1 + g, y1 + g)) continue;
+    if (slab(x0 - g, y0, x1 + g, y1) || slab(x0, y0 - g, x1, y1 + g) || near_corner(x0, y0) ||
+        near_corner(x1, y0) || near_corner(x1, y1) || near_corner(x0, y1))
+      return false;
   }
   return true;
 }
@@ -179,11 +203,15 @@ Vec2 PathPlanner::nearest_free_point(const Vec2& p) const {
       f(Vec2(c + dir * (std::sqrt(cr2_[i]) + kExit_m)));
     }
     for (std::size_t i = 0; i < rx0_.size(); ++i) {
-      if (!(q.x() >= rx0_[i] && q.x() <= rx1_[i] && q.y() >= ry0_[i] && q.y() <= ry1_[i])) continue;
-      f(Vec2(rx0_[i] - kExit_m, q.y()));
-      f(Vec2(rx1_[i] + kExit_m, q.y()));
-      f(Vec2(q.x(), ry0_[i] - kExit_m));
-      f(Vec2(q.x(), ry1_[i] + kExit_m));
+      const Vec2 inner(std::clamp(q.x(), rx0_[i], rx1_[i]), std::clamp(q.y(), ry0_[i], ry1_[i]));
+      const Vec2 d = q - inner;
+      if (d.squaredNorm() >= rg_ * rg_) continue;
+      const double out = rg_ + kExit_m;
+      if (d.squaredNorm() > 1e-24) f(Vec2(inner + d * (out / d.norm())));  // round corner
+      f(Vec2(rx0_[i] - out, q.y()));
+      f(Vec2(rx1_[i] + out, q.y()));
+      f(Vec2(q.x(), ry0_[i] - out));
+      f(Vec2(q.x(), ry1_[i] + out));
     }
     if (!(q.x() >= bx0_ && q.x() <= bx1_ && q.y() >= by0_ && q.y() <= by1_)) {
       const double m = std::min(kExit_m, 0.25 * std::min(bx1_ - bx0_, by1_ - by0_));
@@ -208,25 +236,119 @@ Vec2 PathPlanner::nearest_free_point(const Vec2& p) const {
   return p;
 }
 
-bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, bool use_cache, int& nodes) {
+void PathPlanner::find_gaps() {
+  // Every narrow gap between two circles, a circle and a rectangle, or a circle and the wall: the
+  // passages a short path may need and uniform samples rarely find. Each gives three points along
+  // its corridor: the middle of the gap and one to each side where the corridor is twice as wide,
+  // so that a tree can thread even a gap of millimetres. 0.3 m: wider gaps are found by the
+  // uniform samples of a tree of 400 nodes.
+  constexpr double kMaxGap_m = 0.3;
+  gaps_.clear();
+  const std::size_t nc = cx_.size();
+  for (std::size_t i = 0; i < nc; ++i) {
+    const Vec2 ci(cx_[i], cy_[i]);
+    const double ri = std::sqrt(cr2_[i]);
+    // `toward`: the other side's nearest point (a centre when other_r > 0); other_k: the
+    // curvature of the other side's boundary there (0 for a wall or a rectangle's face).
+    const auto add = [&](const Vec2& toward, double other_r, double other_k) {
+      const Vec2 d = toward - ci;
+      const double n = d.norm();
+      const double gap = n - ri - other_r;
+      if (!(gap > 0.0 && gap < kMaxGap_m)) return;
+      const Vec2 u = d / n, t = perp(u);
+      const Vec2 mid = ci + u * (ri + 0.5 * gap);
+      gaps_.push_back(mid);
+      // The width at offset x along the corridor is gap + x^2 (1/ri + other_k) / 2.
+      const double k_sum = 1.0 / ri + other_k;
+      const double x = std::sqrt(2.0 * gap / k_sum);
+      const double shift = 0.25 * x * x * (other_k - 1.0 / ri);
+      gaps_.push_back(mid + x * t - shift * u);
+      gaps_.push_back(mid - x * t - shift * u);
+    };
+    for (std::size_t j = i + 1; j < nc; ++j) {
+      const double rj = std::sqrt(cr2_[j]);
+      add(Vec2(cx_[j], cy_[j]), rj, 1.0 / rj);
+    }
+    for (std::size_t j = 0; j < rx0_.size(); ++j) {
+      const Vec2 q(std::clamp(ci.x(), rx0_[j], rx1_[j]), std::clamp(ci.y(), ry0_[j], ry1_[j]));
+      const bool corner = q.x() != ci.x() && q.y() != ci.y();
+      if ((q - ci).squaredNorm() > 1e-24) add(q, rg_, corner ? 1.0 / std::max(rg_, 1e-6) : 0.0);
+    }
+    add(Vec2(bx0_, ci.y()), 0.0, 0.0);
+    add(Vec2(bx1_, ci.y()), 0.0, 0.0);
+    add(Vec2(ci.x(), by0_), 0.0, 0.0);
+    add(Vec2(ci.x(), by1_), 0.0, 0.0);
+  }
+}
+
+bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, Sampler sampler, double max_len_m,
+                           int& nodes) {
   nx_.clear();
   ny_.clear();
   parent_.clear();
+  cost_.clear();
   nx_.push_back(start.x());
   ny_.push_back(start.y());
+  cost_.push_back(0.0);
   parent_.push_back(-1);
   int closest = 0;
   double closest_d2 = (start - goal).squaredNorm();
   bool found = false;
   const double step = cfg_.step_m;
-  const bool cache = use_cache && !cache_.empty();
+  const bool cache = sampler == Sampler::kErrt && !cache_.empty();
+  const int n_obstacles = static_cast<int>(cx_.size() + rx0_.size());
+  // Informed sampling (as in Informed RRT*): a path shorter than max_len_m lies inside the
+  // ellipse with foci start and goal and major axis max_len_m; sample there, and add no node
+  // outside it, when that is smaller than the bounds.
+  const bool informed = std::isfinite(max_len_m);
+  const Vec2 mid = 0.5 * (start + goal);
+  const double focal = 0.5 * (goal - start).norm();
+  const Vec2 axis = focal > 1e-12 ? Vec2((goal - start) / (2.0 * focal)) : Vec2(1.0, 0.0);
+  const double semi_major = 0.5 * max_len_m;
+  const double semi_minor =
+      informed ? std::sqrt(std::max(0.0, semi_major * semi_major - focal * focal)) : 0.0;
+  const bool sample_ellipse =
+      informed && kPi * semi_major * semi_minor < (bx1_ - bx0_) * (by1_ - by0_);
   for (int attempt = 0; attempt < cfg_.max_extend_attempts; ++attempt) {
     const double r = rng_.uniform();
     Vec2 target;
+    bool connect = false;  // add the target itself when the nearest node sees it
     if (r < cfg_.p_goal) {
       target = goal;
     } else if (cache && r < cfg_.p_goal + cfg_.p_waypoint) {
       target = cache_[rng_.uniform_int(0, static_cast<int>(cache_.size()) - 1)];
+    } else if (sampler == Sampler::kBoundary && !gaps_.empty() && rng_.bernoulli(0.4)) {
+      target = gaps_[rng_.uniform_int(0, static_cast<int>(gaps_.size()) - 1)];
+      connect = true;
+    } else if (sampler == Sampler::kBoundary && n_obstacles > 0 && rng_.bernoulli(0.5)) {
+      // Just outside a random obstacle: shortest paths run along obstacle boundaries and
+      // through the gaps between them, which uniform samples rarely hit.
+      const int k = rng_.uniform_int(0, n_obstacles - 1);
+      const double out = rng_.uniform(0.0, 0.5 * step);
+      if (k < static_cast<int>(cx_.size())) {
+        target = Vec2(cx_[k], cy_[k]) +
+                 (std::sqrt(cr2_[k]) + out) * unit_vector(rng_.uniform(-kPi, kPi));
+      } else {
+        const std::size_t j = k - cx_.size();
+        const double o = out + rg_;
+        const double w = rx1_[j] - rx0_[j] + 2.0 * o, h = ry1_[j] - ry0_[j] + 2.0 * o;
+        double u = rng_.uniform(0.0, 2.0 * (w + h));
+        const double x0 = rx0_[j] - o, y0 = ry0_[j] - o;
+        if (u < w) {
+          target = {x0 + u, y0};
+        } else if ((u -= w) < h) {
+          target = {x0 + w, y0 + u};
+        } else if ((u -= h) < w) {
+          target = {x0 + w - u, y0 + h};
+        } else {
+          target = {x0, y0 + h - (u - w)};
+        }
+      }
+    } else if (sample_ellipse) {
+      const double rho = std::sqrt(rng_.uniform());
+      const double phi = rng_.uniform(-kPi, kPi);
+      target = mid + (semi_major * rho * std::cos(phi)) * axis +
+               (semi_minor * rho * std::sin(phi)) * perp(axis);
     } else {
       const double x = rng_.uniform(bx0_, bx1_);
       target = {x, rng_.uniform(by0_, by1_)};
@@ -247,10 +369,19 @@ bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, bool use_cache, 
     if (near_d2 < 1e-18) continue;
     const Vec2 from(nx_[near], ny_[near]);
     const double dist = std::sqrt(near_d2);
-    const Vec2 next = dist <= step ? target : Vec2(from + (target - from) * (step / dist));
-    if (!segment_free(from, next)) continue;
+    Vec2 next = dist <= step ? target : Vec2(from + (target - from) * (step / dist));
+    // With a bound, a node must leave room for a shorter path by its cost so far (along the
+    // tree) plus the straight rest: later trees then look only for a better way.
+    const double cost = cost_[near] + (next - from).norm();
+    if (informed && cost + (next - goal).norm() >= max_len_m) continue;
+    if (connect && dist > step && segment_free(from, target)) {
+      next = target;
+    } else if (!segment_free(from, next)) {
+      continue;
+    }
     nx_.push_back(next.x());
     ny_.push_back(next.y());
+    cost_.push_back(cost);
     parent_.push_back(static_cast<int>(near));
     const int idx = static_cast<int>(nx_.size()) - 1;
     const double d2 = (next - goal).squaredNorm();
@@ -264,6 +395,7 @@ bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, bool use_cache, 
       if (d2 >= 1e-18) {
         nx_.push_back(goal.x());
         ny_.push_back(goal.y());
+        cost_.push_back(cost + std::sqrt(d2));
         parent_.push_back(idx);
       }
       closest = static_cast<int>(nx_.size()) - 1;
@@ -334,6 +466,13 @@ bool PathPlanner::try_reuse(const Vec2& start, const Vec2& goal) {
   std::size_t j = n - 1;
   while (j >= 1 && !segment_free(start, point(j))) --j;
   if (j == 0) return false;
+  // Following a path makes what is left of it shorter; it may grow only by how far the robot is
+  // off it and how far the goal moved. More than that is not the path the robot is on.
+  double len = (point(j) - start).norm();
+  for (std::size_t k = j + 1; k < n; ++k) len += (point(k) - point(k - 1)).norm();
+  const double allowed = path_length(previous_path_) + (start - previous_path_.front()).norm() +
+                         (goal - previous_goal_m_).norm() + 1e-9;
+  if (len > allowed) return false;
   tmp_.clear();
   tmp_.push_back(start);
   for (std::size_t k = j; k < n; ++k) {
@@ -409,24 +548,51 @@ void PathPlanner::plan(const PlanRequest& req, PlanResult& out) {
   } else {
     const bool reused = cfg_.reuse_previous_path && try_reuse(from, goal);
     ++frames_since_plan_;
-    if (reused &&
-        (cfg_.refresh_period_frames == 0 || frames_since_plan_ < cfg_.refresh_period_frames)) {
+    const bool refresh =
+        cfg_.refresh_period_frames > 0 && frames_since_plan_ >= cfg_.refresh_period_frames;
+    if (reused && !refresh) {
       chosen = &tmp_;
       out.status = PlanStatus::kReused;
       out.found = true;
     } else {
       frames_since_plan_ = 0;
       int nodes = 0;
-      bool found = run_errt(from, goal, true, nodes);
+      bool found = run_errt(from, goal, Sampler::kErrt, kNoLimit, nodes);
       best_.assign(raw_.begin(), raw_.end());
       if (found) add_to_cache(raw_);
       smooth(best_);
+      double best_len = path_length(best_);
+      // No path: try again with samples along the obstacles (narrow gaps), unless the last frame
+      // already failed toward this goal (an unreachable goal must not cost this every frame).
+      gaps_.clear();
+      bool gaps_found = false;
+      const auto need_gaps = [&] {
+        if (!gaps_found) find_gaps();
+        gaps_found = true;
+      };
+      const bool failed_before =
+          has_failed_goal_ && (goal - failed_goal_m_).norm() <= cfg_.reuse_goal_tolerance_m;
+      for (int k = 0; !found && !failed_before && k < cfg_.failure_retries; ++k) {
+        need_gaps();
+        if (!run_errt(from, goal, Sampler::kBoundary, kNoLimit, nodes)) continue;
+        found = true;
+        add_to_cache(raw_);
+        best_.swap(raw_);
+        smooth(best_);
+        best_len = path_length(best_);
+      }
       // The straight line is a lower bound of the shortest path: a path within quality_ratio of
       // it is good enough; a longer one may have gone around the wrong side of something.
       const double bound = cfg_.quality_ratio * (goal - from).norm();
-      double best_len = path_length(best_);
       for (int k = 0; found && k < cfg_.quality_retries && best_len > bound; ++k) {
-        if (!run_errt(from, goal, false, nodes)) continue;
+        need_gaps();
+        // Every other tree grows from the goal: it finds the gaps near the goal that a tree from
+        // the start reaches last.
+        const bool reverse = k % 2 == 0;
+        if (!run_errt(reverse ? goal : from, reverse ? from : goal, Sampler::kBoundary, best_len,
+                      nodes))
+          continue;
+        if (reverse) std::reverse(raw_.begin(), raw_.end());
         add_to_cache(raw_);
         smooth(raw_);
         const double len = path_length(raw_);
@@ -435,6 +601,8 @@ void PathPlanner::plan(const PlanRequest& req, PlanResult& out) {
           best_len = len;
         }
       }
+      has_failed_goal_ = !found;
+      failed_goal_m_ = goal;
       out.nodes = nodes;
       if (found) {
         out.found = true;

@@ -28,10 +28,7 @@ PlanRequest random_scene(const RandomSceneSpec& spec, Rng& rng) {
     for (int attempt = 0; attempt < 10000; ++attempt) {
       const Vec2 p(rng.uniform(req.bounds.min.x(), req.bounds.max.x()),
                    rng.uniform(req.bounds.min.y(), req.bounds.max.y()));
-      // Clear also of the rectangles' square corners, as the planner sees them.
-      bool in_rect = false;
-      for (const Rect& r : req.rects) in_rect |= r.grown(req.robot_radius_m + 1e-3).contains(p);
-      if (!in_rect && point_clear(req, p, -1e-3)) return p;
+      if (point_clear(req, p, -1e-3)) return p;
     }
     return req.bounds.center();
   };

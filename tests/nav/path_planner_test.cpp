@@ -34,6 +34,9 @@ TEST(PathPlanner, RandomScenesFindShortCollisionFreePaths) {
     const PlanRequest req = random_scene(spec, rng);
     const auto best = testing::shortest_path(req);
     ASSERT_TRUE(!best || first_collision(req, best->waypoints) == -1) << "scene " << i;
+    // Scenes are unrelated: the previous scene's path is not this robot's path any more (the
+    // waypoint cache is kept, as the paper does between frames).
+    planner.clear_previous_path();
     const PlanResult res = planner.plan(req);
     // Never through an obstacle, found or not.
     ASSERT_EQ(first_collision(req, res.waypoints), -1) << "scene " << i;

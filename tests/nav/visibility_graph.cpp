@@ -32,22 +32,23 @@ std::optional<VisibilityPath> shortest_path(const PlanRequest& req) {
   verts.push_back({req.goal_m, req.goal_m, req.goal_m, false});
   // Slightly outside the obstacle so that the edges between neighbouring vertices are clear.
   constexpr double kOut = 1e-7;
-  for (const Circle& c : req.circles) {
-    const double r = (c.radius_m + req.robot_radius_m + kOut) / std::cos(kPi / kCircleSides);
+  // A rectangle grown by the robot radius has rounded corners: circles of the robot radius at
+  // its corners, whose polygon vertices outside the rectangle's growth are the ones kept.
+  const auto add_polygon = [&](const Vec2& center, double radius_m) {
+    const double r = (radius_m + kOut) / std::cos(kPi / kCircleSides);
     std::vector<Vec2> poly;
     for (int k = 0; k < kCircleSides; ++k)
-      poly.push_back(c.center + r * unit_vector(2.0 * kPi * k / kCircleSides));
+      poly.push_back(center + r * unit_vector(2.0 * kPi * k / kCircleSides));
     for (int k = 0; k < kCircleSides; ++k)
       verts.push_back({poly[k], poly[(k + kCircleSides - 1) % kCircleSides],
                        poly[(k + 1) % kCircleSides], true});
-  }
+  };
   for (const Rect& rect : req.rects) {
-    const Rect g = rect.grown(req.robot_radius_m + kOut);
-    const std::array<Vec2, 4> poly{g.min, Vec2(g.max.x(), g.min.y()), g.max,
-                                   Vec2(g.min.x(), g.max.y())};
-    for (int k = 0; k < 4; ++k)
-      verts.push_back({poly[k], poly[(k + 3) % 4], poly[(k + 1) % 4], true});
+    for (const Vec2& corner :
+         {rect.min, Vec2(rect.max.x(), rect.min.y()), rect.max, Vec2(rect.min.x(), rect.max.y())})
+      add_polygon(corner, req.robot_radius_m);
   }
+  for (const Circle& c : req.circles) add_polygon(c.center, c.radius_m + req.robot_radius_m);
   // Vertices inside another obstacle or out of bounds are no use.
   std::vector<Vertex> usable;
   for (std::size_t i = 0; i < verts.size(); ++i) {

@@ -4,8 +4,9 @@
 // with kCircleSides sides, so every polygon edge stays outside its circle and a visibility-graph
 // path is itself valid; it is longer than the true shortest path by at most
 // 1/cos(pi/kCircleSides) - 1 = 0.5 % on the parts that wrap around circles. Rectangles grown by
-// the robot radius with square corners (as the planner sees them). Only edges tangent to their
-// polygons at both ends are tried (a shortest path bends only around obstacles), then Dijkstra.
+// the robot radius have rounded corners: polygons around circles of the robot radius at the
+// corners. Only edges tangent to their polygons at both ends are tried (a shortest path bends
+// only around obstacles), then Dijkstra.
 
 #include <optional>
 #include <vector>

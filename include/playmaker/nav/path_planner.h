@@ -13,8 +13,8 @@
 // Collision model (the configuration space of a disc robot of radius robot_radius_m):
 //   - circle obstacle c: the robot's centre keeps |p - c.center| >= c.radius_m + robot_radius_m
 //     (+ a margin that grows with our own speed, ErrtConfig::own_speed_margin_s);
-//   - rectangle obstacle r: the centre stays outside r grown by robot_radius_m (square corners,
-//     slightly conservative), i.e. the robot's body never touches r;
+//   - rectangle obstacle r: the centre keeps distance(r, p) >= robot_radius_m (r grown with
+//     rounded corners), i.e. the robot's body never touches r;
 //   - bounds: the centre stays inside bounds shrunk by robot_radius_m, i.e. the body stays inside.
 
 #include <cstdint>
@@ -48,10 +48,16 @@ struct ErrtConfig {
   // Corner-cutting passes after the shortcut (each pass: cut every corner as far as it is free,
   // then shortcut again). 3 passes bring paths to within a few % of the taut path; more gain <1 %.
   int smoothing_passes = 3;
-  // A smoothed path longer than quality_ratio × the straight-line distance may be improvable:
-  // plan up to quality_retries more times without the waypoint bias and keep the shortest.
+  // A smoothed path longer than quality_ratio × the straight-line distance may have gone around
+  // the wrong side of something: up to quality_retries more trees, alternately grown from the
+  // goal and from the start, sampling narrow gaps and obstacle boundaries, and informed (they
+  // only explore what could beat the best path so far); the shortest is kept. 4 retries: on
+  // 50,000 random 10-robot scenes no path was then over 1.3 × the shortest (3: 1 in 10,000).
   double quality_ratio = 1.25;
-  int quality_retries = 3;
+  int quality_retries = 4;
+  // When no path is found, up to this many more trees with samples along the obstacles (narrow
+  // gaps); not again on the next frame toward the same goal.
+  int failure_retries = 2;
   // Our own speed inflates every circle obstacle by speed × own_speed_margin_s, at most
   // max_own_speed_margin_m, so that a fast robot keeps further away (it cannot swerve as quickly).
   double own_speed_margin_s = 0.02;
@@ -127,9 +133,15 @@ class PathPlanner {
   [[nodiscard]] bool segment_free(const Vec2& a, const Vec2& b) const;
   void build_obstacles(const PlanRequest& req);
   [[nodiscard]] Vec2 nearest_free_point(const Vec2& p) const;
-  // One ERRT tree from `start` to `goal`; the tree path (start first) into raw_. Returns true
-  // when it reaches the goal; otherwise raw_ ends at the node closest to the goal.
-  bool run_errt(const Vec2& start, const Vec2& goal, bool use_cache, int& nodes);
+  enum class Sampler {
+    kErrt,      // the paper's: goal, cached waypoint, or uniform
+    kBoundary,  // goal, a narrow gap, just outside a random obstacle, or uniform
+  };
+  void find_gaps();  // into gaps_
+  // One tree from `start` to `goal`; the tree path (start first) into raw_. Returns true when it
+  // reaches the goal; otherwise raw_ ends at the node closest to the goal. With a finite
+  // max_len_m only paths that could be shorter than it are explored.
+  bool run_errt(const Vec2& start, const Vec2& goal, Sampler sampler, double max_len_m, int& nodes);
   // Shortcuts and corner-cuts `path` in place (path[0] and the last point stay).
   void smooth(std::vector<Vec2>& path);
   void shortcut(std::vector<Vec2>& path);
@@ -143,14 +155,17 @@ class PathPlanner {
   std::vector<Vec2> previous_path_;
   Vec2 previous_goal_m_{0.0, 0.0};
   int frames_since_plan_ = 0;
+  bool has_failed_goal_ = false;  // the last plan found no path toward failed_goal_m_
+  Vec2 failed_goal_m_{0.0, 0.0};
 
   // Scratch, kept between calls only to avoid allocation.
   std::vector<double> cx_, cy_, cr2_;                     // inflated circles (SoA)
-  std::vector<double> rx0_, ry0_, rx1_, ry1_;             // grown rectangles (SoA)
+  std::vector<double> rx0_, ry0_, rx1_, ry1_;             // rectangles (SoA)...
+  double rg_ = 0.0;                                       // ...grown by this, rounded
   double bx0_ = 0.0, by0_ = 0.0, bx1_ = 0.0, by1_ = 0.0;  // shrunk bounds
-  std::vector<double> nx_, ny_;                           // tree nodes (SoA)
+  std::vector<double> nx_, ny_, cost_;                    // tree nodes (SoA), cost from root
   std::vector<int> parent_;
-  std::vector<Vec2> raw_, tmp_, best_, work_;
+  std::vector<Vec2> raw_, tmp_, best_, work_, gaps_;
 };
 
 [[nodiscard]] double path_length(const std::vector<Vec2>& waypoints);

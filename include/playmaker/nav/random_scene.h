@@ -18,8 +18,8 @@ struct RandomSceneSpec {
   ObstacleConfig obstacles;
 };
 
-// A scene whose start and goal are clear (point_clear, and of the rectangles' square corners);
-// whether a path exists is not checked.
+// A scene whose start and goal are clear (point_clear, with 1 mm to spare); whether a path
+// exists is not checked.
 [[nodiscard]] PlanRequest random_scene(const RandomSceneSpec& spec, Rng& rng);
 
 }  // namespace playmaker::nav
