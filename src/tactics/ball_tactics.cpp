@@ -291,17 +291,32 @@ class ReceivePass final : public TacticWith<ReceivePass, NoParams> {
     const bool coming = b.vel_mps.norm() > ctx.config.receive.pass_min_speed_mps &&
                         b.vel_mps.dot(robot.pose.pos_m - b.pos_m) > 0.0;
     if (!coming) {
+      // Not kicked yet: while a teammate is at the ball (the passer), wait where we are, facing
+      // it. A ball nobody of ours is at is collected like a loose ball.
+      bool mate_at_ball = false;
+      const double near = ctx.config.robot.radius_m + 0.2;
+      for (const auto& m : ctx.world.us)
+        if (m.id != robot.id && (m.pose.pos_m - b.pos_m).norm() < near) mate_at_ball = true;
+      if (!wait_at_) wait_at_ = robot.pose.pos_m;
+      if (mate_at_ball) {
+        collect_.reset();
+        Intent in = go_to_pose({*wait_at_, facing(*wait_at_, b.pos_m)});
+        in.dribbler = ctx.config.receive.dribbler;
+        return apply_rules(ctx, robot, Result{in, Status::kInProgress}, AreaRule::kFieldRobot);
+      }
       const auto k = collect_.run(ctx, robot, ctx.world.field.their_goal_center(), std::nullopt);
       return apply_rules(ctx, robot,
                          Result{k.intent, k.holding ? Status::kCompleted : Status::kInProgress},
                          AreaRule::kFieldRobot);
     }
     collect_.reset();
+    wait_at_ = rec.intent.target.pos_m;
     return apply_rules(ctx, robot, Result{rec.intent, Status::kInProgress}, AreaRule::kFieldRobot);
   }
 
  private:
   BallSkill collect_;
+  std::optional<Vec2> wait_at_;
 };
 
 // receive_deflection: meet the ball facing (mostly) the best aim at their goal with the kicker
@@ -378,7 +393,8 @@ class Dribble final : public TacticWith<Dribble, DribbleParams> {
     Pose2 goal;
     if (p_.kind == DribbleKind::kPosition) {
       goal.pos_m = point_.get(w);
-      goal.theta_rad = dir_ ? dir_->get(w) : facing(goal.pos_m, w.field.their_goal_center());
+      goal.theta_rad =
+          dir_ ? dir_->get(w, goal.pos_m) : facing(goal.pos_m, w.field.their_goal_center());
     } else {
       region_.update(w);
       goal.pos_m = p_.kind == DribbleKind::kShoot ? shoot_spot(ctx, robot) : region_.center();

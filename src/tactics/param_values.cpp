@@ -1,68 +1,55 @@
 #include "param_values.h"
 
+#include "playmaker/play/coordinates.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace playmaker::tactics {
 namespace {
 
-// PROVISIONAL: the play language's play/coordinates.h evaluates coordinates; until it lands this
-// is the minimal §1.3 rule (side letter, origin letter) so the tactics can run. Replace the two
-// functions below by calls into it.
-double side_sign(play::SideRef side, const world::World& w) {
-  auto sgn = [](double v) { return v < 0.0 ? -1.0 : 1.0; };
-  double strong = 0.0;
-  for (const auto& r : w.them) strong += r.pose.pos_m.y();
-  switch (side) {
-    case play::SideRef::kAbsolute:
-    case play::SideRef::kField:
-      return 1.0;
-    case play::SideRef::kBall:
-      return sgn(w.high_level.ball_threshold_m.y());
-    case play::SideRef::kStrong:
-      return sgn(strong);
-    case play::SideRef::kBallOrStrong:
-      return std::abs(w.ball.pos_m.y()) > 0.5 * w.field.goal_width_m
-                 ? sgn(w.high_level.ball_threshold_m.y())
-                 : sgn(strong);
-  }
-  return 1.0;
+// The evaluation itself is the play language's (play/coordinates.h); these classes only add the
+// freezing with a const peek for estimates.
+Vec2 eval_coord(const play::Coordinate& c, const world::World& w) {
+  return play::evaluate(c, w);
 }
 
-Vec2 evaluate(const play::Coordinate& c, const world::World& w) {
-  Vec2 v = c.vec_m;
-  v.y() *= side_sign(c.side, w);
-  if (c.origin == play::OriginRef::kBall) v += w.ball.pos_m;
-  return v;
+double eval_dir(const play::Direction& d, const world::World& w, const Vec2& from_m) {
+  return play::evaluate(d, w, from_m);
 }
 
-double evaluate(const play::Direction& d, const world::World& w) {
-  // Reflecting y mirrors an angle.
-  return side_sign(d.side, w) < 0.0 ? -d.angle_rad : d.angle_rad;
+play::ResolvedRegion resolved(const play::Region& r, const Vec2& a, const Vec2& b) {
+  play::ResolvedRegion out;
+  out.kind = r.kind;
+  out.p1_m = a;
+  out.p2_m = b;
+  out.half_width_m = r.half_width_m;
+  out.radius_m = r.radius_m;
+  return out;
 }
 
 }  // namespace
 
 Vec2 PointValue::get(const world::World& w) {
   if (frozen_) return *frozen_;
-  const Vec2 v = evaluate(c_, w);
+  const Vec2 v = eval_coord(c_, w);
   if (!c_.dynamic) frozen_ = v;
   return v;
 }
 
 Vec2 PointValue::peek(const world::World& w) const {
-  return frozen_ ? *frozen_ : evaluate(c_, w);
+  return frozen_ ? *frozen_ : eval_coord(c_, w);
 }
 
-double DirectionValue::get(const world::World& w) {
+double DirectionValue::get(const world::World& w, const Vec2& from_m) {
   if (frozen_) return *frozen_;
-  const double v = evaluate(d_, w);
+  const double v = eval_dir(d_, w, from_m);
   if (!d_.dynamic) frozen_ = v;
   return v;
 }
 
-double DirectionValue::peek(const world::World& w) const {
-  return frozen_ ? *frozen_ : evaluate(d_, w);
+double DirectionValue::peek(const world::World& w, const Vec2& from_m) const {
+  return frozen_ ? *frozen_ : eval_dir(d_, w, from_m);
 }
 
 void RegionValue::update(const world::World& w) {
@@ -105,16 +92,7 @@ Vec2 RegionValue::sample(int i, int n) const {
 }
 
 bool RegionValue::contains(const Vec2& p) const {
-  if (r_.kind == play::Region::Kind::kCircle) return (p - a_).norm() <= r_.radius_m;
-  const Segment s{a_, b_};
-  const double t = closest_param(s, p);
-  if ((b_ - a_).norm() > 1e-9 && (t <= 0.0 || t >= 1.0)) {
-    // Beyond an end: outside unless exactly on the end's cross-line.
-    const Vec2 d = (b_ - a_).normalized();
-    const double along = (p - a_).dot(d);
-    if (along < -1e-9 || along > (b_ - a_).norm() + 1e-9) return false;
-  }
-  return distance(s, p) < r_.half_width_m;
+  return resolved(r_, a_, b_).contains(p);
 }
 
 Vec2 RegionValue::closest(const Vec2& p) const {

@@ -1,6 +1,6 @@
 #pragma once
 // A tactic's coordinate, direction and region parameters as values it evaluates against the World
-// (play/coordinates.h does the evaluation). A coordinate without `d` is resolved at its first use
+// (play/coordinates.h evaluates them). A coordinate without `d` is resolved at its first use
 // and then frozen (play-language-facts.md §1.3, §1.10 #7): get() freezes, peek() does not (for
 // the const estimated_time_s, which the executor calls before the first run).
 
@@ -28,8 +28,10 @@ class DirectionValue {
  public:
   DirectionValue() = default;
   explicit DirectionValue(const play::Direction& d) : d_(d) {}
-  [[nodiscard]] double get(const world::World& w);
-  [[nodiscard]] double peek(const world::World& w) const;
+  // `from_m`: where the direction is taken from (a ball-origin direction faces the ball from
+  // there, play/coordinates.h).
+  [[nodiscard]] double get(const world::World& w, const Vec2& from_m);
+  [[nodiscard]] double peek(const world::World& w, const Vec2& from_m) const;
 
  private:
   play::Direction d_;

@@ -39,12 +39,12 @@ class Position final : public TacticWith<Position, PoseParams> {
   bool active() const override { return false; }
   double estimated_time_s(const Context& ctx, const world::RobotState& robot) const override {
     const Vec2 p = point_.peek(ctx.world);
-    const double h = dir_ ? dir_->peek(ctx.world) : facing(p, ctx.world.ball.pos_m);
+    const double h = dir_ ? dir_->peek(ctx.world, p) : facing(p, ctx.world.ball.pos_m);
     return time_to_reach_s(robot, Pose2{p, h}, ctx.config.robot);
   }
   Result run(const Context& ctx, const world::RobotState& robot) override {
     const Vec2 p = point_.get(ctx.world);
-    const double h = dir_ ? dir_->get(ctx.world) : facing(p, ctx.world.ball.pos_m);
+    const double h = dir_ ? dir_->get(ctx.world, p) : facing(p, ctx.world.ball.pos_m);
     Result r{go_to_pose({p, h}), Status::kInProgress};
     r = apply_rules(ctx, robot, r, AreaRule::kFieldRobot);
     // Completion against the target the rules left (a target moved out of a defense area is

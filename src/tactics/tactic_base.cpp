@@ -26,20 +26,22 @@ std::string_view to_string(Status s) {
 
 namespace {
 
-// Out of one rectangle through its nearest side that faces the field (never past the goal line).
-Vec2 out_of(const Rect& r, const Vec2& p, bool goal_at_min_x) {
+// Out of one (grown) defense area along the ray from its goal's centre through `p`: the target
+// then moves continuously as the ball does (the nearest side would jump at the corners, and a
+// robot following a jumping target cuts across the area).
+Vec2 out_of(const Rect& r, const Vec2& p, const Vec2& goal_center) {
   if (!r.contains(p)) return p;
-  const double to_front = goal_at_min_x ? r.max.x() - p.x() : p.x() - r.min.x();
-  const double to_low = p.y() - r.min.y();
-  const double to_high = r.max.y() - p.y();
-  Vec2 q = p;
-  if (to_front <= to_low && to_front <= to_high)
-    q.x() = goal_at_min_x ? r.max.x() : r.min.x();
-  else if (to_low <= to_high)
-    q.y() = r.min.y();
-  else
-    q.y() = r.max.y();
-  return q;
+  Vec2 d = p - goal_center;
+  const double front_sign = goal_center.x() < r.center().x() ? 1.0 : -1.0;
+  if (d.norm() < 1e-9 || d.x() * front_sign < 0.0)
+    d.x() = front_sign * std::max(1e-3, std::abs(d.x()));
+  double t = std::numeric_limits<double>::infinity();
+  const double front_x = front_sign > 0.0 ? r.max.x() : r.min.x();
+  if (std::abs(d.x()) > 1e-12) t = std::min(t, (front_x - goal_center.x()) / d.x());
+  if (d.y() > 1e-12) t = std::min(t, (r.max.y() - goal_center.y()) / d.y());
+  if (d.y() < -1e-12) t = std::min(t, (r.min.y() - goal_center.y()) / d.y());
+  if (!std::isfinite(t) || t <= 0.0) return {front_x, p.y()};
+  return goal_center + d * t;
 }
 
 bool their_restart_pending(const world::GameState& g) {
@@ -52,8 +54,8 @@ bool their_restart_pending(const world::GameState& g) {
 }  // namespace
 
 Vec2 outside_defense_areas(const FieldGeometry& field, const Vec2& p, double grow_m) {
-  Vec2 q = out_of(field.our_defense_area().grown(grow_m), p, true);
-  return out_of(field.their_defense_area().grown(grow_m), q, false);
+  const Vec2 q = out_of(field.our_defense_area().grown(grow_m), p, field.our_goal_center());
+  return out_of(field.their_defense_area().grown(grow_m), q, field.their_goal_center());
 }
 
 Vec2 inside_our_defense_area(const FieldGeometry& field, const Vec2& p, double margin_m) {
@@ -100,9 +102,14 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
   }
   if (rule == AreaRule::kGoalie) {
     in.may_enter_our_defense_area = true;
-    if (in.mode == Intent::Mode::kPosition)
-      in.target.pos_m = inside_our_defense_area(ctx.world.field, in.target.pos_m,
-                                                cfg.common.goalie_area_margin_m);
+    if (in.mode == Intent::Mode::kPosition) {
+      const Vec2 clamped = inside_our_defense_area(ctx.world.field, in.target.pos_m,
+                                                   cfg.common.goalie_area_margin_m);
+      if (clamped != in.target.pos_m) {
+        in.target.pos_m = clamped;
+        in.target_vel_mps = Vec2::Zero();  // arriving at speed would carry it out
+      }
+    }
   } else {
     in.may_enter_our_defense_area = false;
     if (in.mode == Intent::Mode::kPosition) {

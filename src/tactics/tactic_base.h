@@ -26,7 +26,7 @@ enum class AreaRule { kFieldRobot, kGoalie };
 [[nodiscard]] Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
                                  AreaRule rule);
 
-// Moves `p` out of both defense areas grown by `grow_m`, to the nearest edge inside the field.
+// Moves `p` out of both defense areas grown by `grow_m`, along the ray from that goal's centre.
 [[nodiscard]] Vec2 outside_defense_areas(const FieldGeometry& field, const Vec2& p, double grow_m);
 // Clamps `p` into our defense area shrunk by `margin_m`.
 [[nodiscard]] Vec2 inside_our_defense_area(const FieldGeometry& field, const Vec2& p,

@@ -147,8 +147,9 @@ struct DefendConfig {
   // Never closer to the ball than this (centre to ball), so a defender is not run over.
   double keep_off_ball_m = 0.2;
   // block: sideways offset from the ball->goal line toward side_pref, in robot radii, so that
-  // it covers one half of the goal and the goalie the other.
-  double block_side_offset_radii = 1.0;
+  // it covers one half of the goal and the goalie the other; 1.1 leaves two blockers on either
+  // side (d_middle1: block 320 500 1 and block 320 500 -1) 2 cm apart instead of touching.
+  double block_side_offset_radii = 1.1;
 
   bool operator==(const DefendConfig&) const = default;
 };

@@ -1,0 +1,84 @@
+// Issue 7 acceptance, tactics: shoot at an empty goal from 1 m in front scores in >= 95 % of 100
+// seeds; against a blocking goalie, aiming beats not aiming. Run in the tactics' minimal loop
+// (support/tactic_loop.h: truth + noise -> World -> tactic -> straight-line drive).
+
+#include <gtest/gtest.h>
+
+#include "playmaker/play/ast.h"
+#include "support/tactic_loop.h"
+
+namespace playmaker::scenarios {
+namespace {
+
+std::unique_ptr<tactics::Tactic> make(const std::string& name, const std::string& keyword = "") {
+  play::TacticCall call;
+  call.name = name;
+  if (!keyword.empty()) {
+    play::Param p;
+    p.kind = play::Param::Kind::kKeyword;
+    p.keyword = keyword;
+    call.params.push_back(p);
+  }
+  return tactics::make_tactic(call);
+}
+
+sim::SimConfig quiet_sim() {
+  sim::SimConfig c;
+  c.referee.enabled = false;
+  c.referee.start_with_kickoff = false;
+  return c;
+}
+
+bool blue_scored(const sim::Simulator& s) {
+  for (const auto& g : s.goals())
+    if (g.scored_by == TeamColor::kBlue && g.in_positive_x_goal) return true;
+  return false;
+}
+
+// One shot from around `ball`, the shooter starting somewhere behind or beside it.
+bool shoot_once(std::uint64_t seed, const std::string& mode, bool goalie, Vec2 ball) {
+  const FieldGeometry field;
+  const RobotModel robot;
+  TacticLoop loop(quiet_sim(), field, robot, seed,
+                  tactics::load_tactics_config(tactics::default_tactics_folder(), robot));
+  Rng rng(seed);
+  const double around = rng.uniform(-2.0, 2.0);  // rad from straight behind
+  const double dist = rng.uniform(0.25, 0.6);
+  const Vec2 start = ball + unit_vector(kPi + around) * dist;
+  loop.add(TeamColor::kBlue, 0, {start, rng.uniform(-kPi, kPi)}, make("shoot", mode));
+  if (goalie) {
+    // Their goalie (yellow defends +x), running our goalie tactic in its own attack frame.
+    loop.add(TeamColor::kYellow, 0, {{field.half_length_m() - 0.1, 0.0}, kPi}, make("goalie"));
+  }
+  loop.sim().place_ball(ball);
+  for (int i = 0; i < 8 * 60 && !blue_scored(loop.sim()); ++i) loop.step();
+  return blue_scored(loop.sim());
+}
+
+TEST(ShootScenario, EmptyGoalFromOneMetreScoresInAtLeast95Of100Seeds) {
+  int goals = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    Rng rng(seed * 7919);
+    const Vec2 ball{FieldGeometry{}.half_length_m() - 1.0, rng.uniform(-0.05, 0.05)};
+    goals += shoot_once(seed, "A", false, ball) ? 1 : 0;
+  }
+  RecordProperty("goals_of_100", goals);
+  EXPECT_GE(goals, 95);
+}
+
+TEST(ShootScenario, AgainstABlockingGoalieAimingBeatsNotAiming) {
+  int aimed = 0, straight = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    Rng rng(seed * 104729);
+    const Vec2 ball{FieldGeometry{}.half_length_m() - 1.0, rng.uniform(-0.3, 0.3)};
+    aimed += shoot_once(seed, "A", true, ball) ? 1 : 0;
+    straight += shoot_once(seed, "N", true, ball) ? 1 : 0;
+  }
+  RecordProperty("aimed_goals_of_100", aimed);
+  RecordProperty("not_aimed_goals_of_100", straight);
+  std::printf("against a goalie: aimed %d / 100, not aimed %d / 100\n", aimed, straight);
+  EXPECT_GT(aimed, straight);
+}
+
+}  // namespace
+}  // namespace playmaker::scenarios
