@@ -1,0 +1,1 @@
+playmaker_module(motion DEPS playmaker_core)
