@@ -15,7 +15,7 @@ Yuv bgr_to_yuv(int b, int g, int r) {
 }
 
 ColorTable::ColorTable(const ColorConfig& config)
-    : config_(config), yuv_(kSize, 0), bgr_(kSize, 0) {
+    : config_(config), yuv_(kSize, 0), bgr_(kSize, 0), chroma_any_(1 << (2 * kBits), 0) {
   const int step = 1 << (8 - kBits);
   const int half = step / 2;
   auto classify = [&](int y, int u, int v) -> std::uint8_t {
@@ -29,6 +29,7 @@ ColorTable::ColorTable(const ColorConfig& config)
       for (int c = 0; c < 256; c += step) {
         const int i = index(a, b, c);
         yuv_[i] = classify(a + half, b + half, c + half);
+        if (yuv_[i] != 0) chroma_any_[i & ((1 << (2 * kBits)) - 1)] = 1;
         const Yuv yuv = bgr_to_yuv(a + half, b + half, c + half);
         bgr_[i] = classify(yuv.y, yuv.u, yuv.v);
       }

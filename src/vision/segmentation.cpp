@@ -3,11 +3,71 @@
 #include <algorithm>
 #include <cstring>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace playmaker::vision {
 
 Segmenter::Segmenter(int max_runs) : max_runs_(max_runs) {
   runs_.reserve(4096);
 }
+
+namespace {
+
+// One 32-bit load per pixel pair; the chroma part of the index is shared by both pixels, and a
+// pair whose chroma no class has is settled with one lookup of a 4 KiB table.
+template <bool kUyvy>
+inline void classify_yuv422(const std::uint8_t* src, std::uint8_t* out, int w,
+                            const ColorTable& table) {
+  constexpr int kB = ColorTable::kBits;
+  constexpr int kShift = 8 - kB;
+  constexpr int kY0 = kUyvy ? 8 : 0, kU = kUyvy ? 0 : 8, kY1 = kUyvy ? 24 : 16,
+                kV = kUyvy ? 16 : 24;
+  const std::uint8_t* lut = table.yuv();
+  const std::uint8_t* any = table.yuv_chroma_any();
+  constexpr unsigned kMask = (1u << kB) - 1;
+  int x = 0;
+#ifdef __SSE2__
+  // Four pairs at a time: their chroma indices in one vector, four lookups, and when all four say
+  // "no class here" (most of the image) eight zero bytes in one store.
+  const __m128i mask = _mm_set1_epi32(static_cast<int>(kMask));
+  for (; x + 8 <= w; x += 8, src += 16) {
+    const __m128i p = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src));
+    const __m128i u = _mm_and_si128(_mm_srli_epi32(p, kU + kShift), mask);
+    const __m128i v = _mm_and_si128(_mm_srli_epi32(p, kV + kShift), mask);
+    const __m128i uv = _mm_or_si128(_mm_slli_epi32(u, kB), v);
+    const unsigned i0 = static_cast<unsigned>(_mm_extract_epi16(uv, 0));
+    const unsigned i1 = static_cast<unsigned>(_mm_extract_epi16(uv, 2));
+    const unsigned i2 = static_cast<unsigned>(_mm_extract_epi16(uv, 4));
+    const unsigned i3 = static_cast<unsigned>(_mm_extract_epi16(uv, 6));
+    if ((any[i0] | any[i1] | any[i2] | any[i3]) == 0) {
+      std::memset(out + x, 0, 8);
+      continue;
+    }
+    const unsigned idx[4] = {i0, i1, i2, i3};
+    for (int k = 0; k < 4; ++k) {
+      std::uint32_t q;
+      std::memcpy(&q, src + 4 * k, 4);
+      out[x + 2 * k] = lut[(((q >> (kY0 + kShift)) & kMask) << (2 * kB)) | idx[k]];
+      out[x + 2 * k + 1] = lut[(((q >> (kY1 + kShift)) & kMask) << (2 * kB)) | idx[k]];
+    }
+  }
+#endif
+  for (; x < w; x += 2, src += 4) {
+    std::uint32_t p;
+    std::memcpy(&p, src, 4);  // little-endian: byte 0 in the low bits
+    const unsigned uv = (((p >> (kU + kShift)) & kMask) << kB) | ((p >> (kV + kShift)) & kMask);
+    if (!any[uv]) {
+      out[x] = out[x + 1] = 0;
+      continue;
+    }
+    out[x] = lut[(((p >> (kY0 + kShift)) & kMask) << (2 * kB)) | uv];
+    out[x + 1] = lut[(((p >> (kY1 + kShift)) & kMask) << (2 * kB)) | uv];
+  }
+}
+
+}  // namespace
 
 void Segmenter::classify_row(const ImageView& image, int y, const ColorTable& table) {
   const std::uint8_t* src = image.data + static_cast<std::ptrdiff_t>(y) * image.stride_bytes;
@@ -27,19 +87,11 @@ void Segmenter::classify_row(const ImageView& image, int y, const ColorTable& ta
       break;
     }
     case PixelFormat::kUyvy:
-    case PixelFormat::kYuyv: {
-      // One 32-bit load per pixel pair; the chroma part of the index is shared by both pixels.
-      const std::uint8_t* lut = table.yuv();
-      const bool uyvy = image.format == PixelFormat::kUyvy;
-      const int iy0 = uyvy ? 1 : 0, iu = uyvy ? 0 : 1, iy1 = uyvy ? 3 : 2, iv = uyvy ? 2 : 3;
-      for (int x = 0; x < w; x += 2, src += 4) {
-        const unsigned uv = (static_cast<unsigned>(src[iu] >> kShift) << kB) |
-                            static_cast<unsigned>(src[iv] >> kShift);
-        out[x] = lut[(static_cast<unsigned>(src[iy0] >> kShift) << (2 * kB)) | uv];
-        out[x + 1] = lut[(static_cast<unsigned>(src[iy1] >> kShift) << (2 * kB)) | uv];
-      }
+      classify_yuv422<true>(src, out, w, table);
       break;
-    }
+    case PixelFormat::kYuyv:
+      classify_yuv422<false>(src, out, w, table);
+      break;
   }
 }
 

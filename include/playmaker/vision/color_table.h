@@ -84,6 +84,10 @@ class ColorTable {
   [[nodiscard]] const std::uint8_t* yuv() const { return yuv_.data(); }
   // Indexed by index(b, g, r).
   [[nodiscard]] const std::uint8_t* bgr() const { return bgr_.data(); }
+  // Indexed by the chroma part of index() ((u >> 2) << 6 | v >> 2): 1 when some luma gives a
+  // class there. Most of a field image (green carpet, white lines, dark tops) has chroma where no
+  // class lives, and a YUV 4:2:2 pixel pair is then settled with one lookup.
+  [[nodiscard]] const std::uint8_t* yuv_chroma_any() const { return chroma_any_.data(); }
   [[nodiscard]] ColorClass classify_yuv(int y, int u, int v) const {
     return static_cast<ColorClass>(yuv_[index(y, u, v)]);
   }
@@ -96,6 +100,7 @@ class ColorTable {
   ColorConfig config_;
   std::vector<std::uint8_t> yuv_;
   std::vector<std::uint8_t> bgr_;
+  std::vector<std::uint8_t> chroma_any_;
 };
 
 }  // namespace playmaker::vision
