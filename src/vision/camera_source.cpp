@@ -1,0 +1,195 @@
+#include "playmaker/vision/camera_source.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <opencv2/videoio.hpp>
+
+#include "playmaker/vision/opencv_image.h"
+
+namespace playmaker::vision {
+
+struct CameraVisionSource::Camera {
+  CameraConfig config;
+  std::thread thread;
+  // Shared with the capture thread, under CameraVisionSource::mutex_.
+  cv::Mat latest;
+  double t_capture_s = 0.0;
+  bool fresh = false;
+  CameraStatus status;
+  // The loop's side only.
+  cv::Mat processing;
+  std::uint64_t frame_number = 0;
+};
+
+bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFormat format) {
+  const bool index = !source.empty() && std::all_of(source.begin(), source.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c));
+  });
+  try {
+    if (index)
+      capture.open(std::stoi(source), cv::CAP_ANY);
+    else
+      capture.open(source, cv::CAP_ANY);
+    if (!capture.isOpened()) return false;
+    if (format != PixelFormat::kBgr) {
+      const int fourcc = format == PixelFormat::kUyvy ? cv::VideoWriter::fourcc('U', 'Y', 'V', 'Y')
+                                                      : cv::VideoWriter::fourcc('Y', 'U', 'Y', 'V');
+      capture.set(cv::CAP_PROP_FOURCC, fourcc);
+      capture.set(cv::CAP_PROP_CONVERT_RGB, 0);
+    }
+  } catch (const cv::Exception&) {
+    return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return capture.isOpened();
+}
+
+ImageView view_of_capture(const cv::Mat& frame, PixelFormat format, int width_px, int height_px) {
+  if (frame.empty() || frame.depth() != CV_8U) return {};
+  if (frame.channels() == 3) return view_of(frame);
+  if (frame.channels() == 2)
+    return view_of(frame, format == PixelFormat::kYuyv ? format : PixelFormat::kUyvy);
+  // V4L2 without conversion hands back the raw buffer as one row of bytes.
+  if (frame.channels() == 1 && frame.isContinuous() && format != PixelFormat::kBgr &&
+      frame.total() == static_cast<std::size_t>(width_px) * height_px * 2) {
+    ImageView v;
+    v.data = frame.data;
+    v.width_px = width_px;
+    v.height_px = height_px;
+    v.stride_bytes = 2 * width_px;
+    v.format = format;
+    return v;
+  }
+  return {};
+}
+
+CameraVisionSource::CameraVisionSource(VisionConfig config, const Clock& clock, Logger log)
+    : clock_(&clock), log_(std::move(log)), pipeline_(std::move(config)) {
+  for (const CameraConfig& c : pipeline_.config().cameras) {
+    if (c.source.empty()) continue;
+    auto cam = std::make_unique<Camera>();
+    cam->config = c;
+    cam->status.camera_id = c.calibration.camera_id;
+    cam->status.source = c.source;
+    cameras_.push_back(std::move(cam));
+  }
+  for (auto& cam : cameras_) cam->thread = std::thread([this, c = cam.get()] { capture_loop(*c); });
+}
+
+CameraVisionSource::~CameraVisionSource() {
+  stop_ = true;
+  fresh_.notify_all();
+  for (auto& cam : cameras_)
+    if (cam->thread.joinable()) cam->thread.join();
+}
+
+void CameraVisionSource::capture_loop(Camera& cam) {
+  cv::VideoCapture capture;
+  cv::Mat image;
+  bool ever_opened = false;
+  bool reported = false;  // one message per failure streak
+  const int id = cam.config.calibration.camera_id;
+  auto wait_retry = [&] {
+    std::unique_lock lock(mutex_);
+    fresh_.wait_for(lock, std::chrono::duration<double>(cam.config.reopen_interval_s),
+                    [&] { return stop_.load(); });
+  };
+  while (!stop_) {
+    if (!capture.isOpened()) {
+      if (!open_capture(capture, cam.config.source, cam.config.format)) {
+        {
+          std::lock_guard lock(mutex_);
+          ++cam.status.failures;
+          cam.status.open = false;
+        }
+        if (!reported)
+          log_.warn("vision.camera", "camera {}: cannot open '{}'; retrying every {:.1f} s", id,
+                    cam.config.source, cam.config.reopen_interval_s);
+        reported = true;
+        wait_retry();
+        continue;
+      }
+      std::lock_guard lock(mutex_);
+      if (ever_opened) ++cam.status.reopens;
+      ever_opened = true;
+      cam.status.open = true;
+      if (reported) log_.info("vision.camera", "camera {}: '{}' open again", id, cam.config.source);
+      reported = false;
+    }
+    bool ok = false;
+    try {
+      ok = capture.read(image) && !image.empty();
+    } catch (const cv::Exception&) {
+      ok = false;
+    }
+    if (!ok) {
+      capture.release();
+      {
+        std::lock_guard lock(mutex_);
+        ++cam.status.failures;
+        cam.status.open = false;
+      }
+      log_.warn("vision.camera", "camera {}: '{}' stopped delivering images; reopening", id,
+                cam.config.source);
+      reported = true;
+      wait_retry();
+      continue;
+    }
+    const double t = clock_->now_s();
+    {
+      std::lock_guard lock(mutex_);
+      // The newest image wins: a loop slower than the camera drops the older ones.
+      cv::swap(cam.latest, image);
+      cam.t_capture_s = t;
+      cam.fresh = true;
+      ++cam.status.frames;
+    }
+    fresh_.notify_all();
+  }
+}
+
+std::vector<DetectionFrame> CameraVisionSource::poll(double timeout_s) {
+  std::vector<DetectionFrame> frames;
+  std::vector<std::pair<Camera*, double>> ready;
+  {
+    std::unique_lock lock(mutex_);
+    auto any_fresh = [&] {
+      return std::any_of(cameras_.begin(), cameras_.end(), [](const auto& c) { return c->fresh; });
+    };
+    if (timeout_s > 0.0 && !any_fresh())
+      fresh_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                      [&] { return any_fresh() || stop_.load(); });
+    for (auto& cam : cameras_) {
+      if (!cam->fresh) continue;
+      cv::swap(cam->processing, cam->latest);
+      cam->fresh = false;
+      ready.emplace_back(cam.get(), cam->t_capture_s);
+    }
+  }
+  for (auto& [cam, t_capture] : ready) {
+    const CameraCalibration& cal = cam->config.calibration;
+    const ImageView view = view_of_capture(cam->processing, cam->config.format, cal.image_width_px,
+                                           cal.image_height_px);
+    DetectionFrame f =
+        pipeline_.process(view, cal.camera_id, cam->frame_number++, t_capture, clock_->now_s());
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+std::vector<CameraStatus> CameraVisionSource::status() const {
+  std::lock_guard lock(mutex_);
+  std::vector<CameraStatus> out;
+  for (const auto& cam : cameras_) out.push_back(cam->status);
+  return out;
+}
+
+cv::Mat CameraVisionSource::last_image(int camera_id) const {
+  for (const auto& cam : cameras_)
+    if (cam->config.calibration.camera_id == camera_id) return cam->processing;
+  return {};
+}
+
+}  // namespace playmaker::vision
