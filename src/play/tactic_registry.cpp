@@ -89,8 +89,9 @@ constexpr std::array<TacticInfo, 36> kTactics{{
     {"position_for_penalty", kNone, false, "legal positioning for a penalty"},
     // Defence (not active).
     {"defend_line", kDefendLine, false,
-     "block shots on the segment, between min and max from ball"},
-    {"defend_point", kDefendPoint, false, "block shots at the point, between min and max from it"},
+     "between the ball and the segment, min..max out from the segment"},
+    {"defend_point", kDefendPoint, false,
+     "between the ball and the point, min..max out from the point"},
     {"defend_lane", kDefendLane, false, "block the lane between the two points"},
     {"block", kBlock, false, "block the ball's line to our goal, min..max from the goal"},
     {"mark", kMark, false, "mark an opponent role, between it and the reference"},
