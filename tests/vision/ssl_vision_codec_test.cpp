@@ -1,0 +1,139 @@
+#include "playmaker/vision/ssl_vision_codec.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "ssl_vision_wrapper.pb.h"
+
+namespace playmaker::vision {
+namespace {
+
+DetectionFrame sample() {
+  DetectionFrame f;
+  f.camera_id = 3;
+  f.frame_number = 77;
+  f.t_capture_s = 1.7e9;
+  f.t_sent_s = 1.7e9 + 0.003;
+  f.balls.push_back({{1.5, -0.25}, 0.8, {10.0, 20.0}});
+  f.robots_yellow.push_back({9, {-2.0, 1.0}, -0.5, 0.9, {30.0, 40.0}});
+  return f;
+}
+
+TEST(SslVisionCodec, DetectionRoundTripConvertsMillimetres) {
+  SslVisionDecoder d;
+  const std::string bytes = encode_ssl_detection(sample());
+  ssl::SSL_WrapperPacket raw;
+  ASSERT_TRUE(raw.ParseFromString(bytes));
+  EXPECT_FLOAT_EQ(raw.detection().balls(0).x(), 1500.0f) << "millimetres on the wire";
+  const auto p = d.decode(bytes);
+  ASSERT_TRUE(p && p->detection);
+  EXPECT_EQ(p->detection->camera_id, 3);
+  EXPECT_EQ(p->detection->frame_number, 77u);
+  EXPECT_NEAR(p->detection->balls[0].pos_m.x(), 1.5, 1e-6);
+  EXPECT_EQ(p->detection->robots_yellow[0].id, 9);
+  EXPECT_NEAR(p->detection->robots_yellow[0].pos_m.y(), 1.0, 1e-6);
+  EXPECT_EQ(d.stats().detections, 1u);
+}
+
+TEST(SslVisionCodec, GeometryUpdatesTheFieldAndCameras) {
+  FieldGeometry f;
+  f.length_m = 12.0;
+  f.width_m = 9.0;
+  f.goal_width_m = 1.8;
+  f.defense_depth_m = 1.8;
+  f.defense_width_m = 3.6;
+  CameraCalibration cam;
+  cam.camera_id = 2;
+  cam.pose = CameraPose::look_at({1.0, 2.0, 5.0}, {1.0, 2.5, 0.0}, 0.3);
+  SslVisionDecoder d;
+  const auto p = d.decode(encode_ssl_geometry(f, {cam}));
+  ASSERT_TRUE(p && p->field);
+  EXPECT_DOUBLE_EQ(p->field->length_m, 12.0);
+  EXPECT_DOUBLE_EQ(p->field->defense_width_m, 3.6);
+  EXPECT_EQ(d.field().length_m, 12.0);
+  ASSERT_EQ(p->cameras.size(), 1u);
+  EXPECT_EQ(p->cameras[0].camera_id, 2);
+  EXPECT_LT((p->cameras[0].pose.position_m() - cam.pose.position_m()).norm(), 1e-3);
+}
+
+struct BadPacket {
+  const char* what;
+  std::string bytes;
+  std::uint64_t SslVisionDecoderStats::*counter;
+};
+
+std::string with_detection(const std::function<void(ssl::SSL_DetectionFrame*)>& edit) {
+  ssl::SSL_WrapperPacket w;
+  w.ParseFromString(encode_ssl_detection(sample()));
+  edit(w.mutable_detection());
+  return w.SerializePartialAsString();
+}
+
+std::vector<BadPacket> bad_packets() {
+  const std::string good = encode_ssl_detection(sample());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  using S = SslVisionDecoderStats;
+  std::vector<BadPacket> t;
+  t.push_back({"truncated by one byte", good.substr(0, good.size() - 1), &S::malformed});
+  t.push_back({"truncated to half", good.substr(0, good.size() / 2), &S::malformed});
+  t.push_back({"a lone tag byte", std::string("\x0a", 1), &S::malformed});
+  t.push_back({"bad wire type", std::string("\x0f\x01", 2), &S::malformed});
+  t.push_back({"length past the end", std::string("\x0a\x7f\x08\x01", 4), &S::malformed});
+  t.push_back({"varint that never ends", std::string(12, '\xff'), &S::malformed});
+  t.push_back({"missing required camera_id", with_detection([](auto* d) { d->clear_camera_id(); }),
+               &S::malformed});
+  t.push_back({"ball without x", with_detection([](auto* d) { d->mutable_balls(0)->clear_x(); }),
+               &S::malformed});
+  t.push_back({"empty wrapper", std::string(), &S::empty});
+  t.push_back({"ball at NaN", with_detection([&](auto* d) { d->mutable_balls(0)->set_x(nan); }),
+               &S::invalid});
+  t.push_back({"robot at infinity",
+               with_detection([&](auto* d) { d->mutable_robots_yellow(0)->set_y(inf); }),
+               &S::invalid});
+  t.push_back({"robot 1 km away",
+               with_detection([&](auto* d) { d->mutable_robots_yellow(0)->set_x(1e6f); }),
+               &S::invalid});
+  t.push_back({"robot id 16",
+               with_detection([&](auto* d) { d->mutable_robots_yellow(0)->set_robot_id(16); }),
+               &S::invalid});
+  t.push_back({"NaN capture time", with_detection([&](auto* d) { d->set_t_capture(std::nan("")); }),
+               &S::invalid});
+  t.push_back({"oversized", good + std::string(70000, '\0'), &S::oversized});
+  {
+    ssl::SSL_WrapperPacket w;
+    auto* f = w.mutable_geometry()->mutable_field();
+    f->set_field_length(-9000);
+    f->set_field_width(6000);
+    f->set_goal_width(1000);
+    f->set_goal_depth(180);
+    f->set_boundary_width(300);
+    t.push_back({"negative field length", w.SerializeAsString(), &S::invalid});
+  }
+  return t;
+}
+
+TEST(SslVisionCodec, MalformedPacketsAreCountedAndDropped) {
+  for (const BadPacket& b : bad_packets()) {
+    SslVisionDecoder d;
+    EXPECT_FALSE(d.decode(b.bytes).has_value()) << b.what;
+    EXPECT_EQ(d.stats().*b.counter, 1u) << b.what;
+    EXPECT_EQ(d.stats().dropped(), 1u) << b.what;
+    EXPECT_EQ(d.stats().packets, 1u) << b.what;
+    // And the decoder still works afterwards.
+    EXPECT_TRUE(d.decode(encode_ssl_detection(sample())).has_value()) << b.what;
+  }
+}
+
+TEST(SslVisionCodec, UnknownFieldsAreSkipped) {
+  // Field 4 of the wrapper (ssl-protocol-defs' SSL_VPConfig) is not ours: skipped, not an error.
+  std::string bytes = encode_ssl_detection(sample());
+  bytes += std::string("\x22\x02\x08\x01", 4);
+  SslVisionDecoder d;
+  EXPECT_TRUE(d.decode(bytes).has_value());
+}
+
+}  // namespace
+}  // namespace playmaker::vision
