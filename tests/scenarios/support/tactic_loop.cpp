@@ -117,11 +117,8 @@ RobotCommand TacticLoop::drive(const world::World& w, const world::RobotState& r
         for (const bool ours : {true, false}) {
           const Rect real = ours ? field_.our_defense_area() : field_.their_defense_area();
           const Rect area = real.grown(robot_.radius_m + 0.01);
-          // Already touching it (pushed in): nothing to plan around; a target there: the
-          // tactic's own business.
-          if (real.grown(robot_.radius_m - 0.02).contains(r.pose.pos_m) || area.contains(goal) ||
-              !touches(Segment{r.pose.pos_m, goal}, area))
-            continue;
+          if (area.contains(goal) || !touches(Segment{r.pose.pos_m, goal}, area)) continue;
+
           const Rect out = area.grown(0.04);
           const double fx = ours ? out.max.x() : out.min.x();
           const Vec2 c1{fx, out.min.y()}, c2{fx, out.max.y()};
@@ -134,11 +131,28 @@ RobotCommand TacticLoop::drive(const world::World& w, const world::RobotState& r
       const double d = e.norm();
       double speed = std::min(vmax, std::sqrt(arrive * arrive + 2.0 * a * d));
       if (arrive < 1e-3) speed = std::min(speed, 6.0 * d);  // a proportional last centimetres
-      const Vec2 v_des = d > 1e-5 ? Vec2(e / d * speed) : Vec2(0.0, 0.0);
+      Vec2 v_des = d > 1e-5 ? Vec2(e / d * speed) : Vec2(0.0, 0.0);
+      // And never faster toward a defense area than it can brake (at half the acceleration
+      // limit, leaving the rest for steering) before touching it.
+      auto limit_toward_areas = [&](Vec2& v) {
+        if (in.may_enter_our_defense_area) return;
+        for (const Rect& real : {field_.our_defense_area(), field_.their_defense_area()}) {
+          const Vec2 q = closest_point(real, r.pose.pos_m);
+          const Vec2 off = r.pose.pos_m - q;
+          if (off.norm() < 1e-6) continue;
+          const Vec2 n = off.normalized();
+          const double gap = std::max(0.0, off.norm() - robot_.radius_m - 0.005);
+          const double v_in_max = std::sqrt(robot_.max_accel_mps2 * gap);
+          const double v_in = -v.dot(n);
+          if (v_in > v_in_max) v += n * (v_in - v_in_max);
+        }
+      };
+      limit_toward_areas(v_des);
       Vec2 dv = v_des - r.vel_mps;
       const double dv_max = robot_.max_accel_mps2 * dt;
       if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
       v_field = r.vel_mps + dv;
+      limit_toward_areas(v_field);
       // No navigation here: at least never push into another robot (drop the velocity component
       // toward any robot closer than two radii plus a few centimetres).
       for (const auto* team : {&w.us, &w.them}) {
