@@ -68,7 +68,6 @@ std::unique_ptr<Tactic> make(std::string name, std::vector<Param> params = {}) {
   return t;
 }
 
-
 TEST(MakeTactic, EveryRegisteredTacticIsMadeAndKnowsItsName) {
   for (const auto& info : play::tactic_registry()) {
     play::TacticCall call;
@@ -125,6 +124,21 @@ TEST(Position, NonDynamicBallRelativeCoordinateFreezesAtFirstUse) {
   c.world.ball.pos_m = {0.6, 0.0};
   EXPECT_NEAR(frozen->run(c.get(), r).intent.target.pos_m.x(), -0.1, 1e-12);
   EXPECT_NEAR(dynamic->run(c.get(), r).intent.target.pos_m.x(), 0.3, 1e-12);
+}
+
+TEST(Position, EstimatesDoNotFreezeAndACloneStartsFresh) {
+  Ctx c;
+  c.world = running_world({0.2, 0.0});
+  auto t = make("position", {coord(-0.3, 0.0, play::OriginRef::kBall, false)});
+  const auto r = robot_at(0, {0, 0.5});
+  // An estimate before the first run must not freeze the coordinate.
+  (void)t->estimated_time_s(c.get(), r);
+  c.world.ball.pos_m = {0.6, 0.0};
+  EXPECT_NEAR(t->run(c.get(), r).intent.target.pos_m.x(), 0.3, 1e-12);  // frozen now
+  c.world.ball.pos_m = {0.0, 0.0};
+  EXPECT_NEAR(t->run(c.get(), r).intent.target.pos_m.x(), 0.3, 1e-12);
+  auto fresh = t->clone();
+  EXPECT_NEAR(fresh->run(c.get(), r).intent.target.pos_m.x(), -0.3, 1e-12);
 }
 
 TEST(Position, TargetsInsideADefenseAreaAreMovedOut) {
