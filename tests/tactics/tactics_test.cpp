@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "playmaker/core/random.h"
+
 #include "playmaker/play/tactic_registry.h"
 #include "playmaker/tactics/tactic.h"
 #include "playmaker/tactics/tactics_config.h"
@@ -472,6 +476,68 @@ TEST(Rules, FieldRobotTargetsNeverInsideADefenseArea) {
         EXPECT_FALSE(f.their_defense_area().grown(grow).contains(r.intent.target.pos_m))
             << name << " ball " << ball.transpose();
         EXPECT_FALSE(r.intent.may_enter_our_defense_area) << name;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace playmaker::tactics
+
+namespace playmaker::tactics {
+namespace {
+
+bool finite(const Intent& in) {
+  return in.target.pos_m.allFinite() && std::isfinite(in.target.theta_rad) &&
+         in.target_vel_mps.allFinite() && in.vel_mps.allFinite() &&
+         std::isfinite(in.angular_radps) && std::isfinite(in.kick_speed_mps);
+}
+
+// Every registered tactic (with no parameters, or the defaults the factories fill in) on random
+// worlds, phases and robots, including degenerate ones (robot on the ball, ball on a goal line,
+// nobody else on the field): finite Intents, field targets out of the defense areas, the goalie's
+// in ours, and no crash.
+TEST(AllTactics, RandomWorldsGiveFiniteLegalIntents) {
+  Rng rng(12345);
+  const FieldGeometry f;
+  const world::GamePhase phases[] = {world::GamePhase::kRunning, world::GamePhase::kStop,
+                                     world::GamePhase::kFreeKick, world::GamePhase::kKickoff,
+                                     world::GamePhase::kPenalty};
+  for (int trial = 0; trial < 200; ++trial) {
+    Ctx c;
+    const Vec2 ball{rng.uniform(-1.45, 1.45), rng.uniform(-1.25, 1.25)};
+    const Vec2 vel =
+        trial % 3 == 0 ? Vec2(0.0, 0.0) : Vec2(rng.uniform(-4.0, 4.0), rng.uniform(-4.0, 4.0));
+    c.world = running_world(ball, vel);
+    c.world.game.phase = phases[trial % 5];
+    c.world.game.restart_owner = trial % 2 ? world::Side::kUs : world::Side::kThem;
+    c.world.us = {
+        robot_at(0, trial % 7 == 0 ? ball : Vec2(rng.uniform(-1.4, 1.4), rng.uniform(-1.2, 1.2)),
+                 rng.uniform(-kPi, kPi)),
+        robot_at(1, {rng.uniform(-1.4, 1.4), rng.uniform(-1.2, 1.2)})};
+    if (trial % 4 != 0)
+      c.world.them = {robot_at(0, {rng.uniform(-1.4, 1.4), rng.uniform(-1.2, 1.2)})};
+    c.roles = {0, 1};
+    c.oroles = {trial % 4 != 0 ? 0 : -1};
+    for (const auto& info : play::tactic_registry()) {
+      play::TacticCall call;
+      call.name = std::string(info.name);
+      auto t = make_tactic(call);
+      ASSERT_NE(t, nullptr);
+      for (int frame = 0; frame < 3; ++frame) {
+        const double est = t->estimated_time_s(c.get(), c.world.us[0]);
+        EXPECT_TRUE(std::isfinite(est) && est >= 0.0) << info.name;
+        const Result r = t->run(c.get(), c.world.us[0]);
+        ASSERT_TRUE(finite(r.intent)) << info.name << " trial " << trial;
+        if (r.intent.mode != Intent::Mode::kPosition) continue;
+        const Vec2 p = r.intent.target.pos_m;
+        if (info.name == "goalie") {
+          EXPECT_TRUE(f.our_defense_area().contains(p)) << "trial " << trial;
+        } else {
+          EXPECT_FALSE(f.our_defense_area().grown(0.09).contains(p)) << info.name << " " << trial;
+          EXPECT_FALSE(f.their_defense_area().grown(0.09).contains(p)) << info.name << " " << trial;
+        }
+        c.world.t_s += 1.0 / 60.0;
       }
     }
   }
