@@ -249,21 +249,24 @@ void PlayExecutor::assign_roles(const world::World& world,
       if (k >= 0 && (roles_[static_cast<std::size_t>(r)].busy || !cfg_.role_switching))
         pinned_[static_cast<std::size_t>(r)] = k;
     }
-    CostMatrix costs(n, k_count);
-    for (int r = 0; r < n; ++r) {
+    const auto cost = [&](int r, int k) {
       const auto& tactic = roles_[static_cast<std::size_t>(r)].tactic;
-      if (pinned_[static_cast<std::size_t>(r)] >= 0) continue;
-      const tactics::Context ctx = context(world, r);
-      for (int k = 0; k < k_count; ++k) {
-        double c =
-            tactic ? tactic->estimated_time_s(ctx, *field[static_cast<std::size_t>(k)]) : 0.0;
-        if (k == current[static_cast<std::size_t>(r)]) c -= cfg_.role_switch_bias_s;
-        costs.at(r, k) = c;
+      double c =
+          tactic ? tactic->estimated_time_s(context(world, r), *field[static_cast<std::size_t>(k)])
+                 : 0.0;
+      if (k == current[static_cast<std::size_t>(r)]) c -= cfg_.role_switch_bias_s;
+      return c;
+    };
+    if (cfg_.assignment == AssignmentMethod::kOptimal) {
+      CostMatrix costs(n, k_count);
+      for (int r = 0; r < n; ++r) {
+        if (pinned_[static_cast<std::size_t>(r)] >= 0) continue;
+        for (int k = 0; k < k_count; ++k) costs.at(r, k) = cost(r, k);
       }
+      assignment = assign_optimal(costs, pinned_, cfg_.optimal_tier_ends);
+    } else {
+      assignment = assign_greedy(n, k_count, pinned_, cost);
     }
-    assignment = cfg_.assignment == AssignmentMethod::kOptimal
-                     ? assign_optimal(costs, pinned_, cfg_.optimal_tier_ends)
-                     : assign_greedy(costs, pinned_);
   }
 
   std::vector<int> ids(static_cast<std::size_t>(n), -1);

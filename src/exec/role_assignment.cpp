@@ -19,20 +19,20 @@ struct Prepared {
   std::vector<int> to_fill;       // unpinned roles that get a robot, in priority order
 };
 
-[[nodiscard]] Prepared prepare(const CostMatrix& m, std::span<const int> pinned) {
+[[nodiscard]] Prepared prepare(int roles, int robots, std::span<const int> pinned) {
   Prepared p;
-  p.assignment.assign(static_cast<std::size_t>(m.roles), -1);
-  p.robot_taken.assign(static_cast<std::size_t>(m.robots), 0);
-  for (int r = 0; r < m.roles && r < static_cast<int>(pinned.size()); ++r) {
+  p.assignment.assign(static_cast<std::size_t>(roles), -1);
+  p.robot_taken.assign(static_cast<std::size_t>(robots), 0);
+  for (int r = 0; r < roles && r < static_cast<int>(pinned.size()); ++r) {
     const int k = pinned[static_cast<std::size_t>(r)];
-    if (k >= 0 && k < m.robots && !p.robot_taken[static_cast<std::size_t>(k)]) {
+    if (k >= 0 && k < robots && !p.robot_taken[static_cast<std::size_t>(k)]) {
       p.assignment[static_cast<std::size_t>(r)] = k;
       p.robot_taken[static_cast<std::size_t>(k)] = 1;
     }
   }
   int free_robots = 0;
   for (char t : p.robot_taken) free_robots += t ? 0 : 1;
-  for (int r = 0; r < m.roles && free_robots > 0; ++r) {
+  for (int r = 0; r < roles && free_robots > 0; ++r) {
     if (p.assignment[static_cast<std::size_t>(r)] >= 0) continue;
     p.to_fill.push_back(r);
     --free_robots;
@@ -43,13 +43,18 @@ struct Prepared {
 }  // namespace
 
 std::vector<int> assign_greedy(const CostMatrix& m, std::span<const int> pinned) {
-  Prepared p = prepare(m, pinned);
+  return assign_greedy(m.roles, m.robots, pinned, [&m](int r, int k) { return m.at(r, k); });
+}
+
+std::vector<int> assign_greedy(int roles, int robots, std::span<const int> pinned,
+                               const std::function<double(int, int)>& cost) {
+  Prepared p = prepare(roles, robots, pinned);
   for (int r : p.to_fill) {
     int best = -1;
     double best_cost = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < m.robots; ++k) {
+    for (int k = 0; k < robots; ++k) {
       if (p.robot_taken[static_cast<std::size_t>(k)]) continue;
-      const double c = finite_cost(m.at(r, k));
+      const double c = finite_cost(cost(r, k));
       if (best < 0 || c < best_cost) {
         best = k;
         best_cost = c;
@@ -64,7 +69,7 @@ std::vector<int> assign_greedy(const CostMatrix& m, std::span<const int> pinned)
 
 std::vector<int> assign_optimal(const CostMatrix& m, std::span<const int> pinned,
                                 std::span<const int> tier_ends) {
-  Prepared p = prepare(m, pinned);
+  Prepared p = prepare(m.roles, m.robots, pinned);
   std::size_t next = 0;
   std::size_t tier = 0;
   while (next < p.to_fill.size()) {

@@ -4,6 +4,7 @@
 // time to carry it out, with the role-switching bias already subtracted for the current holder.
 // Pure functions: the executor builds the matrix, these pick.
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -31,6 +32,11 @@ struct CostMatrix {
 
 // CMDragons: each role in priority order takes the cheapest robot left (ties: the lower index).
 [[nodiscard]] std::vector<int> assign_greedy(const CostMatrix& m, std::span<const int> pinned);
+// The same, asking `cost(role, robot)` only for the pairs it needs (roles that get a robot, robots
+// still free): 4 + 3 + 2 + 1 estimates for four roles instead of 16. Estimates are what a frame's
+// strategy time goes to.
+[[nodiscard]] std::vector<int> assign_greedy(int roles, int robots, std::span<const int> pinned,
+                                             const std::function<double(int, int)>& cost);
 
 // Within priority tiers, the assignment of least total cost (Hungarian method). `tier_ends` are
 // role counts closing each tier (e.g. {1}: role 1 alone first, then the rest together), in
