@@ -36,24 +36,40 @@ void RobotFilter::predict(double dt_s, const std::optional<MotionTarget>& target
     return;
   }
   // The mean through the command, in substeps: the commanded velocity is in the robot frame, so
-  // its field direction turns with the robot.
+  // its field direction turns with the robot. The heading's cosine and sine are turned step by
+  // step with a short series (exact to 1e-9 for the turns of one substep) instead of calling
+  // sincos each step: this loop is most of the world model's time (BM_WorldUpdate).
   Vec2 p{x_.pos(), y_.pos()};
   Vec2 v{x_.vel(), y_.vel()};
   double th = th_.pos();
   double w = th_.vel();
+  double c = std::cos(th), s = std::sin(th);
   const int steps = std::max(1, static_cast<int>(std::ceil(dt_s / config_.max_substep_s)));
   const double h = dt_s / steps;
   const double dv_max = limits.max_accel_mps2 * h;
   const double dw_max = limits.max_angular_accel_radps2 * h;
+  const double vx_r = target->vel_robot_mps.x(), vy_r = target->vel_robot_mps.y();
   for (int i = 0; i < steps; ++i) {
-    const Vec2 v_target = rotate(target->vel_robot_mps, th);
-    Vec2 dv = v_target - v;
-    const double n = dv.norm();
-    if (n > dv_max) dv *= dv_max / n;
+    Vec2 dv{c * vx_r - s * vy_r - v.x(), s * vx_r + c * vy_r - v.y()};
+    const double n2 = dv.squaredNorm();
+    if (n2 > dv_max * dv_max) dv *= dv_max / std::sqrt(n2);
     const Vec2 v_next = v + dv;
     const double w_next = w + std::clamp(target->angular_radps - w, -dw_max, dw_max);
     p += 0.5 * (v + v_next) * h;
-    th += 0.5 * (w + w_next) * h;
+    const double d = 0.5 * (w + w_next) * h;
+    th += d;
+    double cd, sd;
+    if (std::abs(d) < 0.1) {
+      const double d2 = d * d;
+      cd = 1.0 - d2 * (0.5 - d2 / 24.0);
+      sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 / 120.0));
+    } else {
+      cd = std::cos(d);
+      sd = std::sin(d);
+    }
+    const double c_next = c * cd - s * sd;
+    s = s * cd + c * sd;
+    c = c_next;
     v = v_next;
     w = w_next;
   }
