@@ -461,6 +461,12 @@ class PlayParser {
     TacticCall call;
     call.name = std::string(name.text);
     call.span = span_of(name);
+    // Index references are checked at the end, and only for lines that parsed.
+    const std::size_t role_refs = role_refs_.size(), orole_refs = orole_refs_.size();
+    const auto drop_refs = [&] {
+      role_refs_.resize(role_refs);
+      orole_refs_.resize(orole_refs);
+    };
     std::string_view last_keyword;
     for (const ParamSpec& spec : info->params) {
       if (!spec.only_after_keyword.empty()) {
@@ -477,7 +483,7 @@ class PlayParser {
         continue;
       }
       auto p = param(lex, spec, *info, role_index);
-      if (!p) return;
+      if (!p) return drop_refs();
       if (p->kind == Param::Kind::kKeyword) {
         for (auto k : spec.keywords)
           if (k == p->keyword) last_keyword = k;
@@ -488,7 +494,7 @@ class PlayParser {
       const Token extra = lex.peek();
       diags_.error(extra, fmt::format("unexpected {} after the parameters of '{}' ({})",
                                       describe(extra), info->name, signature(*info)));
-      return;
+      return drop_refs();
     }
     role.tactics.push_back(std::move(call));
   }

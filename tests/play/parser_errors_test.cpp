@@ -114,7 +114,7 @@ const BadPlay kBadPlays[] = {
      3, 34, 1,
      "the region's half-width must be >= 0, saw '-5'"},
     {"PLAY T\nROLE 1\n\tmark 0 from_goal\nOROLE 0 best_shot\n",
-     3, 9, 3,
+     3, 9, 2,
      "unknown keyword 'from_goal' for <from> of 'mark'; did you mean 'from_ball'?"},
     {"PLAY T\nROLE 1\n\tshoot A\n\tnone\n\tclear\n",
      5, 2, 1,
