@@ -425,12 +425,17 @@ void Simulator::add_robot(TeamColor team, int id, const Pose2& pose) {
   bd.userData.pointer = team_tag(team);
   b2Body* body = s.world->CreateBody(&bd);
   // The SSL robot's outline: a circle cut by the flat front at front_distance_m. Box2D polygons
-  // have at most 8 vertices, so it is a fan of convex pieces about the centre: the front triangle,
-  // and four arc pieces of six chords each (11.75 degrees, at most 0.5 mm inside the circle).
+  // have at most 8 vertices, so it is three convex pieces with every vertex on the circle: a front
+  // piece (the flat front, two chords on each side, and the back point) and two back pieces of
+  // seven chords each, 9 chords of 15.7 degrees a side (at most 0.85 mm inside the circle). Three
+  // pieces, not more: each piece is a broad-phase proxy, and those dominate the step's cost.
   // Shrunk by Box2D's 1 mm contact skin so that contacts happen at the true outline.
   const double skin_m = b2_polygonRadius / kUnitsPerMetre;
-  const double r = s.model.radius_m - skin_m, f = s.model.front_distance_m - skin_m;
-  const double a0 = std::acos(std::clamp(f / r, -1.0, 1.0));
+  const double r = s.model.radius_m - skin_m;
+  const double a0 = std::acos(std::clamp((s.model.front_distance_m - skin_m) / r, -1.0, 1.0));
+  constexpr int kFrontChords = 2, kBackChords = 7;
+  const double da = (kPi - a0) / (kFrontChords + kBackChords);
+  const auto on_circle = [&](double a) { return to_b2({r * std::cos(a), r * std::sin(a)}); };
   const auto add_piece = [&](const b2Vec2* v, int n) {
     b2PolygonShape piece;
     piece.Set(v, n);
@@ -440,18 +445,20 @@ void Simulator::add_robot(TeamColor team, int id, const Pose2& pose) {
     fd.friction = kRobotFriction;
     body->CreateFixture(&fd);
   };
-  const b2Vec2 front[3] = {to_b2({0.0, 0.0}), to_b2({f, -r * std::sin(a0)}),
-                           to_b2({f, r * std::sin(a0)})};
-  add_piece(front, 3);
-  constexpr int kPieces = 4, kChords = 6;
-  for (int p = 0; p < kPieces; ++p) {
-    b2Vec2 v[kChords + 2];
-    v[0] = to_b2({0.0, 0.0});
-    for (int i = 0; i <= kChords; ++i) {
-      const double a = a0 + (2.0 * kPi - 2.0 * a0) * (p * kChords + i) / (kPieces * kChords);
-      v[1 + i] = to_b2({r * std::cos(a), r * std::sin(a)});
-    }
-    add_piece(v, kChords + 2);
+  b2Vec2 front[2 * kFrontChords + 3];
+  int n = 0;
+  for (int i = -kFrontChords; i <= kFrontChords; ++i) {
+    if (i == 0) continue;
+    front[n++] = on_circle((i > 0 ? 1.0 : -1.0) * (a0 + da * (std::abs(i) - 1)));
+  }
+  front[n++] = on_circle(a0 + da * kFrontChords);
+  front[n++] = on_circle(-(a0 + da * kFrontChords));
+  front[n++] = on_circle(kPi);
+  add_piece(front, n);
+  for (const double side : {1.0, -1.0}) {
+    b2Vec2 v[kBackChords + 1];
+    for (int i = 0; i <= kBackChords; ++i) v[i] = on_circle(side * (a0 + da * (kFrontChords + i)));
+    add_piece(v, kBackChords + 1);
   }
   // Mass at the centre with a uniform disc's inertia, so that a robot turns about its centre.
   b2MassData mass;
@@ -585,3 +592,15 @@ const RobotModel& Simulator::robot_model() const {
 }
 
 }  // namespace playmaker::sim
+
+// Box2D 2.4 times every phase of b2World::Step for its b2Profile (about a dozen clock reads per
+// step) and has no switch to turn that off. We never read the profile, and on this virtual
+// machine a clock read costs a quarter of a microsecond: a quarter of BM_SimFrame. These
+// definitions replace the shared library's (the executable's symbols interpose on those of
+// libbox2d.so); with them the profile reads zero. Measured: BM_SimFrame/5v5 median CPU time
+// 53 µs with Box2D's timers, 32 µs without (both on the loaded 2-core machine).
+b2Timer::b2Timer() = default;
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const {
+  return 0.0f;
+}
