@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "test_support.h"
@@ -357,6 +359,70 @@ TEST(Strategy, WithNoApplicablePlayEveryoneRunsTheDefault) {
   const StrategyOutput out = s.update(running_world());
   EXPECT_EQ(out.play, "");
   for (const auto& r : out.robots) EXPECT_NE(r.tactic, "");
+}
+
+}  // namespace
+}  // namespace playmaker::exec
+
+namespace playmaker::exec {
+namespace {
+
+// The 25 CMDragons 2002 plays, as play files parsed by the real parser (skipped without them).
+play::Playbook cmdragons_playbook() {
+  play::Playbook pb;
+  const std::filesystem::path folder =
+      std::filesystem::path(PLAYMAKER_REFERENCE_DIR) / "cmdragons-2002" / "plays";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return pb;
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec))
+    if (e.path().extension() == ".ply") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    auto r = play::load_play(f);
+    if (r.ok()) pb.entries.push_back({.name = f.stem().string(), .weight = 1.0, .play = *r.value});
+  }
+  return pb;
+}
+
+TEST(Strategy, RunsTheCmdragonsPlaybookThroughAKickoff) {
+  const play::Playbook pb = cmdragons_playbook();
+  if (pb.entries.empty()) GTEST_SKIP() << "no ../shared/reference/cmdragons-2002/plays";
+  EXPECT_EQ(pb.entries.size(), 25u);
+  tactics::TacticsConfig tcfg;
+  Strategy s(StrategyConfig{}, pb, tcfg, Logger::null(), 1);
+  world::World w = running_world();
+  w.game.phase = world::GamePhase::kStop;
+  frames(s, w, 5);
+  w.game.phase = world::GamePhase::kKickoff;
+  w.game.restart_owner = world::Side::kUs;
+  w.high_level.situation = world::Situation::kSpecial;
+  frames(s, w, 1);
+  EXPECT_EQ(s.current_play(), "K_position");
+  frames(s, w, 20);
+  w.game.ready = true;  // NORMAL_START: only the kicker moves
+  const StrategyOutput out = s.update(w);
+  int moving = 0;
+  for (const auto& r : out.robots) moving += (!r.held && r.job == Job::kRole) ? 1 : 0;
+  EXPECT_EQ(moving, 1);
+  w.game.phase = world::GamePhase::kRunning;  // the kick was taken: TIMEOUT 0 ends the play
+  w.game.restart_owner = world::Side::kNone;
+  w.game.ready = false;
+  w.high_level.situation = world::Situation::kOffense;
+  frames(s, w, 2);
+  EXPECT_NE(s.current_play(), "K_position");
+  EXPECT_NE(s.current_play(), "");
+  for (int i = 0; i < 600; ++i) {
+    w.t_s += 1.0 / 60;
+    w.ball.pos_m = {std::sin(i * 0.01), 0.5 * std::cos(i * 0.013)};
+    w.high_level.situation =
+        w.ball.pos_m.x() > 0 ? world::Situation::kOffense : world::Situation::kDefense;
+    const StrategyOutput o = s.update(w);
+    ASSERT_EQ(o.robots.size(), w.us.size());
+  }
+  int selections = 0;
+  for (const auto& st : s.stats()) selections += st.selections;
+  EXPECT_GE(selections, 3);
 }
 
 }  // namespace
