@@ -10,7 +10,8 @@ std::vector<Pose2> kickoff_formation(const FieldGeometry& field, const std::vect
   const double hl = field.half_length_m(), hw = field.half_width_m();
   // Field-player slots in the frame where this team attacks +x, as fractions of the half length
   // and half width; then the rest of a large team fills a grid further back.
-  const double outside_circle_x = -(field.center_circle_radius_m + 0.15);
+  // Its body clear of the circle and of the kicker at -0.2 m.
+  const double outside_circle_x = -(field.center_circle_radius_m + 0.25);
   const std::array<Vec2, 7> slots{
       Vec2(std::min(outside_circle_x, -0.2 * hl), 0.0),
       Vec2(-0.35 * hl, 0.45 * hw),
@@ -33,8 +34,10 @@ std::vector<Pose2> kickoff_formation(const FieldGeometry& field, const std::vect
     } else if (slot < slots.size()) {
       p = slots[slot++];
     } else {
+      // Beside the goal (not in front of the goalie), a row further forward every four.
       const std::size_t k = slot++ - slots.size();
-      p = Vec2(-0.8 * hl, (-0.8 + 0.4 * static_cast<double>(k % 5)) * hw);
+      const std::array<double, 4> ys{-0.85, -0.45, 0.45, 0.85};
+      p = Vec2(-0.8 * hl + 0.2 * static_cast<double>(k / 4), ys[k % 4] * hw);
     }
     if (defends_positive_x) p = -p;
     out.push_back({p, defends_positive_x ? kPi : 0.0});
