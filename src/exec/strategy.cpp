@@ -283,7 +283,10 @@ void Strategy::select(const world::World& world) {
   log_.info(kLog, "select: {}", play::describe(sel, playbook_));
   const std::size_t i = *sel.chosen;
   ++stats_[i].selections;
-  current_ = Run{.entry = i, .start_t_s = world.t_s, .probability = sel.probability};
+  current_ = Run{};
+  current_->entry = i;
+  current_->start_t_s = world.t_s;
+  current_->probability = sel.probability;
   executing_ = i;
   executor_.start(playbook_.entries[i].play, world.t_s);
 }
@@ -331,8 +334,12 @@ StrategyOutput Strategy::update(const world::World& world) {
     executing_.reset();
     prev_game_ = world.game;
     StrategyOutput out;
-    for (const auto& r : world.us)
-      out.robots.push_back(RobotOutput{.robot_id = r.id, .held = true});
+    for (const auto& r : world.us) {
+      RobotOutput o;
+      o.robot_id = r.id;
+      o.held = true;
+      out.robots.push_back(std::move(o));
+    }
     return out;
   } catch (...) {
     return {};
