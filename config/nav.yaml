@@ -7,6 +7,7 @@ errt:
   p_waypoint: 0.75           # extend toward a cached waypoint (else a random point)
   step_m: 0.1                # extension length
   max_extend_attempts: 1200  # per tree, failed extensions included
+  retry_extend_attempts: 1200  # the same for the retries
   reuse_previous_path: true
   reuse_goal_tolerance_m: 0.1
   refresh_period_frames: 15  # while reusing, plan afresh this often and switch if much shorter

@@ -15,6 +15,10 @@ constexpr double kExit_m = 1e-3;
 // Bisection steps when cutting a corner: the cut is within 1/64 of the shorter leg of the best.
 constexpr int kCutBisections = 6;
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+// A tree gives up after this many attempts in a row added no node (blocked or outside the bound).
+// Set on the random scenes: lower ones start to cost found paths or quality.
+constexpr int kMaxIdle = 100;
+constexpr int kMaxIdleInformed = 50;
 
 [[nodiscard]] bool finite(const Vec2& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
@@ -29,6 +33,7 @@ void read(config::Node& n, ErrtConfig& c) {
   n.get("p_waypoint", c.p_waypoint, 0.0, 1.0);
   n.get("step_m", c.step_m, 0.001, 10.0);
   n.get("max_extend_attempts", c.max_extend_attempts, 1, 10000000);
+  n.get("retry_extend_attempts", c.retry_extend_attempts, 1, 10000000);
   n.get("reuse_previous_path", c.reuse_previous_path);
   n.get("reuse_goal_tolerance_m", c.reuse_goal_tolerance_m, 0.0, 10.0);
   n.get("refresh_period_frames", c.refresh_period_frames, 0, 100000);
@@ -57,6 +62,8 @@ PathPlanner::PathPlanner(const ErrtConfig& cfg, std::uint64_t seed) : cfg_(cfg),
   nx_.reserve(cfg_.max_nodes + 1);
   ny_.reserve(cfg_.max_nodes + 1);
   cost_.reserve(cfg_.max_nodes + 1);
+  grid_next_.reserve(cfg_.max_nodes + 1);
+  grid_head_.reserve(4096);
   parent_.reserve(cfg_.max_nodes + 1);
   for (auto* v : {&raw_, &tmp_, &best_, &work_, &previous_path_}) v->reserve(64);
   for (auto* v : {&cx_, &cy_, &cr2_, &rx0_, &ry0_, &rx1_, &ry1_}) v->reserve(32);
@@ -133,7 +140,7 @@ bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
   bool hit = false;
   for (std::size_t i = 0; i < nc; ++i) {
     const double fx = cx_[i] - ax, fy = cy_[i] - ay;
-    const double t = std::clamp((fx * dx + fy * dy) * inv_dd, 0.0, 1.0);
+    const double t = std::min(std::max((fx * dx + fy * dy) * inv_dd, 0.0), 1.0);
     const double ex = fx - t * dx, ey = fy - t * dy;
     hit |= ex * ex + ey * ey < cr2_[i];
   }
@@ -165,7 +172,7 @@ bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
   };
   const auto near_corner = [&](double px, double py) {
     const double fx = px - ax, fy = py - ay;
-    const double t = std::clamp((fx * dx + fy * dy) * inv_dd, 0.0, 1.0);
+    const double t = std::min(std::max((fx * dx + fy * dy) * inv_dd, 0.0), 1.0);
     const double ex = fx - t * dx, ey = fy - t * dy;
     return ex * ex + ey * ey < rg_ * rg_;
   };
@@ -236,6 +243,26 @@ Vec2 PathPlanner::nearest_free_point(const Vec2& p) const {
   return p;
 }
 
+double PathPlanner::length_lower_bound(const Vec2& a, const Vec2& b) const {
+  // The shortest path around all obstacles is at least the one around any single circle: the
+  // two tangents and the arc between them, for each circle the straight line crosses.
+  const double straight = (b - a).norm();
+  double bound = straight;
+  for (std::size_t i = 0; i < cx_.size(); ++i) {
+    const Vec2 c(cx_[i], cy_[i]);
+    const double r2 = cr2_[i];
+    const double da2 = (a - c).squaredNorm(), db2 = (b - c).squaredNorm();
+    if (da2 <= r2 || db2 <= r2) continue;
+    if ((closest_point(Segment{a, b}, c) - c).squaredNorm() >= r2) continue;
+    const double r = std::sqrt(r2), da = std::sqrt(da2), db = std::sqrt(db2);
+    const double angle = std::acos(std::clamp((a - c).dot(b - c) / (da * db), -1.0, 1.0));
+    const double arc = angle - std::acos(r / da) - std::acos(r / db);
+    if (arc <= 0.0) continue;
+    bound = std::max(bound, std::sqrt(da2 - r2) + std::sqrt(db2 - r2) + r * arc);
+  }
+  return bound;
+}
+
 void PathPlanner::find_gaps() {
   // Every narrow gap between two circles, a circle and a rectangle, or a circle and the wall: the
   // passages a short path may need and uniform samples rarely find. Each gives three points along
@@ -281,12 +308,91 @@ void PathPlanner::find_gaps() {
   }
 }
 
+// Nearest tree node: a linear scan while the tree is small, then a uniform grid searched in rings
+// of cells outward. 48 nodes: where the grid starts to pay (measured on the random scenes).
+constexpr std::size_t kGridFromNodes = 48;
+
+void PathPlanner::grid_add(std::size_t i) {
+  if (!grid_on_) {
+    if (nx_.size() < kGridFromNodes) return;
+    // Cells of two steps, at most 4096 of them over the bounds.
+    const double w = bx1_ - bx0_, h = by1_ - by0_;
+    grid_cell_m_ = std::max({2.0 * cfg_.step_m, std::sqrt(w * h / 4096.0), 1e-3});
+    grid_w_ = std::max(1, static_cast<int>(w / grid_cell_m_) + 1);
+    grid_h_ = std::max(1, static_cast<int>(h / grid_cell_m_) + 1);
+    grid_head_.assign(static_cast<std::size_t>(grid_w_) * grid_h_, -1);
+    grid_next_.resize(nx_.size());
+    grid_on_ = true;
+    for (std::size_t k = 0; k < nx_.size(); ++k) grid_add(k);
+    return;
+  }
+  if (grid_next_.size() <= i) grid_next_.resize(i + 1);
+  const int cx = std::clamp(static_cast<int>((nx_[i] - bx0_) / grid_cell_m_), 0, grid_w_ - 1);
+  const int cy = std::clamp(static_cast<int>((ny_[i] - by0_) / grid_cell_m_), 0, grid_h_ - 1);
+  const std::size_t c = static_cast<std::size_t>(cy) * grid_w_ + cx;
+  grid_next_[i] = grid_head_[c];
+  grid_head_[c] = static_cast<int>(i);
+}
+
+std::size_t PathPlanner::nearest(const Vec2& p, double& d2_out) const {
+  const double px = p.x(), py = p.y();
+  std::size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  if (!grid_on_) {
+    for (std::size_t i = 0; i < nx_.size(); ++i) {
+      const double dx = nx_[i] - px, dy = ny_[i] - py;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = i;
+      }
+    }
+    d2_out = best_d2;
+    return best;
+  }
+  const int cx =
+      std::clamp(static_cast<int>(std::floor((px - bx0_) / grid_cell_m_)), 0, grid_w_ - 1);
+  const int cy =
+      std::clamp(static_cast<int>(std::floor((py - by0_) / grid_cell_m_)), 0, grid_h_ - 1);
+  // The distance from p to its own cell's edges bounds what ring r can still hold.
+  const double lx = px - (bx0_ + cx * grid_cell_m_), ly = py - (by0_ + cy * grid_cell_m_);
+  const double inner = std::max(0.0, std::min({lx, ly, grid_cell_m_ - lx, grid_cell_m_ - ly}));
+  const auto visit = [&](int x, int y) {
+    for (int i = grid_head_[static_cast<std::size_t>(y) * grid_w_ + x]; i >= 0; i = grid_next_[i]) {
+      const double dx = nx_[i] - px, dy = ny_[i] - py;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = static_cast<std::size_t>(i);
+      }
+    }
+  };
+  const int max_r = std::max({cx, cy, grid_w_ - 1 - cx, grid_h_ - 1 - cy});
+  for (int r = 0; r <= max_r; ++r) {
+    const int x0 = cx - r, x1 = cx + r, y0 = cy - r, y1 = cy + r;
+    for (int x = std::max(0, x0); x <= std::min(grid_w_ - 1, x1); ++x) {
+      if (y0 >= 0) visit(x, y0);
+      if (r > 0 && y1 < grid_h_) visit(x, y1);
+    }
+    for (int y = std::max(0, y0 + 1); y <= std::min(grid_h_ - 1, y1 - 1); ++y) {
+      if (x0 >= 0) visit(x0, y);
+      if (r > 0 && x1 < grid_w_) visit(x1, y);
+    }
+    // Every cell of ring r + 1 is at least inner + r cells away.
+    const double reach = inner + r * grid_cell_m_;
+    if (best_d2 <= reach * reach) break;
+  }
+  d2_out = best_d2;
+  return best;
+}
+
 bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, Sampler sampler, double max_len_m,
                            int& nodes) {
   nx_.clear();
   ny_.clear();
   parent_.clear();
   cost_.clear();
+  grid_on_ = false;
   nx_.push_back(start.x());
   ny_.push_back(start.y());
   cost_.push_back(0.0);
@@ -309,7 +415,13 @@ bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, Sampler sampler,
       informed ? std::sqrt(std::max(0.0, semi_major * semi_major - focal * focal)) : 0.0;
   const bool sample_ellipse =
       informed && kPi * semi_major * semi_minor < (bx1_ - bx0_) * (by1_ - by0_);
-  for (int attempt = 0; attempt < cfg_.max_extend_attempts; ++attempt) {
+  // A tree that has added no node for a while is boxed in (or, when informed, has no room left
+  // for a better path): give up and let the next tree, differently sampled, try.
+  int idle = 0;
+  const int max_idle = informed ? kMaxIdleInformed : kMaxIdle;
+  const int attempts =
+      sampler == Sampler::kErrt ? cfg_.max_extend_attempts : cfg_.retry_extend_attempts;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     const double r = rng_.uniform();
     Vec2 target;
     bool connect = false;  // add the target itself when the nearest node sees it
@@ -353,36 +465,31 @@ bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, Sampler sampler,
       const double x = rng_.uniform(bx0_, bx1_);
       target = {x, rng_.uniform(by0_, by1_)};
     }
-    // Nearest node: a linear scan over at most max_nodes points in SoA, faster than a KD-tree at
-    // this size (400) and free of rebuilding.
-    const std::size_t n = nx_.size();
-    std::size_t near = 0;
-    double near_d2 = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dx = nx_[i] - target.x(), dy = ny_[i] - target.y();
-      const double d2 = dx * dx + dy * dy;
-      if (d2 < near_d2) {
-        near_d2 = d2;
-        near = i;
-      }
-    }
+    double near_d2 = 0.0;
+    const std::size_t near = nearest(target, near_d2);
     if (near_d2 < 1e-18) continue;
     const Vec2 from(nx_[near], ny_[near]);
     const double dist = std::sqrt(near_d2);
     Vec2 next = dist <= step ? target : Vec2(from + (target - from) * (step / dist));
-    // With a bound, a node must leave room for a shorter path by its cost so far (along the
-    // tree) plus the straight rest: later trees then look only for a better way.
-    const double cost = cost_[near] + (next - from).norm();
-    if (informed && cost + (next - goal).norm() >= max_len_m) continue;
     if (connect && dist > step && segment_free(from, target)) {
       next = target;
     } else if (!segment_free(from, next)) {
+      if (++idle >= max_idle) break;
       continue;
     }
+    // With a bound, a node must leave room for a shorter path by its cost so far (along the
+    // tree) plus the straight rest: later trees then look only for a better way.
+    const double cost = cost_[near] + (next - from).norm();
+    if (informed && cost + (next - goal).norm() >= max_len_m) {
+      if (++idle >= max_idle) break;
+      continue;
+    }
+    idle = 0;
     nx_.push_back(next.x());
     ny_.push_back(next.y());
     cost_.push_back(cost);
     parent_.push_back(static_cast<int>(near));
+    grid_add(nx_.size() - 1);
     const int idx = static_cast<int>(nx_.size()) - 1;
     const double d2 = (next - goal).squaredNorm();
     if (d2 < closest_d2) {
@@ -581,9 +688,9 @@ void PathPlanner::plan(const PlanRequest& req, PlanResult& out) {
         smooth(best_);
         best_len = path_length(best_);
       }
-      // The straight line is a lower bound of the shortest path: a path within quality_ratio of
-      // it is good enough; a longer one may have gone around the wrong side of something.
-      const double bound = cfg_.quality_ratio * (goal - from).norm();
+      // A path within quality_ratio of a lower bound of the shortest is good enough; a longer
+      // one may have gone around the wrong side of something.
+      const double bound = cfg_.quality_ratio * length_lower_bound(from, goal);
       for (int k = 0; found && k < cfg_.quality_retries && best_len > bound; ++k) {
         need_gaps();
         // Every other tree grows from the goal: it finds the gaps near the goal that a tree from

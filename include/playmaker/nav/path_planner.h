@@ -36,6 +36,8 @@ struct ErrtConfig {
   // Extension attempts per tree before giving up (failed extensions add no node). 3 × max_nodes:
   // in the 10,000-scene test no successful plan needed more than ~1,000.
   int max_extend_attempts = 1200;
+  // The same for the retries below, which mostly confirm that nothing better exists.
+  int retry_extend_attempts = 1200;
 
   // SSL improvements.
   bool reuse_previous_path = true;
@@ -48,7 +50,8 @@ struct ErrtConfig {
   // Corner-cutting passes after the shortcut (each pass: cut every corner as far as it is free,
   // then shortcut again). 3 passes bring paths to within a few % of the taut path; more gain <1 %.
   int smoothing_passes = 3;
-  // A smoothed path longer than quality_ratio × the straight-line distance may have gone around
+  // A smoothed path longer than quality_ratio × a lower bound of the shortest (the straight line,
+  // or the way around the circle it crosses that needs the longest detour) may have gone around
   // the wrong side of something: up to quality_retries more trees, alternately grown from the
   // goal and from the start, sampling narrow gaps and obstacle boundaries, and informed (they
   // only explore what could beat the best path so far); the shortest is kept. 4 retries: on
@@ -138,6 +141,10 @@ class PathPlanner {
     kBoundary,  // goal, a narrow gap, just outside a random obstacle, or uniform
   };
   void find_gaps();  // into gaps_
+  // A lower bound of the shortest free path from a to b (both free).
+  [[nodiscard]] double length_lower_bound(const Vec2& a, const Vec2& b) const;
+  void grid_add(std::size_t node);
+  [[nodiscard]] std::size_t nearest(const Vec2& p, double& d2_out) const;
   // One tree from `start` to `goal`; the tree path (start first) into raw_. Returns true when it
   // reaches the goal; otherwise raw_ ends at the node closest to the goal. With a finite
   // max_len_m only paths that could be shorter than it are explored.
@@ -165,6 +172,11 @@ class PathPlanner {
   double bx0_ = 0.0, by0_ = 0.0, bx1_ = 0.0, by1_ = 0.0;  // shrunk bounds
   std::vector<double> nx_, ny_, cost_;                    // tree nodes (SoA), cost from root
   std::vector<int> parent_;
+  // The nearest-neighbour grid over the tree (see nearest()).
+  bool grid_on_ = false;
+  double grid_cell_m_ = 0.2;
+  int grid_w_ = 0, grid_h_ = 0;
+  std::vector<int> grid_head_, grid_next_;
   std::vector<Vec2> raw_, tmp_, best_, work_, gaps_;
 };
 
