@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "playmaker 0.1");
   int exit_code = 0;
   playmaker::app::add_config_command(app, &exit_code);
+  playmaker::app::add_vision_command(app, &exit_code);
+  playmaker::app::add_calibrate_colors_command(app, &exit_code);
   playmaker::app::add_check_command(app, &exit_code);
   playmaker::app::add_sim_command(app, &exit_code);
   try {

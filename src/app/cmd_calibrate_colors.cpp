@@ -1,0 +1,227 @@
+// playmaker calibrate-colors --image FILE... (--sample CLASS:X,Y[,R] | --region CLASS:X,Y,W,H)...
+//     [--config FILE] [--output FILE] [--debug-image OUT.png]
+// Colour calibration for a new venue: the pixels under each sample (in every image given: frames
+// of one camera) set that class's YUV box, widened by a margin for noise and light; the other
+// classes keep the thresholds of the config. Writes the colour file and says how well each class
+// is separated from the others.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "commands.h"
+#include "playmaker/vision/opencv_image.h"
+#include "playmaker/vision/pipeline.h"
+#include "playmaker/vision/vision_config.h"
+
+namespace playmaker::app {
+
+namespace {
+
+struct CalibrateOptions {
+  std::vector<std::string> images;
+  std::vector<std::string> samples;  // CLASS:X,Y[,R]
+  std::vector<std::string> regions;  // CLASS:X,Y,W,H
+  std::string config = vision::default_vision_config_path().string();
+  std::string output;  // default: colors.yaml beside the config
+  std::string debug_image;
+  int luma_margin = 25;
+  int chroma_margin = 10;
+};
+
+struct Sample {
+  vision::ColorClass color = vision::ColorClass::kNone;
+  cv::Rect rect;
+};
+
+std::optional<Sample> parse_sample(const std::string& text, bool region, std::string* error) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) {
+    *error = fmt::format("'{}': expected CLASS:numbers", text);
+    return std::nullopt;
+  }
+  const std::string name = text.substr(0, colon);
+  Sample s;
+  for (int c = 1; c < vision::kColorClassCount; ++c)
+    if (vision::kColorClassNames[c] == name) s.color = static_cast<vision::ColorClass>(c);
+  if (s.color == vision::ColorClass::kNone) {
+    *error = fmt::format("'{}': unknown colour class '{}' (orange, yellow, blue, pink, green)",
+                         text, name);
+    return std::nullopt;
+  }
+  std::vector<int> v;
+  std::string rest = text.substr(colon + 1);
+  std::replace(rest.begin(), rest.end(), ',', ' ');
+  std::istringstream in(rest);
+  for (int x; in >> x;) v.push_back(x);
+  if (!in.eof()) {
+    *error = fmt::format("'{}': expected integers after the colon", text);
+    return std::nullopt;
+  }
+  if (region) {
+    if (v.size() != 4 || v[2] <= 0 || v[3] <= 0) {
+      *error = fmt::format("'{}': expected CLASS:X,Y,W,H", text);
+      return std::nullopt;
+    }
+    s.rect = {v[0], v[1], v[2], v[3]};
+  } else {
+    if (v.size() != 2 && v.size() != 3) {
+      *error = fmt::format("'{}': expected CLASS:X,Y or CLASS:X,Y,R", text);
+      return std::nullopt;
+    }
+    const int r = v.size() == 3 ? std::max(0, v[2]) : 2;
+    s.rect = {v[0] - r, v[1] - r, 2 * r + 1, 2 * r + 1};
+  }
+  return s;
+}
+
+int percentile(std::vector<int>& v, double p) {
+  const auto k = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * (v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+int run_calibrate(const CalibrateOptions& o) {
+  vision::VisionConfig config;
+  try {
+    config = vision::load_vision_config(o.config);
+  } catch (const config::ConfigError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 1;
+  }
+  std::vector<Sample> samples;
+  std::string error;
+  for (const auto& s : o.samples) {
+    auto p = parse_sample(s, false, &error);
+    if (!p) return fmt::print(stderr, "--sample {}\n", error), 2;
+    samples.push_back(*p);
+  }
+  for (const auto& s : o.regions) {
+    auto p = parse_sample(s, true, &error);
+    if (!p) return fmt::print(stderr, "--region {}\n", error), 2;
+    samples.push_back(*p);
+  }
+  std::vector<cv::Mat> images;
+  for (const auto& path : o.images) {
+    cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);
+    if (m.empty()) return fmt::print(stderr, "{}: error: cannot read the image\n", path), 1;
+    images.push_back(m);
+  }
+  // YUV of every sampled pixel, per class.
+  std::map<vision::ColorClass, std::array<std::vector<int>, 3>> yuv;
+  for (const cv::Mat& m : images) {
+    const cv::Rect bounds(0, 0, m.cols, m.rows);
+    for (const Sample& s : samples) {
+      const cv::Rect r = s.rect & bounds;
+      if (r.empty()) {
+        fmt::print(stderr, "warning: a {} sample lies outside the {}x{} image\n",
+                   vision::to_string(s.color), m.cols, m.rows);
+        continue;
+      }
+      for (int y = r.y; y < r.y + r.height; ++y)
+        for (int x = r.x; x < r.x + r.width; ++x) {
+          const auto* p = m.ptr<std::uint8_t>(y) + 3 * x;
+          const vision::Yuv c = vision::bgr_to_yuv(p[0], p[1], p[2]);
+          auto& v = yuv[s.color];
+          v[0].push_back(c.y), v[1].push_back(c.u), v[2].push_back(c.v);
+        }
+    }
+  }
+  vision::ColorConfig colors = config.colors;
+  for (auto& [color, channels] : yuv) {
+    auto& t = colors.classes[static_cast<int>(color)];
+    const int margins[3] = {o.luma_margin, o.chroma_margin, o.chroma_margin};
+    std::array<int, 2>* ranges[3] = {&t.y, &t.u, &t.v};
+    for (int k = 0; k < 3; ++k) {
+      const int lo = percentile(channels[k], 0.01), hi = percentile(channels[k], 0.99);
+      *ranges[k] = {std::clamp(lo - margins[k], 0, 255), std::clamp(hi + margins[k], 0, 255)};
+    }
+    t.enabled = true;
+  }
+  // How the new tables classify the samples.
+  const vision::ColorTable table(colors);
+  int status = 0;
+  for (auto& [color, channels] : yuv) {
+    std::array<int, vision::kColorClassCount> got{};
+    for (std::size_t i = 0; i < channels[0].size(); ++i)
+      ++got[static_cast<int>(table.classify_yuv(channels[0][i], channels[1][i], channels[2][i]))];
+    const auto& t = colors.classes[static_cast<int>(color)];
+    const double n = static_cast<double>(channels[0].size());
+    fmt::print("{:7} y [{:3}, {:3}] u [{:3}, {:3}] v [{:3}, {:3}]  {:5.1f} % of {} samples hit\n",
+               vision::to_string(color), t.y[0], t.y[1], t.u[0], t.u[1], t.v[0], t.v[1],
+               100.0 * got[static_cast<int>(color)] / n, channels[0].size());
+    for (int c = 1; c < vision::kColorClassCount; ++c)
+      if (c != static_cast<int>(color) && got[c] > 0) {
+        fmt::print(
+            "        warning: {:.1f} % of its samples fall in {} (listed earlier, so it wins)\n",
+            100.0 * got[c] / n, vision::kColorClassNames[c]);
+        status = 3;
+      }
+  }
+  const std::filesystem::path out =
+      o.output.empty() ? std::filesystem::path(o.config).parent_path() / "colors.yaml"
+                       : std::filesystem::path(o.output);
+  const std::filesystem::path tmp = out.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << "# Colour classes of the blob vision: boxes in YUV (BT.601 YCbCr, full range), 0..255.\n"
+      << "# Written by `playmaker calibrate-colors` from " << samples.size() << " samples in "
+      << images.size() << " image(s).\n"
+      << vision::to_yaml(colors);
+    if (!f) return fmt::print(stderr, "{}: error: cannot write\n", tmp.string()), 1;
+  }
+  std::filesystem::rename(tmp, out);  // atomic: a reader sees the old file or the new one
+  fmt::print("wrote {}\n", out.string());
+  if (!o.debug_image.empty() && !images.empty()) {
+    vision::VisionPipeline pipeline(config);
+    pipeline.set_colors(colors);
+    const vision::ImageView view = vision::view_of(images.front());
+    const int camera = config.cameras.empty() ? 0 : config.cameras.front().calibration.camera_id;
+    const DetectionFrame f = pipeline.process(view, camera);
+    cv::Mat debug = vision::draw_debug_image(view, pipeline.table(), pipeline.segmenter(), f);
+    for (const Sample& s : samples) cv::rectangle(debug, s.rect, vision::display_color(s.color), 1);
+    if (!cv::imwrite(o.debug_image, debug))
+      return fmt::print(stderr, "{}: error: cannot write the debug image\n", o.debug_image), 1;
+  }
+  return status;
+}
+
+}  // namespace
+
+void add_calibrate_colors_command(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand(
+      "calibrate-colors", "Set the vision's colour thresholds from sample points or regions");
+  auto o = std::make_shared<CalibrateOptions>();
+  cmd->add_option("--image", o->images, "frames of the camera (the samples are read in each)")
+      ->required();
+  cmd->add_option("--sample", o->samples, "CLASS:X,Y[,R]: pixels within R (2) of (X, Y)");
+  cmd->add_option("--region", o->regions, "CLASS:X,Y,W,H: a rectangle of pixels");
+  cmd->add_option("--config", o->config, "the vision configuration to start from");
+  cmd->add_option("--output", o->output,
+                  "the colour file to write (default: colors.yaml beside the config)");
+  cmd->add_option("--debug-image", o->debug_image,
+                  "the first image segmented with the new thresholds (PNG)");
+  cmd->add_option("--luma-margin", o->luma_margin, "levels added around the samples' Y range");
+  cmd->add_option("--chroma-margin", o->chroma_margin,
+                  "levels added around the samples' U and V ranges");
+  cmd->callback([o, exit_code] {
+    if (o->samples.empty() && o->regions.empty()) {
+      fmt::print(stderr, "playmaker calibrate-colors: give at least one --sample or --region\n");
+      *exit_code = 2;
+      return;
+    }
+    try {
+      *exit_code = run_calibrate(*o);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "playmaker calibrate-colors: error: {}\n", e.what());
+      *exit_code = 1;
+    }
+  });
+}
+
+}  // namespace playmaker::app
