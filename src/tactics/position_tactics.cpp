@@ -156,8 +156,11 @@ class PositionInRegion final : public TacticWith<PositionInRegion, RegionParams>
   }
   bool active() const override { return false; }
   double estimated_time_s(const Context& ctx, const world::RobotState& robot) const override {
+    // The region's centre (nearest point to the ball for a loose ball): choosing the best spot
+    // for every robot and role each frame would cost ~15 us apiece, and the assignment only
+    // needs to know who is near the region.
     const RegionValue r = region_.peeked(ctx.world);
-    const Vec2 p = best(ctx, robot, r, std::nullopt);
+    const Vec2 p = p_.kind == RegionKind::kLooseBall ? r.closest(ctx.world.ball.pos_m) : r.center();
     return time_to_reach_s(robot, p, ctx.config.robot);
   }
   Result run(const Context& ctx, const world::RobotState& robot) override {

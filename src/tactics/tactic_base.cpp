@@ -105,10 +105,9 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
     if (in.mode == Intent::Mode::kPosition) {
       const Vec2 clamped = inside_our_defense_area(ctx.world.field, in.target.pos_m,
                                                    cfg.common.goalie_area_margin_m);
-      if (clamped != in.target.pos_m) {
-        in.target.pos_m = clamped;
-        in.target_vel_mps = Vec2::Zero();  // arriving at speed would carry it out
-      }
+      in.target.pos_m = clamped;
+      // Never arrive at speed: a kick run near the area's edge would carry the goalie out.
+      in.target_vel_mps = Vec2::Zero();
     }
   } else {
     in.may_enter_our_defense_area = false;

@@ -175,7 +175,10 @@ RobotCommand TacticLoop::drive(const world::World& w, const world::RobotState& r
       break;
     }
   }
-  c.vel_robot_mps = field_to_robot_vector(r.pose, v_field);
+  // Converted at the heading the robot will have half-way through the frame: the robot turns
+  // while the command is held, and a spinning robot would otherwise drift sideways.
+  const Pose2 mid{r.pose.pos_m, r.pose.theta_rad + 0.5 * w_radps * dt};
+  c.vel_robot_mps = field_to_robot_vector(mid, v_field);
   c.angular_radps = w_radps;
   return c;
 }
