@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 
 #include "playmaker/vision/vision_config.h"
@@ -173,6 +174,60 @@ TEST(RenderedVision, EmptyFieldHasNoDetectionsAndBadImagesAreRejected) {
   const cv::Mat image(580, 780, CV_8UC3, cv::Scalar(0, 0, 0));
   (void)cam.pipeline().process(vision::view_of(image), 7);  // no camera 7
   EXPECT_EQ(cam.pipeline().rejected_images(), 2u);
+}
+
+}  // namespace
+}  // namespace playmaker
+
+namespace playmaker {
+namespace {
+
+TEST(RenderedVision, TwoCamerasEachWithItsIdAndTiltedPose) {
+  vision::VisionConfig config = vision::load_vision_config(vision::default_vision_config_path());
+  // Two cameras over the two halves, looking slightly outward, with different lenses.
+  vision::CameraConfig left = config.cameras.front();
+  left.calibration.camera_id = 0;
+  left.calibration.intrinsics = {650.0, 650.0, 390.0, 290.0};
+  left.calibration.pose = CameraPose::look_at({-0.7, 0.0, 3.5}, {-0.8, 0.05, 0.0}, 0.0);
+  vision::CameraConfig right = left;
+  right.calibration.camera_id = 1;
+  right.calibration.distortion = {-0.15, 0.03, 0.0005, -0.0005, 0.0};
+  right.calibration.pose = CameraPose::look_at({0.7, 0.0, 3.5}, {0.8, -0.05, 0.0}, 0.0);
+  config.cameras = {left, right};
+  sim::RenderedVision cams(config, FieldGeometry{}, {}, 8);
+  sim::RenderScene scene;
+  scene.robots.push_back({TeamColor::kBlue, 5, {{-1.0, 0.6}, 2.0}});
+  scene.robots.push_back({TeamColor::kYellow, 12, {{1.1, -0.7}, -1.0}});
+  scene.balls.push_back({{0.9, 0.4}, 0.0});
+  const auto frames = cams.detect(scene, 3, 0.05);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].camera_id, 0);
+  EXPECT_EQ(frames[1].camera_id, 1);
+  ASSERT_EQ(frames[0].robots_blue.size(), 1u);
+  EXPECT_EQ(frames[0].robots_blue[0].id, 5);
+  EXPECT_LT((frames[0].robots_blue[0].pos_m - Vec2{-1.0, 0.6}).norm(), 0.01);
+  EXPECT_LT(std::abs(angle_diff(frames[0].robots_blue[0].orientation_rad, 2.0)), 3 * kPi / 180);
+  ASSERT_EQ(frames[1].robots_yellow.size(), 1u);
+  EXPECT_EQ(frames[1].robots_yellow[0].id, 12);
+  EXPECT_LT((frames[1].robots_yellow[0].pos_m - Vec2{1.1, -0.7}).norm(), 0.01);
+  ASSERT_EQ(frames[1].balls.size(), 1u);
+  EXPECT_LT((frames[1].balls[0].pos_m - Vec2{0.9, 0.4}).norm(), 0.01);
+  // The views overlap (as SSL cameras do): where both see the ball, both place it right.
+  for (const auto& b : frames[0].balls) EXPECT_LT((b.pos_m - Vec2{0.9, 0.4}).norm(), 0.01);
+}
+
+TEST(Detector, BallShapeChecksRejectAStripeOfOrange) {
+  vision::VisionConfig config = vision::load_vision_config(vision::default_vision_config_path());
+  const CameraCalibration& cam = config.cameras.front().calibration;
+  cv::Mat img(cam.image_height_px, cam.image_width_px, CV_8UC3, cv::Scalar(20, 100, 20));
+  // A ball-sized disc and a stripe of the same area.
+  cv::circle(img, {300, 300}, 5, cv::Scalar(0, 128, 255), cv::FILLED);
+  cv::rectangle(img, cv::Rect(500, 300, 40, 2), cv::Scalar(0, 128, 255), cv::FILLED);
+  vision::VisionPipeline pipeline(config);
+  const DetectionFrame f = pipeline.process(vision::view_of(img), cam.camera_id);
+  ASSERT_EQ(f.balls.size(), 1u);
+  EXPECT_NEAR(f.balls[0].pixel.x(), 300.0, 0.01);
+  EXPECT_NEAR(f.balls[0].pixel.y(), 300.0, 0.01);
 }
 
 }  // namespace

@@ -77,6 +77,9 @@ void BM_VisionOpenCvBaseline(benchmark::State& state) {
   const BenchFrame& f = bench_frame();
   const auto& classes = f.config.colors.classes;
   cv::Mat bgr, ycrcb, mask, labels, stats, centroids;
+  // One thread, as ours: the loop's thread is the budget (and the machine's other core is busy).
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(1);
   for (auto _ : state) {
     cv::cvtColor(f.uyvy, bgr, cv::COLOR_YUV2BGR_UYVY);
     cv::cvtColor(bgr, ycrcb, cv::COLOR_BGR2YCrCb);
@@ -89,6 +92,7 @@ void BM_VisionOpenCvBaseline(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(regions);
   }
+  cv::setNumThreads(threads);
 }
 BENCHMARK(BM_VisionOpenCvBaseline)
     ->Name("BM_VisionOpenCvBaseline/780x580")
