@@ -1,10 +1,9 @@
-# Motion control (include/playmaker/motion/motion_controller.h): time-optimal trapezoidal profiles
-# within the robot model's limits (config/robots/).
-frame_dt_s: 0.0166667          # the control period a command is held for
-speed_fraction: 1.0            # of the robot model's max speed that we plan with
-accel_fraction: 0.95           # of its max acceleration: a little authority left to follow
-angular_speed_fraction: 1.0
-angular_accel_fraction: 0.95
-min_corner_speed_fraction: 0.2 # the slowest a path corner is taken, as a fraction of max speed
-position_tolerance_m: 0.003    # inside these the robot holds still (no chatter on noise)
-heading_tolerance_rad: 0.005
+# Motion control (src/motion/motion_controller.h): the trapezoidal profile within the robot
+# model's limits (config/robots/*.yaml).
+position_tolerance_m: 0.003   # arrived: closer than this and slower than 0.05 m/s
+angle_tolerance_rad: 0.002
+corner_speed_factor: 1.0      # speed through a turn of angle a: max_speed × cos(a) × this
+waypoint_reached_m: 0.02      # an intermediate waypoint this close is passed
+speed_fraction: 1.0           # of the robot model's limits
+accel_fraction: 1.0
+fill_wheel_speeds: true

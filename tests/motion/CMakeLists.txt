@@ -1,1 +1,1 @@
-playmaker_test(motion LIBS playmaker_motion playmaker_sim)
+playmaker_test(motion LIBS playmaker_motion playmaker_nav)
