@@ -12,7 +12,7 @@ robot:
   angular_accel_sigma_radps2: 30.0
   commanded_accel_sigma_mps2: 1.5
   commanded_angular_accel_sigma_radps2: 10.0
-  max_substep_s: 0.005
+  max_substep_s: 0.01
   command_hold_s: 0.25
 
 ball:
