@@ -484,9 +484,6 @@ World WorldModel::predict(double t_s) const {
   w.us.reserve(team_.robot_ids.size());
   w.them.reserve(kMaxIds);
 
-  std::array<std::array<Pose2, kMaxIds>, 2> poses{};
-  std::array<std::array<RobotFilter, kMaxIds>, 2>* unused = nullptr;
-  (void)unused;
   for (int team = 0; team < 2; ++team)
     for (int id = 0; id < kMaxIds; ++id) {
       const RobotTrack& src = robots_[static_cast<std::size_t>(team)][static_cast<std::size_t>(id)];
@@ -494,7 +491,6 @@ World WorldModel::predict(double t_s) const {
       RobotTrack tr = src;
       predict_robot(team, id, tr, t_s, false);
       const Pose2 pose = tr.filter.pose();
-      poses[static_cast<std::size_t>(team)][static_cast<std::size_t>(id)] = pose;
       if (team == ours &&
           std::find(team_.robot_ids.begin(), team_.robot_ids.end(), id) == team_.robot_ids.end())
         continue;

@@ -60,13 +60,20 @@ TEST(SimTracking, TracksTheSimulatorsCameraAgainstItsTruth) {
       const double now = s.time_s();
       ours.robots.clear();
       theirs.robots.clear();
+      auto command = [](int id, Vec2 vel_robot_mps, double angular_radps) {
+        RobotCommand c;
+        c.id = id;
+        c.vel_robot_mps = vel_robot_mps;
+        c.angular_radps = angular_radps;
+        return c;
+      };
       for (int i = 0; i < 5; ++i) {
-        ours.robots.push_back({i,
-                               {0.8 * std::sin(0.8 * now + i), 0.4 * std::cos(1.1 * now + i)},
-                               1.5 * std::sin(0.5 * now + i)});
-        theirs.robots.push_back({i,
-                                 {0.6 * std::sin(0.6 * now + 2 * i), 0.3 * std::cos(now + i)},
-                                 -1.0 * std::sin(0.4 * now + i)});
+        ours.robots.push_back(
+            command(i, {0.8 * std::sin(0.8 * now + i), 0.4 * std::cos(1.1 * now + i)},
+                    1.5 * std::sin(0.5 * now + i)));
+        theirs.robots.push_back(
+            command(i, {0.6 * std::sin(0.6 * now + 2 * i), 0.3 * std::cos(now + i)},
+                    -1.0 * std::sin(0.4 * now + i)));
       }
       s.set_commands(ours);
       s.set_commands(theirs);

@@ -53,7 +53,9 @@ TEST(WorldModel, RobotHiddenHalfSecondIsTrackedThrough) {
     const World w = h.step();
     const RobotState* r = find(w.them, 3);
     ASSERT_NE(r, nullptr) << "dropped while hidden, frame " << i;
-    if (i > 2) EXPECT_FALSE(r->visible);
+    if (i > 2) {
+      EXPECT_FALSE(r->visible);
+    }
     worst_m = std::max(worst_m, robot_error_m(h, 3, TeamColor::kYellow));
   }
   // Coasting with constant velocity along what is really an arc of 0.8 m/s at 0.6 rad/s: the
@@ -76,7 +78,9 @@ TEST(WorldModel, RobotHiddenLongerExpiresAndReturnsCleanly) {
   for (int i = 0; i < 120; ++i) {  // 2 s; expiry is 1 s
     const World w = h.step();
     if (!find(w.them, 3)) expired = true;
-    if (expired) EXPECT_EQ(find(w.them, 3), nullptr) << "came back without a detection";
+    if (expired) {
+      EXPECT_EQ(find(w.them, 3), nullptr) << "came back without a detection";
+    }
   }
   EXPECT_TRUE(expired);
   h.sim.robots[static_cast<std::size_t>(k)].hidden = false;
@@ -121,7 +125,9 @@ TEST(WorldModel, BallHeldOnDribblerStaysAtTheRobotsFrontWhenOccluded) {
   }
   // Against the truth at each World::t_s (the ball turns with the robot, 1.5 rad/s).
   for (const auto& [t_s, pos] : predicted)
-    if (t_s <= h.sim.t_s()) EXPECT_LT((pos - h.sim.at(t_s).ball.pos_m).norm(), 0.01);
+    if (t_s <= h.sim.t_s()) {
+      EXPECT_LT((pos - h.sim.at(t_s).ball.pos_m).norm(), 0.01);
+    }
   // Released: the camera sees it again, it is no longer held.
   h.sim.ball.hidden = false;
   h.sim.ball.held_by = -1;
@@ -317,9 +323,15 @@ TEST(WorldModel, BadInputIsReportedAndIgnored) {
   TeamCommands other;
   other.team = TeamColor::kYellow;
   other.robots.push_back({});
-  const World same = m.update({NAN, {}, {}, nullptr});
+  WorldInput nan_clock;
+  nan_clock.now_s = NAN;
+  const World same = m.update(nan_clock);
   EXPECT_EQ(same, w);
-  (void)m.update({h.now_s(), std::span(&f, 1), {}, &other});
+  WorldInput in;
+  in.now_s = h.now_s();
+  in.frames = std::span(&f, 1);
+  in.last_commands = &other;
+  (void)m.update(in);
 
   auto count = [&](std::string_view needle) {
     int n = 0;
