@@ -39,6 +39,38 @@ constexpr int kMaxTacticErrorsLogged = 10;
   return o;
 }
 
+// Two calls of the same tactic with the same parameters, wherever they were written. Calls with a
+// coordinate, direction or region are never the same: such a tactic's estimate depends on when it
+// froze its coordinates.
+[[nodiscard]] bool same_call(const play::TacticCall& a, const play::TacticCall& b) {
+  if (a.name != b.name || a.params.size() != b.params.size()) return false;
+  for (std::size_t i = 0; i < a.params.size(); ++i) {
+    const play::Param& p = a.params[i];
+    const play::Param& q = b.params[i];
+    if (p.kind != q.kind) return false;
+    switch (p.kind) {
+      case play::Param::Kind::kNumber:
+      case play::Param::Kind::kLength:
+      case play::Param::Kind::kAngle:
+        if (p.number != q.number) return false;
+        break;
+      case play::Param::Kind::kInteger:
+      case play::Param::Kind::kRole:
+      case play::Param::Kind::kOpponentRole:
+        if (p.integer != q.integer) return false;
+        break;
+      case play::Param::Kind::kKeyword:
+        if (p.keyword != q.keyword) return false;
+        break;
+      case play::Param::Kind::kCoordinate:
+      case play::Param::Kind::kDirection:
+      case play::Param::Kind::kRegion:
+        return false;
+    }
+  }
+  return true;
+}
+
 [[nodiscard]] play::TacticCall parse_or_throw(const std::string& text, const std::string& where) {
   std::string error;
   auto call = parse_tactic_text(text, where, &error);
@@ -158,6 +190,7 @@ void PlayExecutor::make_step_tactics(bool first) {
     const auto& call = calls[std::min(static_cast<std::size_t>(step_), calls.size() - 1)];
     roles_[r].tactic = make(call);
     roles_[r].tactic_name = call.name;
+    roles_[r].call = &call;
     roles_[r].busy = false;
   }
 }
@@ -249,11 +282,14 @@ void PlayExecutor::assign_roles(const world::World& world,
       if (k >= 0 && (roles_[static_cast<std::size_t>(r)].busy || !cfg_.role_switching))
         pinned_[static_cast<std::size_t>(r)] = k;
     }
+    memo_robots_ = k_count;
+    memo_s_.assign(static_cast<std::size_t>(n * k_count), std::numeric_limits<double>::quiet_NaN());
     const auto cost = [&](int r, int k) {
       const auto& tactic = roles_[static_cast<std::size_t>(r)].tactic;
       double c =
           tactic ? tactic->estimated_time_s(context(world, r), *field[static_cast<std::size_t>(k)])
                  : 0.0;
+      memo_s_[static_cast<std::size_t>(r * k_count + k)] = c;
       if (k == current[static_cast<std::size_t>(r)]) c -= cfg_.role_switch_bias_s;
       return c;
     };
@@ -319,16 +355,33 @@ void PlayExecutor::choose_opportunist(const world::World& world,
     for (const auto* robot : field)
       if (robot->id == opportunist_id_) return;
   }
+  // A role whose tactic is the opportunity's call has this frame's estimate of every robot it
+  // considered: the same tactic with the same parameters, on the same world and robot. (Shoot A is
+  // usually role 1's tactic: this halves the frame's estimates in offense.)
+  const play::TacticCall& proto_call =
+      situation == world::Situation::kOffense ? offense_call_ : defense_call_;
+  int memo_role = -1;
+  if (memo_robots_ == static_cast<int>(field.size())) {
+    for (std::size_t r = 0; r < roles_.size() && memo_role < 0; ++r)
+      if (roles_[r].call && roles_[r].tactic && same_call(*roles_[r].call, proto_call))
+        memo_role = static_cast<int>(r);
+  }
   int best_id = -1;
   double best_s = std::numeric_limits<double>::infinity();
-  for (const auto* robot : field) {
+  for (std::size_t k = 0; k < field.size(); ++k) {
+    const world::RobotState* robot = field[k];
     const int r = role_of(robot->id);
     if (r >= 0) {
       const auto& role = roles_[static_cast<std::size_t>(r)];
       // Busy robots keep their tactic; a robot already running the same tactic needs no override.
       if (role.busy || (role.tactic && role.tactic->name() == proto->name())) continue;
     }
-    double t = proto->estimated_time_s(context(world, r), *robot);
+    double t =
+        memo_role >= 0
+            ? memo_s_[static_cast<std::size_t>(memo_role) * static_cast<std::size_t>(memo_robots_) +
+                      k]
+            : std::numeric_limits<double>::quiet_NaN();
+    if (std::isnan(t)) t = proto->estimated_time_s(context(world, r), *robot);
     if (robot->id == opportunist_id_) t -= cfg_.opportunism_bias_s;
     if (t < best_s) {
       best_s = t;
@@ -384,6 +437,7 @@ std::vector<RobotOutput> PlayExecutor::update(const world::World& world) {
                                  phase == world::GamePhase::kBallPlacement || world.game.ready);
   const bool neutral_restart = restart && world.game.restart_owner == world::Side::kNone;
 
+  memo_robots_ = -1;  // no estimates yet this frame
   if (play_) {
     if (!opponent_selectors_.empty())
       opponent_ids_ = world::assign_opponent_roles(world, opponent_selectors_);

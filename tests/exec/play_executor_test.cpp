@@ -4,6 +4,10 @@
 
 #include "test_support.h"
 
+// Scripts are written with designated initializers naming only what a test controls; the rest
+// keep their defaults on purpose.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
 namespace playmaker::exec {
 namespace {
 
@@ -350,7 +354,9 @@ TEST(PlayExecutor, ACompletedSequenceKeepsRunningUnlessConfiguredToEnd) {
     EXPECT_TRUE(ex.sequence_completed());
     const auto end = ex.check_end(w);
     EXPECT_EQ(end.has_value(), end_on_completion);
-    if (end) EXPECT_EQ(end->outcome, play::Outcome::kCompleted);
+    if (end) {
+      EXPECT_EQ(end->outcome, play::Outcome::kCompleted);
+    }
   }
 }
 
@@ -531,6 +537,22 @@ TEST(PlayExecutor, TheCurrentOpportunistKeepsItWithinTheHysteresis) {
   shoot_s = {0.8, 0.8, 9.0, 9.0};
   (void)ex.update(w);
   EXPECT_EQ(ex.opportunist_id(), -1);
+}
+
+TEST(PlayExecutor, OpportunismReusesTheEstimatesOfARoleRunningTheSameCall) {
+  int estimates = 0;
+  std::map<std::string, Script> scripts;
+  scripts["shoot"] = Script{.active = true, .estimates = &estimates};
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(ExecutorConfig{}, tcfg, Logger::null(), testing::scripted_factory(&scripts));
+  world::World w = running_world();
+  ex.start(parse("PLAY s\nROLE 1\nshoot A\nROLE 2\nstop\nROLE 3\nstop\nROLE 4\nstop\n"), w.t_s);
+  (void)ex.update(w);
+  EXPECT_EQ(estimates, 4) << "role 1's four estimates serve opportunism too";
+  ex.start(parse("PLAY n\nROLE 1\nshoot N\nROLE 2\nstop\nROLE 3\nstop\nROLE 4\nstop\n"), w.t_s);
+  estimates = 0;
+  (void)ex.update(w);
+  EXPECT_EQ(estimates, 4 + 3) << "shoot N is not the opportunity's shoot A";
 }
 
 TEST(PlayExecutor, RoleChangesAreLoggedWithTheRobots) {

@@ -9,6 +9,9 @@
 
 #include "test_support.h"
 
+// Playbook entries are written with designated initializers; their spans stay default.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
 namespace playmaker::exec {
 namespace {
 

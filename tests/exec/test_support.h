@@ -30,8 +30,10 @@ struct Script {
   std::function<double(const world::World&, const world::RobotState&)> cost;
   // Status on the n-th run of an instance (n from 0); default: in progress.
   std::function<tactics::Status(int n, const world::RobotState&)> status;
-  // Instances made and runs done, over all instances of this script (for identity checks).
+  // Instances made, over all instances of this script (for identity checks).
   int* made = nullptr;
+  // estimated_time_s calls, over all instances.
+  int* estimates = nullptr;
 };
 
 class ScriptedTactic final : public tactics::Tactic {
@@ -43,6 +45,7 @@ class ScriptedTactic final : public tactics::Tactic {
   [[nodiscard]] bool active() const override { return s_.active; }
   [[nodiscard]] double estimated_time_s(const tactics::Context& ctx,
                                         const world::RobotState& robot) const override {
+    if (s_.estimates) ++*s_.estimates;
     return s_.cost ? s_.cost(ctx.world, robot) : robot.pose.pos_m.norm();
   }
   [[nodiscard]] tactics::Result run(const tactics::Context&,

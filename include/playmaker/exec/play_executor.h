@@ -112,7 +112,8 @@ class PlayExecutor {
   struct RoleState {
     std::unique_ptr<tactics::Tactic> tactic;  // nullptr: no tactic (empty list or unknown name)
     std::string tactic_name;
-    bool busy = false;  // the tactic reported kBusy last frame
+    const play::TacticCall* call = nullptr;  // into play_, for the estimate memo
+    bool busy = false;                       // the tactic reported kBusy last frame
   };
   struct ExtraState {
     int robot_id = -1;
@@ -167,6 +168,10 @@ class PlayExecutor {
   // Scratch, kept to avoid allocating every frame.
   std::vector<const world::RobotState*> field_;
   std::vector<int> pinned_;
+  // This frame's role-assignment estimates (role-major, over field_; NaN: not asked), reused by
+  // opportunism when a role's tactic is the opportunity tactic's call (see choose_opportunist).
+  std::vector<double> memo_s_;
+  int memo_robots_ = 0;
 };
 
 }  // namespace playmaker::exec
