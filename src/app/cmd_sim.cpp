@@ -1,7 +1,11 @@
-// playmaker sim --scenario FILE [--seed N] [--json] [--tracks]: runs a simulator scenario
-// (sim/scenarios/*.yaml) and prints what happened: goals, referee commands, final positions, and
-// the ball's and robots' tracks on request. Exit code 1 when the file is wrong or the scenario's
-// expectations are not met.
+// playmaker sim [--config FILE] [--seed N] [--duration S] [--blue PLAYBOOK] [--yellow PLAYBOOK]
+//               [--json] [--log-level LEVEL]
+//   plays a headless match in the simulator, a Playmaker controller on each side, and prints the
+//   score, the plays chosen, their outcomes and the adapted weights.
+// playmaker sim --scenario FILE [--seed N] [--json] [--tracks]
+//   runs a simulator scenario (sim/scenarios/*.yaml) and prints what happened: goals, referee
+//   commands, final positions, and the ball's and robots' tracks on request. Exit code 1 when the
+//   file is wrong or the scenario's expectations are not met.
 
 #include <fmt/format.h>
 
@@ -9,7 +13,10 @@
 #include <memory>
 #include <string>
 
+#include "app_config.h"
 #include "commands.h"
+#include "match.h"
+#include "playmaker/core/log.h"
 #include "playmaker/sim/scenario.h"
 
 namespace playmaker::app {
@@ -21,7 +28,40 @@ struct SimOptions {
   bool seed_given = false;
   bool json = false;
   bool tracks = false;
+  // Match options.
+  std::string config_path;
+  double duration_s = 0.0;
+  std::string blue_playbook;
+  std::string yellow_playbook;
+  std::string log_level = "warn";
 };
+
+// The match half of `playmaker sim`; returns the exit code.
+int run_match_command(const SimOptions& o) {
+  LogLevel level = LogLevel::kWarn;
+  if (!parse_log_level(o.log_level, &level)) {
+    fmt::print(stderr, "playmaker sim: --log-level: expected debug, info, warn, error or off\n");
+    return 2;
+  }
+  const Logger log(level);
+  try {
+    MatchSettings s;
+    s.config = load_app_config(o.config_path.empty() ? default_config_path()
+                                                     : std::filesystem::path(o.config_path));
+    s.seed = o.seed_given ? o.seed : 1;
+    s.duration_s = o.duration_s;
+    s.blue_playbook = o.blue_playbook;
+    s.yellow_playbook = o.yellow_playbook;
+    const MatchReport report = run_match(s, log);
+    fmt::print("{}\n", o.json ? to_json(report) : to_text(report));
+    return 0;
+  } catch (const config::ConfigError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "playmaker sim: {}\n", e.what());
+  }
+  return 1;
+}
 
 // The scenario half of `playmaker sim`; returns the exit code.
 int run_scenario_command(const SimOptions& o) {
@@ -41,22 +81,22 @@ int run_scenario_command(const SimOptions& o) {
 }  // namespace
 
 void add_sim_command(CLI::App& app, int* exit_code) {
-  auto* cmd = app.add_subcommand("sim", "Run the simulator: a scenario file (--scenario)");
+  auto* cmd = app.add_subcommand(
+      "sim", "Play a headless simulated match, or run a scenario file (--scenario)");
   auto o = std::make_shared<SimOptions>();
   cmd->add_option("--scenario", o->scenario, "a scenario YAML file (see sim/scenarios/)");
   cmd->add_option("--seed", o->seed, "the random seed (default: the scenario's, else 1)")
       ->each([o](const std::string&) { o->seed_given = true; });
   cmd->add_flag("--json", o->json, "print one JSON object instead of text");
   cmd->add_flag("--tracks", o->tracks, "also print the ball's and robots' positions every frame");
+  cmd->add_option("--config", o->config_path, "the configuration (default config/playmaker.yaml)");
+  cmd->add_option("--duration", o->duration_s,
+                  "simulated seconds to play (default: two halves, as the referee says)");
+  cmd->add_option("--blue", o->blue_playbook, "blue's playbook (default: the config's)");
+  cmd->add_option("--yellow", o->yellow_playbook, "yellow's playbook (default: the config's)");
+  cmd->add_option("--log-level", o->log_level, "debug, info (every selection), warn (default)");
   cmd->callback([o, exit_code] {
-    if (o->scenario.empty()) {
-      fmt::print(stderr,
-                 "playmaker sim: give a scenario with --scenario FILE (examples in "
-                 "sim/scenarios/); full matches without one are not there yet\n");
-      *exit_code = 2;
-      return;
-    }
-    *exit_code = run_scenario_command(*o);
+    *exit_code = o->scenario.empty() ? run_match_command(*o) : run_scenario_command(*o);
   });
 }
 

@@ -1,0 +1,208 @@
+#include "controller.h"
+
+#include <exception>
+
+#include "playmaker/motion/wheel_kinematics.h"
+#include "playmaker/nav/obstacles.h"
+#include "playmaker/tactics/tactics_config.h"
+
+namespace playmaker::app {
+namespace {
+
+// The robots that are ours to command: those of the team config that the world sees.
+bool is_ours(const TeamConfig& team, int id) {
+  for (const int i : team.robot_ids)
+    if (i == id) return true;
+  return false;
+}
+
+}  // namespace
+
+Controller::Controller(const AppConfig& config, play::Playbook playbook, Logger log,
+                       std::uint64_t seed)
+    : config_(config),
+      log_(std::move(log)),
+      tactics_(config.tactics),
+      world_model_(config.world, config.field, config.team, config.robot, log_),
+      strategy_(config.strategy, std::move(playbook), tactics_, log_, seed),
+      motion_(config.robot, config.motion),
+      seed_(seed) {
+  last_commands_.team = config.team.color;
+}
+
+void Controller::set_tactics_config(const tactics::TacticsConfig& tactics) {
+  tactics_ = tactics;
+  strategy_.set_tactics_config(tactics_);
+}
+
+void Controller::set_field(const FieldGeometry& field) {
+  config_.field = field;
+  world_model_.set_field(field);
+}
+
+TeamCommands Controller::tick(const TickInput& input) {
+  try {
+    return tick_unguarded(input);
+  } catch (const std::exception& e) {
+    log_.error("controller", "frame at {:.3f} s: {}; every robot stops", input.now_s, e.what());
+  } catch (...) {
+    log_.error("controller", "frame at {:.3f} s: unknown error; every robot stops", input.now_s);
+  }
+  last_commands_ = stop_all(input.now_s);
+  return last_commands_;
+}
+
+TeamCommands Controller::tick_unguarded(const TickInput& input) {
+  world::WorldInput in;
+  in.now_s = input.now_s;
+  in.frames = input.frames;
+  in.referee = input.referee;
+  in.legacy_referee = input.legacy_referee;
+  in.last_commands = have_commands_ ? &last_commands_ : nullptr;
+  world_ = world_model_.update(in);
+  if (!input.frames.empty()) {
+    last_frame_s_ = input.now_s;
+    seen_frame_ = true;
+  }
+
+  trace_.robots.clear();
+  // The vision watchdog: with no fresh camera frame the world is a guess, so nobody moves.
+  trace_.vision_stale = input.now_s - last_frame_s_ > config_.loop.vision_timeout_s;
+  if (trace_.vision_stale) {
+    if (!stale_reported_ && seen_frame_) {
+      log_.error("controller", "no camera frame for {:.2f} s: every robot stops",
+                 input.now_s - last_frame_s_);
+      stale_reported_ = true;
+    }
+    last_commands_ = stop_all(input.now_s);
+    have_commands_ = true;
+    return last_commands_;
+  }
+  if (stale_reported_) log_.warn("controller", "camera frames are back");
+  stale_reported_ = false;
+
+  const exec::StrategyOutput out = strategy_.update(world_);
+  trace_.play = out.play;
+  trace_.step = out.step;
+
+  TeamCommands cmds;
+  cmds.team = config_.team.color;
+  cmds.t_s = input.now_s;
+  for (const world::RobotState& robot : world_.us) {
+    if (!is_ours(config_.team, robot.id)) continue;
+    RobotTrace rt;
+    rt.id = robot.id;
+    tactics::Intent intent;  // kStop unless the strategy says otherwise
+    if (const exec::RobotOutput* o = out.find(robot.id)) {
+      intent = o->intent;
+      rt.tactic = o->tactic;
+      rt.role_index = o->role_index;
+    }
+    rt.intent = intent;
+    cmds.robots.push_back(drive(robot, intent, rt));
+    trace_.robots.push_back(std::move(rt));
+  }
+  last_commands_ = cmds;
+  have_commands_ = true;
+  return cmds;
+}
+
+void Controller::build_plan_request(const world::RobotState& robot, const tactics::Intent& intent,
+                                    nav::PlanRequest& req) const {
+  const nav::ObstacleConfig& oc = config_.nav.obstacles;
+  req.start_m = robot.pose.pos_m;
+  req.goal_m = intent.target.pos_m;
+  req.start_vel_mps = robot.vel_mps;
+  req.robot_radius_m = config_.robot.radius_m;
+  req.circles.clear();
+  req.rects.clear();
+  for (const auto* team : {&world_.us, &world_.them}) {
+    for (const world::RobotState& other : *team) {
+      if (team == &world_.us && other.id == robot.id) continue;
+      req.circles.push_back(
+          nav::robot_obstacle(other.pose.pos_m, other.vel_mps, config_.robot.radius_m, oc));
+    }
+  }
+  if (world_.ball.valid) {
+    if (intent.ball_clearance_m > 0.0) {
+      req.circles.push_back({world_.ball.pos_m, intent.ball_clearance_m});
+    } else if (intent.avoid_ball) {
+      req.circles.push_back(nav::ball_obstacle(world_.ball.pos_m, oc));
+    }
+  }
+  nav::FieldRules rules;
+  rules.is_goalie = intent.may_enter_our_defense_area;
+  nav::add_field_obstacles(world_.field, rules, oc, req);
+}
+
+RobotCommand Controller::drive(const world::RobotState& robot, const tactics::Intent& intent,
+                               RobotTrace& trace) {
+  motion::MotionInput in;
+  in.pose_field = robot.pose;
+  in.vel_field_mps = robot.vel_mps;
+  in.angular_radps = robot.angular_radps;
+  in.dt_s = config_.loop.frame_period_s;
+  in.target_field = robot.pose;  // kStop: brake where it is
+  RobotCommand cmd;
+  switch (intent.mode) {
+    case tactics::Intent::Mode::kStop:
+      motion_.update(in, motion_out_);
+      cmd = motion_out_.command;
+      break;
+    case tactics::Intent::Mode::kVelocity:
+      cmd.vel_robot_mps = field_to_robot_vector(robot.pose, intent.vel_mps);
+      cmd.angular_radps = intent.angular_radps;
+      break;
+    case tactics::Intent::Mode::kPosition: {
+      auto [it, inserted] = planners_.try_emplace(
+          robot.id, config_.nav.errt, seed_ * 131 + static_cast<std::uint64_t>(robot.id));
+      build_plan_request(robot, intent, request_);
+      it->second.plan(request_, plan_);
+      trace.plan = plan_.status;
+      trace.waypoint_m = plan_.waypoints.size() >= 2 ? plan_.waypoints[1] : robot.pose.pos_m;
+      in.target_field = {plan_.found ? plan_.goal_m : plan_.waypoints.back(),
+                         intent.target.theta_rad};
+      // The arrival velocity only where the path reaches the tactic's own target.
+      in.target_vel_field_mps =
+          plan_.found && !plan_.goal_moved ? intent.target_vel_mps : Vec2(0.0, 0.0);
+      in.waypoints = &plan_.waypoints;
+      if (intent.max_speed_mps > 0.0) {
+        limited_motion_.emplace(limited_model(intent.max_speed_mps), config_.motion);
+        limited_motion_->update(in, motion_out_);
+      } else {
+        motion_.update(in, motion_out_);
+      }
+      cmd = motion_out_.command;
+      break;
+    }
+  }
+  cmd.id = robot.id;
+  cmd.kick_speed_mps = intent.mode == tactics::Intent::Mode::kStop ? 0.0 : intent.kick_speed_mps;
+  cmd.chip = intent.chip;
+  cmd.dribbler = intent.mode == tactics::Intent::Mode::kStop ? 0.0 : intent.dribbler;
+  if (cmd.wheel_speeds_radps.empty()) {
+    cmd.wheel_speeds_radps =
+        motion::wheel_speeds(config_.robot, cmd.vel_robot_mps, cmd.angular_radps);
+  }
+  return cmd;
+}
+
+RobotModel Controller::limited_model(double max_speed_mps) const {
+  RobotModel m = config_.robot;
+  m.max_speed_mps = std::min(m.max_speed_mps, max_speed_mps);
+  return m;
+}
+
+TeamCommands Controller::stop_all(double t_s) const {
+  TeamCommands cmds;
+  cmds.team = config_.team.color;
+  cmds.t_s = t_s;
+  for (const int id : config_.team.robot_ids) {
+    RobotCommand c;
+    c.id = id;
+    cmds.robots.push_back(c);
+  }
+  return cmds;
+}
+
+}  // namespace playmaker::app

@@ -1,0 +1,110 @@
+#pragma once
+// One team's controller: the frame loop of DESIGN.md §1 as one function, `tick`, that takes what
+// arrived (camera frames, referee messages) and returns the commands for every robot.
+//
+//   detections + referee + last commands -> WorldModel -> World
+//   World -> Strategy (selection, executor, tactics) -> one Intent per robot
+//   Intent -> obstacles -> ERRT -> motion control -> RobotCommand (robot frame)
+//
+// The same object runs in a simulated match, in tests and at a competition; only the sources and
+// the link around it change (the seams of DESIGN.md §3). Owns every stage: not copyable.
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "app_config.h"
+#include "playmaker/core/detection.h"
+#include "playmaker/core/log.h"
+#include "playmaker/core/referee.h"
+#include "playmaker/core/robot_command.h"
+#include "playmaker/exec/strategy.h"
+#include "playmaker/motion/motion_controller.h"
+#include "playmaker/nav/path_planner.h"
+#include "playmaker/play/ast.h"
+#include "playmaker/world/world_model.h"
+
+namespace playmaker::app {
+
+struct TickInput {
+  double now_s = 0.0;
+  std::span<const DetectionFrame> frames;   // camera frames that arrived since the last tick
+  std::span<const RefereeMessage> referee;  // referee messages that arrived since the last tick
+  std::span<const char> legacy_referee;     // characters from a legacy serial referee box
+};
+
+// What one robot did this frame, for logs, the match report and tests.
+struct RobotTrace {
+  int id = -1;
+  std::string tactic;
+  int role_index = -1;
+  tactics::Intent intent;
+  nav::PlanStatus plan = nav::PlanStatus::kStopped;
+  Vec2 waypoint_m{0.0, 0.0};  // the next point of the path (attack frame)
+};
+
+struct TickTrace {
+  std::string play;
+  int step = 0;
+  bool vision_stale = false;  // the watchdog stopped every robot
+  std::vector<RobotTrace> robots;
+};
+
+class Controller {
+ public:
+  // `config.team` says which team this controller plays for. The playbook is run as given.
+  Controller(const AppConfig& config, play::Playbook playbook, Logger log, std::uint64_t seed);
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  // One frame. Never throws: on an internal error every robot is stopped for the frame and the
+  // error is logged.
+  [[nodiscard]] TeamCommands tick(const TickInput& input);
+
+  [[nodiscard]] const world::World& world() const { return world_; }
+  [[nodiscard]] const TickTrace& trace() const { return trace_; }
+  [[nodiscard]] exec::Strategy& strategy() { return strategy_; }
+  [[nodiscard]] const exec::Strategy& strategy() const { return strategy_; }
+  [[nodiscard]] TeamColor color() const { return config_.team.color; }
+  // Between games: a new playbook (weights of plays with the same name are kept) and tactics.
+  void replace_playbook(play::Playbook playbook) {
+    strategy_.replace_playbook(std::move(playbook));
+  }
+  void set_tactics_config(const tactics::TacticsConfig& tactics);
+  void set_field(const FieldGeometry& field);
+
+ private:
+  TeamCommands tick_unguarded(const TickInput& input);
+  [[nodiscard]] RobotCommand drive(const world::RobotState& robot, const tactics::Intent& intent,
+                                   RobotTrace& trace);
+  void build_plan_request(const world::RobotState& robot, const tactics::Intent& intent,
+                          nav::PlanRequest& req) const;
+  [[nodiscard]] TeamCommands stop_all(double t_s) const;
+  // The robot model with a lower speed limit (STOP's 1.5 m/s, a tactic's own limit).
+  [[nodiscard]] RobotModel limited_model(double max_speed_mps) const;
+
+  AppConfig config_;
+  Logger log_;
+  tactics::TacticsConfig tactics_;  // the Strategy keeps a reference: declared before it
+  world::WorldModel world_model_;
+  exec::Strategy strategy_;
+  motion::MotionController motion_;
+  std::optional<motion::MotionController> limited_motion_;  // rebuilt when a limit applies
+  motion::MotionOutput motion_out_;
+  std::map<int, nav::PathPlanner> planners_;
+  std::uint64_t seed_;
+  world::World world_;
+  TeamCommands last_commands_;
+  bool have_commands_ = false;
+  double last_frame_s_ = -1e9;  // loop time of the latest camera frame that arrived
+  bool seen_frame_ = false;     // before the first frame the robots wait without an error
+  bool stale_reported_ = false;
+  TickTrace trace_;
+  nav::PlanRequest request_;  // scratch, to avoid allocating every frame
+  nav::PlanResult plan_;
+};
+
+}  // namespace playmaker::app

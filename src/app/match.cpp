@@ -1,0 +1,155 @@
+#include "match.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "controller.h"
+#include "playmaker/play/parser.h"
+#include "playmaker/sim/formation.h"
+#include "playmaker/sim/simulator.h"
+
+namespace playmaker::app {
+namespace {
+
+play::Playbook load_playbook_or_throw(const std::filesystem::path& path, const Logger& log) {
+  auto result = play::load_playbook(path);
+  for (const auto& d : result.diagnostics) log.error("match", "{}", d.to_string());
+  if (!result.value || result.value->entries.empty()) {
+    throw std::runtime_error(path.string() + ": no play could be loaded");
+  }
+  return std::move(*result.value);
+}
+
+AppConfig team_config(const MatchSettings& s, TeamColor color, bool defends_positive_x) {
+  AppConfig c = s.config;
+  c.team.color = color;
+  c.team.defends_positive_x = defends_positive_x;
+  c.team.robot_ids.clear();
+  for (int i = 0; i < s.robots_per_team; ++i) c.team.robot_ids.push_back(i);
+  c.team.goalie_id = s.robots_per_team > 1 ? s.robots_per_team - 1 : -1;
+  // Learned weights are not persisted in a simulated match: the two teams would share the file.
+  c.strategy.weights_path.clear();
+  // The simulator's camera latency plus the frame the command needs to act (the commands of a
+  // tick drive the robots during the next physics frame).
+  c.world.latency_s = s.config.sim.camera.latency_s + s.config.sim.physics.frame_dt_s;
+  return c;
+}
+
+TeamReport report_for(const Controller& c, const std::filesystem::path& playbook, int goals) {
+  TeamReport r;
+  r.color = c.color();
+  r.playbook = playbook.filename().string();
+  r.goals = goals;
+  r.plays = c.strategy().stats();
+  return r;
+}
+
+}  // namespace
+
+MatchReport run_match(const MatchSettings& s, const Logger& log) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto blue_path = s.blue_playbook.empty() ? s.config.playbook : s.blue_playbook;
+  const auto yellow_path = s.yellow_playbook.empty() ? s.config.playbook : s.yellow_playbook;
+  play::Playbook blue_book = load_playbook_or_throw(blue_path, log);
+  play::Playbook yellow_book = load_playbook_or_throw(yellow_path, log);
+
+  sim::SimConfig sim_config = s.config.sim;
+  sim::Simulator sim(sim_config, s.config.field, s.config.robot, s.seed);
+  const bool blue_positive = sim_config.referee.blue_defends_positive_x;
+  const AppConfig blue_config = team_config(s, TeamColor::kBlue, blue_positive);
+  const AppConfig yellow_config = team_config(s, TeamColor::kYellow, !blue_positive);
+  const bool blue_kicks = sim_config.referee.first_kickoff == TeamColor::kBlue;
+  sim::place_kickoff_formation(sim, TeamColor::kBlue, blue_config.team.robot_ids,
+                               blue_config.team.goalie_id, blue_positive, blue_kicks);
+  sim::place_kickoff_formation(sim, TeamColor::kYellow, yellow_config.team.robot_ids,
+                               yellow_config.team.goalie_id, !blue_positive, !blue_kicks);
+  sim.place_ball({0.0, 0.0});
+
+  // Independent seeded streams for the two teams' play selection and planners.
+  Controller blue(blue_config, std::move(blue_book), log, s.seed * 2 + 1);
+  Controller yellow(yellow_config, std::move(yellow_book), log, s.seed * 2 + 2);
+
+  std::vector<DetectionFrame> frames;
+  std::vector<RefereeMessage> referee;
+  while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) {
+    frames = sim.take_detections();
+    referee = sim.take_referee_messages();
+    const TickInput input{.now_s = sim.time_s(), .frames = frames, .referee = referee};
+    sim.set_commands(blue.tick(input));
+    sim.set_commands(yellow.tick(input));
+    sim.step();
+  }
+
+  MatchReport r;
+  r.sim_seconds = sim.time_s();
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.speed_x = r.wall_seconds > 0.0 ? r.sim_seconds / r.wall_seconds : 0.0;
+  r.goals = sim.goals();
+  r.score_blue = sim.referee().score_blue;
+  r.score_yellow = sim.referee().score_yellow;
+  r.blue = report_for(blue, blue_path, r.score_blue);
+  r.yellow = report_for(yellow, yellow_path, r.score_yellow);
+  return r;
+}
+
+namespace {
+
+nlohmann::json team_json(const TeamReport& t) {
+  nlohmann::json plays = nlohmann::json::array();
+  for (const auto& p : t.plays) {
+    plays.push_back({{"name", p.name},
+                     {"selections", p.selections},
+                     {"outcomes",
+                      {{"succeeded", p.succeeded},
+                       {"completed", p.completed},
+                       {"aborted", p.aborted},
+                       {"failed", p.failed},
+                       {"uncredited", p.uncredited}}},
+                     {"weight", p.weight}});
+  }
+  return {{"playbook", t.playbook}, {"goals", t.goals}, {"plays", plays}};
+}
+
+}  // namespace
+
+std::string to_json(const MatchReport& r) {
+  nlohmann::json goals = nlohmann::json::array();
+  for (const auto& g : r.goals) {
+    goals.push_back({{"team", std::string(to_string(g.scored_by))}, {"t_s", g.t_s}});
+  }
+  const nlohmann::json j = {
+      {"score", {{"blue", r.score_blue}, {"yellow", r.score_yellow}}},
+      {"sim_seconds", r.sim_seconds},
+      {"wall_seconds", r.wall_seconds},
+      {"speed_x", r.speed_x},
+      {"goals", goals},
+      {"plays", {{"blue", team_json(r.blue)}, {"yellow", team_json(r.yellow)}}},
+  };
+  return j.dump(2);
+}
+
+std::string to_text(const MatchReport& r) {
+  std::string out = fmt::format(
+      "Score: blue {} - {} yellow   ({:.0f} s simulated in {:.1f} s, "
+      "{:.0f}x real time)\n",
+      r.score_blue, r.score_yellow, r.sim_seconds, r.wall_seconds, r.speed_x);
+  for (const auto& g : r.goals) {
+    out += fmt::format("  goal {} at {:.1f} s\n", to_string(g.scored_by), g.t_s);
+  }
+  for (const TeamReport* t : {&r.blue, &r.yellow}) {
+    out += fmt::format("\n{} ({}): {} goals\n", to_string(t->color), t->playbook, t->goals);
+    out += fmt::format("  {:<34} {:>5} {:>5} {:>5} {:>5} {:>5} {:>9}\n", "play", "sel", "succ",
+                       "comp", "abrt", "fail", "weight");
+    for (const auto& p : t->plays) {
+      out += fmt::format("  {:<34} {:>5} {:>5} {:>5} {:>5} {:>5} {:>9.3f}\n", p.name, p.selections,
+                         p.succeeded, p.completed, p.aborted, p.failed, p.weight);
+    }
+  }
+  return out;
+}
+
+}  // namespace playmaker::app

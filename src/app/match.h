@@ -1,0 +1,55 @@
+#pragma once
+// A headless match in the simulator: a Playmaker controller on each side, the auto-referee
+// running kickoffs, restarts and goals, lock-step at the control rate (DESIGN.md §5). The same
+// seed gives the same match.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app_config.h"
+#include "playmaker/core/log.h"
+#include "playmaker/exec/strategy.h"
+#include "playmaker/sim/truth.h"
+
+namespace playmaker::app {
+
+struct MatchSettings {
+  AppConfig config;                       // field, robot, stages, sim; config.team is ignored
+  std::filesystem::path blue_playbook;    // empty: config.playbook
+  std::filesystem::path yellow_playbook;  // empty: config.playbook
+  std::uint64_t seed = 1;
+  // Simulated seconds to play; 0: until the referee ends the match (two halves of
+  // config.sim.referee.half_length_s).
+  double duration_s = 0.0;
+  int robots_per_team = 5;  // ids 0..n-1, the last one the goalie
+};
+
+struct TeamReport {
+  TeamColor color = TeamColor::kBlue;
+  std::string playbook;
+  int goals = 0;
+  std::vector<exec::PlayStats> plays;
+};
+
+struct MatchReport {
+  int score_blue = 0;
+  int score_yellow = 0;
+  double sim_seconds = 0.0;
+  double wall_seconds = 0.0;
+  double speed_x = 0.0;  // simulated seconds per wall-clock second
+  std::vector<sim::GoalEvent> goals;
+  TeamReport blue;
+  TeamReport yellow;
+};
+
+// Plays the match. Throws config::ConfigError or std::runtime_error when a playbook cannot be
+// loaded (a load-time error, before the first frame).
+[[nodiscard]] MatchReport run_match(const MatchSettings& settings, const Logger& log);
+
+[[nodiscard]] std::string to_json(const MatchReport& report);
+[[nodiscard]] std::string to_text(const MatchReport& report);
+
+}  // namespace playmaker::app
