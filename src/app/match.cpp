@@ -69,8 +69,8 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   sim.place_ball({0.0, 0.0});
 
   // Independent seeded streams for the two teams' play selection and planners.
-  Controller blue(blue_config, std::move(blue_book), log, s.seed * 2 + 1);
-  Controller yellow(yellow_config, std::move(yellow_book), log, s.seed * 2 + 2);
+  Controller blue(blue_config, std::move(blue_book), log.prefixed("blue"), s.seed * 2 + 1);
+  Controller yellow(yellow_config, std::move(yellow_book), log.prefixed("yellow"), s.seed * 2 + 2);
 
   std::vector<DetectionFrame> frames;
   std::vector<RefereeMessage> referee;

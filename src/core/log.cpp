@@ -36,6 +36,16 @@ Logger Logger::capture(std::vector<LogRecord>* records, LogLevel min_level) {
   return Logger([records](const LogRecord& r) { records->push_back(r); }, min_level);
 }
 
+Logger Logger::prefixed(std::string_view prefix) const {
+  Sink inner = sink_;
+  std::string p(prefix);
+  return Logger(
+      [inner, p](const LogRecord& r) {
+        if (inner) inner(LogRecord{r.level, p + "." + r.component, r.message});
+      },
+      min_level_);
+}
+
 void Logger::log(LogLevel level, std::string_view component, std::string_view message) const {
   if (!enabled(level) || !sink_) return;
   sink_(LogRecord{level, std::string(component), std::string(message)});

@@ -15,6 +15,9 @@ TEST(Logger, CapturesAtOrAboveLevel) {
   ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[0], (LogRecord{LogLevel::kInfo, "play", "selected o_shoot of 3"}));
   EXPECT_EQ(records[1].level, LogLevel::kError);
+  log.prefixed("blue").warn("exec", "role change");
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_EQ(records[2].component, "blue.exec");
   LogLevel parsed;
   EXPECT_TRUE(parse_log_level("warn", &parsed));
   EXPECT_EQ(parsed, LogLevel::kWarn);

@@ -39,6 +39,10 @@ class Logger {
   [[nodiscard]] static Logger capture(std::vector<LogRecord>* records,
                                       LogLevel min_level = LogLevel::kDebug);
 
+  // A logger into the same sink whose components read "<prefix>.<component>" (one per team when
+  // two controllers share a process).
+  [[nodiscard]] Logger prefixed(std::string_view prefix) const;
+
   [[nodiscard]] bool enabled(LogLevel level) const { return level >= min_level_; }
   void log(LogLevel level, std::string_view component, std::string_view message) const;
 
