@@ -34,6 +34,8 @@ struct SimOptions {
   std::string blue_playbook;
   std::string yellow_playbook;
   std::string log_level = "warn";
+  std::string vision = "model";
+  std::string vision_config;
 };
 
 // The match half of `playmaker sim`; returns the exit code.
@@ -52,6 +54,8 @@ int run_match_command(const SimOptions& o) {
     s.duration_s = o.duration_s;
     s.blue_playbook = o.blue_playbook;
     s.yellow_playbook = o.yellow_playbook;
+    s.camera_vision = o.vision == "camera";
+    s.vision_config = o.vision_config;
     const MatchReport report = run_match(s, log);
     fmt::print("{}\n", o.json ? to_json(report) : to_text(report));
     return 0;
@@ -95,6 +99,13 @@ void add_sim_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--blue", o->blue_playbook, "blue's playbook (default: the config's)");
   cmd->add_option("--yellow", o->yellow_playbook, "yellow's playbook (default: the config's)");
   cmd->add_option("--log-level", o->log_level, "debug, info (every selection), warn (default)");
+  cmd->add_option("--vision", o->vision,
+                  "model: the simulator's detections (default); camera: render the overhead "
+                  "camera image and run our own vision on it")
+      ->check(CLI::IsMember({"model", "camera"}));
+  cmd->add_option(
+      "--vision-config", o->vision_config,
+      "the vision configuration for --vision camera (default config/vision/vision.yaml)");
   cmd->callback([o, exit_code] {
     *exit_code = o->scenario.empty() ? run_match_command(*o) : run_scenario_command(*o);
   });

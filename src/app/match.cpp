@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <deque>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -10,6 +11,8 @@
 #include "playmaker/play/parser.h"
 #include "playmaker/sim/formation.h"
 #include "playmaker/sim/simulator.h"
+#include "playmaker/sim_render/rendered_vision.h"
+#include "playmaker/vision/vision_config.h"
 
 namespace playmaker::app {
 namespace {
@@ -72,10 +75,37 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   Controller blue(blue_config, std::move(blue_book), log.prefixed("blue"), s.seed * 2 + 1);
   Controller yellow(yellow_config, std::move(yellow_book), log.prefixed("yellow"), s.seed * 2 + 2);
 
+  // The rendered camera: every frame the truth is drawn and run through our vision; the frames
+  // wait out the simulator camera's latency like the detection model's do.
+  std::optional<sim::RenderedVision> camera;
+  std::deque<DetectionFrame> in_flight;
+  if (s.camera_vision) {
+    const auto path = s.vision_config.empty() ? std::filesystem::path(PLAYMAKER_SOURCE_DIR) /
+                                                    "config/vision/vision.yaml"
+                                              : s.vision_config;
+    camera.emplace(vision::load_vision_config(path), s.config.field, sim::RenderConfig{}, s.seed);
+  }
+
   std::vector<DetectionFrame> frames;
   std::vector<RefereeMessage> referee;
+  sim::RenderScene scene;
   while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) {
     frames = sim.take_detections();
+    if (camera) {
+      const sim::TruthState truth = sim.truth();
+      scene.balls = {{truth.ball.pos_m, 0.0}};
+      scene.robots.clear();
+      for (const auto& r : truth.robots) scene.robots.push_back({r.team, r.id, r.pose});
+      for (DetectionFrame& f : camera->detect(scene, sim.frame_number(), truth.t_s)) {
+        f.t_sent_s = f.t_capture_s + sim_config.camera.latency_s;
+        in_flight.push_back(std::move(f));
+      }
+      frames.clear();
+      while (!in_flight.empty() && in_flight.front().t_sent_s <= sim.time_s() + 1e-9) {
+        frames.push_back(std::move(in_flight.front()));
+        in_flight.pop_front();
+      }
+    }
     referee = sim.take_referee_messages();
     const TickInput input{.now_s = sim.time_s(), .frames = frames, .referee = referee};
     sim.set_commands(blue.tick(input));

@@ -25,6 +25,11 @@ struct MatchSettings {
   // config.sim.referee.half_length_s).
   double duration_s = 0.0;
   int robots_per_team = 5;  // ids 0..n-1, the last one the goalie
+  // true: the controllers see through our own vision: the simulator's state is rendered as the
+  // overhead camera image (lens distortion, noise, lighting) and run through the colour-blob
+  // pipeline, instead of the simulator's detection model (`playmaker sim --vision camera`).
+  bool camera_vision = false;
+  std::filesystem::path vision_config;  // empty: config/vision/vision.yaml
 };
 
 struct TeamReport {

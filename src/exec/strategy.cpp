@@ -271,8 +271,13 @@ void Strategy::select(const world::World& world) {
     applicable_[i] = play::applicable(playbook_.entries[i].play, world) ? 1 : 0;
   const play::Selection sel = play::select_play(weights_, applicable_, rng_);
   if (!sel.chosen) {
-    if (!logged_nothing_)
-      log_.warn(kLog, "select: {}; every robot runs the default", play::describe(sel, playbook_));
+    // In Stop and Halt a playbook without stoppage plays is normal (the defaults keep their
+    // distance); in a running game it is worth a warning.
+    if (!logged_nothing_) {
+      log_.log(
+          world.game.stopped() ? LogLevel::kInfo : LogLevel::kWarn, kLog,
+          fmt::format("select: {}; every robot runs the default", play::describe(sel, playbook_)));
+    }
     logged_nothing_ = true;
     executor_.clear();
     executing_.reset();
