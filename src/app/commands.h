@@ -11,5 +11,6 @@ void add_vision_command(CLI::App& app, int* exit_code);
 void add_calibrate_colors_command(CLI::App& app, int* exit_code);
 void add_check_command(CLI::App& app, int* exit_code);
 void add_sim_command(CLI::App& app, int* exit_code);
+void add_run_command(CLI::App& app, int* exit_code);
 
 }  // namespace playmaker::app

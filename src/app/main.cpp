@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   playmaker::app::add_calibrate_colors_command(app, &exit_code);
   playmaker::app::add_check_command(app, &exit_code);
   playmaker::app::add_sim_command(app, &exit_code);
+  playmaker::app::add_run_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,36 @@
+# `playmaker run --config config/competition.yaml`: the competition loop (DESIGN.md §7).
+# The controller's own settings (field, team, robot model, stages, radio, loop rate) are in the
+# file `controller` names; this file chooses the seams around it. Paths are relative to this file.
+controller: playmaker.yaml
+
+vision: ssl_vision            # ssl_vision | camera
+ssl_vision:
+  network:
+    group: 224.5.23.2
+    port: 10006               # SSL-Vision; grSim sends on 10020 (playmaker run --grsim)
+    interface: ""             # the interface's IPv4 address on the vision network; "": any
+  max_packets_per_poll: 512
+camera: vision/vision.yaml    # used when vision: camera (devices, video files)
+
+referee:
+  game_controller:
+    enabled: true
+    network:
+      group: 224.5.23.1
+      port: 10003
+      interface: ""
+  serial:
+    device: ""                # the legacy serial referee box, e.g. /dev/ttyS0; "": none
+    baud: 9600
+    reopen_interval_s: 1.0
+  console: true               # referee commands typed on stdin (halt, stop, start, kickoff blue…)
+  reload_on_halt: true        # a new HALT reloads the playbook and tactics (between games)
+
+link: radio                   # radio (the `radio` section of playmaker.yaml) | grsim | none
+grsim:
+  address: 127.0.0.1
+  port: 20011
+
+weights_path: ../running.plb  # learned play weights, loaded at start, saved atomically
+frame_log: ../logs/frame_log.jsonl  # one JSON line per frame, appended and flushed as it goes
+seed: 1

@@ -1,0 +1,144 @@
+// playmaker run [--config FILE] [--dry-run] [--grsim] [--link radio|grsim|none]
+//               [--vision ssl_vision|camera] [--vision-port N] [--duration S]
+//               [--frame-log FILE] [--weights FILE] [--no-console] [--log-level LEVEL]
+//   the competition loop (DESIGN.md §7): vision and referee in, commands out over the radio (or
+//   grSim, or nowhere with --dry-run), at the configured rate, until SIGINT/SIGTERM. SIGHUP
+//   reloads the playbook and the tactics (so does the referee's HALT). At exit the robots are
+//   halted, the learned weights saved, and the frame timing printed.
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "competition_loop.h"
+#include "playmaker/core/log.h"
+
+namespace playmaker::app {
+namespace {
+
+// Signal handlers can reach nothing else: two lock-free flags, read by the loop every frame.
+std::atomic<bool> g_stop{false};
+std::atomic<bool> g_reload{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_stop_signal(int /*signal*/) {
+  g_stop.store(true);
+}
+extern "C" void on_reload_signal(int /*signal*/) {
+  g_reload.store(true);
+}
+
+struct RunOptions {
+  std::string config_path;
+  bool dry_run = false;
+  bool grsim = false;
+  std::string link;
+  std::string vision;
+  int vision_port = 0;
+  double duration_s = 0.0;
+  std::string frame_log;
+  std::string weights;
+  bool no_console = false;
+  std::string log_level = "info";
+};
+
+void install_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+  sa.sa_handler = on_reload_signal;
+  ::sigaction(SIGHUP, &sa, nullptr);
+}
+
+int run_command(const RunOptions& o) {
+  LogLevel level = LogLevel::kInfo;
+  if (!parse_log_level(o.log_level, &level)) {
+    fmt::print(stderr, "playmaker run: --log-level: expected debug, info, warn, error or off\n");
+    return 2;
+  }
+  const Logger log(level);
+  try {
+    const std::filesystem::path path =
+        o.config_path.empty()
+            ? std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config" / "competition.yaml"
+            : std::filesystem::path(o.config_path);
+    CompetitionConfig c = load_competition_config(path);
+    if (o.grsim) {
+      c.link = LinkKind::kGrSim;
+      c.vision_input = VisionInput::kSslVision;
+      c.ssl_vision.network.port = 10020;  // grSim's vision (ssl-protocols.md §3)
+    }
+    if (o.link == "radio") c.link = LinkKind::kRadio;
+    if (o.link == "grsim") c.link = LinkKind::kGrSim;
+    if (o.link == "none" || o.dry_run) c.link = LinkKind::kNone;
+    if (o.vision == "ssl_vision") c.vision_input = VisionInput::kSslVision;
+    if (o.vision == "camera") c.vision_input = VisionInput::kCamera;
+    if (o.vision_port > 0) c.ssl_vision.network.port = o.vision_port;
+    if (!o.frame_log.empty()) c.frame_log = o.frame_log;
+    if (!o.weights.empty()) c.weights_path = o.weights;
+    if (o.no_console) c.console_referee = false;
+
+    const AppConfig app = load_app_config(c.controller_config);
+    const MonotonicClock clock;
+    LoopParts parts = make_loop_parts(c, app, clock, log);
+    LoopSettings settings{.weights_path = c.weights_path,
+                          .frame_log = c.frame_log,
+                          .reload_on_halt = c.reload_on_halt,
+                          .seed = c.seed};
+    CompetitionLoop loop(app, settings, std::move(parts), clock, log);
+    install_handlers();
+    log.info(
+        "run", "{} at {:.0f} Hz; vision {}; link {}{}", to_string(app.team.color),
+        1.0 / app.loop.frame_period_s,
+        c.vision_input == VisionInput::kSslVision
+            ? fmt::format("SSL-Vision {}:{}", c.ssl_vision.network.group, c.ssl_vision.network.port)
+            : std::string("camera"),
+        c.link == LinkKind::kRadio   ? app.radio.device
+        : c.link == LinkKind::kGrSim ? fmt::format("grSim {}:{}", c.grsim.address, c.grsim.port)
+                                     : std::string("none (dry run)"),
+        c.console_referee ? "; console referee on stdin" : "");
+    loop.run(g_stop, &g_reload, o.duration_s);
+    fmt::print("{}", to_text(loop.stats()));
+    return 0;
+  } catch (const config::ConfigError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "playmaker run: {}\n", e.what());
+  }
+  return 1;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int* exit_code) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "The competition loop: vision and referee in, robot commands out, in real time");
+  cmd->add_option("--config", opts->config_path, "Competition file (config/competition.yaml)");
+  cmd->add_flag("--dry-run", opts->dry_run, "Send no commands (a null link)");
+  cmd->add_flag("--grsim", opts->grsim,
+                "Play in grSim: commands to its port 20011, vision from 224.5.23.2:10020");
+  cmd->add_option("--link", opts->link, "radio | grsim | none")
+      ->check(CLI::IsMember({"radio", "grsim", "none"}));
+  cmd->add_option("--vision", opts->vision, "ssl_vision | camera")
+      ->check(CLI::IsMember({"ssl_vision", "camera"}));
+  cmd->add_option("--vision-port", opts->vision_port, "SSL-Vision multicast port")
+      ->check(CLI::Range(1, 65535));
+  cmd->add_option("--duration", opts->duration_s,
+                  "Stop after this many seconds (0: until a signal)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--frame-log", opts->frame_log, "Frame log file (JSON lines, appended)");
+  cmd->add_option("--weights", opts->weights, "Learned weights file (.plb)");
+  cmd->add_flag("--no-console", opts->no_console, "Do not read referee commands from stdin");
+  cmd->add_option("--log-level", opts->log_level, "debug | info | warn | error | off");
+  cmd->callback([opts, exit_code] { *exit_code = run_command(*opts); });
+}
+
+}  // namespace playmaker::app

@@ -1,0 +1,434 @@
+#include "competition_loop.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <numeric>
+#include <stdexcept>
+#include <string_view>
+#include <thread>
+
+#include "playmaker/io/console_referee.h"
+#include "playmaker/io/null_link.h"
+#include "playmaker/io/serial_radio.h"
+#include "playmaker/tactics/tactics_config.h"
+#include "playmaker/vision/camera_source.h"
+
+namespace playmaker::app {
+namespace {
+
+class SslVisionInput final : public LoopVisionSource {
+ public:
+  SslVisionInput(const io::SslVisionSourceConfig& config, const Clock& clock,
+                 const FieldGeometry& field, Logger log)
+      : source_(config, clock, field, std::move(log)) {}
+  std::vector<DetectionFrame> poll() override { return source_.poll(); }
+  std::optional<FieldGeometry> take_field_update() override { return source_.take_field_update(); }
+  std::uint64_t malformed() const override {
+    const auto& s = source_.stats();
+    return s.malformed + source_.truncated();
+  }
+
+ private:
+  io::SslVisionSource source_;
+};
+
+class CameraInput final : public LoopVisionSource {
+ public:
+  CameraInput(const vision::VisionConfig& config, const Clock& clock, Logger log)
+      : source_(config, clock, std::move(log)) {}
+  std::vector<DetectionFrame> poll() override { return source_.poll(0.0); }
+
+ private:
+  vision::CameraVisionSource source_;
+};
+
+// Robot-frame JSON numbers: fixed precision keeps the log compact and diffable.
+void append_number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
+  fmt::format_to(std::back_inserter(out), "{:.4f}", v);
+}
+
+void append_robots(std::string& out, const std::vector<RobotDetection>& robots) {
+  out += '[';
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const RobotDetection& r = robots[i];
+    if (i) out += ',';
+    fmt::format_to(std::back_inserter(out), "[{},", r.id);
+    append_number(out, r.pos_m.x());
+    out += ',';
+    append_number(out, r.pos_m.y());
+    out += ',';
+    append_number(out, r.orientation_rad);
+    out += ',';
+    append_number(out, r.confidence);
+    out += ']';
+  }
+  out += ']';
+}
+
+}  // namespace
+
+std::unique_ptr<LoopVisionSource> make_ssl_vision_input(const io::SslVisionSourceConfig& config,
+                                                        const Clock& clock,
+                                                        const FieldGeometry& field, Logger log) {
+  return std::make_unique<SslVisionInput>(config, clock, field, std::move(log));
+}
+
+std::unique_ptr<LoopVisionSource> make_camera_input(const vision::VisionConfig& config,
+                                                    const Clock& clock, Logger log) {
+  return std::make_unique<CameraInput>(config, clock, std::move(log));
+}
+
+CompetitionConfig load_competition_config(const std::filesystem::path& path) {
+  CompetitionConfig c;
+  config::Node root = config::Node::load_file(path);
+  const std::filesystem::path folder = root.folder();
+  std::string controller = "playmaker.yaml";
+  root.get("controller", controller);
+  c.controller_config = folder / controller;
+  root.get_enum("vision", c.vision_input,
+                {{"ssl_vision", VisionInput::kSslVision}, {"camera", VisionInput::kCamera}});
+  if (auto n = root.child("ssl_vision")) read(*n, c.ssl_vision);
+  std::string camera = "vision/vision.yaml";
+  root.get("camera", camera);
+  c.camera_config = folder / camera;
+  if (auto r = root.child("referee")) {
+    if (auto g = r->child("game_controller")) {
+      g->get("enabled", c.use_game_controller);
+      read(*g, c.game_controller);
+    }
+    if (auto s = r->child("serial")) read(*s, c.serial_referee);
+    r->get("console", c.console_referee);
+    r->get("reload_on_halt", c.reload_on_halt);
+    r->finish();
+  }
+  root.get_enum(
+      "link", c.link,
+      {{"radio", LinkKind::kRadio}, {"grsim", LinkKind::kGrSim}, {"none", LinkKind::kNone}});
+  if (auto n = root.child("grsim")) read(*n, c.grsim);
+  std::string weights;
+  root.get("weights_path", weights);
+  if (!weights.empty()) c.weights_path = folder / weights;
+  std::string frame_log;
+  root.get("frame_log", frame_log);
+  if (!frame_log.empty()) c.frame_log = folder / frame_log;
+  int seed = 1;
+  root.get("seed", seed, 0, 1 << 30);
+  c.seed = static_cast<std::uint64_t>(seed);
+  root.finish();
+  return c;
+}
+
+LoopParts make_loop_parts(const CompetitionConfig& c, const AppConfig& app, const Clock& clock,
+                          Logger log) {
+  LoopParts parts;
+  if (c.vision_input == VisionInput::kSslVision) {
+    parts.vision = make_ssl_vision_input(c.ssl_vision, clock, app.field, log);
+  } else {
+    parts.vision = make_camera_input(vision::load_vision_config(c.camera_config), clock, log);
+  }
+  if (c.use_game_controller)
+    parts.referees.push_back(
+        std::make_unique<io::GameControllerRefereeSource>(c.game_controller, clock, log));
+  if (!c.serial_referee.device.empty())
+    parts.referees.push_back(
+        std::make_unique<io::SerialRefereeSource>(c.serial_referee, clock, log));
+  if (c.console_referee)
+    parts.referees.push_back(std::make_unique<io::ConsoleRefereeSource>(clock, log));
+  switch (c.link) {
+    case LinkKind::kRadio:
+      parts.link = std::make_unique<io::SerialRadioLink>(app.radio, clock, log);
+      break;
+    case LinkKind::kGrSim: {
+      io::GrSimConfig g = c.grsim;
+      g.team_yellow = app.team.color == TeamColor::kYellow;
+      parts.link = std::make_unique<io::GrSimLink>(g, log);
+      break;
+    }
+    case LinkKind::kNone:
+      parts.link = std::make_unique<io::NullRobotLink>();
+      break;
+  }
+  return parts;
+}
+
+std::string to_text(const LoopStats& s) {
+  return fmt::format(
+      "frames {}  overruns {}  vision frames {} (malformed {})  referee messages {} (malformed "
+      "{})\n"
+      "vision watchdog stopped the robots for {} frames; field updates {}; reloads {} ({} kept "
+      "the old playbook)\n"
+      "frame time: mean {:.3f} ms  p50 {:.3f} ms  p99 {:.3f} ms  max {:.3f} ms  worst start "
+      "{:.3f} ms late\n",
+      s.ticks, s.overruns, s.vision_frames, s.vision_malformed, s.referee_messages,
+      s.referee_malformed, s.stale_ticks, s.field_updates, s.reloads, s.reloads_kept_old,
+      s.tick_mean_s * 1e3, s.tick_p50_s * 1e3, s.tick_p99_s * 1e3, s.tick_max_s * 1e3,
+      s.late_max_s * 1e3);
+}
+
+CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts parts,
+                                 const Clock& clock, Logger log)
+    : app_(std::move(app)),
+      settings_(std::move(settings)),
+      parts_(std::move(parts)),
+      clock_(&clock),
+      log_(log),
+      reloader_(app_.playbook, log) {
+  if (!parts_.vision || !parts_.link)
+    throw std::invalid_argument("CompetitionLoop: a vision source and a robot link are needed");
+  const play::ReloadReport first = reloader_.reload();
+  if (reloader_.current() == nullptr)
+    throw std::runtime_error(fmt::format("{}: no playbook could be loaded ({} errors)",
+                                         app_.playbook.string(), first.diagnostics.size()));
+  // The Strategy saves the weights itself on Stop/Halt and loads them at start.
+  if (!settings_.weights_path.empty()) app_.strategy.weights_path = settings_.weights_path.string();
+  controller_ = std::make_unique<Controller>(app_, *reloader_.current(), log_, settings_.seed);
+  if (!settings_.frame_log.empty()) {
+    std::error_code ec;
+    if (settings_.frame_log.has_parent_path())
+      std::filesystem::create_directories(settings_.frame_log.parent_path(), ec);
+    // Appended, never truncated: the last game's log is still worth having.
+    frame_log_ = std::fopen(settings_.frame_log.c_str(), "a");
+    if (frame_log_ == nullptr)
+      log_.error("run", "cannot open the frame log {}: {}", settings_.frame_log.string(),
+                 std::strerror(errno));
+  }
+  last_commands_.team = app_.team.color;
+  tick_s_.reserve(1 << 16);
+}
+
+CompetitionLoop::~CompetitionLoop() {
+  shutdown();
+  if (frame_log_) std::fclose(frame_log_);
+}
+
+TeamCommands CompetitionLoop::stop_commands(double t_s) const {
+  TeamCommands c;
+  c.team = app_.team.color;
+  c.t_s = t_s;
+  for (const int id : app_.team.robot_ids) {
+    RobotCommand r;
+    r.id = id;
+    c.robots.push_back(std::move(r));
+  }
+  return c;
+}
+
+void CompetitionLoop::reload_now(const play::ReloadReport& r) {
+  ++stats_.reloads;
+  if (r.replaced) {
+    controller_->replace_playbook(*reloader_.current());
+    log_.info("run", "playbook {} reloaded", reloader_.path().string());
+  } else {
+    ++stats_.reloads_kept_old;
+    log_.error("run", "playbook {} has {} errors: the last good one keeps running",
+               reloader_.path().string(), r.diagnostics.size());
+  }
+  try {
+    controller_->set_tactics_config(tactics::load_tactics_config(app_.tactics_folder, app_.robot));
+    log_.info("run", "tactics {} reloaded", app_.tactics_folder.string());
+  } catch (const std::exception& e) {
+    log_.error("run", "tactics not reloaded, the last good ones keep running: {}", e.what());
+  }
+}
+
+void CompetitionLoop::step() {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    std::vector<DetectionFrame> frames = parts_.vision->poll();
+    stats_.vision_frames += frames.size();
+    if (std::optional<FieldGeometry> f = parts_.vision->take_field_update()) {
+      controller_->set_field(*f);
+      ++stats_.field_updates;
+      log_.info("run", "field geometry from SSL-Vision: {:.2f} x {:.2f} m", f->length_m,
+                f->width_m);
+    }
+    referee_.clear();
+    for (auto& r : parts_.referees) r->poll(&referee_);
+    // The referee's HALT (a new one, not the start of the program) is the time between games
+    // to take an edited playbook.
+    bool halt_now = false;
+    for (const RefereeMessage& m : referee_.messages) {
+      if (m.command == RefereeCommand::kHalt && last_referee_command_ &&
+          *last_referee_command_ != RefereeCommand::kHalt)
+        halt_now = true;
+      last_referee_command_ = m.command;
+    }
+    for (const char ch : referee_.legacy) {
+      if (ch == 'H' && last_referee_command_ && *last_referee_command_ != RefereeCommand::kHalt)
+        halt_now = true;
+      // Only halted or not matters here: every other game command counts as "not halted".
+      if (ch == 'H')
+        last_referee_command_ = RefereeCommand::kHalt;
+      else if (std::string_view("SsKkPpFfIiTtz ").find(ch) != std::string_view::npos)
+        last_referee_command_ = RefereeCommand::kStop;
+    }
+    if (halt_now && settings_.reload_on_halt) reloader_.request_reload();
+    if (const std::optional<play::ReloadReport> r = reloader_.reload_if_requested()) reload_now(*r);
+
+    const TickInput in{.now_s = clock_->now_s(),
+                       .frames = frames,
+                       .referee = referee_.messages,
+                       .legacy_referee = referee_.legacy};
+    last_commands_ = controller_->tick(in);
+    const bool stale = controller_->trace().vision_stale;
+    if (stale) ++stats_.stale_ticks;
+    last_halt_ = stale || last_referee_command_ == RefereeCommand::kHalt;
+    parts_.link->send(last_commands_, last_halt_);
+    write_log(frames, referee_, last_commands_, last_halt_);
+  } catch (const std::exception& e) {
+    // Nothing outside input does may stop the loop; the robots stop for this frame.
+    log_.error("run", "frame failed: {}", e.what());
+    last_commands_ = stop_commands(clock_->now_s());
+    last_halt_ = true;
+    parts_.link->send(last_commands_, true);
+  }
+  ++stats_.ticks;
+  const double dt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (dt_s > app_.loop.frame_period_s) ++stats_.overruns;
+  stats_.tick_max_s = std::max(stats_.tick_max_s, dt_s);
+  if (tick_s_.size() < (1U << 22)) tick_s_.push_back(static_cast<float>(dt_s));
+}
+
+void CompetitionLoop::write_log(const std::vector<DetectionFrame>& frames,
+                                const io::RefereeInput& referee, const TeamCommands& commands,
+                                bool halt) {
+  if (frame_log_ == nullptr) return;
+  std::string out;
+  out.reserve(1024);
+  out += "{\"t\":";
+  append_number(out, commands.t_s);
+  out += ",\"frames\":[";
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const DetectionFrame& f = frames[i];
+    if (i) out += ',';
+    fmt::format_to(std::back_inserter(out),
+                   "{{\"camera\":{},\"frame\":{},\"t_capture\":", f.camera_id, f.frame_number);
+    append_number(out, f.t_capture_s);
+    out += ",\"balls\":[";
+    for (std::size_t b = 0; b < f.balls.size(); ++b) {
+      if (b) out += ',';
+      out += '[';
+      append_number(out, f.balls[b].pos_m.x());
+      out += ',';
+      append_number(out, f.balls[b].pos_m.y());
+      out += ',';
+      append_number(out, f.balls[b].confidence);
+      out += ']';
+    }
+    out += "],\"blue\":";
+    append_robots(out, f.robots_blue);
+    out += ",\"yellow\":";
+    append_robots(out, f.robots_yellow);
+    out += '}';
+  }
+  out += "],\"referee\":[";
+  for (std::size_t i = 0; i < referee.messages.size(); ++i) {
+    const RefereeMessage& m = referee.messages[i];
+    if (i) out += ',';
+    fmt::format_to(
+        std::back_inserter(out),
+        "{{\"command\":\"{}\",\"counter\":{},\"stage\":\"{}\",\"blue\":{},\"yellow\":{}}}",
+        to_string(m.command), m.command_counter, to_string(m.stage), m.score_blue, m.score_yellow);
+  }
+  out += "],\"legacy\":\"";
+  for (const char ch : referee.legacy)
+    if (std::isalnum(static_cast<unsigned char>(ch)) || ch == ' ') out += ch;
+  fmt::format_to(std::back_inserter(out), "\",\"halt\":{},\"stale\":{},\"play\":\"",
+                 halt ? "true" : "false", controller_->trace().vision_stale ? "true" : "false");
+  for (const char ch : controller_->trace().play)
+    if (ch != '"' && ch != '\\' && static_cast<unsigned char>(ch) >= 0x20) out += ch;
+  out += "\",\"commands\":[";
+  for (std::size_t i = 0; i < commands.robots.size(); ++i) {
+    const RobotCommand& c = commands.robots[i];
+    if (i) out += ',';
+    fmt::format_to(std::back_inserter(out), "[{},", c.id);
+    append_number(out, c.vel_robot_mps.x());
+    out += ',';
+    append_number(out, c.vel_robot_mps.y());
+    out += ',';
+    append_number(out, c.angular_radps);
+    out += ',';
+    append_number(out, c.kick_speed_mps);
+    fmt::format_to(std::back_inserter(out), ",{},", c.chip ? 1 : 0);
+    append_number(out, c.dribbler);
+    out += ']';
+  }
+  out += "]}\n";
+  // Flushed every frame: a crash or a pulled plug loses at most the frame being written.
+  std::fwrite(out.data(), 1, out.size(), frame_log_);
+  std::fflush(frame_log_);
+}
+
+void CompetitionLoop::run(const std::atomic<bool>& stop, std::atomic<bool>* reload,
+                          double max_duration_s) {
+  using clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<clock::duration>(
+      std::chrono::duration<double>(app_.loop.frame_period_s));
+  const auto start = clock::now();
+  auto next = start;
+  while (!stop.load(std::memory_order_relaxed)) {
+    const auto now = clock::now();
+    if (max_duration_s > 0.0 &&
+        std::chrono::duration<double>(now - start).count() >= max_duration_s)
+      break;
+    stats_.late_max_s =
+        std::max(stats_.late_max_s, std::chrono::duration<double>(now - next).count());
+    if (reload && reload->exchange(false)) request_reload();
+    step();
+    next += period;
+    // Behind by more than a frame (a stall): start again from now rather than racing to catch
+    // up with frames whose camera images are long gone.
+    if (clock::now() > next + period) next = clock::now();
+    std::this_thread::sleep_until(next);
+  }
+  shutdown();
+}
+
+void CompetitionLoop::shutdown() {
+  if (shut_down_) return;
+  shut_down_ = true;
+  // A few halt frames: one radio packet can be lost, and the serial link may be busy.
+  for (int i = 0; i < 3; ++i) {
+    parts_.link->send(stop_commands(clock_->now_s()), true);
+    if (i < 2) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (!settings_.weights_path.empty()) {
+    const play::WriteResult w = controller_->strategy().save_weights(settings_.weights_path);
+    if (w.ok)
+      log_.info("run", "weights saved to {}", settings_.weights_path.string());
+    else
+      log_.error("run", "weights not saved: {}", w.error);
+  }
+  if (frame_log_) std::fflush(frame_log_);
+}
+
+LoopStats CompetitionLoop::stats() const {
+  LoopStats s = stats_;
+  s.vision_malformed = parts_.vision->malformed();
+  for (const auto& r : parts_.referees) {
+    s.referee_messages += r->stats().received;
+    s.referee_malformed += r->stats().malformed;
+  }
+  if (!tick_s_.empty()) {
+    std::vector<float> sorted = tick_s_;
+    std::sort(sorted.begin(), sorted.end());
+    s.tick_mean_s =
+        std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
+    s.tick_p50_s = sorted[sorted.size() / 2];
+    s.tick_p99_s = sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)];
+  }
+  return s;
+}
+
+}  // namespace playmaker::app

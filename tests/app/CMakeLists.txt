@@ -1,0 +1,1 @@
+playmaker_test(app LIBS playmaker_app)

@@ -1,0 +1,280 @@
+// The competition loop on loopback sockets (127.0.0.1 only) with a null link: SSL-Vision and
+// referee packets go in, commands come out; malformed packets, a vanished camera and a broken
+// playbook on reload do not stop it. Every loop is bounded in time (a few seconds at most).
+
+#include "competition_loop.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "playmaker/io/null_link.h"
+#include "playmaker/io/referee_codec.h"
+#include "playmaker/io/udp_multicast.h"
+#include "playmaker/vision/ssl_vision_codec.h"
+
+namespace playmaker::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Ports apart from the io tests' (20000-59999), from the process id so parallel runs differ.
+int test_port() {
+  return 60000 + static_cast<int>(::getpid() % 5000);
+}
+
+io::MulticastConfig loopback(const std::string& group) {
+  io::MulticastConfig c;
+  c.group = group;
+  c.port = test_port();
+  c.interface_address = "127.0.0.1";
+  c.loopback = true;
+  c.ttl = 0;
+  return c;
+}
+
+// A scratch folder with a copy of the team's plays, so that a test may break them.
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / fmt::format("playmaker_app_{}_{}", ::getpid(), name);
+  fs::remove_all(dir);
+  fs::create_directories(dir / "plays");
+  for (const auto& e : fs::directory_iterator(fs::path(PLAYMAKER_SOURCE_DIR) / "plays"))
+    if (e.is_regular_file()) fs::copy_file(e.path(), dir / "plays" / e.path().filename());
+  return dir;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::trunc) << text;
+}
+
+class CompetitionLoopTest : public ::testing::Test {
+ protected:
+  void start(const std::string& name) {
+    dir_ = scratch(name);
+    app_ = load_app_config(default_config_path());
+    app_.playbook = dir_ / "plays" / "main.plb";
+    io::SslVisionSourceConfig vision;
+    vision.network = loopback("224.5.23.2");
+    io::GameControllerConfig referee;
+    referee.network = loopback("224.5.23.1");
+    LoopParts parts;
+    parts.vision = make_ssl_vision_input(vision, clock_, app_.field, Logger::null());
+    parts.referees.push_back(
+        std::make_unique<io::GameControllerRefereeSource>(referee, clock_, Logger::null()));
+    auto link = std::make_unique<io::NullRobotLink>();
+    link_ = link.get();
+    parts.link = std::move(link);
+    vision_out_.emplace(vision.network);
+    referee_out_.emplace(referee.network);
+    LoopSettings settings;
+    settings.weights_path = dir_ / "running.plb";
+    settings.frame_log = dir_ / "logs" / "frames.jsonl";
+    loop_ =
+        std::make_unique<CompetitionLoop>(app_, settings, std::move(parts), clock_, Logger::null());
+  }
+  void TearDown() override {
+    loop_.reset();
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+
+  // Our five robots, theirs, and the ball, where SSL-Vision would see them.
+  void send_vision() {
+    DetectionFrame f;
+    f.frame_number = frame_number_++;
+    f.t_capture_s = clock_.now_s();
+    f.t_sent_s = f.t_capture_s + 0.002;
+    f.balls.push_back({{0.3, 0.1}, 0.95, Vec2(0.0, 0.0)});
+    int k = 0;
+    for (const int id : app_.team.robot_ids) {
+      f.robots_blue.push_back({id, {-1.0 + 0.2 * k, -0.6 + 0.3 * k}, 0.0, 0.9, Vec2(0.0, 0.0)});
+      f.robots_yellow.push_back({id, {1.0 - 0.2 * k, 0.6 - 0.3 * k}, 3.14, 0.9, Vec2(0.0, 0.0)});
+      ++k;
+    }
+    ASSERT_TRUE(vision_out_->send(vision::encode_ssl_detection(f)));
+  }
+  void send_referee(RefereeCommand command, std::uint32_t counter) {
+    RefereeMessage m;
+    m.stage = RefereeStage::kNormalFirstHalf;
+    m.command = command;
+    m.command_counter = counter;
+    m.goalie_blue = app_.team.goalie_id;
+    m.goalie_yellow = 4;
+    ASSERT_TRUE(referee_out_->send(io::encode_referee(m)));
+  }
+  // Steps at about 60 Hz for `duration_s`, sending vision each frame (when `vision`) and the
+  // referee's command every sixth.
+  void play_for(double duration_s, bool vision, RefereeCommand command, std::uint32_t counter) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+    for (int i = 0; std::chrono::steady_clock::now() < end; ++i) {
+      if (vision) send_vision();
+      if (i % 6 == 0) send_referee(command, counter);
+      std::this_thread::sleep_for(std::chrono::milliseconds(3));  // loopback delivery
+      loop_->step();
+      check_frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(12));
+    }
+  }
+  void check_frame() {
+    const TeamCommands& c = loop_->last_commands();
+    std::set<int> ids;
+    for (const RobotCommand& r : c.robots) {
+      ids.insert(r.id);
+      if (r.vel_robot_mps.norm() > 1e-3 || std::abs(r.angular_radps) > 1e-3) ++moving_;
+    }
+    const std::set<int> want(app_.team.robot_ids.begin(), app_.team.robot_ids.end());
+    if (ids != want) ++frames_missing_robots_;
+  }
+
+  MonotonicClock clock_;
+  fs::path dir_;
+  AppConfig app_;
+  io::NullRobotLink* link_ = nullptr;
+  std::optional<io::UdpMulticastSender> vision_out_;
+  std::optional<io::UdpMulticastSender> referee_out_;
+  std::unique_ptr<CompetitionLoop> loop_;
+  std::uint64_t frame_number_ = 1;
+  int moving_ = 0;
+  int frames_missing_robots_ = 0;
+};
+
+TEST_F(CompetitionLoopTest, CommandsEveryRobotAndSurvivesMalformedPackets) {
+  start("commands");
+  play_for(1.0, true, RefereeCommand::kForceStart, 1);
+  ASSERT_TRUE(referee_out_->send(std::string_view("\x12\x07not a referee packet")));
+  ASSERT_TRUE(vision_out_->send(std::string_view("\xff\xff\xff not SSL-Vision")));
+  play_for(1.0, true, RefereeCommand::kForceStart, 1);
+
+  const LoopStats s = loop_->stats();
+  EXPECT_GT(s.ticks, 60U);
+  EXPECT_EQ(frames_missing_robots_, 0);
+  EXPECT_GT(moving_, 0) << "FORCE_START with the ball loose: somebody should move";
+  EXPECT_EQ(s.referee_malformed, 1U);
+  EXPECT_GE(s.vision_malformed, 1U);
+  EXPECT_GT(s.vision_frames, 60U);
+  EXPECT_GT(s.referee_messages, 10U);
+  EXPECT_FALSE(loop_->controller().trace().vision_stale);
+  EXPECT_FALSE(link_->last_halt());
+  EXPECT_EQ(link_->frames(), s.ticks);
+}
+
+TEST_F(CompetitionLoopTest, VanishedVisionMakesTheWatchdogStopTheRobots) {
+  start("watchdog");
+  play_for(0.5, true, RefereeCommand::kForceStart, 1);
+  EXPECT_FALSE(loop_->controller().trace().vision_stale);
+  // The camera goes away; the referee still speaks. Well past vision_timeout_s (0.25 s).
+  play_for(0.2 + 2.0 * app_.loop.vision_timeout_s, false, RefereeCommand::kForceStart, 1);
+  EXPECT_TRUE(loop_->controller().trace().vision_stale);
+  EXPECT_TRUE(link_->last_halt());
+  for (const RobotCommand& r : link_->last().robots) {
+    EXPECT_EQ(r.vel_robot_mps.norm(), 0.0) << "robot " << r.id;
+    EXPECT_EQ(r.angular_radps, 0.0) << "robot " << r.id;
+  }
+  EXPECT_EQ(frames_missing_robots_, 0);
+  EXPECT_GT(loop_->stats().stale_ticks, 0U);
+  // It comes back: the robots play again.
+  play_for(0.3, true, RefereeCommand::kForceStart, 1);
+  EXPECT_FALSE(loop_->controller().trace().vision_stale);
+}
+
+TEST_F(CompetitionLoopTest, ReloadWithABrokenPlaybookKeepsTheOldOne) {
+  start("reload");
+  play_for(0.2, true, RefereeCommand::kForceStart, 1);
+  const int generation = loop_->reloader().generation();
+  const std::size_t plays = loop_->controller().strategy().playbook().entries.size();
+  ASSERT_GT(plays, 2U);
+
+  write_text(dir_ / "plays" / "main.plb", "1 o_quick_shot\n1 no_such_play\nnot a weight\n");
+  loop_->request_reload();
+  play_for(0.1, true, RefereeCommand::kForceStart, 1);
+  EXPECT_EQ(loop_->reloader().generation(), generation);
+  EXPECT_EQ(loop_->controller().strategy().playbook().entries.size(), plays);
+  EXPECT_EQ(loop_->stats().reloads_kept_old, 1U);
+  EXPECT_EQ(frames_missing_robots_, 0);
+
+  // Fixed between games, and the referee's HALT takes it.
+  write_text(dir_ / "plays" / "main.plb", "1 o_quick_shot\n1 d_two_block\n");
+  play_for(0.1, true, RefereeCommand::kHalt, 2);
+  EXPECT_EQ(loop_->reloader().generation(), generation + 1);
+  EXPECT_EQ(loop_->controller().strategy().playbook().entries.size(), 2U);
+  EXPECT_TRUE(link_->last_halt());
+}
+
+TEST_F(CompetitionLoopTest, GeometryPacketsUpdateTheField) {
+  start("geometry");
+  FieldGeometry field = app_.field;
+  field.length_m = 9.0;
+  field.width_m = 6.0;
+  ASSERT_TRUE(vision_out_->send(vision::encode_ssl_geometry(field)));
+  play_for(0.2, true, RefereeCommand::kStop, 1);
+  EXPECT_EQ(loop_->stats().field_updates, 1U);
+}
+
+TEST_F(CompetitionLoopTest, RunStopsOnTheFlagHaltsTheRobotsSavesWeightsAndLogsEveryFrame) {
+  start("run");
+  std::atomic<bool> stop{false};
+  std::atomic<bool> reload{false};
+  std::thread feeder([&] {
+    // The outside world for 0.6 s, then the "signal".
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
+    for (int i = 0; std::chrono::steady_clock::now() < end; ++i) {
+      send_vision();
+      if (i % 6 == 0) send_referee(RefereeCommand::kForceStart, 1);
+      std::this_thread::sleep_for(std::chrono::milliseconds(16));
+    }
+    stop = true;
+  });
+  loop_->run(stop, &reload, 5.0);  // the duration is only a bound
+  feeder.join();
+  const LoopStats s = loop_->stats();
+  EXPECT_GE(s.ticks, 20U);  // ~36 at 60 Hz
+  EXPECT_LE(s.ticks, 100U);
+  EXPECT_TRUE(link_->last_halt());
+  for (const RobotCommand& r : link_->last().robots) EXPECT_EQ(r.vel_robot_mps.norm(), 0.0);
+  EXPECT_TRUE(fs::exists(dir_ / "running.plb"));
+
+  std::ifstream log(dir_ / "logs" / "frames.jsonl");
+  std::string line;
+  std::uint64_t lines = 0;
+  while (std::getline(log, line)) {
+    ++lines;
+    EXPECT_EQ(line.rfind("{\"t\":", 0), 0U) << line;
+    EXPECT_NE(line.find("\"commands\":[["), std::string::npos) << line;
+  }
+  EXPECT_EQ(lines, s.ticks);
+  EXPECT_GT(s.tick_max_s, 0.0);
+  EXPECT_FALSE(to_text(s).empty());
+}
+
+TEST(CompetitionConfig, TheShippedFileLoads) {
+  const CompetitionConfig c =
+      load_competition_config(fs::path(PLAYMAKER_SOURCE_DIR) / "config" / "competition.yaml");
+  EXPECT_EQ(c.vision_input, VisionInput::kSslVision);
+  EXPECT_EQ(c.ssl_vision.network.port, 10006);
+  EXPECT_EQ(c.game_controller.network.group, "224.5.23.1");
+  EXPECT_EQ(c.game_controller.network.port, 10003);
+  EXPECT_EQ(c.link, LinkKind::kRadio);
+  EXPECT_EQ(c.weights_path.filename(), "running.plb");
+  EXPECT_TRUE(fs::exists(c.controller_config));
+  (void)load_app_config(c.controller_config);
+}
+
+TEST(CompetitionConfig, AnUnknownKeyIsAnErrorWithItsLine) {
+  const fs::path p = fs::temp_directory_path() / fmt::format("playmaker_comp_{}.yaml", ::getpid());
+  write_text(p, "controller: playmaker.yaml\nlink: radio\nlinx: grsim\n");
+  try {
+    (void)load_competition_config(p);
+    ADD_FAILURE() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+  fs::remove(p);
+}
+
+}  // namespace
+}  // namespace playmaker::app
