@@ -109,9 +109,13 @@ ConsoleParse parse_console_referee(std::string_view line) {
 
 ConsoleRefereeSource::ConsoleRefereeSource(const Clock& clock, Logger log, int fd)
     : clock_(&clock), log_(std::move(log)), fd_(fd) {
-  const int flags = ::fcntl(fd_, F_GETFL, 0);
-  if (flags >= 0) (void)::fcntl(fd_, F_SETFL, flags | O_NONBLOCK);
+  saved_flags_ = ::fcntl(fd_, F_GETFL, 0);
+  if (saved_flags_ >= 0) (void)::fcntl(fd_, F_SETFL, saved_flags_ | O_NONBLOCK);
   state_.stage = RefereeStage::kNormalFirstHalf;
+}
+
+ConsoleRefereeSource::~ConsoleRefereeSource() {
+  if (saved_flags_ >= 0) (void)::fcntl(fd_, F_SETFL, saved_flags_);
 }
 
 RefereeMessage ConsoleRefereeSource::apply(const ConsoleCommand& c) {

@@ -1,6 +1,7 @@
 #include "playmaker/io/serial_port.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -122,8 +123,19 @@ long SerialPort::read(std::span<std::uint8_t> buffer, std::string* error) {
     *error = "port not open";
     return -1;
   }
+  if (buffer.empty()) return 0;
   const ssize_t n = ::read(fd_, buffer.data(), buffer.size());
-  if (n >= 0) return n;
+  if (n > 0) return n;
+  // With VMIN = VTIME = 0 Linux returns 0 both for "nothing yet" and for a hung-up line (the
+  // device or the other end went away); poll() tells them apart.
+  if (n == 0) {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0) {
+      *error = "hung up";
+      return -1;
+    }
+    return 0;
+  }
   if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return 0;
   *error = std::strerror(errno);
   return -1;

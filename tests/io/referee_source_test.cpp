@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -108,6 +109,31 @@ TEST(SerialRefereeSource, ReadsLegacyCharactersFromThePort) {
   ASSERT_EQ(::write(pty.master, "HSk ", 4), 4);
   in = poll_for(source, 4);
   EXPECT_EQ(std::string(in.legacy.begin(), in.legacy.end()), "HSk ");
+}
+
+TEST(SerialRefereeSource, ALostPortIsClosedReportedAndRetried) {
+  auto pty = std::make_unique<Pty>();
+  if (pty->slave.empty()) GTEST_SKIP() << "no pseudo-terminals here";
+  SimClock clock;
+  SerialRefereeConfig config;
+  config.device = pty->slave;
+  config.reopen_interval_s = 0.5;
+  std::vector<LogRecord> records;
+  SerialRefereeSource source(config, clock, Logger::capture(&records));
+  RefereeInput in;
+  source.poll(&in);
+  ASSERT_TRUE(source.connected());
+  pty.reset();  // the cable is pulled: the slave side reads EIO
+  for (int i = 0; i < 3 && source.connected(); ++i) source.poll(&in);
+  EXPECT_FALSE(source.connected());
+  EXPECT_EQ(source.stats().failures, 1U);
+  for (int i = 0; i < 4; ++i) {  // retried every 0.5 s, reported once
+    clock.advance(0.6);
+    source.poll(&in);
+  }
+  int errors = 0;
+  for (const LogRecord& r : records) errors += r.level == LogLevel::kError ? 1 : 0;
+  EXPECT_EQ(errors, 2);  // "lost", then "cannot open" once
 }
 
 TEST(SerialRefereeSource, AMissingPortIsRetriedAtTheInterval) {

@@ -39,10 +39,15 @@ struct ConsoleParse {
 
 // Reads a file descriptor (stdin by default) without blocking, line by line, and turns each
 // command into a RefereeMessage with a fresh command counter and the running score. Errors go to
-// the logger. Does not own the descriptor; sets it non-blocking.
+// the logger. Does not own the descriptor; sets it non-blocking while it lives (and puts the
+// flags back after: stdin's file description is shared with the shell that started us). Not
+// copyable.
 class ConsoleRefereeSource final : public RefereeSource {
  public:
   explicit ConsoleRefereeSource(const Clock& clock, Logger log = Logger::null(), int fd = 0);
+  ~ConsoleRefereeSource() override;
+  ConsoleRefereeSource(const ConsoleRefereeSource&) = delete;
+  ConsoleRefereeSource& operator=(const ConsoleRefereeSource&) = delete;
 
   void poll(RefereeInput* out) override;
   [[nodiscard]] const RefereeSourceStats& stats() const override { return stats_; }
@@ -56,6 +61,7 @@ class ConsoleRefereeSource final : public RefereeSource {
   const Clock* clock_;
   Logger log_;
   int fd_;
+  int saved_flags_ = -1;
   bool eof_ = false;
   std::string pending_;  // a line not yet ended
   RefereeMessage state_;

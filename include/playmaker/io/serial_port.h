@@ -27,7 +27,7 @@ class SerialPort {
   // Writes what the driver takes now. kBusy: the output buffer is full and not all was written
   // (the caller drops the frame: stale commands are worth nothing). kFailed: the port is gone.
   [[nodiscard]] WriteStatus write(std::span<const std::uint8_t> bytes, std::string* error);
-  // Reads what is there without waiting; -1 when the port failed.
+  // Reads what is there without waiting (0: nothing yet); -1 when the port failed or hung up.
   [[nodiscard]] long read(std::span<std::uint8_t> buffer, std::string* error);
 
  private:
