@@ -7,15 +7,19 @@ errt:
   p_waypoint: 0.75           # extend toward a cached waypoint (else a random point)
   step_m: 0.1                # extension length
   max_extend_attempts: 1200  # per tree, failed extensions included
-  retry_extend_attempts: 1200  # the same for the retries
+  # In a game the path is planned again every frame and refreshed every 15, so the extra trees
+  # that make one single-shot plan near-optimal (the code's defaults, which tests/nav and
+  # BM_ErrtPlan measure: 4 quality retries, 2 failure retries, 1200 attempts) are mostly wasted
+  # there and make a frame's worst case (BM_Tick/5v5's 99th percentile) several milliseconds.
+  retry_extend_attempts: 400  # the same for the retries
   reuse_previous_path: true
   reuse_goal_tolerance_m: 0.1
   refresh_period_frames: 15  # while reusing, plan afresh this often and switch if much shorter
   switch_gain: 0.1           # "much shorter": by this fraction
   smoothing_passes: 3
   quality_ratio: 1.25        # re-plan paths longer than this × the straight-line distance...
-  quality_retries: 4         # ...up to this many times, keeping the shortest
-  failure_retries: 2         # no path: this many more trees sampling along the obstacles
+  quality_retries: 1         # ...up to this many times, keeping the shortest
+  failure_retries: 1         # no path: this many more trees sampling along the obstacles
   own_speed_margin_s: 0.02   # our speed × this widens every circle obstacle...
   max_own_speed_margin_m: 0.04  # ...up to this
 obstacles:

@@ -15,7 +15,7 @@ executor:
   defense_opportunity: "clear"
   goalie_tactic: "goalie"
   # Robots beyond the play's roles (ours, not 2002's: CMDragons always had exactly 4 + goalie).
-  extra_robot_tactics: ["block 400 1000 1", "block 400 1000 -1"]
+  extra_robot_tactics: ["block 400 1000 1", "block 400 1000 -1", "position {-700 600}", "position {-700 -600}"]
   default_timeout_s: 25.0       # TIMEOUT when a play gives none; counted only while running
   map_done_outcomes: true       # 2002: DONE succeeded -> completed, failed -> aborted
   end_on_sequence_completion: false  # 2002: a completed sequence keeps running

@@ -465,11 +465,53 @@ std::vector<RobotOutput> PlayExecutor::update(const world::World& world) {
     return -1;
   };
 
-  // Robots that run the safe default: extras, and holders of a role without a tactic. The k-th
-  // (by id) runs variant k; an instance is kept while its robot and variant stay the same.
-  std::size_t n_default = 0;
+  // Robots that run the safe default: extras, and holders of a role without a tactic. The
+  // variants are assigned like roles: each in order takes the cheapest of those robots (its
+  // estimated time, less the switching bias for the robot that ran it last frame), so that two
+  // defaults never make robots cross each other to swap places. Robots beyond the variants wrap
+  // around to the first ones. An instance is kept while its robot and variant stay the same.
+  default_ids_.clear();
+  for (const world::RobotState& robot : world.us) {
+    if (robot.id == goalie_id_) continue;
+    const int r = role_of(robot.id);
+    if (r < 0 || !roles_[static_cast<std::size_t>(r)].tactic) default_ids_.push_back(&robot);
+  }
+  default_variant_.assign(default_ids_.size(), 0);
+  if (!default_ids_.empty()) {
+    const int n_variants = static_cast<int>(std::min(extra_calls_.size(), default_ids_.size()));
+    if (default_protos_.size() != extra_calls_.size()) {
+      default_protos_.clear();
+      for (const auto& call : extra_calls_) default_protos_.push_back(make(call));
+    }
+    const auto previous_variant = [&](int id) {
+      for (const auto& e : extras_)
+        if (e.robot_id == id) return static_cast<int>(e.variant);
+      return -1;
+    };
+    const std::vector<int> pick =
+        assign_greedy(n_variants, static_cast<int>(default_ids_.size()), {}, [&](int v, int k) {
+          const auto& proto = default_protos_[static_cast<std::size_t>(v)];
+          const world::RobotState& robot = *default_ids_[static_cast<std::size_t>(k)];
+          double t = proto ? proto->estimated_time_s(context(world, -1), robot) : 0.0;
+          if (!std::isfinite(t)) t = 1e6;
+          if (previous_variant(robot.id) == v) t -= cfg_.role_switch_bias_s;
+          return t;
+        });
+    std::vector<bool> taken(default_ids_.size(), false);
+    for (int v = 0; v < n_variants; ++v) {
+      const int k = pick[static_cast<std::size_t>(v)];
+      if (k < 0) continue;
+      default_variant_[static_cast<std::size_t>(k)] = static_cast<std::size_t>(v);
+      taken[static_cast<std::size_t>(k)] = true;
+    }
+    std::size_t next = 0;
+    for (std::size_t k = 0; k < default_ids_.size(); ++k)
+      if (!taken[k]) default_variant_[k] = next++ % extra_calls_.size();
+  }
   const auto default_tactic = [&](int id) -> tactics::Tactic* {
-    const std::size_t variant = n_default++ % extra_calls_.size();
+    std::size_t variant = 0;
+    for (std::size_t k = 0; k < default_ids_.size(); ++k)
+      if (default_ids_[k]->id == id) variant = default_variant_[k];
     for (auto& e : extras_)
       if (e.robot_id == id && e.variant == variant) return e.tactic.get();
     for (auto& e : extras_) {

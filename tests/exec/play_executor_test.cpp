@@ -107,7 +107,18 @@ TEST(PlayExecutor, NoPlayMeansEveryFieldRobotDefendsAndTheGoalieKeepsGoal) {
   tactics::TacticsConfig tcfg;
   PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
   const auto out = ex.update(running_world());
-  for (const auto& o : out) EXPECT_EQ(o.tactic, o.job == Job::kGoalie ? "goalie" : "block");
+  int blocks = 0, positions = 0;
+  for (const auto& o : out) {
+    if (o.job == Job::kGoalie) {
+      EXPECT_EQ(o.tactic, "goalie");
+      continue;
+    }
+    blocks += o.tactic == "block";
+    positions += o.tactic == "position";
+  }
+  // The four default variants of the config, each taken by one robot.
+  EXPECT_EQ(blocks, 2);
+  EXPECT_EQ(positions, 2);
 }
 
 // Two robots equally far from role 1's point, one of them 1 cm nearer on alternate frames.

@@ -296,7 +296,18 @@ TEST(ErrtConfig, ReadsTheShippedFileWithThePaperDefaults) {
   ASSERT_TRUE(errt);
   ErrtConfig cfg;
   read(*errt, cfg);
-  EXPECT_EQ(cfg, ErrtConfig{});
+  // The paper's ERRT numbers are the shipped ones; only the retry budget is cut for play (the
+  // file says why).
+  ErrtConfig expected;
+  expected.retry_extend_attempts = 400;
+  expected.quality_retries = 1;
+  expected.failure_retries = 1;
+  EXPECT_EQ(cfg, expected);
+  EXPECT_EQ(cfg.max_nodes, 400);
+  EXPECT_EQ(cfg.waypoint_cache_size, 100);
+  EXPECT_DOUBLE_EQ(cfg.p_goal, 0.15);
+  EXPECT_DOUBLE_EQ(cfg.p_waypoint, 0.75);
+  EXPECT_DOUBLE_EQ(cfg.step_m, 0.1);
   auto obstacles = node.child("obstacles");
   ASSERT_TRUE(obstacles);
   ObstacleConfig ocfg;

@@ -157,6 +157,11 @@ class PlayExecutor {
   int goalie_id_ = -1;
   std::unique_ptr<tactics::Tactic> goalie_tactic_;
   std::vector<ExtraState> extras_;
+  // This frame's robots on a default tactic and the variant each runs (scratch, kept to avoid
+  // allocating); one instance per variant to ask for estimates.
+  std::vector<const world::RobotState*> default_ids_;
+  std::vector<std::size_t> default_variant_;
+  std::vector<std::unique_ptr<tactics::Tactic>> default_protos_;
 
   int opportunist_id_ = -1;
   world::Situation opportunist_situation_ = world::Situation::kSpecial;

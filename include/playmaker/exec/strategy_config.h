@@ -41,8 +41,12 @@ struct ExecutorConfig {
   std::string goalie_tactic = "goalie";
   // Field robots beyond the play's roles run these, the k-th extra robot (by id) the
   // (k mod size)-th; so do robots of a role whose tactic list is empty, and all field robots
-  // while no play is applicable. Defensive: block between the ball and our goal.
-  std::vector<std::string> extra_robot_tactics{"block 400 1000 1", "block 400 1000 -1"};
+  // while no play is applicable. Defensive: block between the ball and our goal, then cover
+  // both wings of our half.
+  // Four variants, so that a whole team without a play (in Stop after a goal) takes four places
+  // and nobody runs to the same spot as another.
+  std::vector<std::string> extra_robot_tactics{"block 400 1000 1", "block 400 1000 -1",
+                                               "position {-700 600}", "position {-700 -600}"};
   // A play's TIMEOUT when it gives none (the parser stores play::kDefaultTimeoutS then; a play
   // that writes that value explicitly cannot be told apart). Counted only while the game runs.
   double default_timeout_s = 25.0;

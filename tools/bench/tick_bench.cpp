@@ -1,0 +1,103 @@
+// BM_Tick/5v5: one whole controller frame — world model, strategy (selection, executor,
+// tactics), ERRT for every robot and motion control — for five robots, on the input of a real
+// simulated game (main.plb against itself, recorded from the simulator, noise and all).
+// The target (issue 7): median under 200 µs, 99th percentile under 1 ms; the camera period is
+// 16.7 ms. The percentiles of single ticks are reported as counters p50_us and p99_us.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "app_config.h"
+#include "controller.h"
+#include "playmaker/play/parser.h"
+#include "playmaker/sim/formation.h"
+#include "playmaker/sim/simulator.h"
+
+namespace playmaker {
+namespace {
+
+struct RecordedFrame {
+  double now_s = 0.0;
+  std::vector<DetectionFrame> frames;
+  std::vector<RefereeMessage> referee;
+};
+
+app::AppConfig team_config(TeamColor color, bool defends_positive_x) {
+  app::AppConfig c = app::load_app_config(app::default_config_path());
+  c.team.color = color;
+  c.team.defends_positive_x = defends_positive_x;
+  c.strategy.weights_path.clear();
+  c.world.latency_s = c.sim.camera.latency_s + c.sim.physics.frame_dt_s;
+  return c;
+}
+
+play::Playbook main_playbook(const app::AppConfig& c) {
+  auto r = play::load_playbook(c.playbook);
+  return r.value ? *r.value : play::Playbook{};
+}
+
+// 20 s of a game between two Playmaker teams, as the blue controller receives it.
+std::vector<RecordedFrame> record_game() {
+  const app::AppConfig blue_cfg = team_config(TeamColor::kBlue, false);
+  const app::AppConfig yellow_cfg = team_config(TeamColor::kYellow, true);
+  sim::Simulator sim(blue_cfg.sim, blue_cfg.field, blue_cfg.robot, 7);
+  sim::place_kickoff_formation(sim, TeamColor::kBlue, {0, 1, 2, 3, 4}, 4, false, true);
+  sim::place_kickoff_formation(sim, TeamColor::kYellow, {0, 1, 2, 3, 4}, 4, true, false);
+  sim.place_ball({0.0, 0.0});
+  app::Controller blue(blue_cfg, main_playbook(blue_cfg), Logger::null(), 1);
+  app::Controller yellow(yellow_cfg, main_playbook(yellow_cfg), Logger::null(), 2);
+  std::vector<RecordedFrame> out;
+  while (sim.time_s() < 20.0) {
+    RecordedFrame f{sim.time_s(), sim.take_detections(), sim.take_referee_messages()};
+    const app::TickInput in{.now_s = f.now_s, .frames = f.frames, .referee = f.referee};
+    sim.set_commands(blue.tick(in));
+    sim.set_commands(yellow.tick(in));
+    sim.step();
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+void BM_Tick(benchmark::State& state) {
+  static const std::vector<RecordedFrame> game = record_game();
+  const app::AppConfig cfg = team_config(TeamColor::kBlue, false);
+  app::Controller controller(cfg, main_playbook(cfg), Logger::null(), 3);
+  // Skip the kickoff: time the running game (the recording starts with 6 s of restart).
+  std::size_t i = game.size() / 3;
+  double offset_s = 0.0;  // replays continue in time after the end of the recording
+  std::vector<double> ticks_us;
+  ticks_us.reserve(1 << 16);
+  std::vector<DetectionFrame> frames;
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (i >= game.size()) {
+      i = game.size() / 3;
+      offset_s += game.back().now_s - game[i].now_s + 1.0 / 60.0;
+    }
+    frames = game[i].frames;
+    for (auto& f : frames) {
+      f.t_capture_s += offset_s;
+      f.t_sent_s += offset_s;
+    }
+    const app::TickInput in{
+        .now_s = game[i].now_s + offset_s, .frames = frames, .referee = game[i].referee};
+    ++i;
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(controller.tick(in));
+    const auto t1 = std::chrono::steady_clock::now();
+    ticks_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  if (!ticks_us.empty()) {
+    std::sort(ticks_us.begin(), ticks_us.end());
+    state.counters["p50_us"] = ticks_us[ticks_us.size() / 2];
+    state.counters["p99_us"] = ticks_us[std::min(ticks_us.size() - 1, ticks_us.size() * 99 / 100)];
+  }
+}
+BENCHMARK(BM_Tick)->Name("BM_Tick/5v5")->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace playmaker
