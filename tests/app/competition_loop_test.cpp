@@ -4,8 +4,11 @@
 
 #include "competition_loop.h"
 
+#include <arpa/inet.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -249,6 +252,50 @@ TEST_F(CompetitionLoopTest, RunStopsOnTheFlagHaltsTheRobotsSavesWeightsAndLogsEv
   EXPECT_EQ(lines, s.ticks);
   EXPECT_GT(s.tick_max_s, 0.0);
   EXPECT_FALSE(to_text(s).empty());
+}
+
+// grSim on this host: a UDP socket on 127.0.0.1 where grSim's command port would be.
+TEST(CompetitionLoopGrSim, SendsEveryRobotsCommandsToGrSim) {
+  const int rx = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  socklen_t len = sizeof a;
+  ::getsockname(rx, reinterpret_cast<sockaddr*>(&a), &len);
+
+  MonotonicClock clock;
+  AppConfig app = load_app_config(default_config_path());
+  io::SslVisionSourceConfig vision;
+  vision.network = loopback("224.5.23.2");
+  vision.network.port = test_port() + 1;  // as grSim's 10020 differs from SSL-Vision's 10006
+  LoopParts parts;
+  parts.vision = make_ssl_vision_input(vision, clock, app.field, Logger::null());
+  parts.link = std::make_unique<io::GrSimLink>(
+      io::GrSimConfig{.address = "127.0.0.1", .port = ntohs(a.sin_port), .team_yellow = false});
+  CompetitionLoop loop(app, LoopSettings{}, std::move(parts), clock, Logger::null());
+  for (int i = 0; i < 5; ++i) loop.step();
+
+  std::vector<std::uint8_t> buf(65536);
+  int packets = 0;
+  for (int i = 0; i < 100 && packets < 5; ++i) {
+    const ssize_t n = ::recv(rx, buf.data(), buf.size(), 0);
+    if (n < 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      continue;
+    }
+    ++packets;
+    bool yellow = true;
+    const auto got = io::decode_grsim_commands(std::span(buf.data(), static_cast<std::size_t>(n)),
+                                               &yellow, nullptr);
+    ASSERT_TRUE(got);
+    EXPECT_FALSE(yellow);
+    std::set<int> ids;
+    for (const RobotCommand& r : got->robots) ids.insert(r.id);
+    EXPECT_EQ(ids, std::set<int>(app.team.robot_ids.begin(), app.team.robot_ids.end()));
+  }
+  EXPECT_EQ(packets, 5);
+  ::close(rx);
 }
 
 TEST(CompetitionConfig, TheShippedFileLoads) {
