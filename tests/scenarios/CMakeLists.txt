@@ -1,4 +1,15 @@
-# Simulator-level scenarios. support/: the tactics' minimal closed loop (tactic_loop.h).
-add_library(playmaker_scenario_support STATIC support/tactic_loop.cpp)
-target_link_libraries(playmaker_scenario_support PUBLIC playmaker_tactics playmaker_sim)
+# Simulator-level scenarios. support/: the real stack in the simulator (controller_loop.h: a
+# Controller per team) and the tactics' own minimal closed loop (tactic_loop.h, for tactic-level
+# checks).
+add_library(playmaker_scenario_support STATIC support/tactic_loop.cpp support/controller_loop.cpp)
+target_include_directories(playmaker_scenario_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(playmaker_scenario_support PUBLIC playmaker_tactics playmaker_sim
+                      playmaker_app GTest::gtest)
 playmaker_test(scenarios LIBS playmaker_scenario_support)
+
+# The 20-match acceptance run: its own executable and CTest label (`ctest -L matches`), minutes.
+add_executable(test_scenario_matches matches/playbook_wins_test.cpp)
+target_link_libraries(test_scenario_matches PRIVATE playmaker_scenario_support GTest::gtest
+                      GTest::gtest_main)
+gtest_discover_tests(test_scenario_matches DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS
+                     matches)

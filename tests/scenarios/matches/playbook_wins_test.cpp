@@ -1,0 +1,68 @@
+// Issue 7 acceptance, "our playbook wins": over 20 seeded matches of 2 x 5 simulated minutes
+// (the referee's default halves) of plays/main.plb against plays/naive.plb, ours scores more
+// goals in total and loses no more than a quarter of the matches. Every frame of every match is
+// also checked against the defense-area rules. The matches are independent and deterministic by
+// seed, so they run on two threads. Its own executable (CTest label `matches`): ~20 x 600 s
+// simulated.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include "support/controller_loop.h"
+
+namespace playmaker::scenarios {
+namespace {
+
+TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
+  const app::AppConfig config = default_app_config();
+  constexpr int kMatches = 20;
+  std::vector<CheckedMatch> results(kMatches);
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i = next++; i < kMatches; i = next++) {
+      // Ours plays blue in even matches and yellow in odd ones, so both ends and both first
+      // kickoffs are played.
+      const bool ours_blue = i % 2 == 0;
+      results[i] = run_checked_match(config, ours_blue ? "plays/main.plb" : "plays/naive.plb",
+                                     ours_blue ? "plays/naive.plb" : "plays/main.plb",
+                                     static_cast<std::uint64_t>(i + 1));
+    }
+  };
+  std::thread second(worker);
+  worker();
+  second.join();
+
+  int ours_total = 0, theirs_total = 0, lost = 0, won = 0, area_frames = 0, goalie_frames = 0;
+  for (int i = 0; i < kMatches; ++i) {
+    const CheckedMatch& m = results[i];
+    const bool ours_blue = i % 2 == 0;
+    const int ours = ours_blue ? m.score_blue : m.score_yellow;
+    const int theirs = ours_blue ? m.score_yellow : m.score_blue;
+    ours_total += ours;
+    theirs_total += theirs;
+    lost += ours < theirs ? 1 : 0;
+    won += ours > theirs ? 1 : 0;
+    area_frames += m.field_in_own_area_frames_blue + m.field_in_own_area_frames_yellow;
+    goalie_frames += m.goalie_outside_frames_blue + m.goalie_outside_frames_yellow;
+    std::printf("match %2d (seed %2d, ours %s): main %d - %d naive  [%.0f s]%s%s\n", i + 1, i + 1,
+                ours_blue ? "blue" : "yellow", ours, theirs, m.sim_seconds,
+                m.first_violation.empty() ? "" : "  first defense-area violation: ",
+                m.first_violation.c_str());
+  }
+  std::printf("total: main %d - %d naive; won %d, lost %d of %d\n", ours_total, theirs_total, won,
+              lost, kMatches);
+  RecordProperty("main_goals", ours_total);
+  RecordProperty("naive_goals", theirs_total);
+  RecordProperty("lost", lost);
+  EXPECT_GT(ours_total, theirs_total);
+  EXPECT_LE(lost * 4, kMatches);
+  EXPECT_EQ(area_frames, 0);
+  EXPECT_EQ(goalie_frames, 0);
+}
+
+}  // namespace
+}  // namespace playmaker::scenarios

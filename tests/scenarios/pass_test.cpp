@@ -1,0 +1,62 @@
+// Issue 7 acceptance, through the real stack (support/controller_loop.h): a pass between two
+// robots 1.5 m apart is received in >= 80 % of 100 seeds.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "playmaker/core/random.h"
+#include "support/controller_loop.h"
+
+namespace playmaker::scenarios {
+namespace {
+
+const char* kPassPlay =
+    "PLAY Test Pass\n"
+    "ROLE 1\n\tpass 1\n\tstop\n\tnone\n"
+    "ROLE 2\n\tposition_for_pass {C {0 0} 0}\n\treceive_pass\n\tnone\n";
+
+// Passer at `a` behind the ball, receiver 1.5 m away; received when the receiver holds the ball
+// on its dribbler, or it lies still at the receiver's front.
+bool pass_once(const app::AppConfig& config, std::uint64_t seed) {
+  ControllerLoop loop(config, seed, /*referee=*/false);
+  Rng rng(seed * 15485863);
+  const double dir = rng.uniform(-kPi, kPi);
+  const Vec2 mid{rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2)};
+  const Vec2 a = mid - unit_vector(dir) * 0.75;
+  const Vec2 b = mid + unit_vector(dir) * 0.75;
+  const Vec2 ball = a + unit_vector(dir) * 0.13;
+  loop.sim().add_robot(TeamColor::kBlue, 0, {a, dir + rng.uniform(-0.3, 0.3)});
+  loop.sim().add_robot(TeamColor::kBlue, 1, {b, dir + kPi + rng.uniform(-0.3, 0.3)});
+  // The receiver's region is its own spot: it waits where it stands.
+  std::string play = kPassPlay;
+  const std::string spot = "{C {" + std::to_string(static_cast<int>(b.x() * 1000.0)) + " " +
+                           std::to_string(static_cast<int>(b.y() * 1000.0)) + "} 50}";
+  play.replace(play.find("{C {0 0} 0}"), 11, spot);
+  loop.add_team({.color = TeamColor::kBlue,
+                 .ids = {0, 1},
+                 .defends_positive_x = false,
+                 .playbook = playbook_from_text({play})});
+  loop.sim().place_ball(ball);
+  for (int i = 0; i < 6 * 60; ++i) {
+    loop.step();
+    const auto receiver = loop.sim().robot(TeamColor::kBlue, 1);
+    const auto b_now = loop.sim().ball();
+    if (receiver->has_ball) return true;
+    if ((b_now.pos_m - receiver->pose.pos_m).norm() < 0.15 && b_now.vel_mps.norm() < 0.3)
+      return true;
+  }
+  return false;
+}
+
+TEST(StackPass, PassOverOneAndAHalfMetresReceivedInAtLeast80Of100Seeds) {
+  const app::AppConfig config = default_app_config();
+  int received = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) received += pass_once(config, seed) ? 1 : 0;
+  RecordProperty("received_of_100", received);
+  std::printf("pass over 1.5 m: received %d / 100\n", received);
+  EXPECT_GE(received, 80);
+}
+
+}  // namespace
+}  // namespace playmaker::scenarios
