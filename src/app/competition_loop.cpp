@@ -204,6 +204,7 @@ CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts
                  std::strerror(errno));
   }
   last_commands_.team = app_.team.color;
+  field_ = app_.field;
   tick_s_.reserve(1 << 16);
 }
 
@@ -247,7 +248,9 @@ void CompetitionLoop::step() {
   try {
     std::vector<DetectionFrame> frames = parts_.vision->poll();
     stats_.vision_frames += frames.size();
-    if (std::optional<FieldGeometry> f = parts_.vision->take_field_update()) {
+    // SSL-Vision repeats its geometry every few seconds: only a change is applied (and logged).
+    if (std::optional<FieldGeometry> f = parts_.vision->take_field_update(); f && *f != field_) {
+      field_ = *f;
       controller_->set_field(*f);
       ++stats_.field_updates;
       log_.info("run", "field geometry from SSL-Vision: {:.2f} x {:.2f} m", f->length_m,

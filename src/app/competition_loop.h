@@ -155,6 +155,7 @@ class CompetitionLoop {
   play::PlaybookReloader reloader_;
   std::unique_ptr<Controller> controller_;
   std::FILE* frame_log_ = nullptr;
+  FieldGeometry field_;  // the field in use (from the config, then from SSL-Vision)
   io::RefereeInput referee_;
   std::optional<RefereeCommand> last_referee_command_;
   TeamCommands last_commands_;

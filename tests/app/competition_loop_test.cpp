@@ -216,6 +216,11 @@ TEST_F(CompetitionLoopTest, GeometryPacketsUpdateTheField) {
   ASSERT_TRUE(vision_out_->send(vision::encode_ssl_geometry(field)));
   play_for(0.2, true, RefereeCommand::kStop, 1);
   EXPECT_EQ(loop_->stats().field_updates, 1U);
+  // SSL-Vision repeats it: the same field is not applied again.
+  ASSERT_TRUE(vision_out_->send(vision::encode_ssl_geometry(field)));
+  play_for(0.2, true, RefereeCommand::kStop, 1);
+  EXPECT_EQ(loop_->stats().field_updates, 1U);
+  EXPECT_EQ(frames_missing_robots_, 0);
 }
 
 TEST_F(CompetitionLoopTest, RunStopsOnTheFlagHaltsTheRobotsSavesWeightsAndLogsEveryFrame) {
