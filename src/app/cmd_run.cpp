@@ -55,6 +55,10 @@ void install_handlers() {
   ::sigaction(SIGTERM, &sa, nullptr);
   sa.sa_handler = on_reload_signal;
   ::sigaction(SIGHUP, &sa, nullptr);
+  // Run in the background (`playmaker run &`), reading the terminal would stop the process with
+  // SIGTTIN; ignored, the read fails with EIO and the console referee turns itself off.
+  sa.sa_handler = SIG_IGN;
+  ::sigaction(SIGTTIN, &sa, nullptr);
 }
 
 int run_command(const RunOptions& o) {

@@ -8,6 +8,12 @@
 // good ones keep running. At the end the robots are halted and the learned weights are saved
 // atomically. Pure wiring: the sources and the link are handed in, so tests run the loop on
 // loopback sockets and a null link.
+//
+// The frame log (for replay) is JSON lines, one a frame, appended and flushed as it goes:
+//   {"t": loop time s, "frames": [{"camera", "frame", "t_capture", "balls": [[x, y, conf]],
+//    "blue"/"yellow": [[id, x, y, orientation, conf]]}] (metres, radians, vision frame),
+//    "referee": [{"command", "counter", "stage", "blue", "yellow"}], "legacy": "chars",
+//    "halt", "stale", "play", "commands": [[id, vx, vy, w, kick, chip, dribbler]] (robot frame)}
 
 #include <atomic>
 #include <cstdint>
