@@ -106,6 +106,13 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
       const Vec2 clamped = inside_our_defense_area(ctx.world.field, in.target.pos_m,
                                                    cfg.common.goalie_area_margin_m);
       in.target.pos_m = clamped;
+      // The goal behind the line is solid (navigation's goal box, grown by the body): a centre
+      // nearer the goal line than a body radius is unreachable, and the planner's fallback for
+      // an unreachable goal walked the goalie out of its area, as far as midfield (seeded
+      // matches, STOP near our goal: targets at x = line + 0.02 m).
+      const double min_x =
+          -ctx.world.field.half_length_m() + cfg.robot.radius_m + cfg.common.goalie_area_margin_m;
+      if (in.target.pos_m.x() < min_x) in.target.pos_m.x() = min_x;
       // Never arrive at speed: a kick run near the area's edge would carry the goalie out.
       in.target_vel_mps = Vec2::Zero();
     }

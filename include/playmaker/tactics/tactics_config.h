@@ -131,7 +131,7 @@ struct DribbleConfig {
 // tactics/goalie.yaml.
 struct GoalieConfig {
   // Standing this far in front of the goal line (centre of the robot).
-  double depth_m = 0.1;
+  double depth_m = 0.11;
   // A ball faster than this toward the goal is a shot: go to where it crosses the goalie line.
   double shot_speed_mps = 0.5;
   // The goalie's lateral range is the goal width grown by this (the posts need covering too).

@@ -101,6 +101,9 @@ int goals(const sim::Simulator& sim, TeamColor team, bool positive_x_goal) {
 
 #include <fmt/format.h>
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "playmaker/sim/formation.h"
 
 namespace playmaker::scenarios {
@@ -132,8 +135,17 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
   const Rect negative_area = f.our_defense_area();
   const Rect positive_area = f.their_defense_area();
   CheckedMatch m;
+  auto tactic_of = [&](TeamColor team, int id) -> std::string {
+    for (const auto& rt : loop.controller(team).trace().robots)
+      if (rt.id == id)
+        return fmt::format("{} target ({:.2f}, {:.2f}) waypoint ({:.2f}, {:.2f}) plan {}",
+                           rt.tactic, rt.intent.target.pos_m.x(), rt.intent.target.pos_m.y(),
+                           rt.waypoint_m.x(), rt.waypoint_m.y(), static_cast<int>(rt.plan));
+    return "?";
+  };
   auto note = [&](const std::string& what) {
     if (m.first_violation.empty()) m.first_violation = what;
+    if (std::getenv("PLAYMAKER_SCENARIO_VERBOSE")) std::fprintf(stderr, "%s\n", what.c_str());
   };
   while (!sim.match_over() && (duration_s <= 0.0 || sim.time_s() < duration_s)) {
     loop.step();
@@ -145,8 +157,9 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
       const bool inside = own.contains(r.pose.pos_m);
       if (r.id == goalie && !inside) {
         ++(blue ? m.goalie_outside_frames_blue : m.goalie_outside_frames_yellow);
-        note(fmt::format("{:.2f} s: {} goalie outside at ({:.3f}, {:.3f})", truth.t_s,
-                         to_string(r.team), r.pose.pos_m.x(), r.pose.pos_m.y()));
+        note(fmt::format("{:.2f} s: {} goalie ({}) outside at ({:.3f}, {:.3f}), referee {}",
+                         truth.t_s, to_string(r.team), tactic_of(r.team, r.id), r.pose.pos_m.x(),
+                         r.pose.pos_m.y(), to_string(sim.referee().command)));
       } else if (r.id != goalie && inside) {
         ++(blue ? m.field_in_own_area_frames_blue : m.field_in_own_area_frames_yellow);
         note(fmt::format("{:.2f} s: {} robot {} inside its defense area at ({:.3f}, {:.3f})",
