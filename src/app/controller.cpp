@@ -116,9 +116,15 @@ void Controller::build_plan_request(const world::RobotState& robot, const tactic
   req.robot_radius_m = config_.robot.radius_m;
   req.circles.clear();
   req.rects.clear();
+  // The goalie going to a point of its own defense area ignores its team mates: they never enter
+  // the area, and a straight path between two points of it stays inside, while their grown
+  // circles (body, speed margin) closed the goal line and the planner's detour took the goalie
+  // out of its area (seeded matches: ~1000 frames a match outside it).
+  const bool goalie_in_area = intent.may_enter_our_defense_area &&
+                              world_.field.our_defense_area().contains(intent.target.pos_m, 1e-6);
   for (const auto* team : {&world_.us, &world_.them}) {
     for (const world::RobotState& other : *team) {
-      if (team == &world_.us && other.id == robot.id) continue;
+      if (team == &world_.us && (other.id == robot.id || goalie_in_area)) continue;
       req.circles.push_back(
           nav::robot_obstacle(other.pose.pos_m, other.vel_mps, config_.robot.radius_m, oc));
     }
