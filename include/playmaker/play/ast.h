@@ -63,12 +63,22 @@ struct Region {
 
 // One tactic parameter, typed by the tactic's signature (play/tactic_registry.h).
 struct Param {
-  enum class Kind { kNumber, kLength, kAngle, kInteger, kRole, kOpponentRole, kKeyword,
-                    kCoordinate, kDirection, kRegion };
+  enum class Kind {
+    kNumber,
+    kLength,
+    kAngle,
+    kInteger,
+    kRole,
+    kOpponentRole,
+    kKeyword,
+    kCoordinate,
+    kDirection,
+    kRegion
+  };
   Kind kind = Kind::kNumber;
-  double number = 0.0;   // kNumber raw; kLength metres; kAngle radians
-  int integer = 0;       // kInteger; kRole: 0-based play role index; kOpponentRole: OROLE index
-  std::string keyword;   // kKeyword, as written (e.g. "A", "N", "D", "from_shot")
+  double number = 0.0;  // kNumber raw; kLength metres; kAngle radians
+  int integer = 0;      // kInteger; kRole: 0-based play role index; kOpponentRole: OROLE index
+  std::string keyword;  // kKeyword, as written (e.g. "A", "N", "D", "from_shot")
   Coordinate coordinate;
   Direction direction;
   Region region;
@@ -118,14 +128,14 @@ struct Role {
 inline constexpr double kDefaultTimeoutS = 25.0;
 
 struct Play {
-  std::string name;               // the rest of the PLAY line
-  std::string file;               // where it was read from
+  std::string name;                     // the rest of the PLAY line
+  std::string file;                     // where it was read from
   std::vector<Conjunction> applicable;  // OR of ANDs; empty: always applicable
   std::vector<DoneCondition> done;
   double timeout_s = kDefaultTimeoutS;
-  std::vector<int> fixed_roles;   // FIXEDROLES, 0-based robot slots per role; empty when absent
+  std::vector<int> fixed_roles;  // FIXEDROLES, 0-based robot slots per role; empty when absent
   std::vector<OpponentRoleDecl> opponent_roles;
-  std::vector<Role> roles;        // priority order; 1 to 5 roles
+  std::vector<Role> roles;  // priority order; 1 to 5 roles
   SourceSpan span;
   bool operator==(const Play&) const = default;
 };

@@ -24,7 +24,7 @@ enum class Status {
   kSucceeded,  // achieved its goal (e.g. kicked the ball at the goal)
   kFailed,
   kAborted,
-  kBusy,       // mid-action (e.g. mid-kick): keep this robot on this tactic
+  kBusy,  // mid-action (e.g. mid-kick): keep this robot on this tactic
 };
 
 [[nodiscard]] std::string_view to_string(Status s);
@@ -33,17 +33,17 @@ enum class Status {
 struct Intent {
   enum class Mode { kStop, kPosition, kVelocity };
   Mode mode = Mode::kStop;
-  Pose2 target;                    // kPosition: the pose to reach
-  Vec2 target_vel_mps{0.0, 0.0};   // kPosition: the velocity wanted on arrival
-  Vec2 vel_mps{0.0, 0.0};          // kVelocity: field-frame velocity
-  double angular_radps = 0.0;      // kVelocity
-  double kick_speed_mps = 0.0;     // > 0 arms the kicker
+  Pose2 target;                   // kPosition: the pose to reach
+  Vec2 target_vel_mps{0.0, 0.0};  // kPosition: the velocity wanted on arrival
+  Vec2 vel_mps{0.0, 0.0};         // kVelocity: field-frame velocity
+  double angular_radps = 0.0;     // kVelocity
+  double kick_speed_mps = 0.0;    // > 0 arms the kicker
   bool chip = false;
-  double dribbler = 0.0;           // 0..1
-  bool avoid_ball = true;          // navigate around the ball (off when the tactic wants it)
-  double ball_clearance_m = 0.0;   // extra distance to keep from the ball (e.g. 0.5 m in STOP)
+  double dribbler = 0.0;          // 0..1
+  bool avoid_ball = true;         // navigate around the ball (off when the tactic wants it)
+  double ball_clearance_m = 0.0;  // extra distance to keep from the ball (e.g. 0.5 m in STOP)
   bool may_enter_our_defense_area = false;  // only the goalie
-  double max_speed_mps = 0.0;      // 0: the robot model's limit
+  double max_speed_mps = 0.0;               // 0: the robot model's limit
   bool operator==(const Intent&) const = default;
 };
 
