@@ -8,6 +8,7 @@ cameras:
   # One camera 4 m above the centre of the F180 field, image +x along field +x.
   - source: "0"           # VideoCapture: device index, /dev/videoN, a video file or img_%04d.png
     format: bgr           # bgr, or uyvy / yuyv for raw YUV 4:2:2 from the device
+    backend: auto         # auto (v4l2 for devices, images for %-patterns, else ffmpeg), any, v4l2, ffmpeg, gstreamer, images
     reopen_interval_s: 1.0
     calibration:
       id: 0

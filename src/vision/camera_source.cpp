@@ -22,15 +22,38 @@ struct CameraVisionSource::Camera {
   std::uint64_t frame_number = 0;
 };
 
-bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFormat format) {
-  const bool index = !source.empty() && std::all_of(source.begin(), source.end(), [](char c) {
+namespace {
+
+bool is_device_index(const std::string& source) {
+  return !source.empty() && std::all_of(source.begin(), source.end(), [](char c) {
     return std::isdigit(static_cast<unsigned char>(c));
   });
+}
+
+}  // namespace
+
+int capture_api(const std::string& source, CaptureBackend backend) {
+  switch (backend) {
+    case CaptureBackend::kAny: return cv::CAP_ANY;
+    case CaptureBackend::kV4l2: return cv::CAP_V4L2;
+    case CaptureBackend::kFfmpeg: return cv::CAP_FFMPEG;
+    case CaptureBackend::kGstreamer: return cv::CAP_GSTREAMER;
+    case CaptureBackend::kImages: return cv::CAP_IMAGES;
+    case CaptureBackend::kAuto: break;
+  }
+  if (is_device_index(source) || source.starts_with("/dev/video")) return cv::CAP_V4L2;
+  if (source.find('%') != std::string::npos) return cv::CAP_IMAGES;
+  return cv::CAP_FFMPEG;
+}
+
+bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFormat format,
+                  CaptureBackend backend) {
+  const int api = capture_api(source, backend);
   try {
-    if (index)
-      capture.open(std::stoi(source), cv::CAP_ANY);
+    if (is_device_index(source))
+      capture.open(std::stoi(source), api);
     else
-      capture.open(source, cv::CAP_ANY);
+      capture.open(source, api);
     if (!capture.isOpened()) return false;
     if (format != PixelFormat::kBgr) {
       const int fourcc = format == PixelFormat::kUyvy ? cv::VideoWriter::fourcc('U', 'Y', 'V', 'Y')
@@ -98,7 +121,7 @@ void CameraVisionSource::capture_loop(Camera& cam) {
   };
   while (!stop_) {
     if (!capture.isOpened()) {
-      if (!open_capture(capture, cam.config.source, cam.config.format)) {
+      if (!open_capture(capture, cam.config.source, cam.config.format, cam.config.backend)) {
         {
           std::lock_guard lock(mutex_);
           ++cam.status.failures;

@@ -11,6 +11,13 @@ void read(config::Node& n, CameraConfig& c) {
   n.get_enum(
       "format", c.format,
       {{"bgr", PixelFormat::kBgr}, {"uyvy", PixelFormat::kUyvy}, {"yuyv", PixelFormat::kYuyv}});
+  n.get_enum("backend", c.backend,
+             {{"auto", CaptureBackend::kAuto},
+              {"any", CaptureBackend::kAny},
+              {"v4l2", CaptureBackend::kV4l2},
+              {"ffmpeg", CaptureBackend::kFfmpeg},
+              {"gstreamer", CaptureBackend::kGstreamer},
+              {"images", CaptureBackend::kImages}});
   n.get("reopen_interval_s", c.reopen_interval_s, 0.0, 3600.0);
   n.get("max_reprojection_error_px", c.max_reprojection_error_px, 0.0, 1000.0);
   c.field_points.clear();

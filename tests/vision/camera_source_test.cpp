@@ -65,14 +65,26 @@ TEST(CameraVisionSource, AMissingCameraIsReportedAndPollDoesNotBlock) {
   const double t0 = clock.now_s();
   for (int i = 0; i < 5; ++i) EXPECT_TRUE(source.poll(0.01).empty());
   EXPECT_LT(clock.now_s() - t0, 1.0);
-  // OpenCV tries each of its back-ends before it gives up on a path.
   for (int i = 0; i < 500 && source.status().front().failures < 3; ++i) (void)source.poll(0.01);
   EXPECT_GE(source.status().front().failures, 3u);
+  // With the back-end chosen from the source, a failed open is quick: no probing of USB still
+  // cameras (gphoto2), which took a second per attempt here.
+  EXPECT_LT(clock.now_s() - t0, 2.0);
   EXPECT_FALSE(source.status().front().open);
   // Reported once per failure streak, not once per retry.
   ASSERT_GE(records.size(), 1u);
   EXPECT_NE(records.front().message.find("cannot open"), std::string::npos);
   EXPECT_EQ(records.size(), 1u);
+}
+
+TEST(CameraCapture, TheBackEndIsChosenFromTheSourceUnlessTheConfigNamesOne) {
+  EXPECT_EQ(capture_api("0", CaptureBackend::kAuto), cv::CAP_V4L2);
+  EXPECT_EQ(capture_api("/dev/video2", CaptureBackend::kAuto), cv::CAP_V4L2);
+  EXPECT_EQ(capture_api("frames/img_%04d.png", CaptureBackend::kAuto), cv::CAP_IMAGES);
+  EXPECT_EQ(capture_api("match.mp4", CaptureBackend::kAuto), cv::CAP_FFMPEG);
+  EXPECT_EQ(capture_api("rtsp://10.0.0.2/cam", CaptureBackend::kAuto), cv::CAP_FFMPEG);
+  EXPECT_EQ(capture_api("match.mp4", CaptureBackend::kGstreamer), cv::CAP_GSTREAMER);
+  EXPECT_EQ(capture_api("0", CaptureBackend::kAny), cv::CAP_ANY);
 }
 
 TEST(CameraCapture, RawYuvBuffersAreViewedWithTheConfiguredSize) {

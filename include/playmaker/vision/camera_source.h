@@ -67,9 +67,13 @@ class CameraVisionSource {
 };
 
 // Opens `source` as VideoCapture does for us: all digits → a device index, otherwise a path (a
-// device, a video file, or a printf pattern such as img_%04d.png for an image sequence). For YUV
-// formats, asks the device for raw 4:2:2. False when it did not open.
-bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFormat format);
+// device, a video file, or a printf pattern such as img_%04d.png for an image sequence), with
+// the back-end chosen as CaptureBackend says. For YUV formats, asks the device for raw 4:2:2.
+// False when it did not open.
+bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFormat format,
+                  CaptureBackend backend = CaptureBackend::kAuto);
+// The OpenCV back-end (cv::CAP_*) that `backend` means for `source`.
+[[nodiscard]] int capture_api(const std::string& source, CaptureBackend backend);
 // The vision's view of an image VideoCapture returned: BGR, 2-channel YUV 4:2:2, or a raw buffer
 // of width × height × 2 bytes; invalid for anything else.
 [[nodiscard]] ImageView view_of_capture(const cv::Mat& frame, PixelFormat format, int width_px,

@@ -22,12 +22,19 @@ struct FieldPointObservation {
   bool operator==(const FieldPointObservation&) const = default;
 };
 
+// Which OpenCV capture back-end opens a camera's source. kAuto picks one from the source: V4L2
+// for a device index or /dev/video*, the image-sequence reader for a name with '%', FFmpeg for
+// any other file or URL. kAny lets OpenCV try every back-end it has, which includes gphoto2's
+// still-camera drivers: a second per attempt spent probing USB, on every reopen.
+enum class CaptureBackend { kAuto, kAny, kV4l2, kFfmpeg, kGstreamer, kImages };
+
 struct CameraConfig {
   CameraCalibration calibration;
   // What VideoCapture opens: a device index ("0"), a device path ("/dev/video0"), a video file
   // or an image sequence ("frames/img_%04d.png"). Empty: the camera is fed by the caller.
   std::string source;
   PixelFormat format = PixelFormat::kBgr;  // kUyvy/kYuyv ask the device for raw YUV 4:2:2
+  CaptureBackend backend = CaptureBackend::kAuto;
   double reopen_interval_s = 1.0;          // after a failure, wait this long before reopening
   // When given (at least four), the pose is found from them with solvePnP and replaces any
   // `pose` of the calibration.
