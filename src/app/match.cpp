@@ -107,7 +107,8 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
       }
     }
     referee = sim.take_referee_messages();
-    const TickInput input{.now_s = sim.time_s(), .frames = frames, .referee = referee, .legacy_referee = {}};
+    const TickInput input{
+        .now_s = sim.time_s(), .frames = frames, .referee = referee, .legacy_referee = {}};
     sim.set_commands(blue.tick(input));
     sim.set_commands(yellow.tick(input));
     sim.step();
