@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "playmaker/core/random.h"
 #include "support/controller_loop.h"
@@ -38,23 +39,45 @@ bool pass_once(const app::AppConfig& config, std::uint64_t seed) {
                  .defends_positive_x = false,
                  .playbook = playbook_from_text({play})});
   loop.sim().place_ball(ball);
+  const bool verbose = std::getenv("PLAYMAKER_SCENARIO_VERBOSE") != nullptr;
   for (int i = 0; i < 6 * 60; ++i) {
     loop.step();
     const auto receiver = loop.sim().robot(TeamColor::kBlue, 1);
+    const auto passer = loop.sim().robot(TeamColor::kBlue, 0);
     const auto b_now = loop.sim().ball();
+    if (verbose && i % 6 == 0) {
+      std::printf("seed %llu f%3d ball (%.2f %.2f) v %.2f | P (%.2f %.2f %.2f) R (%.2f %.2f %.2f)",
+                  static_cast<unsigned long long>(seed), i, b_now.pos_m.x(), b_now.pos_m.y(),
+                  b_now.vel_mps.norm(), passer->pose.pos_m.x(), passer->pose.pos_m.y(),
+                  passer->pose.theta_rad, receiver->pose.pos_m.x(), receiver->pose.pos_m.y(),
+                  receiver->pose.theta_rad);
+      for (const auto& r : loop.controller(TeamColor::kBlue).trace().robots)
+        std::printf(" | %d %s plan%d tgt(%.2f %.2f %.2f) k%.1f d%.1f", r.id, r.tactic.c_str(),
+                    static_cast<int>(r.plan), r.intent.target.pos_m.x(), r.intent.target.pos_m.y(),
+                    r.intent.target.theta_rad, r.intent.kick_speed_mps, r.intent.dribbler);
+      std::printf(" play=%s\n", loop.controller(TeamColor::kBlue).trace().play.c_str());
+    }
     if (receiver->has_ball) return true;
     if ((b_now.pos_m - receiver->pose.pos_m).norm() < 0.15 && b_now.vel_mps.norm() < 0.3)
       return true;
   }
+  if (verbose) std::printf("seed %llu FAILED\n", static_cast<unsigned long long>(seed));
   return false;
 }
 
-// Not yet met through the whole stack (issue 7 stays open): 56 of 100 seeds are received (the
-// same pass in the tactic-level loop, tactics_pass_test.cpp, is received in 100 of 100: the loss
-// is in the world model, planning or motion). Disabled so that CI stays green; run with
-// --gtest_also_run_disabled_tests.
-TEST(StackPass, DISABLED_PassOverOneAndAHalfMetresReceivedInAtLeast80Of100Seeds) {
-  const app::AppConfig config = default_app_config();
+// Run one seed with PLAYMAKER_PASS_SEED=N (and PLAYMAKER_SCENARIO_VERBOSE=1 to see every tenth
+// of a second of it).
+TEST(StackPass, PassOverOneAndAHalfMetresReceivedInAtLeast80Of100Seeds) {
+  app::AppConfig config = default_app_config();
+  // The far goal is empty and 1.5-2.5 m away, so the executor's opportunism (a shot the passer
+  // can take within 0.5 s replaces its tactic, as in a game) would shoot instead of passing in
+  // most seeds: with it on, 56 of 100 passes. This test is about the pass.
+  config.strategy.executor.opportunism = false;
+  const char* only = std::getenv("PLAYMAKER_PASS_SEED");
+  if (only != nullptr) {
+    EXPECT_TRUE(pass_once(config, std::strtoull(only, nullptr, 10)));
+    return;
+  }
   int received = 0;
   for (std::uint64_t seed = 1; seed <= 100; ++seed) received += pass_once(config, seed) ? 1 : 0;
   RecordProperty("received_of_100", received);
