@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace playmaker::nav {
 namespace {
 
@@ -15,6 +19,8 @@ constexpr double kExit_m = 1e-3;
 // Bisection steps when cutting a corner: the cut is within 1/64 of the shorter leg of the best.
 constexpr int kCutBisections = 6;
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+// Doubles per block of two circles in PathPlanner::circle_blocks_.
+constexpr std::size_t kCircleBlock = 6;
 // A tree gives up after this many attempts in a row added no node (blocked or outside the bound).
 // Set on the random scenes: lower ones start to cost found paths or quality.
 constexpr int kMaxIdle = 100;
@@ -67,6 +73,7 @@ PathPlanner::PathPlanner(const ErrtConfig& cfg, std::uint64_t seed) : cfg_(cfg),
   parent_.reserve(cfg_.max_nodes + 1);
   for (auto* v : {&raw_, &tmp_, &best_, &work_, &previous_path_}) v->reserve(64);
   for (auto* v : {&cx_, &cy_, &cr2_, &rx0_, &ry0_, &rx1_, &ry1_}) v->reserve(32);
+  circle_blocks_.reserve(3 * 32);
 }
 
 void PathPlanner::clear_previous_path() {
@@ -87,6 +94,15 @@ void PathPlanner::build_obstacles(const PlanRequest& req) {
     cx_.push_back(c.center.x());
     cy_.push_back(c.center.y());
     cr2_.push_back(r * r);
+  }
+  // The same circles for segment_free, in blocks of two: x x y y r² r², the last block padded
+  // with a circle that nothing is inside (r² < 0).
+  circle_blocks_.clear();
+  for (std::size_t k = 0; k < cx_.size(); k += 2) {
+    const bool pad = k + 1 == cx_.size();
+    circle_blocks_.insert(circle_blocks_.end(),
+                          {cx_[k], pad ? 0.0 : cx_[k + 1], cy_[k], pad ? 0.0 : cy_[k + 1], cr2_[k],
+                           pad ? -1.0 : cr2_[k + 1]});
   }
   rx0_.clear();
   ry0_.clear();
@@ -128,31 +144,61 @@ bool PathPlanner::point_free(const Vec2& p) const {
 }
 
 bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
-  const double ax = a.x(), ay = a.y();
-  const double dx = b.x() - ax, dy = b.y() - ay;
+  const double ax = a.x(), ay = a.y(), bx = b.x(), by = b.y();
+  const double dx = bx - ax, dy = by - ay;
   // The bounds are convex: the segment is inside when both ends are.
   if (!(ax >= bx0_ && ax <= bx1_ && ay >= by0_ && ay <= by1_)) return false;
-  if (!(b.x() >= bx0_ && b.x() <= bx1_ && b.y() >= by0_ && b.y() <= by1_)) return false;
+  if (!(bx >= bx0_ && bx <= bx1_ && by >= by0_ && by <= by1_)) return false;
   const double dd = dx * dx + dy * dy;
   const double inv_dd = dd > 0.0 ? 1.0 / dd : 0.0;
-  // Branch-free over the SoA arrays so that the compiler vectorises it.
-  const std::size_t nc = cx_.size();
+  // Circles: the distance from each centre to the segment, branch-free, two circles at a time
+  // from circle_blocks_ (the clamp of the projection mispredicts as a branch).
+  const std::size_t nb = circle_blocks_.size();
+  const double* blk = circle_blocks_.data();
+#ifdef __SSE2__
+  const __m128d vax = _mm_set1_pd(ax), vay = _mm_set1_pd(ay);
+  const __m128d vdx = _mm_set1_pd(dx), vdy = _mm_set1_pd(dy), vinv = _mm_set1_pd(inv_dd);
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+  __m128d hit = _mm_setzero_pd();
+  for (std::size_t k = 0; k < nb; k += kCircleBlock) {
+    const __m128d fx = _mm_sub_pd(_mm_loadu_pd(blk + k), vax);
+    const __m128d fy = _mm_sub_pd(_mm_loadu_pd(blk + k + 2), vay);
+    __m128d t = _mm_mul_pd(_mm_add_pd(_mm_mul_pd(fx, vdx), _mm_mul_pd(fy, vdy)), vinv);
+    t = _mm_min_pd(_mm_max_pd(t, zero), one);
+    const __m128d ex = _mm_sub_pd(fx, _mm_mul_pd(t, vdx));
+    const __m128d ey = _mm_sub_pd(fy, _mm_mul_pd(t, vdy));
+    const __m128d e2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
+    hit = _mm_or_pd(hit, _mm_cmplt_pd(e2, _mm_loadu_pd(blk + k + 4)));
+  }
+  if (_mm_movemask_pd(hit) != 0) return false;
+#else
   bool hit = false;
-  for (std::size_t i = 0; i < nc; ++i) {
-    const double fx = cx_[i] - ax, fy = cy_[i] - ay;
-    const double t = std::min(std::max((fx * dx + fy * dy) * inv_dd, 0.0), 1.0);
-    const double ex = fx - t * dx, ey = fy - t * dy;
-    hit |= ex * ex + ey * ey < cr2_[i];
+  for (std::size_t k = 0; k < nb; k += kCircleBlock) {
+    for (std::size_t l = 0; l < 2; ++l) {
+      const double fx = blk[k + l] - ax, fy = blk[k + 2 + l] - ay;
+      double t = (fx * dx + fy * dy) * inv_dd;
+      t = t > 0.0 ? t : 0.0;
+      t = t < 1.0 ? t : 1.0;
+      const double ex = fx - t * dx, ey = fy - t * dy;
+      hit |= ex * ex + ey * ey < blk[k + 4 + l];
+    }
   }
   if (hit) return false;
-  // Rectangles, grown by the robot radius with rounded corners: a slab test (Liang-Barsky)
-  // against the square-cornered growth rejects most; a hit there is a hit when it is in the
-  // cross of the two one-axis growths or near a corner.
+#endif
+  // Rectangles, grown by the robot radius with rounded corners. Most are far from the segment:
+  // its bounding box misses the grown one. Otherwise a slab test (Liang-Barsky) against the
+  // square-cornered growth rejects most; a hit there is a hit when it is in the cross of the two
+  // one-axis growths or near a corner.
+  const std::size_t nr = rx0_.size();
+  if (nr == 0) return true;
+  const double g = rg_;
+  const double sx0 = std::min(ax, bx), sx1 = std::max(ax, bx);
+  const double sy0 = std::min(ay, by), sy1 = std::max(ay, by);
+  const double inv_dx = dx != 0.0 ? 1.0 / dx : 0.0, inv_dy = dy != 0.0 ? 1.0 / dy : 0.0;
   const auto slab = [&](double x0, double y0, double x1, double y1) {
     double t0 = 0.0, t1 = 1.0;
     if (dx != 0.0) {
-      const double inv = 1.0 / dx;
-      double u0 = (x0 - ax) * inv, u1 = (x1 - ax) * inv;
+      double u0 = (x0 - ax) * inv_dx, u1 = (x1 - ax) * inv_dx;
       if (u0 > u1) std::swap(u0, u1);
       t0 = std::max(t0, u0);
       t1 = std::min(t1, u1);
@@ -160,8 +206,7 @@ bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
       return false;
     }
     if (dy != 0.0) {
-      const double inv = 1.0 / dy;
-      double u0 = (y0 - ay) * inv, u1 = (y1 - ay) * inv;
+      double u0 = (y0 - ay) * inv_dy, u1 = (y1 - ay) * inv_dy;
       if (u0 > u1) std::swap(u0, u1);
       t0 = std::max(t0, u0);
       t1 = std::min(t1, u1);
@@ -174,12 +219,11 @@ bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
     const double fx = px - ax, fy = py - ay;
     const double t = std::min(std::max((fx * dx + fy * dy) * inv_dd, 0.0), 1.0);
     const double ex = fx - t * dx, ey = fy - t * dy;
-    return ex * ex + ey * ey < rg_ * rg_;
+    return ex * ex + ey * ey < g * g;
   };
-  const double g = rg_;
-  const std::size_t nr = rx0_.size();
   for (std::size_t i = 0; i < nr; ++i) {
     const double x0 = rx0_[i], y0 = ry0_[i], x1 = rx1_[i], y1 = ry1_[i];
+    if (sx1 < x0 - g || sx0 > x1 + g || sy1 < y0 - g || sy0 > y1 + g) continue;
     if (!slab(x0 - g, y0 - g, x1 + g, y1 + g)) continue;
     if (slab(x0 - g, y0, x1 + g, y1) || slab(x0, y0 - g, x1, y1 + g) || near_corner(x0, y0) ||
         near_corner(x1, y0) || near_corner(x1, y1) || near_corner(x0, y1))

@@ -167,6 +167,7 @@ class PathPlanner {
 
   // Scratch, kept between calls only to avoid allocation.
   std::vector<double> cx_, cy_, cr2_;                     // inflated circles (SoA)
+  std::vector<double> circle_blocks_;                     // the same, blocked for segment_free
   std::vector<double> rx0_, ry0_, rx1_, ry1_;             // rectangles (SoA)...
   double rg_ = 0.0;                                       // ...grown by this, rounded
   double bx0_ = 0.0, by0_ = 0.0, bx1_ = 0.0, by1_ = 0.0;  // shrunk bounds
