@@ -366,6 +366,8 @@ void PathPlanner::grid_add(std::size_t i) {
     grid_h_ = std::max(1, static_cast<int>(h / grid_cell_m_) + 1);
     grid_head_.assign(static_cast<std::size_t>(grid_w_) * grid_h_, -1);
     grid_next_.resize(nx_.size());
+    grid_tx0_ = grid_ty0_ = 0;
+    grid_tx1_ = grid_ty1_ = -1;  // no cell yet
     grid_on_ = true;
     for (std::size_t k = 0; k < nx_.size(); ++k) grid_add(k);
     return;
@@ -374,6 +376,15 @@ void PathPlanner::grid_add(std::size_t i) {
   const int cx = std::clamp(static_cast<int>((nx_[i] - bx0_) / grid_cell_m_), 0, grid_w_ - 1);
   const int cy = std::clamp(static_cast<int>((ny_[i] - by0_) / grid_cell_m_), 0, grid_h_ - 1);
   const std::size_t c = static_cast<std::size_t>(cy) * grid_w_ + cx;
+  if (grid_tx0_ > grid_tx1_) {
+    grid_tx0_ = grid_tx1_ = cx;
+    grid_ty0_ = grid_ty1_ = cy;
+  } else {
+    grid_tx0_ = std::min(grid_tx0_, cx);
+    grid_tx1_ = std::max(grid_tx1_, cx);
+    grid_ty0_ = std::min(grid_ty0_, cy);
+    grid_ty1_ = std::max(grid_ty1_, cy);
+  }
   grid_next_[i] = grid_head_[c];
   grid_head_[c] = static_cast<int>(i);
 }
@@ -411,16 +422,28 @@ std::size_t PathPlanner::nearest(const Vec2& p, double& d2_out) const {
       }
     }
   };
-  const int max_r = std::max({cx, cy, grid_w_ - 1 - cx, grid_h_ - 1 - cy});
-  for (int r = 0; r <= max_r; ++r) {
+  // Only the cells of the tree's bounding box hold nodes: the rings start at the first one that
+  // reaches it, end at the last one that does, and visit only the cells inside it. The cells are
+  // visited in the same order as without the box, so the same node is found.
+  const int tx0 = grid_tx0_, tx1 = grid_tx1_, ty0 = grid_ty0_, ty1 = grid_ty1_;
+  const int min_r = std::max({0, tx0 - cx, cx - tx1, ty0 - cy, cy - ty1});
+  const int max_r = std::max({cx - tx0, tx1 - cx, cy - ty0, ty1 - cy});
+  for (int r = min_r; r <= max_r; ++r) {
     const int x0 = cx - r, x1 = cx + r, y0 = cy - r, y1 = cy + r;
-    for (int x = std::max(0, x0); x <= std::min(grid_w_ - 1, x1); ++x) {
-      if (y0 >= 0) visit(x, y0);
-      if (r > 0 && y1 < grid_h_) visit(x, y1);
+    const int xa = std::max(tx0, x0), xb = std::min(tx1, x1);
+    const bool top = y0 >= ty0, bottom = r > 0 && y1 <= ty1;
+    if (top || bottom) {
+      for (int x = xa; x <= xb; ++x) {
+        if (top) visit(x, y0);
+        if (bottom) visit(x, y1);
+      }
     }
-    for (int y = std::max(0, y0 + 1); y <= std::min(grid_h_ - 1, y1 - 1); ++y) {
-      if (x0 >= 0) visit(x0, y);
-      if (r > 0 && x1 < grid_w_) visit(x1, y);
+    const bool left = x0 >= tx0, right = r > 0 && x1 <= tx1;
+    if (left || right) {
+      for (int y = std::max(ty0, y0 + 1); y <= std::min(ty1, y1 - 1); ++y) {
+        if (left) visit(x0, y);
+        if (right) visit(x1, y);
+      }
     }
     // Every cell of ring r + 1 is at least inner + r cells away.
     const double reach = inner + r * grid_cell_m_;

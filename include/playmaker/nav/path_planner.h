@@ -178,6 +178,7 @@ class PathPlanner {
   double grid_cell_m_ = 0.2;
   int grid_w_ = 0, grid_h_ = 0;
   std::vector<int> grid_head_, grid_next_;
+  int grid_tx0_ = 0, grid_ty0_ = 0, grid_tx1_ = -1, grid_ty1_ = -1;  // cells the tree covers
   std::vector<Vec2> raw_, tmp_, best_, work_, gaps_;
 };
 
