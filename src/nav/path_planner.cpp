@@ -353,8 +353,9 @@ void PathPlanner::find_gaps() {
 }
 
 // Nearest tree node: a linear scan while the tree is small, then a uniform grid searched in rings
-// of cells outward. 48 nodes: where the grid starts to pay (measured on the random scenes).
-constexpr std::size_t kGridFromNodes = 48;
+// of cells outward. 96 nodes: where the grid starts to pay (BM_ErrtPlan's scenes; 96 to 160
+// tie, 48 is 6 % slower: the scan's one loop predicts better than the grid's many short ones).
+constexpr std::size_t kGridFromNodes = 96;
 
 void PathPlanner::grid_add(std::size_t i) {
   if (!grid_on_) {
