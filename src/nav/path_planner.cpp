@@ -273,6 +273,25 @@ Vec2 PathPlanner::nearest_free_point(const Vec2& p) const {
     consider(q1);
     if (!point_free(q1)) for_each_exit(q1, consider);
   });
+  // Out of a rectangle (a defense area) by its nearest sides, slid along them: when a robot stands
+  // just outside the nearest exit, the nearest free projection was the far side, and the escape
+  // segment (allowed through obstacles) crossed the whole defense area (seeded matches: field
+  // robots up to 0.1 m inside their own area for hundreds of frames).
+  for (std::size_t i = 0; i < rx0_.size(); ++i) {
+    const Vec2 inner(std::clamp(p.x(), rx0_[i], rx1_[i]), std::clamp(p.y(), ry0_[i], ry1_[i]));
+    if ((p - inner).squaredNorm() >= rg_ * rg_) continue;
+    const double out = rg_ + kExit_m;
+    constexpr int kSlides = 8;
+    constexpr double kSlideStep_m = 0.06;
+    for (int k = -kSlides; k <= kSlides; ++k) {
+      if (k == 0) continue;
+      const double t = k * kSlideStep_m;
+      consider({rx0_[i] - out, p.y() + t});
+      consider({rx1_[i] + out, p.y() + t});
+      consider({p.x() + t, ry0_[i] - out});
+      consider({p.x() + t, ry1_[i] + out});
+    }
+  }
   if (best_d2 < std::numeric_limits<double>::infinity()) return best;
   // Crowded: rings of growing radius, the first free point found.
   constexpr int kDirections = 32;

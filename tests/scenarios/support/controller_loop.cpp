@@ -162,8 +162,11 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
                          r.pose.pos_m.y(), to_string(sim.referee().command)));
       } else if (r.id != goalie && inside) {
         ++(blue ? m.field_in_own_area_frames_blue : m.field_in_own_area_frames_yellow);
-        note(fmt::format("{:.2f} s: {} robot {} inside its defense area at ({:.3f}, {:.3f})",
-                         truth.t_s, to_string(r.team), r.id, r.pose.pos_m.x(), r.pose.pos_m.y()));
+        note(
+            fmt::format("{:.2f} s: {} robot {} ({}) inside its defense area at ({:.3f}, {:.3f}), "
+                        "referee {}",
+                        truth.t_s, to_string(r.team), r.id, tactic_of(r.team, r.id),
+                        r.pose.pos_m.x(), r.pose.pos_m.y(), to_string(sim.referee().command)));
       }
     }
   }
