@@ -131,7 +131,18 @@ void Controller::build_plan_request(const world::RobotState& robot, const tactic
   }
   if (world_.ball.valid) {
     if (intent.ball_clearance_m > 0.0) {
-      req.circles.push_back({world_.ball.pos_m, intent.ball_clearance_m});
+      double clearance = intent.ball_clearance_m;
+      // The goalie keeps its distance from the ball (STOP, their restart) only as far as it can
+      // inside its area: with the ball near our goal the whole area can be within 0.5 m of it,
+      // and the planner's moved goal walked the goalie out (seeded matches: the goalie outside
+      // its area after every goal, the ball still in our net).
+      if (goalie_in_area) {
+        const Circle ball = nav::ball_obstacle(world_.ball.pos_m, oc);
+        const double room =
+            (intent.target.pos_m - world_.ball.pos_m).norm() - config_.robot.radius_m - 0.01;
+        clearance = std::min(clearance, std::max(ball.radius_m, room));
+      }
+      req.circles.push_back({world_.ball.pos_m, clearance});
     } else if (intent.avoid_ball) {
       req.circles.push_back(nav::ball_obstacle(world_.ball.pos_m, oc));
     }
