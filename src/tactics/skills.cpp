@@ -97,12 +97,22 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
   const double lateral = std::abs(cross(dir, rel));
   const double heading_err = std::abs(angle_diff(dir_rad, robot.pose.theta_rad));
   const bool holding = ball_on_front(robot, ball, cfg);
+  const double approach_m = kick ? kick->approach_distance_m : cfg.capture.approach_distance_m;
+
+  // Before the referee lets us play the ball (a kickoff or penalty not yet started, their
+  // restart, STOP), wait behind it, lined up, without touching it.
+  if (!ctx.world.game.we_may_touch_ball()) {
+    phase_ = Phase::kApproach;
+    out.intent = go_to_pose({contact - dir * approach_m, dir_rad});
+    out.intent.avoid_ball = true;
+    return out;
+  }
 
   const double aim_tol = kick ? kick->aim_tolerance_rad : 2.0 * cfg.common.heading_tolerance_rad;
   const double lat_tol = kick ? kick->lateral_tolerance_m : 0.03;
   const double abort_heading = kick ? kick->abort_heading_rad : 0.4;
   const double abort_lateral = kick ? kick->abort_lateral_m : 0.06;
-  const double approach = kick ? kick->approach_distance_m : cfg.capture.approach_distance_m;
+  const double approach = approach_m;
 
   if (holding) {
     phase_ = Phase::kHolding;

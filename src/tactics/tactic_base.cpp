@@ -74,6 +74,10 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
     return r;
   }
   const bool stop = game.phase == world::GamePhase::kStop;
+  if (!game.we_may_touch_ball()) {
+    in.kick_speed_mps = 0.0;
+    in.dribbler = 0.0;
+  }
   if ((stop || their_restart_pending(game)) && ctx.world.ball.valid) {
     in.ball_clearance_m = std::max(in.ball_clearance_m, cfg.common.stop_ball_clearance_m);
     in.avoid_ball = true;

@@ -176,6 +176,33 @@ TEST(Rules, StopKeepsHalfAMetreFromTheBallAndGoesSlowly) {
   EXPECT_GE((s.intent.target.pos_m - c.world.ball.pos_m).norm(), 0.5);
 }
 
+TEST(Rules, OurKickoffWaitsBehindTheBallUntilNormalStart) {
+  Ctx c;
+  c.world = running_world({0.0, 0.0});
+  c.world.game.phase = world::GamePhase::kKickoff;
+  c.world.game.restart_owner = world::Side::kUs;
+  c.world.game.ready = false;
+  auto shoot = make("shoot");
+  // Lined up just behind the ball, facing it: before NORMAL_START it neither kicks, dribbles
+  // nor drives into the ball (seeded matches: kickoffs were kicked during PREPARE_KICKOFF).
+  world::RobotState r = robot_at(0, {-0.12, 0.0});
+  for (int i = 0; i < 30; ++i) {
+    const Result s = shoot->run(c.get(), r);
+    EXPECT_EQ(s.intent.kick_speed_mps, 0.0);
+    EXPECT_EQ(s.intent.dribbler, 0.0);
+    EXPECT_TRUE(s.intent.avoid_ball);
+    EXPECT_NE(s.status, Status::kSucceeded);
+    c.world.t_s += 1.0 / 60.0;
+  }
+  c.world.game.ready = true;
+  bool kicked = false;
+  for (int i = 0; i < 30 && !kicked; ++i) {
+    kicked = shoot->run(c.get(), r).intent.kick_speed_mps > 0.0;
+    c.world.t_s += 1.0 / 60.0;
+  }
+  EXPECT_TRUE(kicked) << "after NORMAL_START the kick is taken";
+}
+
 TEST(Rules, HaltStops) {
   Ctx c;
   c.world = running_world();

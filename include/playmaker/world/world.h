@@ -68,6 +68,14 @@ struct GameState {
   std::optional<Vec2> placement_target_m;  // attack frame
 
   [[nodiscard]] bool running() const { return phase == GamePhase::kRunning; }
+  // Whether our robots may touch the ball now: in normal play, and for our own restart once it
+  // may be taken (a free kick at once, a kickoff or penalty after NORMAL_START).
+  [[nodiscard]] bool we_may_touch_ball() const {
+    if (running()) return true;
+    if (restart_owner != Side::kUs) return false;
+    return phase == GamePhase::kFreeKick ||
+           ((phase == GamePhase::kKickoff || phase == GamePhase::kPenalty) && ready);
+  }
   [[nodiscard]] bool stopped() const {
     return phase == GamePhase::kStop || phase == GamePhase::kHalt;
   }
