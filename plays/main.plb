@@ -1,25 +1,18 @@
 # Playmaker's main playbook for the 2002 F180 field (2800 x 2400 mm, we attack +x).
 # weight name: the play is <name>.ply beside this file. All weights start equal; adaptation
 # changes them during a game.
+#
+# One general attack and one general defense, and a play for every restart. The situational
+# plays (passes, deflections, dribbles, screens, corner and press defenses) are in
+# extended.plb: with today's pass, deflection and dribble tactics they lose to the simple
+# plays. Seeded main-vs-naive matches of 2 x 5 min (`playmaker sim`, seeds 1-20, ours blue in
+# the odd ones), goals for-against: extended.plb without the general plays 26-36 over 10
+# matches; with them 13-32 over 10, and 40-65 over 20 with the situational plays at weight
+# 0.2 (they still took most selections); these plays alone 53-39, 12 won and 5 lost of 20.
 
-# Offensive plays
-1	o_shoot_rebound
-1	o_shoot_screen
-1	o_quick_shot
-1	o_three_screen
-1	o_corner_dribble
-1	o_corner_pass
-1	o_pass_shoot
-1	o_deflect
-1	o_midfield_dribble
-
-# Defensive plays
-1	d_two_block
-1	d_deep
-1	d_corner
-1	d_mark_forwards
-1	d_cross
-1	d_press
+# General plays
+1	o_shoot_support
+1	d_block_three
 
 # Special plays
 1	s_our_kickoff

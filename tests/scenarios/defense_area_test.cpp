@@ -14,9 +14,10 @@ namespace playmaker::scenarios {
 namespace {
 
 // Not yet met through the whole stack (issue 7 stays open): over two seeded main-vs-naive
-// matches each team has ~350-740 frames with a field robot's centre a few millimetres inside its
-// own area (pushed or squeezed at the edge) and ~200-1300 with the goalie outside. Disabled so
-// that CI stays green; run with --gtest_also_run_disabled_tests.
+// matches the teams have 143-342 frames each with a field robot's centre inside its own area
+// (pushed in by other robots, then escaping) and 0-267 with the goalie outside (after goals,
+// around the ball in the net); session 1: 350-740 and 200-1300. Disabled so that CI stays
+// green; run with --gtest_also_run_disabled_tests.
 TEST(StackDefenseArea, DISABLED_NoFieldRobotEntersItsOwnDefenseAreaAndTheGoalieStaysInIt) {
   const app::AppConfig config = default_app_config();
   // Two whole matches (2 x 5 simulated minutes), one per thread.
