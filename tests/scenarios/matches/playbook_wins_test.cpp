@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -25,7 +28,12 @@ namespace {
 // fast; run with --gtest_also_run_disabled_tests (1-4 minutes on two threads).
 TEST(PlaybookWins, DISABLED_MainBeatsNaiveOverTwentySeededMatches) {
   const app::AppConfig config = default_app_config();
-  constexpr int kMatches = 20;
+  // For trying a playbook against naive.plb over the same matches: PLAYMAKER_MATCH_PLAYBOOK
+  // (relative to the source tree), PLAYMAKER_MATCHES (more matches, seeds 1..N).
+  const char* book_env = std::getenv("PLAYMAKER_MATCH_PLAYBOOK");
+  const std::string ours_book = book_env ? book_env : "plays/main.plb";
+  const char* n_env = std::getenv("PLAYMAKER_MATCHES");
+  const int kMatches = n_env ? std::max(1, std::atoi(n_env)) : 20;
   std::vector<CheckedMatch> results(kMatches);
   std::atomic<int> next{0};
   auto worker = [&] {
@@ -33,8 +41,8 @@ TEST(PlaybookWins, DISABLED_MainBeatsNaiveOverTwentySeededMatches) {
       // Ours plays blue in even matches and yellow in odd ones, so both ends and both first
       // kickoffs are played.
       const bool ours_blue = i % 2 == 0;
-      results[i] = run_checked_match(config, ours_blue ? "plays/main.plb" : "plays/naive.plb",
-                                     ours_blue ? "plays/naive.plb" : "plays/main.plb",
+      results[i] = run_checked_match(config, ours_blue ? ours_book : "plays/naive.plb",
+                                     ours_blue ? "plays/naive.plb" : ours_book,
                                      static_cast<std::uint64_t>(i + 1));
     }
   };
