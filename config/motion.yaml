@@ -7,3 +7,4 @@ waypoint_reached_m: 0.02      # an intermediate waypoint this close is passed
 speed_fraction: 1.0           # of the robot model's limits
 accel_fraction: 1.0
 fill_wheel_speeds: true
+region_brake_fraction: 0.7    # of max_accel, braking toward a defense area's edge (keep-out/keep-in)

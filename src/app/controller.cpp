@@ -1,5 +1,6 @@
 #include "controller.h"
 
+#include <algorithm>
 #include <exception>
 
 #include "playmaker/motion/wheel_kinematics.h"
@@ -152,8 +153,30 @@ void Controller::build_plan_request(const world::RobotState& robot, const tactic
   nav::add_field_obstacles(world_.field, rules, oc, req);
 }
 
+void Controller::build_regions(const tactics::Intent& intent) {
+  // Field robots keep their bodies out of both defense areas (ours reaching back past the goal
+  // line, as navigation's); the goalie keeps its centre a centimetre inside its own area. Whatever
+  // the planner's path, the motion layer then never carries a centre across.
+  const FieldGeometry& f = world_.field;
+  keep_out_.clear();
+  if (intent.may_enter_our_defense_area) {
+    keep_in_ = f.our_defense_area().grown(-kGoalieKeepInMargin_m);
+    return;
+  }
+  const double body = config_.robot.radius_m;
+  const double behind = f.boundary_width_m + 1.0;
+  Rect ours = f.our_defense_area().grown(body);
+  ours.min.x() -= behind;
+  Rect theirs = f.their_defense_area().grown(body);
+  theirs.max.x() += behind;
+  keep_out_.push_back(ours);
+  keep_out_.push_back(theirs);
+}
+
 RobotCommand Controller::drive(const world::RobotState& robot, const tactics::Intent& intent,
                                RobotTrace& trace) {
+  build_regions(intent);
+  const bool goalie = intent.may_enter_our_defense_area;
   motion::MotionInput in;
   in.pose_field = robot.pose;
   in.vel_field_mps = robot.vel_mps;
@@ -166,10 +189,17 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
       motion_.update(in, motion_out_);
       cmd = motion_out_.command;
       break;
-    case tactics::Intent::Mode::kVelocity:
-      cmd.vel_robot_mps = field_to_robot_vector(robot.pose, intent.vel_mps);
+    case tactics::Intent::Mode::kVelocity: {
+      const double vmax = std::min(config_.robot.max_speed_mps,
+                                   intent.max_speed_mps > 0.0 ? intent.max_speed_mps : 1e9);
+      const Vec2 v = motion::limit_to_regions(
+          robot.pose.pos_m, intent.vel_mps, goalie ? nullptr : &keep_out_,
+          goalie ? &keep_in_ : nullptr, vmax,
+          config_.robot.max_accel_mps2 * config_.motion.region_brake_fraction, in.dt_s);
+      cmd.vel_robot_mps = field_to_robot_vector(robot.pose, v);
       cmd.angular_radps = intent.angular_radps;
       break;
+    }
     case tactics::Intent::Mode::kPosition: {
       auto [it, inserted] = planners_.try_emplace(
           robot.id, config_.nav.errt, seed_ * 131 + static_cast<std::uint64_t>(robot.id));
@@ -183,6 +213,8 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
       in.target_vel_field_mps =
           plan_.found && !plan_.goal_moved ? intent.target_vel_mps : Vec2(0.0, 0.0);
       in.waypoints = &plan_.waypoints;
+      in.keep_out_field = goalie ? nullptr : &keep_out_;
+      in.keep_in_field = goalie ? &keep_in_ : nullptr;
       if (intent.max_speed_mps > 0.0) {
         limited_motion_.emplace(limited_model(intent.max_speed_mps), config_.motion);
         limited_motion_->update(in, motion_out_);

@@ -15,7 +15,61 @@ void read(config::Node& n, MotionConfig& c) {
   n.get("speed_fraction", c.speed_fraction, 0.01, 1.0);
   n.get("accel_fraction", c.accel_fraction, 0.01, 1.0);
   n.get("fill_wheel_speeds", c.fill_wheel_speeds);
+  n.get("region_brake_fraction", c.region_brake_fraction, 0.01, 1.0);
   n.finish();
+}
+
+namespace {
+
+// A centre on the wrong side of a region's boundary is driven back as if to stop this far beyond.
+constexpr double kRegionReturn_m = 0.02;
+
+// `v` with its component along the unit vector `n` raised to at least `lo` (lo may be negative:
+// "at most -lo against n").
+Vec2 with_at_least(const Vec2& v, const Vec2& n, double lo) {
+  const double along = v.dot(n);
+  return along < lo ? Vec2(v + (lo - along) * n) : v;
+}
+
+}  // namespace
+
+Vec2 limit_to_regions(const Vec2& pos, Vec2 v, const std::vector<Rect>* keep_out,
+                      const Rect* keep_in, double vmax, double a, double dt) {
+  const auto brake_speed = [&](double d) { return discrete_profile_speed(d, 0.0, vmax, a, dt); };
+  if (keep_out != nullptr) {
+    for (const Rect& r : *keep_out) {
+      const Vec2 q = r.clamp(pos);
+      const Vec2 e = pos - q;
+      const double d = e.norm();
+      if (d > 1e-9) {
+        // Outside: toward the nearest point at most the speed that stops there.
+        v = with_at_least(v, e / d, -brake_speed(d));
+        continue;
+      }
+      // Inside: out by the nearest side.
+      const double dist[4] = {pos.x() - r.min.x(), r.max.x() - pos.x(), pos.y() - r.min.y(),
+                              r.max.y() - pos.y()};
+      const Vec2 normal[4] = {{-1.0, 0.0}, {1.0, 0.0}, {0.0, -1.0}, {0.0, 1.0}};
+      int k = 0;
+      for (int i = 1; i < 4; ++i)
+        if (dist[i] < dist[k]) k = i;
+      v = with_at_least(v, normal[k], brake_speed(dist[k] + kRegionReturn_m));
+    }
+  }
+  if (keep_in != nullptr) {
+    const Rect& r = *keep_in;
+    // Each side on its own: inside, toward it at most what stops there; beyond it, back.
+    const double dist[4] = {pos.x() - r.min.x(), r.max.x() - pos.x(), pos.y() - r.min.y(),
+                            r.max.y() - pos.y()};
+    const Vec2 inward[4] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+    for (int i = 0; i < 4; ++i) {
+      const double lo =
+          dist[i] >= 0.0 ? -brake_speed(dist[i]) : brake_speed(-dist[i] + kRegionReturn_m);
+      v = with_at_least(v, inward[i], lo);
+    }
+  }
+  if (v.norm() > vmax) v *= vmax / v.norm();
+  return v;
 }
 
 double discrete_profile_speed(double d, double end_speed, double vmax, double a, double dt) {
@@ -83,6 +137,10 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
   Vec2 v_cmd = in.vel_field_mps + dv;
   if (v_cmd.norm() > vmax) v_cmd *= vmax / v_cmd.norm();
+  if (in.keep_out_field != nullptr || in.keep_in_field != nullptr) {
+    v_cmd = limit_to_regions(pos, v_cmd, in.keep_out_field, in.keep_in_field, vmax,
+                             amax * cfg_.region_brake_fraction, dt);
+  }
 
   // Rotation: the same profile in one dimension.
   const double err = angle_diff(in.target_field.theta_rad, in.pose_field.theta_rad);

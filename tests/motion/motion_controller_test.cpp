@@ -204,6 +204,56 @@ TEST(DiscreteProfile, BrakesInTimeForAnyStep) {
   EXPECT_DOUBLE_EQ(discrete_profile_speed(100.0, 0.0, 2.0, 3.0, kDt), 2.0);
 }
 
+TEST(MotionRegions, FullSpeedAtAKeepOutRectangleBrakesBeforeItsEdge) {
+  // A target beyond the rectangle (as a path cut across a corner would give): the centre stops
+  // short of it, whatever the approach angle.
+  const std::vector<Rect> keep_out{{{0.0, -0.5}, {1.0, 0.5}}};
+  const MotionController mc;
+  for (const double angle : {0.0, 0.4, 0.8, 1.2}) {
+    KinematicRobot robot;
+    robot.pose.pos_m = Vec2(-1.0, 0.0) - 0.6 * Vec2(std::cos(angle), std::sin(angle));
+    robot.vel_field = 2.0 * Vec2(std::cos(angle), std::sin(angle));
+    MotionInput in;
+    in.target_field = {{0.5, 0.0}, 0.0};
+    in.keep_out_field = &keep_out;
+    double closest = 1e9;
+    for (int i = 0; i < 240; ++i) {
+      in.pose_field = robot.pose;
+      in.vel_field_mps = robot.vel_field;
+      robot.step(mc.update(in).command, kDt);
+      closest = std::min(closest, distance(keep_out[0], robot.pose.pos_m));
+      ASSERT_FALSE(keep_out[0].contains(robot.pose.pos_m)) << angle << " at frame " << i;
+    }
+    EXPECT_LT(closest, 0.02) << angle;  // it still gets there
+  }
+}
+
+TEST(MotionRegions, ACentreInsideAKeepOutRectangleLeavesByTheNearestSide) {
+  const std::vector<Rect> keep_out{{{0.0, -0.5}, {1.0, 0.5}}};
+  const Vec2 v = limit_to_regions({0.5, 0.45}, {0.0, -1.0}, &keep_out, nullptr, 2.0, 2.0, kDt);
+  EXPECT_GT(v.y(), 0.2);
+}
+
+TEST(MotionRegions, TheGoalieHeadingOutOfItsAreaStopsInside) {
+  const Rect keep_in{{-1.4, -0.5}, {-1.175, 0.5}};
+  const MotionController mc;
+  KinematicRobot robot;
+  robot.pose.pos_m = {-1.3, 0.2};
+  robot.vel_field = {0.0, 2.0};
+  MotionInput in;
+  in.target_field = {{-1.3, 1.0}, 0.0};
+  in.keep_in_field = &keep_in;
+  for (int i = 0; i < 240; ++i) {
+    in.pose_field = robot.pose;
+    in.vel_field_mps = robot.vel_field;
+    robot.step(mc.update(in).command, kDt);
+    ASSERT_TRUE(keep_in.contains(robot.pose.pos_m)) << "frame " << i;
+  }
+  // Pushed out, it comes back at once.
+  const Vec2 back = limit_to_regions({-1.3, 0.52}, {0.0, 0.0}, nullptr, &keep_in, 2.0, 2.0, kDt);
+  EXPECT_LT(back.y(), -0.1);
+}
+
 TEST(MotionConfig, ReadsTheShippedFile) {
   auto node = config::Node::load_file(PLAYMAKER_SOURCE_DIR "/config/motion.yaml");
   MotionConfig cfg;

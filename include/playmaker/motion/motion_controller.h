@@ -30,6 +30,10 @@ struct MotionConfig {
   double speed_fraction = 1.0;
   double accel_fraction = 1.0;
   bool fill_wheel_speeds = true;
+  // Near a keep-out or keep-in region (MotionInput) the speed toward its boundary is what brakes
+  // to rest there at this fraction of max_accel: the rest is left for steering and for holding
+  // against a push (the wheels' grip is the same max_accel either way).
+  double region_brake_fraction = 0.7;
 
   bool operator==(const MotionConfig&) const = default;
 };
@@ -46,6 +50,11 @@ struct MotionInput {
   // the goal); null or empty: straight to target_field.pos_m.
   const std::vector<Vec2>* waypoints = nullptr;
   double dt_s = 1.0 / 60.0;  // the control period: the command holds this long
+  // Regions for the robot's centre, field frame (null: none; the pointees outlive the call):
+  // keep out of every rectangle of keep_out_field (a field robot: the defense areas, grown by the
+  // body), stay inside keep_in_field (the goalie: its own area). See limit_to_regions().
+  const std::vector<Rect>* keep_out_field = nullptr;
+  const Rect* keep_in_field = nullptr;
 };
 
 struct MotionOutput {
@@ -69,6 +78,18 @@ class MotionController {
   RobotModel model_;
   MotionConfig cfg_;
 };
+
+// `vel_field_mps` limited so that the centre at `pos_m` never crosses into a rectangle of
+// `keep_out` or out of `keep_in` (either may be null): the velocity component toward each such
+// boundary is at most the speed that still brakes to rest on it at `brake_accel_mps2` (the
+// discrete profile, one frame of `dt_s` ahead); a centre already on the wrong side is driven back
+// across at once, at the speed that would stop 2 cm beyond the boundary. Whatever the path or a
+// collision did, momentum never carries the robot in (seeded matches: field robots crossed into
+// their own area at up to 1.5 m/s, coming round its corner or pushed off a path along it). The
+// result is at most max_speed_mps.
+[[nodiscard]] Vec2 limit_to_regions(const Vec2& pos_m, Vec2 vel_field_mps,
+                                    const std::vector<Rect>* keep_out, const Rect* keep_in,
+                                    double max_speed_mps, double brake_accel_mps2, double dt_s);
 
 // The largest speed v now such that after moving v·dt the robot can still brake from v to
 // `end_speed_mps` within `distance_m` at `accel_mps2` (capped at max_speed_mps).
