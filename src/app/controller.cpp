@@ -153,7 +153,21 @@ void Controller::build_plan_request(const world::RobotState& robot, const tactic
   nav::add_field_obstacles(world_.field, rules, oc, req);
 }
 
-void Controller::build_regions(const tactics::Intent& intent) {
+void Controller::build_regions(const world::RobotState& robot, const tactics::Intent& intent) {
+  // Every robot near enough to reach this frame or the next: never run into one faster than we
+  // can brake to touching (seeded matches: a robot arriving at 0.9 m/s beside a team mate that
+  // stood at the edge of our area pushed it in). The goalie in its area ignores its team mates,
+  // as navigation does.
+  keep_off_.clear();
+  const double contact = 2.0 * config_.robot.radius_m;
+  for (const auto* team : {&world_.us, &world_.them}) {
+    for (const world::RobotState& other : *team) {
+      if (team == &world_.us && (other.id == robot.id || intent.may_enter_our_defense_area))
+        continue;
+      if ((other.pose.pos_m - robot.pose.pos_m).norm() > kKeepOffRange_m) continue;
+      keep_off_.push_back({other.pose.pos_m, contact});
+    }
+  }
   // Field robots keep their bodies out of both defense areas (ours reaching back past the goal
   // line, as navigation's); the goalie keeps its centre a centimetre inside its own area. Whatever
   // the planner's path, the motion layer then never carries a centre across.
@@ -175,7 +189,7 @@ void Controller::build_regions(const tactics::Intent& intent) {
 
 RobotCommand Controller::drive(const world::RobotState& robot, const tactics::Intent& intent,
                                RobotTrace& trace) {
-  build_regions(intent);
+  build_regions(robot, intent);
   const bool goalie = intent.may_enter_our_defense_area;
   motion::MotionInput in;
   in.pose_field = robot.pose;
@@ -194,7 +208,7 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
                                    intent.max_speed_mps > 0.0 ? intent.max_speed_mps : 1e9);
       const Vec2 v = motion::limit_to_regions(
           robot.pose.pos_m, intent.vel_mps, goalie ? nullptr : &keep_out_,
-          goalie ? &keep_in_ : nullptr, vmax,
+          goalie ? &keep_in_ : nullptr, &keep_off_, vmax,
           config_.robot.max_accel_mps2 * config_.motion.region_brake_fraction, in.dt_s);
       cmd.vel_robot_mps = field_to_robot_vector(robot.pose, v);
       cmd.angular_radps = intent.angular_radps;
@@ -215,6 +229,7 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
       in.waypoints = &plan_.waypoints;
       in.keep_out_field = goalie ? nullptr : &keep_out_;
       in.keep_in_field = goalie ? &keep_in_ : nullptr;
+      in.keep_off_field = &keep_off_;
       if (intent.max_speed_mps > 0.0) {
         limited_motion_.emplace(limited_model(intent.max_speed_mps), config_.motion);
         limited_motion_->update(in, motion_out_);

@@ -81,7 +81,7 @@ class Controller {
   [[nodiscard]] RobotCommand drive(const world::RobotState& robot, const tactics::Intent& intent,
                                    RobotTrace& trace);
   // The motion layer's regions for this intent into keep_out_ / keep_in_.
-  void build_regions(const tactics::Intent& intent);
+  void build_regions(const world::RobotState& robot, const tactics::Intent& intent);
   void build_plan_request(const world::RobotState& robot, const tactics::Intent& intent,
                           nav::PlanRequest& req) const;
   [[nodiscard]] TeamCommands stop_all(double t_s) const;
@@ -107,8 +107,11 @@ class Controller {
   TickTrace trace_;
   nav::PlanRequest request_;  // scratch, to avoid allocating every frame
   nav::PlanResult plan_;
-  std::vector<Rect> keep_out_;  // scratch: a field robot's keep-out rectangles
-  Rect keep_in_;                // the goalie's keep-in rectangle
+  std::vector<Rect> keep_out_;    // scratch: a field robot's keep-out rectangles
+  Rect keep_in_;                  // the goalie's keep-in rectangle
+  std::vector<Circle> keep_off_;  // scratch: the robots near this one
+  // Robots further than this cannot be reached by the next frames' braking distance at 2 m/s.
+  static constexpr double kKeepOffRange_m = 1.2;
   // The goalie's centre stays this far inside its area (its targets are 2 cm inside).
   static constexpr double kGoalieKeepInMargin_m = 0.01;
 };

@@ -34,8 +34,17 @@ Vec2 with_at_least(const Vec2& v, const Vec2& n, double lo) {
 }  // namespace
 
 Vec2 limit_to_regions(const Vec2& pos, Vec2 v, const std::vector<Rect>* keep_out,
-                      const Rect* keep_in, double vmax, double a, double dt) {
+                      const Rect* keep_in, const std::vector<Circle>* keep_off, double vmax,
+                      double a, double dt) {
   const auto brake_speed = [&](double d) { return discrete_profile_speed(d, 0.0, vmax, a, dt); };
+  if (keep_off != nullptr) {
+    for (const Circle& c : *keep_off) {
+      const Vec2 e = pos - c.center;
+      const double d = e.norm();
+      if (d < 1e-9) continue;
+      v = with_at_least(v, e / d, -brake_speed(std::max(0.0, d - c.radius_m)));
+    }
+  }
   if (keep_out != nullptr) {
     for (const Rect& r : *keep_out) {
       const Vec2 q = r.clamp(pos);
@@ -137,9 +146,9 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
   Vec2 v_cmd = in.vel_field_mps + dv;
   if (v_cmd.norm() > vmax) v_cmd *= vmax / v_cmd.norm();
-  if (in.keep_out_field != nullptr || in.keep_in_field != nullptr) {
-    v_cmd = limit_to_regions(pos, v_cmd, in.keep_out_field, in.keep_in_field, vmax,
-                             amax * cfg_.region_brake_fraction, dt);
+  if (in.keep_out_field != nullptr || in.keep_in_field != nullptr || in.keep_off_field != nullptr) {
+    v_cmd = limit_to_regions(pos, v_cmd, in.keep_out_field, in.keep_in_field, in.keep_off_field,
+                             vmax, amax * cfg_.region_brake_fraction, dt);
   }
 
   // Rotation: the same profile in one dimension.

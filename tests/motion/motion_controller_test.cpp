@@ -230,7 +230,8 @@ TEST(MotionRegions, FullSpeedAtAKeepOutRectangleBrakesBeforeItsEdge) {
 
 TEST(MotionRegions, ACentreInsideAKeepOutRectangleLeavesByTheNearestSide) {
   const std::vector<Rect> keep_out{{{0.0, -0.5}, {1.0, 0.5}}};
-  const Vec2 v = limit_to_regions({0.5, 0.45}, {0.0, -1.0}, &keep_out, nullptr, 2.0, 2.0, kDt);
+  const Vec2 v =
+      limit_to_regions({0.5, 0.45}, {0.0, -1.0}, &keep_out, nullptr, nullptr, 2.0, 2.0, kDt);
   EXPECT_GT(v.y(), 0.2);
 }
 
@@ -250,8 +251,23 @@ TEST(MotionRegions, TheGoalieHeadingOutOfItsAreaStopsInside) {
     ASSERT_TRUE(keep_in.contains(robot.pose.pos_m)) << "frame " << i;
   }
   // Pushed out, it comes back at once.
-  const Vec2 back = limit_to_regions({-1.3, 0.52}, {0.0, 0.0}, nullptr, &keep_in, 2.0, 2.0, kDt);
+  const Vec2 back =
+      limit_to_regions({-1.3, 0.52}, {0.0, 0.0}, nullptr, &keep_in, nullptr, 2.0, 2.0, kDt);
   EXPECT_LT(back.y(), -0.1);
+}
+
+TEST(MotionRegions, ARobotAheadIsApproachedOnlyAsFastAsItCanBrakeToTouching) {
+  const std::vector<Circle> others{{{0.5, 0.0}, 0.18}};
+  // Far away: untouched; at 0.25 m (7 cm gap) at 2 m/s: slowed; touching: no closer, but free to
+  // slide past or back off.
+  EXPECT_EQ(limit_to_regions({-1.0, 0.0}, {2.0, 0.0}, nullptr, nullptr, &others, 2.0, 2.0, kDt),
+            Vec2(2.0, 0.0));
+  EXPECT_LT(limit_to_regions({0.25, 0.0}, {2.0, 0.0}, nullptr, nullptr, &others, 2.0, 2.0, kDt).x(),
+            0.6);
+  const Vec2 touching =
+      limit_to_regions({0.32, 0.0}, {1.0, 1.0}, nullptr, nullptr, &others, 2.0, 2.0, kDt);
+  EXPECT_NEAR(touching.x(), 0.0, 1e-12);
+  EXPECT_NEAR(touching.y(), 1.0, 1e-12);
 }
 
 TEST(MotionConfig, ReadsTheShippedFile) {

@@ -13,12 +13,14 @@
 namespace playmaker::scenarios {
 namespace {
 
-// Not yet met through the whole stack (issue 7 stays open): over two seeded main-vs-naive
-// matches the teams have 143-342 frames each with a field robot's centre inside its own area
-// (pushed in by other robots, then escaping) and 0-267 with the goalie outside (after goals,
-// around the ball in the net); session 1: 350-740 and 200-1300. Disabled so that CI stays
-// green; run with --gtest_also_run_disabled_tests.
-TEST(StackDefenseArea, DISABLED_NoFieldRobotEntersItsOwnDefenseAreaAndTheGoalieStaysInIt) {
+// Over two seeded main-vs-naive matches no frame has a field robot's centre inside its own area
+// or the goalie's outside (session 1: 350-740 and 200-1300 frames a team; before the motion
+// layer's regions: 90-430 and 0-320). Field robots drove in at up to 1.5 m/s round the area's
+// corner or across it on an escape segment, or were pushed in by a team mate arriving at speed;
+// the goalie was walked out after goals. The motion layer now never commands a velocity that
+// cannot brake before a defense area (field robots), the edge of the goalie's own area, or
+// another robot (motion::limit_to_regions).
+TEST(StackDefenseArea, NoFieldRobotEntersItsOwnDefenseAreaAndTheGoalieStaysInIt) {
   const app::AppConfig config = default_app_config();
   // Two whole matches (2 x 5 simulated minutes), one per thread.
   CheckedMatch results[2];

@@ -55,6 +55,9 @@ struct MotionInput {
   // body), stay inside keep_in_field (the goalie: its own area). See limit_to_regions().
   const std::vector<Rect>* keep_out_field = nullptr;
   const Rect* keep_in_field = nullptr;
+  // Discs the centre approaches only as fast as it can brake to rest at their edge (other robots:
+  // their centre, radius the two bodies' radii); unlike the rectangles, never pushed out of.
+  const std::vector<Circle>* keep_off_field = nullptr;
 };
 
 struct MotionOutput {
@@ -86,10 +89,12 @@ class MotionController {
 // across at once, at the speed that would stop 2 cm beyond the boundary. Whatever the path or a
 // collision did, momentum never carries the robot in (seeded matches: field robots crossed into
 // their own area at up to 1.5 m/s, coming round its corner or pushed off a path along it). The
-// result is at most max_speed_mps.
+// result is at most max_speed_mps. The approach to each disc of `keep_off` (may be null) is
+// limited the same way first, so that the rectangles win.
 [[nodiscard]] Vec2 limit_to_regions(const Vec2& pos_m, Vec2 vel_field_mps,
                                     const std::vector<Rect>* keep_out, const Rect* keep_in,
-                                    double max_speed_mps, double brake_accel_mps2, double dt_s);
+                                    const std::vector<Circle>* keep_off, double max_speed_mps,
+                                    double brake_accel_mps2, double dt_s);
 
 // The largest speed v now such that after moving v·dt the robot can still brake from v to
 // `end_speed_mps` within `distance_m` at `accel_mps2` (capped at max_speed_mps).
