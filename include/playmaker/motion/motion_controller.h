@@ -6,7 +6,9 @@
 // max_accel × dt as a 2-D vector. Rotation has the same 1-D profile. The command is in the robot
 // frame, with the frame's rotation compensated: over dt the robot turns by ω·dt, so the
 // robot-frame velocity is taken at the mid-frame heading (and scaled by 1/sinc(ω·dt/2)), which
-// makes the field-frame displacement over the frame the one intended.
+// makes the field-frame displacement over the frame the one intended. Before that, the velocity
+// is limited by the input's regions (limit_to_regions): toward a defense area, the edge of the
+// goalie's area or another robot, never faster than the robot can brake to rest at it.
 
 #include <vector>
 
