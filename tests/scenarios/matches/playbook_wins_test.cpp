@@ -20,12 +20,12 @@
 namespace playmaker::scenarios {
 namespace {
 
-// Not yet met (issue 7 stays open): main.plb scores 38 against naive.plb's 49 over the 20
-// matches, wins 4 and loses 10 (session 1: 38-71, 13 lost); naive.plb against itself here goes
-// 46-51, 6-8, so the two are about even: main.plb's general plays are naive's shape, its edge
-// is only in restarts. 8068 frames with a field robot inside its own area and 3925 with a
-// goalie outside over the 20 (session 1: 21544 and 12908). Disabled so that CI stays green and
-// fast; run with --gtest_also_run_disabled_tests (1-4 minutes on two threads).
+// Not yet met (issue 7 stays open): main.plb scores 40 against naive.plb's 42 over the 20
+// matches, wins 8 and loses 7 (session 1: 38-71, 13 lost); the defense-area checks hold (0 and
+// 0 frames). naive.plb against itself here went 46-51, 6-8: a 20-match total is noisy by about
+// +-10 goals, and main.plb's general plays are naive's shape, its edge only in the restarts.
+// Disabled so that CI stays green and fast; run with --gtest_also_run_disabled_tests (1-4
+// minutes on two threads), PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES to try another.
 TEST(PlaybookWins, DISABLED_MainBeatsNaiveOverTwentySeededMatches) {
   const app::AppConfig config = default_app_config();
   // For trying a playbook against naive.plb over the same matches: PLAYMAKER_MATCH_PLAYBOOK
