@@ -34,12 +34,18 @@ bool is_device_index(const std::string& source) {
 
 int capture_api(const std::string& source, CaptureBackend backend) {
   switch (backend) {
-    case CaptureBackend::kAny: return cv::CAP_ANY;
-    case CaptureBackend::kV4l2: return cv::CAP_V4L2;
-    case CaptureBackend::kFfmpeg: return cv::CAP_FFMPEG;
-    case CaptureBackend::kGstreamer: return cv::CAP_GSTREAMER;
-    case CaptureBackend::kImages: return cv::CAP_IMAGES;
-    case CaptureBackend::kAuto: break;
+    case CaptureBackend::kAny:
+      return cv::CAP_ANY;
+    case CaptureBackend::kV4l2:
+      return cv::CAP_V4L2;
+    case CaptureBackend::kFfmpeg:
+      return cv::CAP_FFMPEG;
+    case CaptureBackend::kGstreamer:
+      return cv::CAP_GSTREAMER;
+    case CaptureBackend::kImages:
+      return cv::CAP_IMAGES;
+    case CaptureBackend::kAuto:
+      break;
   }
   if (is_device_index(source) || source.starts_with("/dev/video")) return cv::CAP_V4L2;
   if (source.find('%') != std::string::npos) return cv::CAP_IMAGES;

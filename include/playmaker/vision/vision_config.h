@@ -35,7 +35,7 @@ struct CameraConfig {
   std::string source;
   PixelFormat format = PixelFormat::kBgr;  // kUyvy/kYuyv ask the device for raw YUV 4:2:2
   CaptureBackend backend = CaptureBackend::kAuto;
-  double reopen_interval_s = 1.0;          // after a failure, wait this long before reopening
+  double reopen_interval_s = 1.0;  // after a failure, wait this long before reopening
   // When given (at least four), the pose is found from them with solvePnP and replaces any
   // `pose` of the calibration.
   std::vector<FieldPointObservation> field_points;
