@@ -5,10 +5,11 @@
 # One general attack and one general defense, and a play for every restart. The situational
 # plays (passes, deflections, dribbles, screens, corner and press defenses) are in
 # extended.plb: with today's pass, deflection and dribble tactics they lose to the simple
-# plays. Seeded main-vs-naive matches of 2 x 5 min (`playmaker sim`, seeds 1-20, ours blue in
-# the odd ones), goals for-against: extended.plb without the general plays 26-36 over 10
-# matches; with them 13-32 over 10, and 40-65 over 20 with the situational plays at weight
-# 0.2 (they still took most selections); these plays alone 53-39, 12 won and 5 lost of 20.
+# plays. Seeded main-vs-naive matches of 2 x 5 min, goals for-against: extended.plb without the
+# general plays 26-36 over 10 matches; with them 13-32 over 10, and 40-65 over 20 with the
+# situational plays at weight 0.2 (they still took most selections). This playbook, in the
+# acceptance test (tests/scenarios/matches): 50-32 over its 20 matches (12 won, 5 lost),
+# 101-71 over 40 (21 won, 13 lost).
 
 # General plays
 1	o_shoot_support

@@ -20,13 +20,12 @@
 namespace playmaker::scenarios {
 namespace {
 
-// Not yet met (issue 7 stays open): main.plb scores 40 against naive.plb's 42 over the 20
-// matches, wins 8 and loses 7 (session 1: 38-71, 13 lost); the defense-area checks hold (0 and
-// 0 frames). naive.plb against itself here went 46-51, 6-8: a 20-match total is noisy by about
-// +-10 goals, and main.plb's general plays are naive's shape, its edge only in the restarts.
-// Disabled so that CI stays green and fast; run with --gtest_also_run_disabled_tests (1-4
-// minutes on two threads), PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES to try another.
-TEST(PlaybookWins, DISABLED_MainBeatsNaiveOverTwentySeededMatches) {
+// main.plb 50 - 32 naive.plb over these 20 matches, 12 won and 5 lost, with 0 defense-area
+// frames. Over 40 seeds (PLAYMAKER_MATCHES=40) 101-71, 21 won and 13 lost: a quarter is at the
+// edge, and a 20-match total is noisy by about +-10 goals (naive.plb against itself here went
+// 46-51). Deterministic by seed: the same build gives the same scores. 1-4 minutes on two
+// threads; PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES try another playbook or more seeds.
+TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
   const app::AppConfig config = default_app_config();
   // For trying a playbook against naive.plb over the same matches: PLAYMAKER_MATCH_PLAYBOOK
   // (relative to the source tree), PLAYMAKER_MATCHES (more matches, seeds 1..N).
