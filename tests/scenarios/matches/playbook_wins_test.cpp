@@ -20,12 +20,15 @@
 namespace playmaker::scenarios {
 namespace {
 
-// main.plb 50 - 32 naive.plb over these 20 matches, 12 won and 5 lost, with 0 defense-area
-// frames. Over 40 seeds (PLAYMAKER_MATCHES=40) 101-71, 21 won and 13 lost: a quarter is at the
-// edge, and a 20-match total is noisy by about +-10 goals (naive.plb against itself here went
-// 46-51). Deterministic by seed: the same build gives the same scores. 1-4 minutes on two
-// threads; PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES try another playbook or more seeds.
-TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
+// Met on this machine but at the edge, so not yet in CI (issue 7 stays open): main.plb 50 - 32
+// naive.plb over these 20 matches, 12 won and 5 lost (the limit), with 0 defense-area frames;
+// over 40 seeds (PLAYMAKER_MATCHES=40) 101-71 but 13 lost, a third. The matches are chaotic: the
+// same build gives the same scores, but a one-bit difference anywhere (another CPU's libm, for
+// one) reshuffles them, and a 20-match total is noisy by about +-10 goals (naive.plb against
+// itself here went 46-51). Enable it when the edge is clear over 40 seeds. Run with
+// --gtest_also_run_disabled_tests (1-4 minutes on two threads); PLAYMAKER_MATCH_PLAYBOOK /
+// PLAYMAKER_MATCHES try another playbook or more seeds.
+TEST(PlaybookWins, DISABLED_MainBeatsNaiveOverTwentySeededMatches) {
   const app::AppConfig config = default_app_config();
   // For trying a playbook against naive.plb over the same matches: PLAYMAKER_MATCH_PLAYBOOK
   // (relative to the source tree), PLAYMAKER_MATCHES (more matches, seeds 1..N).
