@@ -213,18 +213,6 @@ CompetitionLoop::~CompetitionLoop() {
   if (frame_log_) std::fclose(frame_log_);
 }
 
-TeamCommands CompetitionLoop::stop_commands(double t_s) const {
-  TeamCommands c;
-  c.team = app_.team.color;
-  c.t_s = t_s;
-  for (const int id : app_.team.robot_ids) {
-    RobotCommand r;
-    r.id = id;
-    c.robots.push_back(std::move(r));
-  }
-  return c;
-}
-
 void CompetitionLoop::reload_now(const play::ReloadReport& r) {
   ++stats_.reloads;
   if (r.replaced) {
@@ -292,7 +280,7 @@ void CompetitionLoop::step() {
   } catch (const std::exception& e) {
     // Nothing outside input does may stop the loop; the robots stop for this frame.
     log_.error("run", "frame failed: {}", e.what());
-    last_commands_ = stop_commands(clock_->now_s());
+    last_commands_ = stopped_team(app_.team.color, app_.team.robot_ids, clock_->now_s());
     last_halt_ = true;
     parts_.link->send(last_commands_, true);
   }
@@ -403,7 +391,7 @@ void CompetitionLoop::shutdown() {
   shut_down_ = true;
   // A few halt frames: one radio packet can be lost, and the serial link may be busy.
   for (int i = 0; i < 3; ++i) {
-    parts_.link->send(stop_commands(clock_->now_s()), true);
+    parts_.link->send(stopped_team(app_.team.color, app_.team.robot_ids, clock_->now_s()), true);
     if (i < 2) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (!settings_.weights_path.empty()) {

@@ -151,7 +151,6 @@ class CompetitionLoop {
   void reload_now(const play::ReloadReport& report);
   void write_log(const std::vector<DetectionFrame>& frames, const io::RefereeInput& referee,
                  const TeamCommands& commands, bool halt);
-  [[nodiscard]] TeamCommands stop_commands(double t_s) const;
 
   AppConfig app_;
   LoopSettings settings_;

@@ -49,7 +49,7 @@ TeamCommands Controller::tick(const TickInput& input) {
   } catch (...) {
     log_.error("controller", "frame at {:.3f} s: unknown error; every robot stops", input.now_s);
   }
-  last_commands_ = stop_all(input.now_s);
+  last_commands_ = stopped_team(config_.team.color, config_.team.robot_ids, input.now_s);
   return last_commands_;
 }
 
@@ -75,7 +75,7 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
                  input.now_s - last_frame_s_);
       stale_reported_ = true;
     }
-    last_commands_ = stop_all(input.now_s);
+    last_commands_ = stopped_team(config_.team.color, config_.team.robot_ids, input.now_s);
     have_commands_ = true;
     return last_commands_;
   }
@@ -177,14 +177,8 @@ void Controller::build_regions(const world::RobotState& robot, const tactics::In
     keep_in_ = f.our_defense_area().grown(-kGoalieKeepInMargin_m);
     return;
   }
-  const double body = config_.robot.radius_m;
-  const double behind = f.boundary_width_m + 1.0;
-  Rect ours = f.our_defense_area().grown(body);
-  ours.min.x() -= behind;
-  Rect theirs = f.their_defense_area().grown(body);
-  theirs.max.x() += behind;
-  keep_out_.push_back(ours);
-  keep_out_.push_back(theirs);
+  keep_out_.push_back(nav::our_defense_keep_out(f, config_.robot.radius_m));
+  keep_out_.push_back(nav::their_defense_keep_out(f, config_.robot.radius_m));
 }
 
 RobotCommand Controller::drive(const world::RobotState& robot, const tactics::Intent& intent,
@@ -255,18 +249,6 @@ RobotModel Controller::limited_model(double max_speed_mps) const {
   RobotModel m = config_.robot;
   m.max_speed_mps = std::min(m.max_speed_mps, max_speed_mps);
   return m;
-}
-
-TeamCommands Controller::stop_all(double t_s) const {
-  TeamCommands cmds;
-  cmds.team = config_.team.color;
-  cmds.t_s = t_s;
-  for (const int id : config_.team.robot_ids) {
-    RobotCommand c;
-    c.id = id;
-    cmds.robots.push_back(c);
-  }
-  return cmds;
 }
 
 }  // namespace playmaker::app

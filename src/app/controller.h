@@ -84,7 +84,6 @@ class Controller {
   void build_regions(const world::RobotState& robot, const tactics::Intent& intent);
   void build_plan_request(const world::RobotState& robot, const tactics::Intent& intent,
                           nav::PlanRequest& req) const;
-  [[nodiscard]] TeamCommands stop_all(double t_s) const;
   // The robot model with a lower speed limit (STOP's 1.5 m/s, a tactic's own limit).
   [[nodiscard]] RobotModel limited_model(double max_speed_mps) const;
 

@@ -25,20 +25,26 @@ Circle ball_obstacle(const Vec2& ball_pos_m, const ObstacleConfig& cfg) {
   return {ball_pos_m, cfg.ball_radius_m + cfg.ball_margin_m};
 }
 
+Rect our_defense_keep_out(const FieldGeometry& field, double grow_m) {
+  Rect r = field.our_defense_area().grown(grow_m);
+  r.min.x() -= field.boundary_width_m + 1.0;
+  return r;
+}
+
+Rect their_defense_keep_out(const FieldGeometry& field, double grow_m) {
+  Rect r = field.their_defense_area().grown(grow_m);
+  r.max.x() += field.boundary_width_m + 1.0;
+  return r;
+}
+
 void add_field_obstacles(const FieldGeometry& field, const FieldRules& rules,
                          const ObstacleConfig& cfg, PlanRequest& req) {
   const Rect area = rules.stay_in_playing_area ? field.playing_area() : field.walled_area();
   req.bounds = area.grown(-cfg.boundary_margin_m);
-  // The defense areas reach back past the goal line to the wall, so that no path slips between
-  // an area and the goal.
-  const double behind = field.boundary_width_m + 1.0;
-  Rect ours = field.our_defense_area().grown(cfg.defense_area_margin_m);
-  ours.min.x() -= behind;
-  Rect theirs =
-      field.their_defense_area().grown(cfg.defense_area_margin_m + rules.their_defense_extra_m);
-  theirs.max.x() += behind;
-  if (!rules.is_goalie) req.rects.push_back(ours);
-  if (rules.avoid_their_defense_area) req.rects.push_back(theirs);
+  if (!rules.is_goalie) req.rects.push_back(our_defense_keep_out(field, cfg.defense_area_margin_m));
+  if (rules.avoid_their_defense_area)
+    req.rects.push_back(
+        their_defense_keep_out(field, cfg.defense_area_margin_m + rules.their_defense_extra_m));
   // The goals are solid boxes behind the goal lines (their walls and the net), in the way only
   // when the boundary is wide enough to drive around behind the defense area.
   const double hl = field.half_length_m();

@@ -80,9 +80,7 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
   }
   if ((stop || their_restart_pending(game)) && ctx.world.ball.valid) {
     in.ball_clearance_m = std::max(in.ball_clearance_m, cfg.common.stop_ball_clearance_m);
-    in.avoid_ball = true;
-    in.kick_speed_mps = 0.0;
-    in.dribbler = 0.0;
+    in.avoid_ball = true;  // kicker and dribbler are off above: we may not touch the ball
     if (in.mode == Intent::Mode::kPosition) {
       // Out of the circle the robot's body must keep clear of, with the defense-area margin.
       const double keep =

@@ -2,6 +2,7 @@
 // What the controller tells one robot each frame, in the robot frame (+x forward, +y left). The
 // radio link, grSim and the simulator all take this; the radio encodes it for the wire.
 
+#include <utility>
 #include <vector>
 
 #include "playmaker/core/geometry.h"
@@ -29,5 +30,21 @@ struct TeamCommands {
 
   bool operator==(const TeamCommands&) const = default;
 };
+
+// Every one of `ids` commanded to stand still (zero velocity, kicker and dribbler off): what
+// HALT, a stale vision watchdog or a shutdown sends.
+[[nodiscard]] inline TeamCommands stopped_team(TeamColor team, const std::vector<int>& ids,
+                                               double t_s) {
+  TeamCommands c;
+  c.team = team;
+  c.t_s = t_s;
+  c.robots.reserve(ids.size());
+  for (const int id : ids) {
+    RobotCommand r;
+    r.id = id;
+    c.robots.push_back(std::move(r));
+  }
+  return c;
+}
 
 }  // namespace playmaker

@@ -43,6 +43,12 @@ struct FieldRules {
   bool stay_in_playing_area = false;
 };
 
+// Our defense area grown by `ours_grow_m` and reaching back past the goal line to the wall (so
+// that no path slips between the area and the goal), and theirs grown by `theirs_grow_m`,
+// likewise to their wall. Navigation's obstacles and the motion layer's keep-out regions.
+[[nodiscard]] Rect our_defense_keep_out(const FieldGeometry& field, double grow_m);
+[[nodiscard]] Rect their_defense_keep_out(const FieldGeometry& field, double grow_m);
+
 // Sets req.bounds and appends the defense areas and the goals to req.rects.
 void add_field_obstacles(const FieldGeometry& field, const FieldRules& rules,
                          const ObstacleConfig& cfg, PlanRequest& req);
