@@ -10,6 +10,8 @@ namespace {
 // A kickoff or free kick is taken when the ball has moved this far from its spot (the rules'
 // 0.05 m).
 constexpr double kTakenDistance_m = 0.05;
+// A ball this close to its placed spot has not been moved.
+constexpr double kPlacedTolerance_m = 0.005;
 
 RefereeCommand kickoff_for(TeamColor t) {
   return t == TeamColor::kBlue ? RefereeCommand::kPrepareKickoffBlue
@@ -74,6 +76,7 @@ void AutoReferee::issue(double t_s, RefereeCommand command, std::optional<Vec2> 
 
 void AutoReferee::stop_then(double t_s, const Restart& restart) {
   restart_ = restart;
+  placement_ = restart.pos_m;
   restart_at_s_ = t_s + config_.stop_s;
   phase_ = Phase::kStopped;
   issue(t_s, RefereeCommand::kStop);
@@ -120,6 +123,15 @@ void AutoReferee::ball_out(double t_s, const Vec2& ball_m) {
 }
 
 std::optional<Vec2> AutoReferee::update(double t_s, const Vec2& ball_m) {
+  std::optional<Vec2> place = step(t_s, ball_m);
+  if (placement_) {
+    place = placement_;
+    placement_.reset();
+  }
+  return place;
+}
+
+std::optional<Vec2> AutoReferee::step(double t_s, const Vec2& ball_m) {
   state_.t_s = t_s;
   if (!config_.enabled) return std::nullopt;
   if (!started_) {
@@ -191,7 +203,9 @@ std::optional<Vec2> AutoReferee::update(double t_s, const Vec2& ball_m) {
           issue(t_s, RefereeCommand::kForceStart);
           break;
       }
-      return restart_.pos_m;
+      // Placed when the STOP began; again only if a robot moved it off the spot meanwhile.
+      if ((ball_m - restart_.pos_m).norm() > kPlacedTolerance_m) return restart_.pos_m;
+      return std::nullopt;
     }
     case Phase::kPrepareKickoff:
       if (t_s >= restart_at_s_) {

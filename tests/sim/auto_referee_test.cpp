@@ -28,7 +28,7 @@ struct Harness {
   explicit Harness(const RefereeConfig& c, const FieldGeometry& f = div_b())
       : referee(c, f, kBallRadius_m) {
     // As the simulator does: the referee starts the game at 0 s.
-    (void)referee.update(0.0, ball);
+    if (const auto spot = referee.update(0.0, ball)) place(*spot);
     for (const RefereeMessage& m : referee.take_messages()) messages.push_back(m);
   }
 
@@ -37,12 +37,14 @@ struct Harness {
     while (t_s < until_s - 1e-9) {
       t_s += kFrame_s;
       (void)referee.observe_ball(t_s, ball);
-      if (const auto spot = referee.update(t_s, ball)) {
-        ball = *spot;
-        placements.push_back(*spot);
-      }
+      if (const auto spot = referee.update(t_s, ball)) place(*spot);
       for (const RefereeMessage& m : referee.take_messages()) messages.push_back(m);
     }
+  }
+  void place(const Vec2& spot) {
+    ball = spot;
+    placements.push_back(spot);
+    placement_t_s.push_back(t_s);
   }
   std::optional<GoalEvent> ball_to(const Vec2& p) {
     ball = p;
@@ -63,6 +65,7 @@ struct Harness {
   Vec2 ball{0.0, 0.0};
   std::vector<RefereeMessage> messages;
   std::vector<Vec2> placements;
+  std::vector<double> placement_t_s;
 };
 
 using C = RefereeCommand;
@@ -161,10 +164,30 @@ TEST(AutoReferee, BallWithoutProgressIsRestartedAtANeutralSpot) {
   h.ball = Vec2(3.9, 2.8);  // pinned in a corner
   h.run_until(5.0 + 0.1);
   EXPECT_EQ(h.messages.back().command, C::kStop);
-  h.run_until(h.t_s + config.stop_s + 0.1);
-  EXPECT_EQ(h.messages.back().command, C::kForceStart);
+  // Placed as the STOP begins, so that both teams take their distance from the new spot before
+  // the FORCE_START (teleporting it at the restart made the restart a race from wherever the
+  // robots stood around the old spot).
   ASSERT_EQ(h.placements.size(), 1u);
   EXPECT_EQ(h.placements[0], Vec2(9.0 / 4.0, 6.0 / 4.0));
+  EXPECT_NEAR(h.placement_t_s[0], h.messages.back().t_s, 1e-9);
+  h.run_until(h.t_s + config.stop_s + 0.1);
+  EXPECT_EQ(h.messages.back().command, C::kForceStart);
+  EXPECT_EQ(h.placements.size(), 1u) << "the ball lay on its spot: not placed again";
+}
+
+TEST(AutoReferee, ABallMovedOffItsSpotDuringStopIsPlacedAgainAtTheRestart) {
+  RefereeConfig config;
+  config.start_with_kickoff = false;
+  config.no_progress_s = 5.0;
+  Harness h(config);
+  h.ball = Vec2(3.9, 2.8);
+  h.run_until(5.0 + 0.1);
+  ASSERT_EQ(h.placements.size(), 1u);
+  h.ball += Vec2(0.1, 0.0);  // a robot pushed it
+  h.run_until(h.t_s + config.stop_s + 0.1);
+  EXPECT_EQ(h.messages.back().command, C::kForceStart);
+  ASSERT_EQ(h.placements.size(), 2u);
+  EXPECT_EQ(h.placements[1], Vec2(9.0 / 4.0, 6.0 / 4.0));
 }
 
 TEST(AutoReferee, PlaysTwoHalvesWithABreakAndEndsTheMatch) {

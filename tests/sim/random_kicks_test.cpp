@@ -113,8 +113,11 @@ KickResult run_kick(std::uint64_t seed) {
       const double tol = 0.004;
       if (b.norm() < model.radius_m + r_ball - tol && b.x() < model.front_distance_m + r_ball - tol)
         ++result.inside_robot;
-      // Passing the robot's middle between two steps is tunnelling whatever the outline.
-      if (touches(Segment{last, p}, Circle{r.pose.pos_m, 0.6 * model.radius_m}))
+      // Passing the robot's middle between two steps is tunnelling whatever the outline. (A jump
+      // further than any kick goes in a step is the referee placing the ball after a goal.)
+      const bool placed_by_referee = (p - last).norm() > 0.1;
+      if (!placed_by_referee &&
+          touches(Segment{last, p}, Circle{r.pose.pos_m, 0.6 * model.radius_m}))
         ++result.through_robot;
     }
     const double hl = field.half_length_m();
@@ -127,8 +130,9 @@ KickResult run_kick(std::uint64_t seed) {
     }
     last = p;
   });
-  // 0.6 s: a 6 m/s kick crosses the small field and comes back off a wall; the referee's STOP
-  // after a goal (2 s) does not end within it, so one kick scores at most once.
+  // 0.6 s: a 6 m/s kick crosses the small field and comes back off a wall; after a goal the
+  // referee's STOP (2 s) places the ball on the centre spot and does not end within it, so one
+  // kick scores at most once.
   for (int i = 0; i < 36; ++i) sim.step();
   result.goals = sim.goals().size();
   result.score = sim.referee().score_blue + sim.referee().score_yellow;

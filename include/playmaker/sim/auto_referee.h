@@ -33,7 +33,9 @@ class AutoReferee {
   void touched(TeamColor team) { last_touch_ = team; }
 
   // Once per control frame, after the physics. Returns where to place the ball when a restart
-  // needs it there now.
+  // needs it there now: as the STOP before the restart begins (as ball placement does, so that
+  // both teams take their 0.5 m from the ball where the restart will be), and again when the
+  // restart is issued if the ball was moved off the spot meanwhile.
   [[nodiscard]] std::optional<Vec2> update(double t_s, const Vec2& ball_m);
 
   [[nodiscard]] std::vector<RefereeMessage> take_messages();
@@ -81,6 +83,8 @@ class AutoReferee {
   Vec2 progress_anchor_m_{0.0, 0.0};  // where the ball was when it last made progress
   double progress_anchor_s_ = 0.0;
   Vec2 restart_spot_m_{0.0, 0.0};  // the ball's spot at a kickoff or free kick
+  std::optional<Vec2> placement_;  // for update() to return: the STOP's restart spot
+  [[nodiscard]] std::optional<Vec2> step(double t_s, const Vec2& ball_m);
   bool started_ = false;
 };
 
