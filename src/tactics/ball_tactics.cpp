@@ -27,7 +27,8 @@ KickOrder shoot_order(const TacticsConfig& cfg, double speed_mps) {
           .abort_heading_rad = s.abort_heading_rad,
           .abort_lateral_m = s.abort_lateral_m,
           .approach_distance_m = s.approach_distance_m,
-          .run_speed_mps = s.kick_run_speed_mps};
+          .run_speed_mps = s.kick_run_speed_mps,
+          .again_after_s = s.kick_again_after_s};
 }
 
 // Whether the straight ray from `from` to `to` misses every obstacle.
@@ -156,6 +157,7 @@ class Pass final : public TacticWith<Pass, int> {
         shoot_order(cfg, std::clamp(v, cfg.pass.min_kick_speed_mps, cfg.pass.max_kick_speed_mps));
     order.aim_tolerance_rad = cfg.pass.aim_tolerance_rad;
     order.lateral_tolerance_m = cfg.pass.lateral_tolerance_m;
+    order.again_after_s = -1.0;  // the receiver has it now
     const auto k = skill_.run(ctx, robot, aim, order);
     return apply_rules(ctx, robot, Result{k.intent, kick_status(k, Status::kCompleted)},
                        AreaRule::kFieldRobot);

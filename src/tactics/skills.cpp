@@ -15,6 +15,32 @@ double reach_m(const TacticsConfig& cfg) {
   return cfg.robot.front_distance_m + cfg.common.ball_radius_m;
 }
 
+// The kick direction nearest `dir` from which the robot can line up on a ball at `ball`: the
+// contact point and the approach point behind it both inside `reachable` (where navigation lets
+// the robot's centre go). Against a wall the line to the target can start outside the walls;
+// then the ball is kicked into the wall at the nearest angle that can be reached, and comes off
+// it, or along it. Of two equal deviations the one toward +x (their goal) wins. When nothing
+// can be reached (the ball deep in a corner) `dir` is kept.
+Vec2 reachable_dir(const Vec2& ball, const Vec2& dir, const Rect& reachable, double reach,
+                   double approach) {
+  auto ok = [&](const Vec2& d) {
+    const Vec2 contact = ball - d * reach;
+    return reachable.contains(contact) && reachable.contains(contact - d * approach);
+  };
+  if (ok(dir)) return dir;
+  constexpr int kSteps = 36;  // 5 degrees
+  const double base = angle_of(dir);
+  for (int k = 1; k <= kSteps; ++k) {
+    const Vec2 a = unit_vector(base + k * kPi / kSteps);
+    const Vec2 b = unit_vector(base - k * kPi / kSteps);
+    const bool oa = ok(a), ob = ok(b);
+    if (oa && ob) return a.x() >= b.x() ? a : b;
+    if (oa) return a;
+    if (ob) return b;
+  }
+  return dir;
+}
+
 // A held ball stays on the dribbler while the robot turns slower than the dribbler's limit; a
 // heading target only this far ahead keeps the trapezoidal turn under it (peak speed
 // sqrt(2 * alpha * step) = 3 rad/s for the default 30 rad/s^2).
@@ -66,9 +92,14 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
   if (!kicked_ && ctx.world.t_s <= armed_until_t_s_ && ball.valid) {
     const Vec2 away = ball.pos_m - robot.pose.pos_m;
     if (ball.vel_mps.dot(kick_dir_) > cfg.common.kick_detect_speed_mps &&
-        ball.vel_mps.dot(away) > 0.0)
+        ball.vel_mps.dot(away) > 0.0) {
       kicked_ = true;
+      kicked_t_s_ = ctx.world.t_s;
+    }
   }
+  if (kicked_ && kick && kick->again_after_s >= 0.0 &&
+      ctx.world.t_s >= kicked_t_s_ + kick->again_after_s)
+    *this = BallSkill{};
   if (kicked_) {
     out.kicked = true;
     out.intent = go_to_pose(robot.pose);  // stay; the play moves on
@@ -89,7 +120,12 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
       ball_ref = ball.pos_m + ball.vel_mps * cfg.capture.lead_time_s;
     }
   }
-  const Vec2 dir = unit_or(target_m - ball_ref, unit_vector(robot.pose.theta_rad));
+  const Rect reachable =
+      ctx.world.field.walled_area().grown(-(cfg.robot.radius_m + cfg.common.wall_clearance_m));
+  const double approach_m = kick ? kick->approach_distance_m : cfg.capture.approach_distance_m;
+  const Vec2 dir =
+      reachable_dir(ball_ref, unit_or(target_m - ball_ref, unit_vector(robot.pose.theta_rad)),
+                    reachable, reach, approach_m);
   const double dir_rad = angle_of(dir);
   const Vec2 contact = ball_ref - dir * reach;
   const Vec2 rel = robot.pose.pos_m - ball_ref;
@@ -97,7 +133,6 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
   const double lateral = std::abs(cross(dir, rel));
   const double heading_err = std::abs(angle_diff(dir_rad, robot.pose.theta_rad));
   const bool holding = ball_on_front(robot, ball, cfg);
-  const double approach_m = kick ? kick->approach_distance_m : cfg.capture.approach_distance_m;
 
   // Before the referee lets us play the ball (a kickoff or penalty not yet started, their
   // restart, STOP), wait behind it, lined up, without touching it.

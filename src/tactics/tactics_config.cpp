@@ -17,6 +17,7 @@ void read(config::Node& n, CommonConfig& c) {
   n.get("ball_radius_m", c.ball_radius_m, 0.005, 0.1);
   n.get("kick_detect_speed_mps", c.kick_detect_speed_mps, 0.05, 10.0);
   n.get("ball_still_speed_mps", c.ball_still_speed_mps, 0.0, 2.0);
+  n.get("wall_clearance_m", c.wall_clearance_m, 0.0, 1.0);
   n.finish();
 }
 
@@ -31,6 +32,7 @@ void read(config::Node& n, ShootConfig& c) {
   n.get("min_open_angle_rad", c.min_open_angle_rad, 0.0, 1.0);
   n.get("aim_obstacle_margin_m", c.aim_obstacle_margin_m, 0.0, 0.5);
   n.get("deflect_kick_speed_mps", c.deflect_kick_speed_mps, 0.1, 10.0);
+  n.get("kick_again_after_s", c.kick_again_after_s, -1.0, 60.0);
   n.finish();
   if (c.abort_heading_rad < c.aim_tolerance_rad)
     throw n.error("abort_heading_rad", "must be at least aim_tolerance_rad");

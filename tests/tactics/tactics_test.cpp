@@ -203,6 +203,80 @@ TEST(Rules, OurKickoffWaitsBehindTheBallUntilNormalStart) {
   EXPECT_TRUE(kicked) << "after NORMAL_START the kick is taken";
 }
 
+// Kicks the ball from just behind it (facing +x) and lets it leave at 5 m/s: `t` has seen the
+// kick on return.
+void kick_and_let_it_go(Ctx& c, Tactic& t, const world::RobotState& r) {
+  bool armed = false;
+  for (int i = 0; i < 30 && !armed; ++i) {
+    armed = t.run(c.get(), r).intent.kick_speed_mps > 0.0;
+    c.world.t_s += 1.0 / 60.0;
+  }
+  ASSERT_TRUE(armed);
+  c.world.ball.pos_m = {0.1, 0.0};
+  c.world.ball.vel_mps = {5.0, 0.0};
+}
+
+TEST(Shoot, GoesForTheBallAgainAfterItsKick) {
+  // The play keeps running a completed sequence (2002), so a shooter whose shot was blocked
+  // shoots again; it used to stand where it kicked until the play ended.
+  Ctx c;
+  c.world = running_world({0.0, 0.0});
+  auto shoot = make("shoot");
+  const world::RobotState r = robot_at(0, {-0.12, 0.0});
+  kick_and_let_it_go(c, *shoot, r);
+  const Result kicked = shoot->run(c.get(), r);
+  EXPECT_EQ(kicked.status, Status::kSucceeded);
+  EXPECT_LT((kicked.intent.target.pos_m - r.pose.pos_m).norm(), 1e-9) << "stays for the kick";
+  // The shot came back off a defender and lies still at (0.4, 0.3).
+  c.world.ball.pos_m = {0.4, 0.3};
+  c.world.ball.vel_mps = {0.0, 0.0};
+  c.world.t_s += c.config.shoot.kick_again_after_s + 0.05;
+  const Result again = shoot->run(c.get(), r);
+  EXPECT_EQ(again.status, Status::kInProgress);
+  EXPECT_GT((again.intent.target.pos_m - r.pose.pos_m).norm(), 0.2) << "goes for the ball";
+}
+
+TEST(Pass, StaysDoneAfterItsKick) {
+  // The receiver has the ball now; the passer must not come after it.
+  Ctx c;
+  c.world = running_world({0.0, 0.0});
+  c.world.us = {robot_at(0, {-0.12, 0.0}), robot_at(1, {1.5, 0.0}, kPi)};
+  c.roles = {0, 1};
+  auto pass = make("pass", {integer(Param::Kind::kRole, 1)});
+  kick_and_let_it_go(c, *pass, c.world.us[0]);
+  EXPECT_EQ(pass->run(c.get(), c.world.us[0]).status, Status::kCompleted);
+  c.world.t_s += c.config.shoot.kick_again_after_s + 0.05;
+  c.world.ball.pos_m = {1.3, 0.0};
+  c.world.ball.vel_mps = {0.0, 0.0};
+  const Result after = pass->run(c.get(), c.world.us[0]);
+  EXPECT_EQ(after.status, Status::kCompleted);
+  EXPECT_LT((after.intent.target.pos_m - c.world.us[0].pose.pos_m).norm(), 1e-9);
+}
+
+TEST(Shoot, LinesUpOnABallAgainstTheWallFromWhereItCanGet) {
+  // On the 2002 field the walls are on the lines: behind a ball lying against the touch line on
+  // its line to the goal is outside the walls. The robot lines up inside them instead, kicking
+  // into the wall at the nearest angle it can reach (the ball comes off it).
+  Ctx c;
+  const double hw = c.world.field.half_width_m();
+  const double max_y = hw - c.config.robot.radius_m - c.config.common.wall_clearance_m;
+  c.world = running_world({0.3, hw - c.config.common.ball_radius_m - 0.001});
+  c.world.field.boundary_width_m = 0.0;
+  auto shoot = make("shoot");
+  const world::RobotState r = robot_at(0, {0.0, 0.6});
+  const Result res = shoot->run(c.get(), r);
+  EXPECT_LE(res.intent.target.pos_m.y(), max_y + 1e-9);
+  const Vec2 dir = unit_vector(res.intent.target.theta_rad);
+  EXPECT_GT(dir.y(), 0.5) << "into the wall";
+  EXPECT_GT(dir.x(), 0.0) << "toward their goal";
+  // In the open field it lines up straight behind the ball on its line to the goal.
+  c.world = running_world({0.3, 0.0});
+  c.world.field.boundary_width_m = 0.0;
+  const Result open = shoot->run(c.get(), r);
+  EXPECT_NEAR(open.intent.target.theta_rad, 0.0, 1e-9);
+  EXPECT_LT(open.intent.target.pos_m.x(), 0.3);
+}
+
 TEST(Rules, HaltStops) {
   Ctx c;
   c.world = running_world();

@@ -22,7 +22,7 @@ struct ObstacleConfig {
   // absorbs tracking noise).
   double defense_area_margin_m = 0.02;
   // Kept between the body and the wall (when staying in the walled area).
-  double boundary_margin_m = 0.02;
+  double boundary_margin_m = 0.005;
 
   bool operator==(const ObstacleConfig&) const = default;
 };

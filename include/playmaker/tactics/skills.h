@@ -37,6 +37,9 @@ struct KickOrder {
   double abort_lateral_m = 0.05;
   double approach_distance_m = 0.1;
   double run_speed_mps = 0.8;
+  // After the kick, start over (approach the ball again) this long after it; negative: stay
+  // kicked, the tactic is done (a pass: the receiver has the ball now).
+  double again_after_s = -1.0;
 };
 
 // Gets behind the ball relative to a target point and then either kicks it at the target
@@ -55,7 +58,7 @@ class BallSkill {
     Intent intent;
     bool holding = false;    // the ball is on the front
     bool committed = false;  // in the kick run with the kicker armed (the tactic is Busy)
-    bool kicked = false;     // the ball left at speed toward the target (stays true)
+    bool kicked = false;     // the ball left at speed toward the target (until again_after_s)
   };
 
   [[nodiscard]] Out run(const Context& ctx, const world::RobotState& robot, const Vec2& target_m,
@@ -68,6 +71,7 @@ class BallSkill {
   Phase phase_ = Phase::kApproach;
   bool kicked_ = false;
   double armed_until_t_s_ = -1.0;  // kicks are detected until this world time after arming
+  double kicked_t_s_ = 0.0;
   Vec2 kick_dir_{1.0, 0.0};
 };
 

@@ -33,6 +33,9 @@ struct CommonConfig {
   double kick_detect_speed_mps = 0.8;
   // Below this speed the ball counts as lying still (interception = where it lies).
   double ball_still_speed_mps = 0.1;
+  // Navigation keeps a robot's centre its radius plus this from the walls (nav.yaml's
+  // boundary_margin_m and a little tracking error): a ball skill only lines up where it can get.
+  double wall_clearance_m = 0.01;
 
   bool operator==(const CommonConfig&) const = default;
 };
@@ -60,6 +63,10 @@ struct ShootConfig {
   double aim_obstacle_margin_m = 0.03;
   // shoot D: the pass speed at the deflector.
   double deflect_kick_speed_mps = 3.5;
+  // After a kick, shoot, clear, active_def and charge_ball go for the ball again this long
+  // after it (the play keeps running a completed sequence, as in 2002, and there the robot layer
+  // simply took the next command): a blocked shot is shot again. Negative: never.
+  double kick_again_after_s = 0.5;
 
   bool operator==(const ShootConfig&) const = default;
 };
