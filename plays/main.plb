@@ -8,8 +8,10 @@
 # plays. Seeded main-vs-naive matches of 2 x 5 min, goals for-against: extended.plb without the
 # general plays 26-36 over 10 matches; with them 13-32 over 10, and 40-65 over 20 with the
 # situational plays at weight 0.2 (they still took most selections). This playbook, in the
-# acceptance test (tests/scenarios/matches): 50-32 over its 20 matches (12 won, 5 lost),
-# 101-71 over 40 (21 won, 13 lost).
+# acceptance test (tests/scenarios/matches): 48-36 over its 20 matches (11 won, 7 lost),
+# 104-84 over 40 (20 won, 14 lost), 208-163 over 80 (39 won, 29 lost). Every variant tried
+# with fewer than two robots at home (a rebound position, a second follower, a midfielder) or
+# with shoot for active_def conceded more; so did moving the defense's follower to 0.25 or 0.55 m.
 
 # General plays
 1	o_shoot_support
