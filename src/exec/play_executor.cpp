@@ -10,6 +10,8 @@
 #include "playmaker/exec/role_assignment.h"
 #include "playmaker/play/conditions.h"
 #include "playmaker/play/parser.h"
+#include "playmaker/tactics/evaluation.h"
+#include "playmaker/tactics/tactics_config.h"
 #include "playmaker/world/opponent_roles.h"
 
 namespace playmaker::exec {
@@ -326,6 +328,29 @@ void PlayExecutor::assign_roles(const world::World& world,
   role_robot_ids_ = std::move(ids);
 }
 
+bool PlayExecutor::shot_is_open(const world::World& world) const {
+  const double need = cfg_.opportunism_min_open_angle_rad;
+  if (need <= 0.0) return true;
+  // Our robot nearest the ball is the one that would shoot: not in the way.
+  int shooter = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& r : world.us) {
+    const double d = (r.pose.pos_m - world.ball.pos_m).squaredNorm();
+    if (d < best) {
+      best = d;
+      shooter = r.id;
+    }
+  }
+  const tactics::Obstacles obs = tactics::robot_obstacles(
+      world, tactics_config_->robot.radius_m + tactics_config_->shoot.aim_obstacle_margin_m,
+      shooter);
+  Segment goal = world.field.their_goal_line();
+  const double inset = tactics_config_->common.ball_radius_m + 0.01;
+  goal.a.y() += inset;
+  goal.b.y() -= inset;
+  return tactics::open_angle_rad(world.ball.pos_m, goal, obs.view()) >= need;
+}
+
 void PlayExecutor::choose_opportunist(const world::World& world,
                                       const std::vector<const world::RobotState*>& field) {
   const world::Situation situation = world.high_level.situation;
@@ -368,6 +393,7 @@ void PlayExecutor::choose_opportunist(const world::World& world,
   }
   int best_id = -1;
   double best_s = std::numeric_limits<double>::infinity();
+  std::optional<bool> open;  // shot_is_open, when first needed
   for (std::size_t k = 0; k < field.size(); ++k) {
     const world::RobotState* robot = field[k];
     const int r = role_of(robot->id);
@@ -375,6 +401,11 @@ void PlayExecutor::choose_opportunist(const world::World& world,
       const auto& role = roles_[static_cast<std::size_t>(r)];
       // Busy robots keep their tactic; a robot already running the same tactic needs no override.
       if (role.busy || (role.tactic && role.tactic->name() == proto->name())) continue;
+      // A robot carrying out the play's own ball action gives it up only for an open shot.
+      if (situation == world::Situation::kOffense && role.tactic && role.tactic->active()) {
+        if (!open) open = shot_is_open(world);
+        if (!*open) continue;
+      }
     }
     double t =
         memo_role >= 0

@@ -30,6 +30,7 @@ void read(config::Node& node, ExecutorConfig& cfg) {
   node.get("opportunism", cfg.opportunism);
   node.get("opportunism_time_s", cfg.opportunism_time_s, 0.0, 100.0);
   node.get("opportunism_bias_s", cfg.opportunism_bias_s, 0.0, 100.0);
+  node.get("opportunism_min_open_angle_rad", cfg.opportunism_min_open_angle_rad, 0.0, 3.2);
   node.get("offense_opportunity", cfg.offense_opportunity);
   check_tactic(node, "offense_opportunity", cfg.offense_opportunity);
   node.get("defense_opportunity", cfg.defense_opportunity);

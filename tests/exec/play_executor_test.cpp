@@ -513,6 +513,46 @@ TEST(PlayExecutor, OpportunismShootsInOffenseAndClearsInDefense) {
   EXPECT_EQ(find(out, 0)->tactic, "position");
 }
 
+TEST(PlayExecutor, APassGivesWayToTheShotOnlyWhenTheGoalIsOpen) {
+  // In 2002 every robot at the ball shot, so no play's pass was ever made. Ours: the robot
+  // passing keeps its pass while the goal is closed from the ball.
+  const play::Play pass_play = parse(R"(PLAY pass
+ROLE 1
+pass 1
+none
+ROLE 2
+position {0 -1000}
+none
+ROLE 3
+position {-1000 800}
+none
+ROLE 4
+position {-1000 -800}
+none
+)");
+  ExecutorConfig cfg;  // opportunism on
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
+  world::World w = opportunity_world();
+  ex.start(pass_play, w.t_s);
+  auto out = ex.update(w);
+  EXPECT_EQ(find(out, 0)->tactic, "shoot") << "nothing between the ball and their goal";
+  EXPECT_TRUE(find(out, 0)->opportunist);
+
+  // Three of theirs across the goal mouth: the pass goes on.
+  for (int i = 0; i < 3; ++i) w.them.push_back(robot(i, 1.2, -0.2 + 0.2 * i));
+  PlayExecutor blocked(cfg, tcfg, Logger::null(), testing::real_factory());
+  blocked.start(pass_play, w.t_s);
+  out = blocked.update(w);
+  EXPECT_EQ(blocked.opportunist_id(), -1);
+  EXPECT_EQ(find(out, 0)->tactic, "pass");
+
+  cfg.opportunism_min_open_angle_rad = 0.0;
+  PlayExecutor as_2002(cfg, tcfg, Logger::null(), testing::real_factory());
+  as_2002.start(pass_play, w.t_s);
+  EXPECT_EQ(find(as_2002.update(w), 0)->tactic, "shoot") << "0: any shot, as in 2002";
+}
+
 TEST(PlayExecutor, NoOpportunityWhenNobodyCanShootSoon) {
   ExecutorConfig cfg;
   tactics::TacticsConfig tcfg;

@@ -124,6 +124,9 @@ class PlayExecutor {
   [[nodiscard]] std::unique_ptr<tactics::Tactic> make(const play::TacticCall& call) const;
   void make_step_tactics(bool first);
   void assign_roles(const world::World& world, const std::vector<const world::RobotState*>& field);
+  // Offense: the goal is open enough from the ball for the opportunity shot to replace a role's
+  // own ball action.
+  [[nodiscard]] bool shot_is_open(const world::World& world) const;
   void choose_opportunist(const world::World& world,
                           const std::vector<const world::RobotState*>& field);
   void advance_sequence(const std::string& why);

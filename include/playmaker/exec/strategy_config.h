@@ -35,6 +35,11 @@ struct ExecutorConfig {
   bool opportunism = true;
   double opportunism_time_s = 0.5;
   double opportunism_bias_s = 0.2;
+  // Ours: a robot carrying out its role's own ball action (a pass, a dribble: an active tactic)
+  // gives it up for the offense's shot only when the goal is open from the ball by at least this
+  // angle past every robot but the one at the ball. In 2002 every robot at the ball shot, so no
+  // play's pass or dribble was ever carried out. 0: as in 2002.
+  double opportunism_min_open_angle_rad = 0.1;
   std::string offense_opportunity = "shoot A";
   std::string defense_opportunity = "clear";
   // The goalie (World::game.our_goalie_id) is outside the play and runs this.
