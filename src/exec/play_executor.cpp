@@ -344,10 +344,8 @@ bool PlayExecutor::shot_is_open(const world::World& world) const {
   const tactics::Obstacles obs = tactics::robot_obstacles(
       world, tactics_config_->robot.radius_m + tactics_config_->shoot.aim_obstacle_margin_m,
       shooter);
-  Segment goal = world.field.their_goal_line();
-  const double inset = tactics_config_->common.ball_radius_m + 0.01;
-  goal.a.y() += inset;
-  goal.b.y() -= inset;
+  const Segment goal =
+      tactics::their_goal_target(world.field, tactics_config_->common.ball_radius_m);
   return tactics::open_angle_rad(world.ball.pos_m, goal, obs.view()) >= need;
 }
 

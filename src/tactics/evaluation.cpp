@@ -19,6 +19,14 @@ Obstacles robot_obstacles(const world::World& world, double radius_m, int exclud
   return out;
 }
 
+Segment their_goal_target(const FieldGeometry& field, double ball_radius_m) {
+  Segment s = field.their_goal_line();
+  const double inset = ball_radius_m + 0.01;
+  s.a.y() += inset;
+  s.b.y() -= inset;
+  return s;
+}
+
 Aim best_aim(const Vec2& from_m, const Segment& target, std::span<const Circle> obstacles) {
   Aim out;
   const Vec2 mid = 0.5 * (target.a + target.b);

@@ -146,11 +146,7 @@ const world::RobotState* opponent(const Context& ctx, int orole) {
 }
 
 Segment their_goal_target(const Context& ctx) {
-  Segment s = ctx.world.field.their_goal_line();
-  const double inset = ctx.config.common.ball_radius_m + 0.01;
-  s.a.y() += inset;
-  s.b.y() -= inset;
-  return s;
+  return their_goal_target(ctx.world.field, ctx.config.common.ball_radius_m);
 }
 
 }  // namespace playmaker::tactics

@@ -37,7 +37,7 @@ enum class AreaRule { kFieldRobot, kGoalie };
 // The opponent OROLE `orole` picked (nullptr when none).
 [[nodiscard]] const world::RobotState* opponent(const Context& ctx, int orole);
 
-// The goal we attack, narrowed by the ball's radius at each post so that an aim inside it scores.
+// evaluation.h's their_goal_target on the context's field and ball.
 [[nodiscard]] Segment their_goal_target(const Context& ctx);
 
 // clone() from the parameters: each tactic keeps its parameters in `P` and its per-run state in

@@ -33,6 +33,10 @@ struct Obstacles {
 [[nodiscard]] Obstacles robot_obstacles(const world::World& world, double radius_m,
                                         int exclude_our_id = -1, int exclude_their_id = -1);
 
+// The goal we attack (+x), narrowed by the ball's radius and 1 cm at each post, so that an aim
+// inside it scores.
+[[nodiscard]] Segment their_goal_target(const FieldGeometry& field, double ball_radius_m);
+
 // Where to aim on `target` from `from_m`: the centre of the widest angular interval of the
 // segment that no obstacle disc covers as seen from `from_m` (obstacles behind the target line
 // do not block). open_angle_rad is that interval's width, 0 when the target is fully blocked;
