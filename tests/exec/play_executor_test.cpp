@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "test_support.h"
 
 // Scripts are written with designated initializers naming only what a test controls; the rest
@@ -24,9 +26,9 @@ ExecutorConfig quiet_config() {
   return cfg;
 }
 
-const char* kFarPositions = R"(PLAY far
-ROLE 1
-position {0 0}
+// Role 1 runs `role1`; the other roles stand far from the ball.
+std::string far_play(const std::string& role1) {
+  return "PLAY far\nROLE 1\n" + role1 + R"(
 none
 ROLE 2
 position {0 -1000}
@@ -38,6 +40,9 @@ ROLE 4
 position {-1000 -800}
 none
 )";
+}
+
+const std::string kFarPositions = far_play("position {0 0}");
 
 TEST(PlayExecutor, AssignsRolesInPriorityOrderFromAllFieldRobots) {
   // Robot 1 is nearest to both role 1's and role 2's points: role 1 (first) takes it.
@@ -516,20 +521,7 @@ TEST(PlayExecutor, OpportunismShootsInOffenseAndClearsInDefense) {
 TEST(PlayExecutor, APassGivesWayToTheShotOnlyWhenTheGoalIsOpen) {
   // In 2002 every robot at the ball shot, so no play's pass was ever made. Ours: the robot
   // passing keeps its pass while the goal is closed from the ball.
-  const play::Play pass_play = parse(R"(PLAY pass
-ROLE 1
-pass 1
-none
-ROLE 2
-position {0 -1000}
-none
-ROLE 3
-position {-1000 800}
-none
-ROLE 4
-position {-1000 -800}
-none
-)");
+  const play::Play pass_play = parse(far_play("pass 1"));
   ExecutorConfig cfg;  // opportunism on
   tactics::TacticsConfig tcfg;
   PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());

@@ -63,6 +63,8 @@ class AutoReferee {
     Vec2 pos_m{0.0, 0.0};
   };
 
+  // update() less the STOP's placement: the phases, and the placement again at the restart.
+  [[nodiscard]] std::optional<Vec2> step(double t_s, const Vec2& ball_m);
   void issue(double t_s, RefereeCommand command, std::optional<Vec2> designated = std::nullopt);
   void stop_then(double t_s, const Restart& restart);
   void ball_out(double t_s, const Vec2& ball_m);
@@ -84,7 +86,6 @@ class AutoReferee {
   double progress_anchor_s_ = 0.0;
   Vec2 restart_spot_m_{0.0, 0.0};  // the ball's spot at a kickoff or free kick
   std::optional<Vec2> placement_;  // for update() to return: the STOP's restart spot
-  [[nodiscard]] std::optional<Vec2> step(double t_s, const Vec2& ball_m);
   bool started_ = false;
 };
 
