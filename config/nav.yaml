@@ -28,4 +28,4 @@ obstacles:
   ball_radius_m: 0.0215
   ball_margin_m: 0.03
   defense_area_margin_m: 0.02
-  boundary_margin_m: 0.005  # robot centres stay radius + this inside the walls: close enough to play a ball lying against a wall
+  boundary_margin_m: 0.005  # robot centres stay radius + this inside the walls, close enough to play a wall ball (at most tactics/common.yaml wall_clearance_m)
