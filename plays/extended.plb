@@ -5,6 +5,7 @@
 
 # Offensive plays
 1	o_shoot_support
+1	o_dribble_shoot
 1	o_shoot_rebound
 1	o_shoot_screen
 1	o_quick_shot

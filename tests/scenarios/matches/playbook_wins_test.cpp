@@ -20,17 +20,14 @@
 namespace playmaker::scenarios {
 namespace {
 
-// Not met, so not in CI (issue 7 stays open). main.plb against naive.plb, with the ball skill
-// that goes for the ball again after a kick and plays balls off the walls, and the referee
-// placing the ball as the STOP begins: these 20 matches 48-36, 11 won, 7 lost (the limit is 5),
-// 0 defense-area frames; 40 seeds (PLAYMAKER_MATCHES=40) 104-84, 20 won, 14 lost; 80 seeds
-// 208-163, 39 won, 29 lost (36 %). naive.plb against itself: 75-76 over 40. So the edge is real
-// (about 2.3 sigma over 80) but a third of the matches are lost, where a quarter is allowed. The
-// matches are chaotic: the same build gives the same scores, but any change reshuffles them, and
-// a 20-match goal difference is noisy by about +-9. Enable it when the loss rate over 80 seeds
-// is well under a quarter. Run with --gtest_also_run_disabled_tests (1-2 minutes on two
-// threads); PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES try another playbook or more seeds.
-TEST(PlaybookWins, DISABLED_MainBeatsNaiveOverTwentySeededMatches) {
+// main.plb against naive.plb: these 20 matches 105-33, 19 won, none lost, 0 defense-area
+// frames; 40 seeds (PLAYMAKER_MATCHES=40) 199-74, 37 won, 2 lost. The edge is main.plb's patient
+// attack (o_dribble_shoot): without it (o_shoot_support alone) these 20 went 48-36 with 7 lost,
+// and naive.plb against itself goes 75-76 over 40. The matches are chaotic: the same build gives
+// the same scores, but any change reshuffles them, and a 20-match goal difference is noisy by
+// about +-10. 1-2 minutes on two threads; PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES try
+// another playbook or more seeds.
+TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
   const app::AppConfig config = default_app_config();
   // For trying a playbook against naive.plb over the same matches: PLAYMAKER_MATCH_PLAYBOOK
   // (relative to the source tree), PLAYMAKER_MATCHES (more matches, seeds 1..N).
