@@ -40,7 +40,8 @@ referee:
   enabled: true              # false: no commands, no placement (goals are still listed)
   start_with_kickoff: true   # false: the game starts running (scenarios)
   first_kickoff: blue        # the other team kicks off the second half
-  blue_defends_positive_x: false
+  blue_defends_positive_x: false   # in the first half
+  swap_sides_at_half_time: true    # the teams change ends for the second half, as in the SSL
   half_length_s: 300.0
   half_time_break_s: 10.0
   stop_s: 2.0                # STOP after a goal or the ball out, before the restart

@@ -8,11 +8,12 @@
 # deflections, screens, corner and press defenses) are in extended.plb: with today's pass and
 # deflection tactics they lose to the simple plays.
 #
-# Seeded main-vs-naive matches of 2 x 5 min, goals for-against (tests/scenarios/matches runs
-# the first 20). o_shoot_support alone: 48-36 over those 20 (11 won, 7 lost), 104-84 over 40
-# (20 won, 14 lost): 95 % of its shots met a closed goal. o_dribble_shoot alone: 113-42 (17 won,
-# 1 lost), 235-82 over 40 (36 won, 1 lost). Both, as here: 105-33 over the 20 (19 won, none
-# lost), 199-74 over 40 (37 won, 2 lost). Every variant tried with fewer than two robots at home
+# Seeded main-vs-naive matches of 2 x 5 min with the teams changing ends at half time, goals
+# for-against (tests/scenarios/matches runs the first 20). This playbook: 92-37 over those 20
+# (15 won, 3 lost), 187-83 over 40 (30 won, 6 lost). Without o_dribble_shoot: 48-39 (8 won,
+# 7 lost), 98-87 over 40 (16 won, 16 lost); 95 % of o_shoot_support's shots met a closed goal.
+# Before the ends changed at half time, o_dribble_shoot alone went 235-82 over 40 (36 won,
+# 1 lost) and both 199-74 (37 won, 2 lost). Every variant tried with fewer than two robots at home
 # (a rebound position, a second follower, a midfielder) or with shoot for active_def conceded
 # more; so did moving the defense's follower to 0.25 or 0.55 m.
 

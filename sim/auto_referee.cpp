@@ -26,8 +26,11 @@ RefereeCommand free_kick_for(TeamColor t) {
 
 AutoReferee::AutoReferee(const RefereeConfig& config, const FieldGeometry& field,
                          double ball_radius_m)
-    : config_(config), field_(field), ball_radius_m_(ball_radius_m) {
-  state_.blue_on_positive_half = config_.blue_defends_positive_x;
+    : config_(config),
+      field_(field),
+      ball_radius_m_(ball_radius_m),
+      blue_positive_(config.blue_defends_positive_x) {
+  state_.blue_on_positive_half = blue_positive_;
   if (!config_.enabled) {
     // No referee: the game is simply on, so that controllers reading the state play.
     state_.stage = RefereeStage::kNormalFirstHalf;
@@ -36,7 +39,7 @@ AutoReferee::AutoReferee(const RefereeConfig& config, const FieldGeometry& field
 }
 
 bool AutoReferee::defends_positive_x(TeamColor team) const {
-  return (team == TeamColor::kBlue) == config_.blue_defends_positive_x;
+  return (team == TeamColor::kBlue) == blue_positive_;
 }
 
 bool AutoReferee::in_play() const {
@@ -162,6 +165,11 @@ std::optional<Vec2> AutoReferee::step(double t_s, const Vec2& ball_m) {
         state_.stage_time_left_s = config_.half_time_break_s;
         phase_ = Phase::kHalfTime;
         restart_at_s_ = t_s + config_.half_time_break_s;
+        // The teams change ends: in the break (a STOP) they walk to their new halves.
+        if (config_.swap_sides_at_half_time) {
+          blue_positive_ = !blue_positive_;
+          state_.blue_on_positive_half = blue_positive_;
+        }
         issue(t_s, RefereeCommand::kStop);
       } else {
         state_.stage = RefereeStage::kPostGame;

@@ -50,6 +50,7 @@ void read(config::Node& n, RefereeConfig& c) {
   n.get_enum("first_kickoff", c.first_kickoff,
              {{"blue", TeamColor::kBlue}, {"yellow", TeamColor::kYellow}});
   n.get("blue_defends_positive_x", c.blue_defends_positive_x);
+  n.get("swap_sides_at_half_time", c.swap_sides_at_half_time);
   n.get("half_length_s", c.half_length_s, 1.0, 36000.0);
   n.get("half_time_break_s", c.half_time_break_s, 0.0, 3600.0);
   n.get("stop_s", c.stop_s, 0.0, 60.0);

@@ -143,6 +143,7 @@ struct Simulator::Impl {
     release_ball();
   }
   void clear_spot(const Vec2& spot_m);
+  void change_ends();
   void drive(SimRobot& r, double dt_s);
   void dribble(SimRobot& r, double dt_s);
   void roll_ball(double dt_s);
@@ -261,6 +262,19 @@ void Simulator::Impl::clear_spot(const Vec2& spot_m) {
     if (d.norm() < 1e-6) d = Vec2(0.0, 1.0);
     r.body->SetTransform(to_b2(spot_m + d.normalized() * clear_m), static_cast<float>(p.theta_rad));
   }
+}
+
+void Simulator::Impl::change_ends() {
+  // At half time the robots are carried to the other end, as people do in the break: each to
+  // the same place relative to its new goal (a half turn about the centre), at rest, and the ball
+  // with them. The referee places the ball for the second half's kickoff.
+  for (SimRobot& r : robots) {
+    const Pose2 p = pose_of(r.body);
+    r.body->SetTransform(to_b2(-p.pos_m), static_cast<float>(wrap_angle(p.theta_rad + kPi)));
+    r.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    r.body->SetAngularVelocity(0.0f);
+  }
+  set_ball(-ball_pos(), {0.0, 0.0});
 }
 
 void Simulator::Impl::drive(SimRobot& r, double dt_s) {
@@ -530,7 +544,10 @@ void Simulator::step() {
   if (s.frame == 0) (void)s.referee.update(s.t_s, s.ball_pos());
   for (int i = 0; i < s.config.physics.substeps; ++i) s.substep(*this);
   ++s.frame;
-  if (const auto spot = s.referee.update(s.t_s, s.ball_pos())) {
+  const bool blue_positive = s.referee.defends_positive_x(TeamColor::kBlue);
+  const std::optional<Vec2> spot = s.referee.update(s.t_s, s.ball_pos());
+  if (s.referee.defends_positive_x(TeamColor::kBlue) != blue_positive) s.change_ends();
+  if (spot) {
     s.clear_spot(*spot);
     s.set_ball(*spot, {0.0, 0.0});
   }

@@ -214,6 +214,47 @@ TEST(AutoReferee, PlaysTwoHalvesWithABreakAndEndsTheMatch) {
                             C::kPrepareKickoffYellow, C::kNormalStart, C::kHalt}));
 }
 
+TEST(AutoReferee, TheTeamsChangeEndsAtHalfTime) {
+  RefereeConfig config;  // blue defends -x in the first half
+  config.half_length_s = 20.0;
+  config.half_time_break_s = 3.0;
+  config.no_progress_s = 1000.0;
+  Harness h(config);
+  const double kickoff_s = config.stop_s + config.prepare_kickoff_s;
+  h.run_until(kickoff_s + 10.0);
+  EXPECT_EQ(h.referee.state().blue_on_positive_half, false);
+  EXPECT_FALSE(h.referee.defends_positive_x(TeamColor::kBlue));
+  h.run_until(kickoff_s + 20.0 + 0.1);  // the break
+  EXPECT_EQ(h.referee.state().stage, RefereeStage::kNormalHalfTime);
+  // Every message from the break on says so, the STOP that starts it first.
+  ASSERT_EQ(h.messages.back().command, C::kStop);
+  EXPECT_EQ(h.messages.back().blue_on_positive_half, true);
+  EXPECT_TRUE(h.referee.defends_positive_x(TeamColor::kBlue));
+  EXPECT_FALSE(h.referee.defends_positive_x(TeamColor::kYellow));
+  h.run_until(h.t_s + 3.0 + kickoff_s + 0.1);
+  ASSERT_EQ(h.referee.state().stage, RefereeStage::kNormalSecondHalf);
+  h.ball_to({1.0, 0.0});  // kicked off
+  h.run_until(h.t_s + 1.0);
+  // The +x goal is blue's now: a ball into it is yellow's goal.
+  const auto goal = h.ball_to({4.5 + kBallRadius_m + 0.01, 0.2});
+  ASSERT_TRUE(goal);
+  EXPECT_EQ(goal->scored_by, TeamColor::kYellow);
+  EXPECT_EQ(h.referee.state().score_yellow, 1);
+}
+
+TEST(AutoReferee, KeepsTheEndsWhenToldNotToChange) {
+  RefereeConfig config;
+  config.half_length_s = 20.0;
+  config.half_time_break_s = 3.0;
+  config.no_progress_s = 1000.0;
+  config.swap_sides_at_half_time = false;
+  Harness h(config);
+  h.run_until(config.stop_s + config.prepare_kickoff_s + 20.0 + 0.1);
+  EXPECT_EQ(h.referee.state().stage, RefereeStage::kNormalHalfTime);
+  EXPECT_EQ(h.referee.state().blue_on_positive_half, false);
+  EXPECT_FALSE(h.referee.defends_positive_x(TeamColor::kBlue));
+}
+
 TEST(AutoReferee, SwitchedOffItIssuesNothingButStillSeesGoals) {
   RefereeConfig config;
   config.enabled = false;
@@ -254,6 +295,36 @@ TEST(AutoReferee, SimulatorPlacesTheBallForTheKickoffAfterAGoal) {
   ASSERT_GE(messages.size(), 3u);
   EXPECT_EQ(messages[0].command, C::kForceStart);
   EXPECT_TRUE(sim.take_referee_messages().empty());
+}
+
+TEST(AutoReferee, SimulatorCarriesTheRobotsToTheOtherEndAtHalfTime) {
+  SimConfig config;
+  config.referee.start_with_kickoff = false;
+  config.referee.half_length_s = 2.0;
+  const RobotModel model;
+  Simulator sim(config, FieldGeometry{}, model, 1);
+  // Blue defends -x: its goalie in front of the -x goal, a yellow robot at +x.
+  sim.add_robot(TeamColor::kBlue, 4, {{-1.3, 0.1}, 0.0});
+  sim.add_robot(TeamColor::kYellow, 1, {{0.9, -0.4}, 0.5});
+  sim.place_ball({0.3, 0.2});
+  int frames = 0;
+  while (sim.referee().stage != RefereeStage::kNormalHalfTime && frames < 300) {
+    sim.step();
+    ++frames;
+  }
+  ASSERT_EQ(sim.referee().stage, RefereeStage::kNormalHalfTime);
+  EXPECT_EQ(sim.referee().blue_on_positive_half, true);
+  // Each robot where it was relative to its goal, now at the other end.
+  const auto goalie = sim.robot(TeamColor::kBlue, 4);
+  const auto yellow = sim.robot(TeamColor::kYellow, 1);
+  ASSERT_TRUE(goalie && yellow);
+  EXPECT_NEAR(goalie->pose.pos_m.x(), 1.3, 0.01);
+  EXPECT_NEAR(goalie->pose.pos_m.y(), -0.1, 0.01);
+  EXPECT_NEAR(std::abs(angle_diff(goalie->pose.theta_rad, kPi)), 0.0, 0.02);
+  EXPECT_NEAR(yellow->pose.pos_m.x(), -0.9, 0.01);
+  EXPECT_NEAR(yellow->pose.pos_m.y(), 0.4, 0.01);
+  EXPECT_NEAR(sim.ball().pos_m.x(), -0.3, 0.01);
+  EXPECT_NEAR(sim.ball().pos_m.y(), -0.2, 0.01);
 }
 
 }  // namespace

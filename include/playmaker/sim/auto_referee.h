@@ -1,6 +1,7 @@
 #pragma once
 // The simulator's auto-referee: watches the true ball and issues game-controller commands
-// (ssl-protocols.md §2) — a kickoff at the start of each half, goals (STOP, score, kickoff for the
+// (ssl-protocols.md §2) — a kickoff at the start of each half, the teams changing ends at half
+// time (RefereeMessage::blue_on_positive_half), goals (STOP, score, kickoff for the
 // team that conceded), the ball leaving the field (STOP, placement, free kick for the other team),
 // no progress (STOP, a neutral spot, FORCE_START), halves and the end of the match.
 //
@@ -43,7 +44,7 @@ class AutoReferee {
   // The ball is in play (goals and the ball out count).
   [[nodiscard]] bool in_play() const;
   [[nodiscard]] bool match_over() const { return phase_ == Phase::kOver; }
-  // Which goal a team defends, in the vision frame.
+  // Which goal a team defends now, in the vision frame (the ends change at half time).
   [[nodiscard]] bool defends_positive_x(TeamColor team) const;
 
  private:
@@ -78,6 +79,7 @@ class AutoReferee {
   Phase phase_ = Phase::kRunning;
   Restart restart_;
   double restart_at_s_ = 0.0;
+  bool blue_positive_ = false;  // blue defends +x now
   double half_start_s_ = 0.0;
   bool half_started_ = false;
   bool goal_armed_ = true;  // re-armed when the ball is back on the field

@@ -72,11 +72,14 @@ struct RefereeConfig {
   // as scenarios want.
   bool start_with_kickoff = true;
   TeamColor first_kickoff = TeamColor::kBlue;  // kicks off the first half; the other the second
-  bool blue_defends_positive_x = false;        // blue's goal is at +x in the vision frame
-  double half_length_s = 300.0;                // the SSL's 5 min halves
-  double half_time_break_s = 10.0;             // simulated: nothing happens in the break
-  double stop_s = 2.0;             // STOP after a goal or the ball out, before the restart
-  double prepare_kickoff_s = 3.0;  // PREPARE_KICKOFF until NORMAL_START
+  bool blue_defends_positive_x = false;        // blue's goal is at +x in the first half
+  // The teams change ends at half time, as in the SSL (the game controller's
+  // blue_team_on_positive_half flips; the controllers follow it).
+  bool swap_sides_at_half_time = true;
+  double half_length_s = 300.0;     // the SSL's 5 min halves
+  double half_time_break_s = 10.0;  // simulated: nothing happens in the break
+  double stop_s = 2.0;              // STOP after a goal or the ball out, before the restart
+  double prepare_kickoff_s = 3.0;   // PREPARE_KICKOFF until NORMAL_START
   // No progress of the ball for this long in running play is a restart at a neutral spot.
   double no_progress_s = 10.0;
   double no_progress_distance_m = 0.05;  // the ball moved less than this from where it stopped

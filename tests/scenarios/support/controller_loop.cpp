@@ -149,10 +149,17 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
   };
   while (!sim.match_over() && (duration_s <= 0.0 || sim.time_s() < duration_s)) {
     loop.step();
+    // The ends change at half time: in the break's STOP the teams cross the field, and the
+    // rules hold again from the second half's PREPARE_KICKOFF.
+    const RefereeMessage& ref = sim.referee();
+    if (ref.stage == RefereeStage::kNormalHalfTime ||
+        (ref.stage == RefereeStage::kNormalSecondHalfPre && ref.command == RefereeCommand::kStop))
+      continue;
+    const bool blue_positive_now = ref.blue_on_positive_half.value_or(blue_positive);
     const sim::TruthState truth = sim.truth();
     for (const auto& r : truth.robots) {
       const bool blue = r.team == TeamColor::kBlue;
-      const bool positive = blue ? blue_positive : !blue_positive;
+      const bool positive = blue ? blue_positive_now : !blue_positive_now;
       const Rect& own = positive ? positive_area : negative_area;
       const bool inside = own.contains(r.pose.pos_m);
       if (r.id == goalie && !inside) {
