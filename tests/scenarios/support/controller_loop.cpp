@@ -149,12 +149,8 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
   };
   while (!sim.match_over() && (duration_s <= 0.0 || sim.time_s() < duration_s)) {
     loop.step();
-    // The ends change at half time: in the break's STOP the teams cross the field, and the
-    // rules hold again from the second half's PREPARE_KICKOFF.
+    // The ends change at half time (the simulator carries the robots over).
     const RefereeMessage& ref = sim.referee();
-    if (ref.stage == RefereeStage::kNormalHalfTime ||
-        (ref.stage == RefereeStage::kNormalSecondHalfPre && ref.command == RefereeCommand::kStop))
-      continue;
     const bool blue_positive_now = ref.blue_on_positive_half.value_or(blue_positive);
     const sim::TruthState truth = sim.truth();
     for (const auto& r : truth.robots) {
