@@ -74,7 +74,9 @@ TEST(CameraModel, FramesArriveAfterTheirLatencyInOrder) {
     const double t = i * kFrame_s;
     camera.observe(scene(t));
     const std::vector<DetectionFrame> frames = camera.take(t);
-    if (i <= 3) EXPECT_TRUE(frames.empty()) << "frame " << i;
+    if (i <= 3) {
+      EXPECT_TRUE(frames.empty()) << "frame " << i;
+    }
     for (const DetectionFrame& f : frames) {
       EXPECT_NEAR(f.t_sent_s - f.t_capture_s, 0.05, 1e-9);
       EXPECT_LE(f.t_sent_s, t + 1e-9);

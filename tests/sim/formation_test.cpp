@@ -23,7 +23,9 @@ TEST(Formation, KickoffPosesAreInTheOwnHalfApartAndOutsideTheCentreCircle) {
           EXPECT_TRUE(field.playing_area().contains(p, -0.09)) << i;
           EXPECT_LT(positive ? -p.x() : p.x(), 0.0) << i;  // own half
           const bool kicker = kicking && i == 0;
-          if (!kicker) EXPECT_GT(p.norm(), field.center_circle_radius_m + 0.09) << i;
+          if (!kicker) {
+            EXPECT_GT(p.norm(), field.center_circle_radius_m + 0.09) << i;
+          }
           EXPECT_NEAR(std::abs(poses[i].theta_rad), positive ? kPi : 0.0, 1e-12);
           for (std::size_t k = 0; k < i; ++k)
             EXPECT_GT((poses[k].pos_m - p).norm(), 0.2) << i << " " << k;

@@ -52,7 +52,8 @@ std::vector<RecordedFrame> record_game() {
   std::vector<RecordedFrame> out;
   while (sim.time_s() < 20.0) {
     RecordedFrame f{sim.time_s(), sim.take_detections(), sim.take_referee_messages()};
-    const app::TickInput in{.now_s = f.now_s, .frames = f.frames, .referee = f.referee};
+    const app::TickInput in{
+        .now_s = f.now_s, .frames = f.frames, .referee = f.referee, .legacy_referee = {}};
     sim.set_commands(blue.tick(in));
     sim.set_commands(yellow.tick(in));
     sim.step();
@@ -82,8 +83,10 @@ void BM_Tick(benchmark::State& state) {
       f.t_capture_s += offset_s;
       f.t_sent_s += offset_s;
     }
-    const app::TickInput in{
-        .now_s = game[i].now_s + offset_s, .frames = frames, .referee = game[i].referee};
+    const app::TickInput in{.now_s = game[i].now_s + offset_s,
+                            .frames = frames,
+                            .referee = game[i].referee,
+                            .legacy_referee = {}};
     ++i;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();

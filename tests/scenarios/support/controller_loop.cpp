@@ -85,7 +85,8 @@ void ControllerLoop::step() {
     referee.push_back(m);
     started_ = true;
   }
-  const app::TickInput input{.now_s = sim_.time_s(), .frames = frames, .referee = referee};
+  const app::TickInput input{
+      .now_s = sim_.time_s(), .frames = frames, .referee = referee, .legacy_referee = {}};
   for (auto& c : controllers_) sim_.set_commands(c->tick(input));
   sim_.step();
 }
