@@ -7,9 +7,10 @@ target_link_libraries(playmaker_scenario_support PUBLIC playmaker_tactics playma
                       playmaker_app GTest::gtest)
 playmaker_test(scenarios LIBS playmaker_scenario_support)
 
-# The 20-match acceptance run: its own executable and CTest label (`ctest -L matches`), minutes.
+# The 20-match acceptance run: its own executable and CTest label (`ctest -L matches`): about a
+# minute, 11 under the sanitizers (hence the longer timeout).
 add_executable(test_scenario_matches matches/playbook_wins_test.cpp)
 target_link_libraries(test_scenario_matches PRIVATE playmaker_scenario_support GTest::gtest
                       GTest::gtest_main)
-gtest_discover_tests(test_scenario_matches DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS
+gtest_discover_tests(test_scenario_matches DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS
                      matches)
