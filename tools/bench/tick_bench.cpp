@@ -66,8 +66,19 @@ void BM_Tick(benchmark::State& state) {
   static const std::vector<RecordedFrame> game = record_game();
   const app::AppConfig cfg = team_config(TeamColor::kBlue, false);
   app::Controller controller(cfg, main_playbook(cfg), Logger::null(), 3);
-  // Skip the kickoff: time the running game (the recording starts with 6 s of restart).
-  std::size_t i = game.size() / 3;
+  // Time the running game, not the kickoff (the recording starts with 6 s of restart): the
+  // first third is played untimed, so that the controller has the referee's commands (a
+  // controller that never saw NORMAL_START halts its robots, and a halted tick is cheap) and its
+  // tracks.
+  const std::size_t start = game.size() / 3;
+  for (std::size_t k = 0; k < start; ++k) {
+    const app::TickInput in{.now_s = game[k].now_s,
+                            .frames = game[k].frames,
+                            .referee = game[k].referee,
+                            .legacy_referee = {}};
+    benchmark::DoNotOptimize(controller.tick(in));
+  }
+  std::size_t i = start;
   double offset_s = 0.0;  // replays continue in time after the end of the recording
   std::vector<double> ticks_us;
   ticks_us.reserve(1 << 16);
@@ -75,7 +86,7 @@ void BM_Tick(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     if (i >= game.size()) {
-      i = game.size() / 3;
+      i = start;
       offset_s += game.back().now_s - game[i].now_s + 1.0 / 60.0;
     }
     frames = game[i].frames;
