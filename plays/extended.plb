@@ -1,6 +1,7 @@
 # Playmaker's extended playbook for the 2002 F180 field (2800 x 2400 mm, we attack +x): the
 # situational plays as well as main.plb's. Not our match playbook yet: in 40 seeded matches
-# against naive.plb it went 112-88 with 13 lost, where main.plb went 187-83 with 6 lost (the
+# against naive.plb it went 112-88 with 13 lost (o_dribble_shoot's earlier, wider region), where
+# main.plb went 187-83 with 6 lost (the
 # situational plays take selections from o_dribble_shoot and most of them shoot at once); kept
 # for work on the pass and deflection tactics, and for the adaptation experiments.
 

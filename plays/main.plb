@@ -9,8 +9,9 @@
 # deflection tactics they lose to the simple plays.
 #
 # Seeded main-vs-naive matches of 2 x 5 min with the teams changing ends at half time, goals
-# for-against (tests/scenarios/matches runs the first 20). This playbook: 92-37 over those 20
-# (15 won, 3 lost), 187-83 over 40 (30 won, 6 lost). Without o_dribble_shoot: 48-39 (8 won,
+# for-against (tests/scenarios/matches runs the first 20). This playbook: 109-35 over those 20
+# (17 won, none lost), 205-72 over 40 (32 won, 5 lost); with o_dribble_shoot's region wider,
+# to the corners of their defense area, 92-37 (3 lost) and 187-83 (6 lost). Without o_dribble_shoot: 48-39 (8 won,
 # 7 lost), 98-87 over 40 (16 won, 16 lost); 95 % of o_shoot_support's shots met a closed goal.
 # Before the ends changed at half time, o_dribble_shoot alone went 235-82 over 40 (36 won,
 # 1 lost) and both 199-74 (37 won, 2 lost). Every variant tried with fewer than two robots at home

@@ -20,8 +20,9 @@
 namespace playmaker::scenarios {
 namespace {
 
-// main.plb against naive.plb, the teams changing ends at half time: these 20 matches 92-37,
-// 15 won, 3 lost, 0 defense-area frames; 40 seeds (PLAYMAKER_MATCHES=40) 187-83, 30 won, 6 lost.
+// main.plb against naive.plb, the teams changing ends at half time: these 20 matches 109-35,
+// 17 won, none lost, 0 defense-area frames; 40 seeds (PLAYMAKER_MATCHES=40) 205-72, 32 won,
+// 5 lost.
 // The edge is main.plb's patient attack (o_dribble_shoot): without it these 20 went 48-39 with
 // 7 lost (98-87 and 16 lost over 40), and naive.plb against itself went 75-76 over 40. The matches
 // are chaotic: the same build gives the same scores, but any change reshuffles them, and a 20-match
