@@ -165,7 +165,7 @@ std::optional<Vec2> AutoReferee::step(double t_s, const Vec2& ball_m) {
         state_.stage_time_left_s = config_.half_time_break_s;
         phase_ = Phase::kHalfTime;
         restart_at_s_ = t_s + config_.half_time_break_s;
-        // The teams change ends: in the break (a STOP) they walk to their new halves.
+        // The teams change ends (the simulator carries the robots over in the break's STOP).
         if (config_.swap_sides_at_half_time) {
           blue_positive_ = !blue_positive_;
           state_.blue_on_positive_half = blue_positive_;

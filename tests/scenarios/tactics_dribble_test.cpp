@@ -21,6 +21,16 @@ sim::SimConfig quiet_sim() {
   return c;
 }
 
+// Steps until blue robot `id`'s tactic reports Completed, for at most `seconds`; whether it did.
+bool run_until_completed(TacticLoop& loop, int id, double seconds) {
+  for (int i = 0; i < static_cast<int>(seconds * 60); ++i) {
+    loop.step();
+    const auto* r = loop.result(TeamColor::kBlue, id);
+    if (r && r->status == tactics::Status::kCompleted) return true;
+  }
+  return false;
+}
+
 TEST(DribbleScenario, StealThenDribbleToAPositionCompletes) {
   const FieldGeometry field;
   const RobotModel robot;
@@ -35,13 +45,7 @@ TEST(DribbleScenario, StealThenDribbleToAPositionCompletes) {
     steal.name = "steal";
     loop.add(TeamColor::kBlue, 0, {start, rng.uniform(-kPi, kPi)}, tactics::make_tactic(steal));
     loop.sim().place_ball(ball);
-    bool got = false;
-    for (int i = 0; i < 6 * 60 && !got; ++i) {
-      loop.step();
-      const auto* r = loop.result(TeamColor::kBlue, 0);
-      got = r && r->status == tactics::Status::kCompleted;
-    }
-    if (!got) continue;
+    if (!run_until_completed(loop, 0, 6.0)) continue;
     ++captured;
     play::TacticCall drib;
     drib.name = "dribble_to_position";
@@ -51,13 +55,8 @@ TEST(DribbleScenario, StealThenDribbleToAPositionCompletes) {
     p.coordinate.vec_m = target;
     drib.params.push_back(p);
     loop.set_tactic(TeamColor::kBlue, 0, tactics::make_tactic(drib));
-    bool done = false;
-    for (int i = 0; i < 8 * 60 && !done; ++i) {
-      loop.step();
-      const auto* r = loop.result(TeamColor::kBlue, 0);
-      done = r && r->status == tactics::Status::kCompleted;
-    }
-    if (done && (loop.sim().ball().pos_m - target).norm() < 0.05) ++arrived;
+    if (run_until_completed(loop, 0, 8.0) && (loop.sim().ball().pos_m - target).norm() < 0.05)
+      ++arrived;
   }
   std::printf("steal captured %d / 20, dribbled to the point %d / 20\n", captured, arrived);
   EXPECT_GE(captured, 19);
@@ -93,23 +92,17 @@ TEST(DribbleScenario, DribbleToShootCarriesTheBallToWhereTheGoalIsOpen) {
       loop.add(TeamColor::kYellow, 1, {{1.0, 0.15}, kPi}, nullptr);
       loop.add(TeamColor::kYellow, 2, {{1.0, -0.15}, kPi}, nullptr);
       loop.sim().place_ball(ball);
-      loop.step();
-      const auto obstacles = tactics::robot_obstacles(
-          loop.world(TeamColor::kBlue), robot.radius_m + tcfg.shoot.aim_obstacle_margin_m, 0);
-      if (!patient && tactics::open_angle_rad(ball, goal, obstacles.view()) < 0.02)
-        ++closed_at_start;
-      if (patient) {
-        bool done = false;
-        for (int i = 0; i < 10 * 60 && !done; ++i) {
-          loop.step();
-          const auto* r = loop.result(TeamColor::kBlue, 0);
-          done = r && r->status == tactics::Status::kCompleted;
-        }
-        if (!done) continue;
-        const Vec2 spot = loop.sim().ball().pos_m;
+      // How open their goal is from `p`, past every robot but ours, as the shot sees it.
+      auto open_from = [&](const Vec2& p) {
         const auto obs = tactics::robot_obstacles(
             loop.world(TeamColor::kBlue), robot.radius_m + tcfg.shoot.aim_obstacle_margin_m, 0);
-        if (tactics::open_angle_rad(spot, goal, obs.view()) >= 0.05) ++open_spot;
+        return tactics::open_angle_rad(p, goal, obs.view());
+      };
+      loop.step();
+      if (!patient && open_from(ball) < 0.02) ++closed_at_start;
+      if (patient) {
+        if (!run_until_completed(loop, 0, 10.0)) continue;
+        if (open_from(loop.sim().ball().pos_m) >= 0.05) ++open_spot;
         loop.set_tactic(TeamColor::kBlue, 0, tactics::make_tactic(shoot));
       }
       for (int i = 0; i < 6 * 60 && loop.sim().goals().empty(); ++i) loop.step();

@@ -70,6 +70,15 @@ struct Harness {
 
 using C = RefereeCommand;
 
+// 20 s halves, a 3 s break and no no-progress restarts: a whole match in a few hundred frames.
+RefereeConfig short_halves() {
+  RefereeConfig c;
+  c.half_length_s = 20.0;
+  c.half_time_break_s = 3.0;
+  c.no_progress_s = 1000.0;
+  return c;
+}
+
 TEST(AutoReferee, StartsWithAKickoffForTheFirstTeam) {
   RefereeConfig config;
   Harness h(config);
@@ -191,10 +200,7 @@ TEST(AutoReferee, ABallMovedOffItsSpotDuringStopIsPlacedAgainAtTheRestart) {
 }
 
 TEST(AutoReferee, PlaysTwoHalvesWithABreakAndEndsTheMatch) {
-  RefereeConfig config;
-  config.half_length_s = 20.0;
-  config.half_time_break_s = 3.0;
-  config.no_progress_s = 1000.0;
+  const RefereeConfig config = short_halves();
   Harness h(config);
   const double kickoff_s = config.stop_s + config.prepare_kickoff_s;
   h.run_until(kickoff_s + 10.0);
@@ -215,10 +221,7 @@ TEST(AutoReferee, PlaysTwoHalvesWithABreakAndEndsTheMatch) {
 }
 
 TEST(AutoReferee, TheTeamsChangeEndsAtHalfTime) {
-  RefereeConfig config;  // blue defends -x in the first half
-  config.half_length_s = 20.0;
-  config.half_time_break_s = 3.0;
-  config.no_progress_s = 1000.0;
+  const RefereeConfig config = short_halves();  // blue defends -x in the first half
   Harness h(config);
   const double kickoff_s = config.stop_s + config.prepare_kickoff_s;
   h.run_until(kickoff_s + 10.0);
@@ -226,7 +229,7 @@ TEST(AutoReferee, TheTeamsChangeEndsAtHalfTime) {
   EXPECT_FALSE(h.referee.defends_positive_x(TeamColor::kBlue));
   h.run_until(kickoff_s + 20.0 + 0.1);  // the break
   EXPECT_EQ(h.referee.state().stage, RefereeStage::kNormalHalfTime);
-  // Every message from the break on says so, the STOP that starts it first.
+  // The STOP that starts the break already says so.
   ASSERT_EQ(h.messages.back().command, C::kStop);
   EXPECT_EQ(h.messages.back().blue_on_positive_half, true);
   EXPECT_TRUE(h.referee.defends_positive_x(TeamColor::kBlue));
@@ -243,10 +246,7 @@ TEST(AutoReferee, TheTeamsChangeEndsAtHalfTime) {
 }
 
 TEST(AutoReferee, KeepsTheEndsWhenToldNotToChange) {
-  RefereeConfig config;
-  config.half_length_s = 20.0;
-  config.half_time_break_s = 3.0;
-  config.no_progress_s = 1000.0;
+  RefereeConfig config = short_halves();
   config.swap_sides_at_half_time = false;
   Harness h(config);
   h.run_until(config.stop_s + config.prepare_kickoff_s + 20.0 + 0.1);

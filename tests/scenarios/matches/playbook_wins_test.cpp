@@ -22,12 +22,11 @@ namespace {
 
 // main.plb against naive.plb, the teams changing ends at half time: these 20 matches 109-35,
 // 17 won, none lost, 0 defense-area frames; 40 seeds (PLAYMAKER_MATCHES=40) 205-72, 32 won,
-// 5 lost.
-// The edge is main.plb's patient attack (o_dribble_shoot): without it these 20 went 48-39 with
-// 7 lost (98-87 and 16 lost over 40), and naive.plb against itself went 75-76 over 40. The matches
-// are chaotic: the same build gives the same scores, but any change reshuffles them, and a 20-match
-// goal difference is noisy by about +-10. 1-2 minutes on two threads; PLAYMAKER_MATCH_PLAYBOOK /
-// PLAYMAKER_MATCHES try another playbook or more seeds.
+// 5 lost. The edge is main.plb's patient attack (o_dribble_shoot): without it these 20 went
+// 48-39 with 7 lost (98-87 and 16 lost over 40), and naive.plb against itself went 75-76 over
+// 40. The matches are chaotic: the same build gives the same scores, but any change reshuffles
+// them, and a 20-match goal difference is noisy by about +-10. 1-2 minutes on two threads;
+// PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES try another playbook or more seeds.
 TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
   const app::AppConfig config = default_app_config();
   // For trying a playbook against naive.plb over the same matches: PLAYMAKER_MATCH_PLAYBOOK

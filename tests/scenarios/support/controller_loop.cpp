@@ -151,8 +151,7 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
   while (!sim.match_over() && (duration_s <= 0.0 || sim.time_s() < duration_s)) {
     loop.step();
     // The ends change at half time (the simulator carries the robots over).
-    const RefereeMessage& ref = sim.referee();
-    const bool blue_positive_now = ref.blue_on_positive_half.value_or(blue_positive);
+    const bool blue_positive_now = sim.referee().blue_on_positive_half.value_or(blue_positive);
     const sim::TruthState truth = sim.truth();
     for (const auto& r : truth.robots) {
       const bool blue = r.team == TeamColor::kBlue;
