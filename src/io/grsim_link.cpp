@@ -35,7 +35,7 @@ std::string encode_grsim_commands(const TeamCommands& commands, bool team_yellow
     ssl::grSim_Robot_Command* r = out->add_robot_commands();
     r->set_id(static_cast<std::uint32_t>(c.id));
     r->set_wheelsspeed(false);
-    const bool move = !halt && std::isfinite(c.vel_robot_mps.x()) &&
+    const bool move = !halt && !c.halt && std::isfinite(c.vel_robot_mps.x()) &&
                       std::isfinite(c.vel_robot_mps.y()) && std::isfinite(c.angular_radps);
     r->set_veltangent(move ? static_cast<float>(c.vel_robot_mps.x()) : 0.0F);
     r->set_velnormal(move ? static_cast<float>(c.vel_robot_mps.y()) : 0.0F);

@@ -6,11 +6,22 @@
 namespace playmaker::io {
 namespace {
 
+// Clamped before rounding: lround of NaN, of an infinity or of a value past long's range is
+// unspecified (on x86 it gives LONG_MIN, which clamped to -32.767 m/s: full reverse). The
+// encoders halt on non-finite input before they get here; NaN still maps to 0 here.
 std::int16_t saturate16(double v) {
-  return static_cast<std::int16_t>(std::clamp(std::lround(v), -32767L, 32767L));
+  if (!std::isfinite(v)) return v > 0 ? 32767 : (v < 0 ? -32767 : 0);
+  return static_cast<std::int16_t>(std::lround(std::clamp(v, -32767.0, 32767.0)));
 }
 std::uint8_t saturate8(double v) {
-  return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  if (!(v > 0.0)) return 0;  // NaN and negatives
+  return static_cast<std::uint8_t>(std::lround(std::min(v, 255.0)));
+}
+// Whether every number of a command is finite: a command that is not goes out as a halt.
+bool finite_command(const RobotCommand& c) {
+  return std::isfinite(c.vel_robot_mps.x()) && std::isfinite(c.vel_robot_mps.y()) &&
+         std::isfinite(c.angular_radps) && std::isfinite(c.kick_speed_mps) &&
+         std::isfinite(c.dribbler);
 }
 void put16(std::vector<std::uint8_t>* out, std::int16_t v) {
   const auto u = static_cast<std::uint16_t>(v);
@@ -36,6 +47,7 @@ std::uint8_t crc8(std::span<const std::uint8_t> bytes) {
 
 void encode_packet(const RobotCommand& cmd, std::uint8_t sequence, bool halt,
                    std::vector<std::uint8_t>* out) {
+  halt = halt || cmd.halt || !finite_command(cmd);
   const std::size_t start = out->size();
   out->push_back(kPacketStart);
   std::uint8_t head = static_cast<std::uint8_t>(cmd.id & 0x0F);
@@ -67,6 +79,7 @@ std::optional<DecodedPacket> decode_packet(std::span<const std::uint8_t> b) {
 }
 
 void encode_cmdragons_packet(const RobotCommand& cmd, bool halt, std::vector<std::uint8_t>* out) {
+  halt = halt || cmd.halt || !finite_command(cmd);
   // cm/s magnitudes with sign flags; the angular rate is scaled by 15/1000 as in robocomms.cc.
   const double dx_cmps = halt ? 0.0 : cmd.vel_robot_mps.x() * 100.0;
   const double dy_cmps = halt ? 0.0 : cmd.vel_robot_mps.y() * 100.0;

@@ -98,12 +98,14 @@ void SerialPort::close() {
   fd_ = -1;
 }
 
-SerialPort::WriteStatus SerialPort::write(std::span<const std::uint8_t> bytes, std::string* error) {
+SerialPort::WriteStatus SerialPort::write(std::span<const std::uint8_t> bytes, std::size_t* written,
+                                          std::string* error) {
+  std::size_t& done = *written;
+  done = 0;
   if (fd_ < 0) {
     *error = "port not open";
     return WriteStatus::kFailed;
   }
-  std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n > 0) {

@@ -39,6 +39,21 @@ void SerialRadioLink::try_open() {
   reported_down_ = true;
 }
 
+std::size_t SerialRadioLink::packet_size() const {
+  return config_.protocol == RadioProtocol::kPlaymaker ? kPacketSize : kCmdragonsPacketSize;
+}
+
+void SerialRadioLink::lost_port(const std::string& error) {
+  ++stats_.failures;
+  log_.error("radio", "{}: {}; closing and reopening", config_.device, error);
+  port_.close();
+  // A new connection starts at a packet boundary: the rest of a torn packet went with the old.
+  pending_.clear();
+  torn_ = 0;
+  reported_down_ = false;
+  next_open_s_ = clock_.now_s() + config_.reopen_interval_s;
+}
+
 void SerialRadioLink::send(const TeamCommands& commands, bool halt) {
   if (!port_.is_open()) {
     if (clock_.now_s() >= next_open_s_) try_open();
@@ -47,32 +62,41 @@ void SerialRadioLink::send(const TeamCommands& commands, bool halt) {
       return;
     }
   }
+  // The rest of a packet the port cut last time goes first; the whole packets behind it are
+  // stale and this frame replaces them.
   buffer_.clear();
+  if (!pending_.empty()) {
+    if (pending_.size() > torn_) ++stats_.frames_replaced;
+    buffer_.insert(buffer_.end(), pending_.begin(),
+                   pending_.begin() + static_cast<std::ptrdiff_t>(torn_));
+  }
+  const std::size_t head = buffer_.size();
   for (const RobotCommand& c : commands.robots) {
     if (c.id < 0 || c.id > 15) continue;
     if (config_.protocol == RadioProtocol::kPlaymaker) {
-      encode_packet(c, sequence_[c.id]++, halt, &buffer_);
+      encode_packet(c, sequence_[static_cast<std::size_t>(c.id)]++, halt, &buffer_);
     } else {
       encode_cmdragons_packet(c, halt, &buffer_);
     }
   }
   std::string error;
-  switch (port_.write(buffer_, &error)) {
-    case SerialPort::WriteStatus::kOk:
-      ++stats_.frames_sent;
-      break;
-    case SerialPort::WriteStatus::kBusy:
-      ++stats_.frames_dropped;
-      break;
-    case SerialPort::WriteStatus::kFailed:
-      ++stats_.failures;
-      ++stats_.frames_dropped;
-      log_.error("radio", "{}: {}; closing and reopening", config_.device, error);
-      port_.close();
-      reported_down_ = false;
-      next_open_s_ = clock_.now_s() + config_.reopen_interval_s;
-      break;
+  std::size_t written = 0;
+  const SerialPort::WriteStatus status = port_.write(buffer_, &written, &error);
+  if (status == SerialPort::WriteStatus::kFailed) {
+    lost_port(error);
+    return;
   }
+  pending_.assign(buffer_.begin() + static_cast<std::ptrdiff_t>(written), buffer_.end());
+  if (written < head) {
+    torn_ = head - written;  // still finishing the old packet
+  } else {
+    const std::size_t into_frame = (written - head) % packet_size();
+    torn_ = into_frame == 0 || pending_.empty() ? 0 : packet_size() - into_frame;
+  }
+  if (pending_.empty())
+    ++stats_.frames_sent;
+  else
+    ++stats_.frames_partial;
 }
 
 }  // namespace playmaker::io

@@ -1,8 +1,10 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
+
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
@@ -185,6 +187,69 @@ TEST(SerialRadioLink, LostPortIsReportedAndReopened) {
   EXPECT_EQ(link.stats().reopens, 1u);
   EXPECT_EQ(pty->read_all().size(), kPacketSize);
   std::filesystem::remove(device);
+}
+
+TEST(SerialRadioLink, NeverTearsAPacketWhenThePortIsFull) {
+  Pty pty;
+  ASSERT_TRUE(pty.ok());
+  SimClock clock;
+  SerialRadioLink link({.device = pty.slave()}, clock, Logger::null());
+  ASSERT_TRUE(link.connected());
+  TeamCommands cmds;
+  for (int id = 0; id < 5; ++id) cmds.robots.push_back(sample_command(id));
+  // Nobody reads: the driver's buffer fills and a frame goes out in part.
+  for (int i = 0; i < 20000 && link.stats().frames_partial == 0; ++i) link.send(cmds, false);
+  ASSERT_GT(link.stats().frames_partial, 0u);
+  // The transmitter reads again, a frame at a time, and the last frames are halts.
+  std::vector<std::uint8_t> wire;
+  for (int i = 0; i < 400; ++i) {
+    for (auto b = pty.read_all(); !b.empty(); b = pty.read_all())
+      wire.insert(wire.end(), b.begin(), b.end());
+    link.send(cmds, i >= 390);
+  }
+  for (auto b = pty.read_all(); !b.empty(); b = pty.read_all())
+    wire.insert(wire.end(), b.begin(), b.end());
+  // Every byte on the wire belongs to a whole, valid packet, from the first to the last.
+  ASSERT_EQ(wire.size() % kPacketSize, 0u);
+  std::vector<DecodedPacket> packets;
+  for (std::size_t i = 0; i < wire.size(); i += kPacketSize) {
+    const auto p = decode_packet(std::span(wire).subspan(i, kPacketSize));
+    ASSERT_TRUE(p) << "a torn or corrupt packet at byte " << i;
+    packets.push_back(*p);
+  }
+  // The last frame, a halt, went out whole: one halt packet for each robot.
+  ASSERT_GE(packets.size(), 5u);
+  for (std::size_t k = packets.size() - 5; k < packets.size(); ++k) {
+    EXPECT_TRUE(packets[k].halt);
+    EXPECT_EQ(packets[k].command.id, static_cast<int>(k - (packets.size() - 5)));
+  }
+}
+
+TEST(RadioPacket, NonFiniteOrHugeValuesNeverGoOutAsMotion) {
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    RobotCommand c = sample_command(3);
+    c.vel_robot_mps.x() = bad;
+    std::vector<std::uint8_t> bytes;
+    encode_packet(c, 0, false, &bytes);
+    const auto p = decode_packet(bytes);
+    ASSERT_TRUE(p);
+    EXPECT_TRUE(p->halt) << bad;
+    EXPECT_EQ(p->command.vel_robot_mps.norm(), 0.0);
+    bytes.clear();
+    encode_cmdragons_packet(c, false, &bytes);
+    const auto q = decode_cmdragons_packet(bytes);
+    ASSERT_TRUE(q);
+    EXPECT_TRUE(q->halt) << bad;
+  }
+  // Past the int16 range a value saturates with its sign (the gate clamps long before).
+  RobotCommand c = sample_command(3);
+  c.vel_robot_mps = {1e12, -1e12};
+  std::vector<std::uint8_t> bytes;
+  encode_packet(c, 0, false, &bytes);
+  const auto p = decode_packet(bytes);
+  ASSERT_TRUE(p);
+  EXPECT_NEAR(p->command.vel_robot_mps.x(), 32.767, 1e-9);
+  EXPECT_NEAR(p->command.vel_robot_mps.y(), -32.767, 1e-9);
 }
 
 }  // namespace

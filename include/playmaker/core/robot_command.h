@@ -18,6 +18,9 @@ struct RobotCommand {
   double kick_speed_mps = 0.0;
   bool chip = false;      // a chip kick instead of a flat one (where the robot has one)
   double dribbler = 0.0;  // dribbler effort 0..1
+  // Stop now: the robot brakes and its kicker and dribbler are off, whatever the rest says (the
+  // radio's halt bit). Set for a robot that is not tracked or not seen, and in HALT.
+  bool halt = false;
   std::vector<double> wheel_speeds_radps;  // filled by motion control for the radio; may be empty
 
   bool operator==(const RobotCommand&) const = default;
@@ -31,8 +34,8 @@ struct TeamCommands {
   bool operator==(const TeamCommands&) const = default;
 };
 
-// Every one of `ids` commanded to stand still (zero velocity, kicker and dribbler off): what
-// HALT, a stale vision watchdog or a shutdown sends.
+// Every one of `ids` commanded to stand still (zero velocity, kicker and dribbler off, the halt
+// bit set): what HALT, a stale vision watchdog or a shutdown sends.
 [[nodiscard]] inline TeamCommands stopped_team(TeamColor team, const std::vector<int>& ids,
                                                double t_s) {
   TeamCommands c;
@@ -42,6 +45,7 @@ struct TeamCommands {
   for (const int id : ids) {
     RobotCommand r;
     r.id = id;
+    r.halt = true;
     c.robots.push_back(std::move(r));
   }
   return c;

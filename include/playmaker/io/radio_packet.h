@@ -35,7 +35,8 @@ enum class RadioProtocol { kPlaymaker, kCmdragons2002 };
 
 [[nodiscard]] std::uint8_t crc8(std::span<const std::uint8_t> bytes);
 
-// Appends one robot's packet. `halt` stops the robot whatever the velocities say.
+// Appends one robot's packet. `halt` (or the command's own halt, or any non-finite number in it)
+// stops the robot whatever the velocities say: a halt packet carries zeros and the halt bit.
 void encode_packet(const RobotCommand& cmd, std::uint8_t sequence, bool halt,
                    std::vector<std::uint8_t>* out);
 void encode_cmdragons_packet(const RobotCommand& cmd, bool halt, std::vector<std::uint8_t>* out);

@@ -24,9 +24,12 @@ class SerialPort {
   [[nodiscard]] bool is_open() const { return fd_ >= 0; }
 
   enum class WriteStatus { kOk, kBusy, kFailed };
-  // Writes what the driver takes now. kBusy: the output buffer is full and not all was written
-  // (the caller drops the frame: stale commands are worth nothing). kFailed: the port is gone.
-  [[nodiscard]] WriteStatus write(std::span<const std::uint8_t> bytes, std::string* error);
+  // Writes what the driver takes now, without waiting; how many bytes it took goes to `*written`.
+  // kBusy: the output buffer is full and not all was written (the caller keeps the rest: a
+  // packet cut in the middle must be finished before anything else goes out). kFailed: the port
+  // is gone.
+  [[nodiscard]] WriteStatus write(std::span<const std::uint8_t> bytes, std::size_t* written,
+                                  std::string* error);
   // Reads what is there without waiting (0: nothing yet); -1 when the port failed or hung up.
   [[nodiscard]] long read(std::span<std::uint8_t> buffer, std::string* error);
 
