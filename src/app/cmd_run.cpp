@@ -14,6 +14,8 @@
 #include <memory>
 #include <string>
 
+#include <unistd.h>
+
 #include "commands.h"
 #include "competition_loop.h"
 #include "playmaker/core/log.h"
@@ -21,12 +23,18 @@
 namespace playmaker::app {
 namespace {
 
-// Signal handlers can reach nothing else: two lock-free flags, read by the loop every frame.
+// Signal handlers can reach nothing else: lock-free flags, read by the loop every frame.
 std::atomic<bool> g_stop{false};
 std::atomic<bool> g_reload{false};
+std::atomic<bool> g_halt_sent{false};  // set by the shutdown once its first halt frame is out
 static_assert(std::atomic<bool>::is_always_lock_free);
 
+// The first SIGINT/SIGTERM asks the loop to stop: it finishes its frame, halts the robots, saves
+// the weights and exits 0. A second one exits at once (130) once the halt is out: the operator
+// does not wait for a disk. Before the halt is out the loop is at most a frame from sending it,
+// and it exits right after (run() sees g_stop, shutdown() halts first).
 extern "C" void on_stop_signal(int /*signal*/) {
+  if (g_stop.load() && g_halt_sent.load()) ::_exit(130);
   g_stop.store(true);
 }
 extern "C" void on_reload_signal(int /*signal*/) {
@@ -59,6 +67,9 @@ void install_handlers() {
   // SIGTTIN; ignored, the read fails with EIO and the console referee turns itself off.
   sa.sa_handler = SIG_IGN;
   ::sigaction(SIGTTIN, &sa, nullptr);
+  // A closed pipe (stderr into a pager that quit, a peer gone) is an EPIPE for the writer to
+  // report, never a signal that kills the process with the robots still driving.
+  ::sigaction(SIGPIPE, &sa, nullptr);
 }
 
 int run_command(const RunOptions& o) {
@@ -68,6 +79,7 @@ int run_command(const RunOptions& o) {
     return 2;
   }
   const Logger log(level);
+  install_handlers();
   try {
     const std::filesystem::path path =
         o.config_path.empty()
@@ -95,9 +107,9 @@ int run_command(const RunOptions& o) {
     LoopSettings settings{.weights_path = c.weights_path,
                           .frame_log = c.frame_log,
                           .reload_on_halt = c.reload_on_halt,
-                          .seed = c.seed};
+                          .seed = c.seed,
+                          .halt_sent = &g_halt_sent};
     CompetitionLoop loop(app, settings, std::move(parts), clock, log);
-    install_handlers();
     log.info(
         "run", "{} at {:.0f} Hz; vision {}; link {}{}", to_string(app.team.color),
         1.0 / app.loop.frame_period_s,

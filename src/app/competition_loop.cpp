@@ -164,16 +164,21 @@ LoopParts make_loop_parts(const CompetitionConfig& c, const AppConfig& app, cons
 
 std::string to_text(const LoopStats& s) {
   return fmt::format(
-      "frames {}  overruns {}  vision frames {} (malformed {})  referee messages {} (malformed "
-      "{})\n"
-      "vision watchdog stopped the robots for {} frames; field updates {}; reloads {} ({} kept "
-      "the old playbook)\n"
+      "frames {}  overruns {}  failed {}  vision frames {} (malformed {})  referee messages {} "
+      "(malformed {})\n"
+      "halted frames {}; the team watchdog stopped the robots for {} frames, the per-robot one "
+      "{} robot-frames\n"
+      "command gate: {} missing, {} foreign, {} non-finite, {} clamped, {} duplicate\n"
+      "field updates {}; reloads {} ({} kept the old playbook); weight saves {} ({} refused: "
+      "writer busy)\n"
       "frame time: mean {:.3f} ms  p50 {:.3f} ms  p99 {:.3f} ms  max {:.3f} ms  worst start "
-      "{:.3f} ms late\n",
-      s.ticks, s.overruns, s.vision_frames, s.vision_malformed, s.referee_messages,
-      s.referee_malformed, s.stale_ticks, s.field_updates, s.reloads, s.reloads_kept_old,
-      s.tick_mean_s * 1e3, s.tick_p50_s * 1e3, s.tick_p99_s * 1e3, s.tick_max_s * 1e3,
-      s.late_max_s * 1e3);
+      "{:.3f} ms late  worst send {:.3f} ms after the start\n",
+      s.ticks, s.overruns, s.failed_frames, s.vision_frames, s.vision_malformed, s.referee_messages,
+      s.referee_malformed, s.halt_ticks, s.stale_ticks, s.unseen_robot_ticks, s.gate.missing,
+      s.gate.foreign, s.gate.non_finite, s.gate.clamped, s.gate.duplicates, s.field_updates,
+      s.reloads, s.reloads_kept_old, s.weight_saves, s.weight_saves_refused, s.tick_mean_s * 1e3,
+      s.tick_p50_s * 1e3, s.tick_p99_s * 1e3, s.tick_max_s * 1e3, s.late_max_s * 1e3,
+      s.send_max_s * 1e3);
 }
 
 CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts parts,
@@ -183,16 +188,22 @@ CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts
       parts_(std::move(parts)),
       clock_(&clock),
       log_(log),
-      reloader_(app_.playbook, log) {
+      reloader_(app_.playbook, log),
+      gate_(app_.robot, app_.team.robot_ids, log) {
   if (!parts_.vision || !parts_.link)
     throw std::invalid_argument("CompetitionLoop: a vision source and a robot link are needed");
   const play::ReloadReport first = reloader_.reload();
   if (reloader_.current() == nullptr)
     throw std::runtime_error(fmt::format("{}: no playbook could be loaded ({} errors)",
                                          app_.playbook.string(), first.diagnostics.size()));
-  // The Strategy saves the weights itself on Stop/Halt and loads them at start.
+  // The Strategy loads the weights at start; its saves on Stop/Halt go to the writer thread.
   if (!settings_.weights_path.empty()) app_.strategy.weights_path = settings_.weights_path.string();
   controller_ = std::make_unique<Controller>(app_, *reloader_.current(), log_, settings_.seed);
+  if (!settings_.weights_path.empty())
+    controller_->strategy().set_weights_sink(
+        [this](std::vector<play::WeightEntry> w, std::string header) {
+          save_weights_async(std::move(w), std::move(header));
+        });
   if (!settings_.frame_log.empty()) {
     std::error_code ec;
     if (settings_.frame_log.has_parent_path())
@@ -213,26 +224,98 @@ CompetitionLoop::~CompetitionLoop() {
   if (frame_log_) std::fclose(frame_log_);
 }
 
-void CompetitionLoop::reload_now(const play::ReloadReport& r) {
+void CompetitionLoop::save_weights_async(std::vector<play::WeightEntry> weights,
+                                         std::string header) {
+  // Runs inside the frame (the Strategy calls it on entering Stop/Halt): only a queue push.
+  ++stats_.weight_saves;
+  const bool queued = worker_.post(
+      [path = settings_.weights_path, w = std::move(weights), h = std::move(header), log = log_] {
+        const play::WriteResult r = play::save_weights(path, w, h);
+        if (r.ok)
+          log.info("run", "weights saved to {}", path.string());
+        else
+          log.error("run", "weights not saved to {}: {}", path.string(), r.error);
+      });
+  if (!queued) {
+    ++stats_.weight_saves_refused;
+    log_.warn("run", "weights not saved now: the writer is still busy (the next save will do)");
+  }
+}
+
+void CompetitionLoop::start_reload() {
+  if (reload_in_flight_ || !reloader_.take_request()) return;
   ++stats_.reloads;
-  if (r.replaced) {
-    controller_->replace_playbook(*reloader_.current());
+  reload_in_flight_ = true;
+  const bool queued = worker_.post([this] {
+    // On the writer thread: only reloader_ (untouched by the frame while a reload is in flight),
+    // app_'s paths and the robot model, which nothing changes after construction.
+    PendingReload p;
+    try {
+      p.report = reloader_.reload();
+      if (p.report.replaced && reloader_.current()) p.playbook = *reloader_.current();
+      p.tactics = tactics::load_tactics_config(app_.tactics_folder, app_.robot);
+    } catch (const std::exception& e) {
+      p.tactics_error = e.what();
+    }
+    const std::lock_guard lock(reload_mutex_);
+    finished_reload_ = std::move(p);
+  });
+  if (!queued) {
+    // The writer is busy with weights: try again next frame.
+    --stats_.reloads;
+    reload_in_flight_ = false;
+    reloader_.request_reload();
+  }
+}
+
+void CompetitionLoop::take_reload() {
+  std::optional<PendingReload> done;
+  {
+    const std::lock_guard lock(reload_mutex_);
+    done.swap(finished_reload_);
+  }
+  if (!done) return;
+  reload_in_flight_ = false;
+  apply_reload(*done);
+}
+
+void CompetitionLoop::apply_reload(PendingReload& r) {
+  if (r.playbook) {
+    controller_->replace_playbook(std::move(*r.playbook));
     log_.info("run", "playbook {} reloaded", reloader_.path().string());
   } else {
     ++stats_.reloads_kept_old;
     log_.error("run", "playbook {} has {} errors: the last good one keeps running",
-               reloader_.path().string(), r.diagnostics.size());
+               reloader_.path().string(), r.report.diagnostics.size());
   }
-  try {
-    controller_->set_tactics_config(tactics::load_tactics_config(app_.tactics_folder, app_.robot));
+  if (r.tactics) {
+    controller_->set_tactics_config(*r.tactics);
     log_.info("run", "tactics {} reloaded", app_.tactics_folder.string());
-  } catch (const std::exception& e) {
-    log_.error("run", "tactics not reloaded, the last good ones keep running: {}", e.what());
+  } else {
+    log_.error("run", "tactics not reloaded, the last good ones keep running: {}", r.tactics_error);
   }
+}
+
+void CompetitionLoop::settle(double budget_s) {
+  start_reload();
+  (void)worker_.drain(budget_s);
+  take_reload();
+}
+
+void CompetitionLoop::send(const TeamCommands& commands, bool halt) {
+  gate_.apply(commands, halt, &gated_);
+  parts_.link->send(gated_, halt);
+  last_commands_ = gated_;
+}
+
+void CompetitionLoop::background_work() {
+  start_reload();
+  take_reload();
 }
 
 void CompetitionLoop::step() {
   const auto t0 = std::chrono::steady_clock::now();
+  bool sent = false;
   try {
     std::vector<DetectionFrame> frames = parts_.vision->poll();
     stats_.vision_frames += frames.size();
@@ -246,43 +329,45 @@ void CompetitionLoop::step() {
     }
     referee_.clear();
     for (auto& r : parts_.referees) r->poll(&referee_);
-    // The referee's HALT (a new one, not the start of the program) is the time between games
-    // to take an edited playbook.
-    bool halt_now = false;
-    for (const RefereeMessage& m : referee_.messages) {
-      if (m.command == RefereeCommand::kHalt && last_referee_command_ &&
-          *last_referee_command_ != RefereeCommand::kHalt)
-        halt_now = true;
-      last_referee_command_ = m.command;
-    }
-    for (const char ch : referee_.legacy) {
-      if (ch == 'H' && last_referee_command_ && *last_referee_command_ != RefereeCommand::kHalt)
-        halt_now = true;
-      // Only halted or not matters here: every other game command counts as "not halted".
-      if (ch == 'H')
-        last_referee_command_ = RefereeCommand::kHalt;
-      else if (std::string_view("SsKkPpFfIiTtz ").find(ch) != std::string_view::npos)
-        last_referee_command_ = RefereeCommand::kStop;
-    }
-    if (halt_now && settings_.reload_on_halt) reloader_.request_reload();
-    if (const std::optional<play::ReloadReport> r = reloader_.reload_if_requested()) reload_now(*r);
 
     const TickInput in{.now_s = clock_->now_s(),
                        .frames = frames,
                        .referee = referee_.messages,
                        .legacy_referee = referee_.legacy};
-    last_commands_ = controller_->tick(in);
-    const bool stale = controller_->trace().vision_stale;
-    if (stale) ++stats_.stale_ticks;
-    last_halt_ = stale || last_referee_command_ == RefereeCommand::kHalt;
-    parts_.link->send(last_commands_, last_halt_);
+    const TeamCommands commands = controller_->tick(in);
+    const TickTrace& trace = controller_->trace();
+    if (trace.vision_stale) ++stats_.stale_ticks;
+    stats_.unseen_robot_ticks += trace.vision_stale ? 0 : trace.unseen_ids.size();
+    // One source of the halt bit: the world model's game state, whichever referee spoke.
+    last_halt_ = trace.vision_stale || trace.referee_halt;
+    if (last_halt_) ++stats_.halt_ticks;
+    send(commands, last_halt_);
+    sent = true;
+    stats_.send_max_s =
+        std::max(stats_.send_max_s,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
+    // After the send: nothing below delays this frame's packets.
+    // A new HALT (one after the game ran, not the start of the program) is the time between
+    // games to take an edited playbook.
+    if (trace.referee_halt && !prev_referee_halt_ && game_has_run_ && settings_.reload_on_halt)
+      reloader_.request_reload();
+    if (!trace.referee_halt) game_has_run_ = true;
+    prev_referee_halt_ = trace.referee_halt;
+    background_work();
     write_log(frames, referee_, last_commands_, last_halt_);
   } catch (const std::exception& e) {
     // Nothing outside input does may stop the loop; the robots stop for this frame.
+    ++stats_.failed_frames;
     log_.error("run", "frame failed: {}", e.what());
-    last_commands_ = stopped_team(app_.team.color, app_.team.robot_ids, clock_->now_s());
-    last_halt_ = true;
-    parts_.link->send(last_commands_, true);
+    if (!sent) {
+      last_halt_ = true;
+      try {
+        send(stopped_team(app_.team.color, app_.team.robot_ids, clock_->now_s()), true);
+      } catch (const std::exception& e2) {
+        log_.error("run", "the halt frame failed too: {}", e2.what());
+      }
+    }
   }
   ++stats_.ticks;
   const double dt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -389,23 +474,28 @@ void CompetitionLoop::run(const std::atomic<bool>& stop, std::atomic<bool>* relo
 void CompetitionLoop::shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
-  // A few halt frames: one radio packet can be lost, and the serial link may be busy.
+  // The halt first, before anything that may wait. A few halt frames: one radio packet can be
+  // lost, and the serial link may be busy.
   for (int i = 0; i < 3; ++i) {
-    parts_.link->send(stopped_team(app_.team.color, app_.team.robot_ids, clock_->now_s()), true);
+    send(stopped_team(app_.team.color, app_.team.robot_ids, clock_->now_s()), true);
+    if (i == 0 && settings_.halt_sent) settings_.halt_sent->store(true);
     if (i < 2) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  last_halt_ = true;
+  // Then the disk: the weight save queued last (after any still running) and waited for.
   if (!settings_.weights_path.empty()) {
-    const play::WriteResult w = controller_->strategy().save_weights(settings_.weights_path);
-    if (w.ok)
-      log_.info("run", "weights saved to {}", settings_.weights_path.string());
-    else
-      log_.error("run", "weights not saved: {}", w.error);
+    save_weights_async(controller_->strategy().weight_entries(),
+                       controller_->strategy().weights_header());
   }
+  if (!worker_.drain(settings_.shutdown_save_budget_s))
+    log_.error("run", "the writer did not finish in {:.1f} s (a stalled disk?)",
+               settings_.shutdown_save_budget_s);
   if (frame_log_) std::fflush(frame_log_);
 }
 
 LoopStats CompetitionLoop::stats() const {
   LoopStats s = stats_;
+  s.gate = gate_.stats();
   s.vision_malformed = parts_.vision->malformed();
   for (const auto& r : parts_.referees) {
     s.referee_messages += r->stats().received;

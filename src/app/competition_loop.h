@@ -3,11 +3,21 @@
 // clock it polls the vision source and the referee sources, calls Controller::tick, sends the
 // commands over the RobotLink and writes the frame log. Nothing in a frame blocks.
 //
+// The order in a frame is the safety case:
+//   poll -> tick -> gate -> send      (the packets are out; nothing before this touches a disk)
+//   -> then: start or take a playbook reload, hand weights and the frame record to writers.
+// Every frame goes through the CommandGate (io/command_gate.h): one command for every configured
+// robot id, finite and within the robot model's limits. The halt bit comes from one place, the
+// world model's game state (game controller, legacy box and console alike) and the watchdogs:
+// the team's (no accepted detection of any of our robots for loop.vision_timeout_s) and each
+// robot's (a robot unseen for that long is halted on its own).
+//
 // Between games (a reload request from SIGHUP, or the referee's HALT) the playbook is read again
-// through PlaybookReloader and the tactics through load_tactics_config; on any error the last
-// good ones keep running. At the end the robots are halted and the learned weights are saved
-// atomically. Pure wiring: the sources and the link are handed in, so tests run the loop on
-// loopback sockets and a null link.
+// through PlaybookReloader and the tactics through load_tactics_config, on a writer thread; the
+// result is taken into use at the end of a later frame, and on any error the last good ones keep
+// running. Weight saves on Stop/Halt go to the same thread. At the end the robots are halted
+// (first), then the learned weights are saved. Pure wiring: the sources and the link are handed
+// in, so tests run the loop on loopback sockets and a null link.
 //
 // The frame log (for replay) is JSON lines, one a frame, appended and flushed as it goes:
 //   {"t": loop time s, "frames": [{"camera", "frame", "t_capture", "balls": [[x, y, conf]],
@@ -20,21 +30,25 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app_config.h"
 #include "controller.h"
+#include "playmaker/core/background_worker.h"
 #include "playmaker/core/clock.h"
 #include "playmaker/core/detection.h"
 #include "playmaker/core/field.h"
 #include "playmaker/core/log.h"
+#include "playmaker/io/command_gate.h"
 #include "playmaker/io/grsim_link.h"
 #include "playmaker/io/referee_source.h"
 #include "playmaker/io/robot_link.h"
 #include "playmaker/io/ssl_vision_source.h"
 #include "playmaker/play/playbook_reloader.h"
+#include "playmaker/tactics/tactics_config.h"
 #include "playmaker/vision/vision_config.h"
 
 namespace playmaker::app {
@@ -88,6 +102,10 @@ struct LoopSettings {
   std::filesystem::path frame_log;     // empty: no frame log
   bool reload_on_halt = true;
   std::uint64_t seed = 1;
+  // Set once the shutdown's first halt frame is out (a second SIGINT may then exit at once).
+  std::atomic<bool>* halt_sent = nullptr;
+  // How long the shutdown waits for the weights to reach the disk.
+  double shutdown_save_budget_s = 3.0;
 };
 
 struct LoopParts {
@@ -108,13 +126,20 @@ struct LoopStats {
   std::uint64_t vision_malformed = 0;
   std::uint64_t referee_messages = 0;
   std::uint64_t referee_malformed = 0;
-  std::uint64_t stale_ticks = 0;  // ticks the vision watchdog stopped the robots
-  std::uint64_t reloads = 0;      // reload attempts
+  std::uint64_t stale_ticks = 0;         // ticks the vision watchdog stopped the robots
+  std::uint64_t halt_ticks = 0;          // ticks with the halt bit set (HALT or the watchdog)
+  std::uint64_t unseen_robot_ticks = 0;  // robot-frames halted by the per-robot watchdog
+  std::uint64_t reloads = 0;             // reload attempts
   std::uint64_t reloads_kept_old = 0;
+  std::uint64_t weight_saves = 0;          // handed to the writer thread
+  std::uint64_t weight_saves_refused = 0;  // the writer was still busy: the next one will do
   std::uint64_t field_updates = 0;
+  std::uint64_t failed_frames = 0;  // an exception in the frame: every robot halted
+  io::GateStats gate;               // what the command gate corrected
   // Per-frame processing time (poll, tick, send, log), seconds.
   double tick_mean_s = 0.0, tick_p50_s = 0.0, tick_p99_s = 0.0, tick_max_s = 0.0;
   double late_max_s = 0.0;  // how far behind its deadline a frame started, at worst
+  double send_max_s = 0.0;  // from a frame's start to its packets handed to the link, at worst
 };
 
 [[nodiscard]] std::string to_text(const LoopStats& stats);
@@ -129,8 +154,11 @@ class CompetitionLoop {
   CompetitionLoop(const CompetitionLoop&) = delete;
   CompetitionLoop& operator=(const CompetitionLoop&) = delete;
 
-  // One frame: poll, (reload), tick, send, log. Never throws.
+  // One frame: poll, tick, gate, send; then reload, weights and log work. Never throws.
   void step();
+  // Waits (at most `budget_s`) for the writer thread's work (a reload, a weight save) and takes
+  // a finished reload into use: for tests and the shutdown, never in a frame.
+  void settle(double budget_s = 5.0);
   // Steps at app.loop.frame_period_s until `stop` is set or `max_duration_s` (> 0) has passed;
   // a set `reload` flag is taken (cleared) and turned into a reload request. Then shutdown().
   void run(const std::atomic<bool>& stop, std::atomic<bool>* reload, double max_duration_s = 0.0);
@@ -148,7 +176,20 @@ class CompetitionLoop {
   [[nodiscard]] bool last_halt() const { return last_halt_; }
 
  private:
-  void reload_now(const play::ReloadReport& report);
+  struct PendingReload {
+    play::ReloadReport report;
+    std::optional<play::Playbook> playbook;  // when replaced
+    std::optional<tactics::TacticsConfig> tactics;
+    std::string tactics_error;
+  };
+  // Through the gate to the link; what went out becomes last_commands_.
+  void send(const TeamCommands& commands, bool halt);
+  // After the send: start a requested reload on the writer thread, take a finished one.
+  void background_work();
+  void start_reload();
+  void take_reload();
+  void apply_reload(PendingReload& done);
+  void save_weights_async(std::vector<play::WeightEntry> weights, std::string header);
   void write_log(const std::vector<DetectionFrame>& frames, const io::RefereeInput& referee,
                  const TeamCommands& commands, bool halt);
 
@@ -158,12 +199,21 @@ class CompetitionLoop {
   const Clock* clock_;
   Logger log_;
   play::PlaybookReloader reloader_;
+  io::CommandGate gate_;
+  // Declared after what its jobs use (reloader_, app_) and before the controller, whose
+  // Strategy posts to it: destroyed after the controller and before the reloader.
+  BackgroundWorker worker_;
+  std::mutex reload_mutex_;
+  std::optional<PendingReload> finished_reload_;  // guarded by reload_mutex_
+  bool reload_in_flight_ = false;
   std::unique_ptr<Controller> controller_;
   std::FILE* frame_log_ = nullptr;
   FieldGeometry field_;  // the field in use (from the config, then from SSL-Vision)
   io::RefereeInput referee_;
-  std::optional<RefereeCommand> last_referee_command_;
+  bool prev_referee_halt_ = true;  // the game state starts halted, before any referee message
+  bool game_has_run_ = false;      // any state but HALT seen: a HALT after it is between games
   TeamCommands last_commands_;
+  TeamCommands gated_;  // scratch
   bool last_halt_ = false;
   bool shut_down_ = false;
   LoopStats stats_;

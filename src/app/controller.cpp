@@ -1,6 +1,7 @@
 #include "controller.h"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include "playmaker/motion/wheel_kinematics.h"
@@ -8,16 +9,6 @@
 #include "playmaker/tactics/tactics_config.h"
 
 namespace playmaker::app {
-namespace {
-
-// The robots that are ours to command: those of the team config that the world sees.
-bool is_ours(const TeamConfig& team, int id) {
-  for (const int i : team.robot_ids)
-    if (i == id) return true;
-  return false;
-}
-
-}  // namespace
 
 Controller::Controller(const AppConfig& config, play::Playbook playbook, Logger log,
                        std::uint64_t seed)
@@ -27,7 +18,9 @@ Controller::Controller(const AppConfig& config, play::Playbook playbook, Logger 
       world_model_(config.world, config.field, config.team, config.robot, log_),
       strategy_(config.strategy, std::move(playbook), tactics_, log_, seed),
       motion_(config.robot, config.motion),
-      seed_(seed) {
+      seed_(seed),
+      last_seen_s_(config.team.robot_ids.size(), -1e9),
+      unseen_reported_(config.team.robot_ids.size(), false) {
   last_commands_.team = config.team.color;
 }
 
@@ -61,46 +54,85 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
   in.legacy_referee = input.legacy_referee;
   in.last_commands = have_commands_ ? &last_commands_ : nullptr;
   world_ = world_model_.update(in);
-  if (!input.frames.empty()) {
-    last_frame_s_ = input.now_s;
+  trace_.referee_halt = world_.game.phase == world::GamePhase::kHalt;
+
+  // Fresh vision is an accepted detection of our robots in this frame's camera frames, not just
+  // any frame: a camera that sends empty frames keeps nobody moving.
+  // A robot's time is its latest detection's capture time (on the loop's clock), so that the
+  // watchdog trips vision_timeout_s after the camera last saw it, not a frame later; never later
+  // than now, so that a camera whose clock runs ahead cannot keep a robot fresh.
+  const std::vector<int>& ids = config_.team.robot_ids;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const world::RobotState* r = world_.find_us(ids[i]);
+    if (r == nullptr || !r->visible) continue;
+    double seen_s = -1e9;
+    for (const DetectionFrame& f : input.frames) {
+      if (!std::isfinite(f.t_capture_s)) continue;
+      const auto& dets = config_.team.color == TeamColor::kBlue ? f.robots_blue : f.robots_yellow;
+      for (const RobotDetection& d : dets)
+        if (d.id == ids[i]) seen_s = std::max(seen_s, std::min(f.t_capture_s, input.now_s));
+    }
+    if (seen_s <= last_seen_s_[i]) continue;
+    last_seen_s_[i] = seen_s;
+    last_fresh_s_ = std::max(last_fresh_s_, seen_s);
     seen_frame_ = true;
   }
 
   trace_.robots.clear();
-  // The vision watchdog: with no fresh camera frame the world is a guess, so nobody moves.
-  trace_.vision_stale = input.now_s - last_frame_s_ > config_.loop.vision_timeout_s;
+  trace_.unseen_ids.clear();
+  // The team watchdog: with none of our robots seen, the world is a guess, so nobody moves.
+  trace_.vision_stale = input.now_s - last_fresh_s_ > config_.loop.vision_timeout_s;
   if (trace_.vision_stale) {
     if (!stale_reported_ && seen_frame_) {
-      log_.error("controller", "no camera frame for {:.2f} s: every robot stops",
-                 input.now_s - last_frame_s_);
+      log_.error("controller", "none of our robots seen for {:.2f} s: every robot stops",
+                 input.now_s - last_fresh_s_);
       stale_reported_ = true;
     }
-    last_commands_ = stopped_team(config_.team.color, config_.team.robot_ids, input.now_s);
+    last_commands_ = stopped_team(config_.team.color, ids, input.now_s);
+    trace_.unseen_ids = ids;
     have_commands_ = true;
     return last_commands_;
   }
-  if (stale_reported_) log_.warn("controller", "camera frames are back");
+  if (stale_reported_) log_.warn("controller", "our robots are seen again");
   stale_reported_ = false;
 
   const exec::StrategyOutput out = strategy_.update(world_);
   trace_.play = out.play;
   trace_.step = out.step;
 
+  // Every configured robot gets a command every frame: one that is tracked and seen within
+  // vision_timeout_s runs its tactic, any other is halted (never left on its last command).
   TeamCommands cmds;
   cmds.team = config_.team.color;
   cmds.t_s = input.now_s;
-  for (const world::RobotState& robot : world_.us) {
-    if (!is_ours(config_.team, robot.id)) continue;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const world::RobotState* robot = world_.find_us(ids[i]);
+    const bool seen =
+        robot != nullptr && input.now_s - last_seen_s_[i] <= config_.loop.vision_timeout_s;
+    if (!seen) {
+      if (!unseen_reported_[i] && seen_frame_)
+        log_.warn("controller", "robot {} not seen for {:.2f} s: it stops", ids[i],
+                  input.now_s - last_seen_s_[i]);
+      unseen_reported_[i] = true;
+      RobotCommand halted;
+      halted.id = ids[i];
+      halted.halt = true;
+      cmds.robots.push_back(std::move(halted));
+      trace_.unseen_ids.push_back(ids[i]);
+      continue;
+    }
+    if (unseen_reported_[i]) log_.info("controller", "robot {} seen again", ids[i]);
+    unseen_reported_[i] = false;
     RobotTrace rt;
-    rt.id = robot.id;
+    rt.id = robot->id;
     tactics::Intent intent;  // kStop unless the strategy says otherwise
-    if (const exec::RobotOutput* o = out.find(robot.id)) {
+    if (const exec::RobotOutput* o = out.find(robot->id)) {
       intent = o->intent;
       rt.tactic = o->tactic;
       rt.role_index = o->role_index;
     }
     rt.intent = intent;
-    cmds.robots.push_back(drive(robot, intent, rt));
+    cmds.robots.push_back(drive(*robot, intent, rt));
     trace_.robots.push_back(std::move(rt));
   }
   last_commands_ = cmds;

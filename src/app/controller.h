@@ -49,7 +49,13 @@ struct RobotTrace {
 struct TickTrace {
   std::string play;
   int step = 0;
-  bool vision_stale = false;  // the watchdog stopped every robot
+  // The team watchdog stopped every robot: no accepted detection of any of our robots for
+  // loop.vision_timeout_s.
+  bool vision_stale = false;
+  // The referee's HALT, as the world model's game state has it (game controller, legacy box or
+  // console alike): the one place the loop's halt bit comes from.
+  bool referee_halt = true;
+  std::vector<int> unseen_ids;  // configured robots halted this frame: untracked or unseen
   std::vector<RobotTrace> robots;
 };
 
@@ -100,8 +106,13 @@ class Controller {
   world::World world_;
   TeamCommands last_commands_;
   bool have_commands_ = false;
-  double last_frame_s_ = -1e9;  // loop time of the latest camera frame that arrived
-  bool seen_frame_ = false;     // before the first frame the robots wait without an error
+  // Loop time of the latest frame with an accepted detection of one of our robots (the team
+  // watchdog), and per configured id (index as in team.robot_ids) of that robot's own (the
+  // per-robot watchdog: one camera of several dying stops only what only it saw).
+  double last_fresh_s_ = -1e9;
+  std::vector<double> last_seen_s_;
+  std::vector<bool> unseen_reported_;
+  bool seen_frame_ = false;  // before the first sight of our robots they wait without an error
   bool stale_reported_ = false;
   TickTrace trace_;
   nav::PlanRequest request_;  // scratch, to avoid allocating every frame

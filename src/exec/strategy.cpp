@@ -70,8 +70,8 @@ Strategy::Strategy(Strategy&&) noexcept = default;
 Strategy& Strategy::operator=(Strategy&&) noexcept = default;
 
 Strategy::~Strategy() {
-  // A moved-from Strategy has no weights left and saves nothing.
-  if (cfg_.weights_path.empty() || weights_.empty()) return;
+  // A moved-from Strategy has no weights left and saves nothing; with a sink its owner saves.
+  if (cfg_.weights_path.empty() || weights_.empty() || weights_sink_) return;
   try {
     (void)save_weights(cfg_.weights_path);
   } catch (...) {
@@ -101,13 +101,15 @@ std::vector<play::WeightEntry> Strategy::weight_entries() const {
   return out;
 }
 
+std::string Strategy::weights_header() const {
+  return fmt::format("Playmaker: play weights learned with the {} rule (a playbook: weight name).",
+                     play::to_string(cfg_.adaptation.rule));
+}
+
 play::WriteResult Strategy::save_weights(const std::filesystem::path& path) const {
   play::WriteResult r;
   try {
-    r = play::save_weights(
-        path, weight_entries(),
-        fmt::format("Playmaker: play weights learned with the {} rule (a playbook: weight name).",
-                    play::to_string(cfg_.adaptation.rule)));
+    r = play::save_weights(path, weight_entries(), weights_header());
   } catch (const std::exception& e) {
     r.ok = false;
     r.error = e.what();
@@ -305,8 +307,12 @@ StrategyOutput Strategy::update_unguarded(const world::World& world) {
   bool reselect = false;
   handle_referee(world, &reselect);
 
-  if (prev_game_ && !prev_game_->stopped() && g.stopped() && !cfg_.weights_path.empty())
-    (void)save_weights(cfg_.weights_path);
+  if (prev_game_ && !prev_game_->stopped() && g.stopped() && !cfg_.weights_path.empty()) {
+    if (weights_sink_)
+      weights_sink_(weight_entries(), weights_header());
+    else
+      (void)save_weights(cfg_.weights_path);
+  }
 
   if (current_ && executor_.has_play()) {
     if (auto end = executor_.check_end(world)) end_current(end->outcome, end->reason, world.t_s);

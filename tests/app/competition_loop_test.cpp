@@ -195,6 +195,7 @@ TEST_F(CompetitionLoopTest, ReloadWithABrokenPlaybookKeepsTheOldOne) {
   write_text(dir_ / "plays" / "main.plb", "1 o_quick_shot\n1 no_such_play\nnot a weight\n");
   loop_->request_reload();
   play_for(0.1, true, RefereeCommand::kForceStart, 1);
+  loop_->settle();  // the reload runs on the writer thread
   EXPECT_EQ(loop_->reloader().generation(), generation);
   EXPECT_EQ(loop_->controller().strategy().playbook().entries.size(), plays);
   EXPECT_EQ(loop_->stats().reloads_kept_old, 1U);
@@ -203,6 +204,7 @@ TEST_F(CompetitionLoopTest, ReloadWithABrokenPlaybookKeepsTheOldOne) {
   // Fixed between games, and the referee's HALT takes it.
   write_text(dir_ / "plays" / "main.plb", "1 o_quick_shot\n1 d_two_block\n");
   play_for(0.1, true, RefereeCommand::kHalt, 2);
+  loop_->settle();
   EXPECT_EQ(loop_->reloader().generation(), generation + 1);
   EXPECT_EQ(loop_->controller().strategy().playbook().entries.size(), 2U);
   EXPECT_TRUE(link_->last_halt());

@@ -17,13 +17,16 @@
 //    is not stopped (in Stop/Halt an ended play keeps running until the game goes on).
 // 5. The executor runs the play.
 // Weights are saved (atomically, .plb) when the game enters Stop or Halt and on destruction, when
-// StrategyConfig::weights_path is set, and loaded from there at construction.
+// StrategyConfig::weights_path is set, and loaded from there at construction. With a weights sink
+// set (the competition loop's writer thread) the save on Stop/Halt goes to the sink instead, and
+// the destructor saves nothing: the sink's owner saves at shutdown.
 //
 // Nothing thrown escapes update(): on an exception the team stops for the frame, the play is
 // dropped without credit and a new one is selected next frame. Movable, not copyable.
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,6 +92,13 @@ class Strategy {
 
   // Writes the current weights to `path` atomically (.plb). Logged; never throws.
   [[nodiscard]] play::WriteResult save_weights(const std::filesystem::path& path) const;
+  // Where the saves on Stop/Halt go instead of the disk: the weights and the file's header
+  // comment, for the sink to write (to weights_path) off the frame. Empty: save on this thread.
+  using WeightsSink =
+      std::function<void(std::vector<play::WeightEntry> weights, std::string header)>;
+  void set_weights_sink(WeightsSink sink) { weights_sink_ = std::move(sink); }
+  [[nodiscard]] std::vector<play::WeightEntry> weight_entries() const;
+  [[nodiscard]] std::string weights_header() const;
   // Takes the weights of the plays that `path` names (others keep theirs). False when the file
   // cannot be read; bad lines are logged and skipped.
   bool load_weights(const std::filesystem::path& path);
@@ -114,7 +124,6 @@ class Strategy {
   void credit_stoppage(play::Outcome outcome, const std::string& reason, double stoppage_t_s);
   void end_current(std::optional<play::Outcome> outcome, const std::string& reason, double t_s);
   void select(const world::World& world);
-  [[nodiscard]] std::vector<play::WeightEntry> weight_entries() const;
 
   StrategyConfig cfg_;
   play::Playbook playbook_;
@@ -132,6 +141,7 @@ class Strategy {
   bool stoppage_credit_pending_ = false;  // the game ran since the last credit for a stoppage
   std::optional<std::size_t> executing_;  // the entry the executor runs (maybe ended, in Stop)
   bool logged_nothing_ = false;           // "nothing applicable" was logged and still holds
+  WeightsSink weights_sink_;
 };
 
 }  // namespace playmaker::exec

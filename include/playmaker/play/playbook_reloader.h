@@ -41,6 +41,11 @@ class PlaybookReloader {
   void request_reload() noexcept { requested_.store(true, std::memory_order_relaxed); }
   // Reloads when requested since the last call; nullopt when nothing was requested.
   std::optional<ReloadReport> reload_if_requested();
+  // Whether a reload was requested since the last call, clearing the request (for a caller that
+  // runs reload() on another thread).
+  [[nodiscard]] bool take_request() noexcept {
+    return requested_.exchange(false, std::memory_order_relaxed);
+  }
 
   // The playbook in use (nullptr before any load succeeded).
   [[nodiscard]] const Playbook* current() const { return current_ ? &*current_ : nullptr; }

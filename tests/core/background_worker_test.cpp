@@ -1,0 +1,60 @@
+#include "playmaker/core/background_worker.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <vector>
+
+namespace playmaker {
+namespace {
+
+TEST(BackgroundWorker, RunsJobsInOrderOffTheCallersThread) {
+  std::vector<int> order;
+  std::thread::id where;
+  {
+    BackgroundWorker worker(4);
+    for (int i = 0; i < 4; ++i)
+      EXPECT_TRUE(worker.post([&order, &where, i] {
+        order.push_back(i);
+        where = std::this_thread::get_id();
+      }));
+    EXPECT_TRUE(worker.drain(5.0));
+    EXPECT_EQ(worker.done(), 4u);
+  }
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_NE(where, std::this_thread::get_id());
+}
+
+TEST(BackgroundWorker, AFullQueueRefusesWithoutWaiting) {
+  std::atomic<bool> release{false};
+  BackgroundWorker worker(2);
+  ASSERT_TRUE(worker.post([&] {
+    while (!release) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }));
+  // The first job may still be queued or already running: fill what is left.
+  int posted = 0;
+  while (worker.post([] {})) ++posted;
+  EXPECT_LE(posted, 2);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(worker.post([] {}));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(50));
+  EXPECT_GE(worker.refused(), 2u);
+  EXPECT_TRUE(worker.busy());
+  EXPECT_FALSE(worker.drain(0.02)) << "a stalled job: the drain gives up in its budget";
+  release = true;
+  EXPECT_TRUE(worker.drain(5.0));
+  EXPECT_FALSE(worker.busy());
+}
+
+TEST(BackgroundWorker, AThrowingJobDoesNotStopTheThread) {
+  BackgroundWorker worker(4);
+  int ran = 0;
+  ASSERT_TRUE(worker.post([] { throw std::runtime_error("disk on fire"); }));
+  ASSERT_TRUE(worker.post([&ran] { ++ran; }));
+  EXPECT_TRUE(worker.drain(5.0));
+  EXPECT_EQ(ran, 1);
+}
+
+}  // namespace
+}  // namespace playmaker
