@@ -1,1 +1,1 @@
-playmaker_module(core DEPS Eigen3::Eigen yaml-cpp fmt::fmt)
+playmaker_module(core DEPS Eigen3::Eigen yaml-cpp fmt::fmt Threads::Threads)
