@@ -413,6 +413,7 @@ struct FrameLog::State {
   SteadyClock::time_point last_sync{};
   std::vector<int> reported_errnos;
   bool reported_cap = false;
+  bool reported_full = false;
   std::uint64_t failures_since_success = 0;
 
   [[nodiscard]] bool past_close_deadline() const {
@@ -549,6 +550,13 @@ struct FrameLog::State {
       } catch (const std::exception& e) {  // std::bad_alloc: this record is lost, not the log
         dropped_error.fetch_add(1, std::memory_order_relaxed);
         log.error("frame_log", "{}: a record could not be written: {}", path.string(), e.what());
+      }
+      if (!reported_full && dropped_full.load(std::memory_order_relaxed) > 0) {
+        reported_full = true;
+        log.warn("frame_log",
+                 "{}: the queue of {} records was full; frames are dropped (and "
+                 "counted) while the disk is slower than the loop",
+                 path.string(), config.queue_records);
       }
       if (dirty && SteadyClock::now() - last_sync >= sync_interval) sync();
       if (past_close_deadline()) break;

@@ -412,7 +412,8 @@ TEST_F(FrameLogTest, AFullQueueDropsAndCountsWithoutBlocking) {
   FrameLogConfig c = config();
   c.queue_records = 8;
   const fs::path fifo = dir_ / "fifo";
-  FrameLog log(stalled_fifo(fifo), fifo, c, Logger::null());
+  SharedCapture capture;
+  FrameLog log(stalled_fifo(fifo), fifo, c, capture.logger());
   std::vector<FrameRecord> records;
   for (int i = 0; i < 1000; ++i) records.push_back(full_record(i, "o_shoot"));
   double worst_s = 0.0;
@@ -434,6 +435,23 @@ TEST_F(FrameLogTest, AFullQueueDropsAndCountsWithoutBlocking) {
   EXPECT_LT(total_s, 0.5);
   RecordProperty("push_total_us", std::to_string(total_s * 1e6));
   RecordProperty("push_worst_us", std::to_string(worst_s * 1e6));
+
+  // The reader comes back: what was queued is written, and the drops are reported once.
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  char buf[65536];
+  const SteadyClock::time_point t1 = SteadyClock::now();
+  while (log.stats().records_written < accepted && seconds_since(t1) < 5.0) {
+    while (::read(reader, buf, sizeof buf) > 0) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(log.stats().records_written, accepted);
+  log.close(1.0);
+  ::close(reader);
+  ASSERT_EQ(capture.count(LogLevel::kWarn), 1U);
+  EXPECT_NE(capture.records()[0].message.find("the queue of 8 records was full"), std::string::npos)
+      << capture.records()[0].message;
 }
 
 TEST_F(FrameLogTest, CloseReturnsWithinItsBudgetWhenTheWriterIsStalled) {

@@ -69,7 +69,9 @@ struct FrameLogConfig {
   std::filesystem::path path;
   std::size_t queue_records = 256;  // about 4 s at 60 frames/s before records are dropped
   double sync_interval_s = 1.0;     // fdatasync at most this often: a crash loses about this much
-  std::uint64_t max_bytes = std::uint64_t{1} << 30;  // 1 GiB; a match writes ~100-300 MB
+  // 1 GiB. Measured: a frame of one camera with 12 robots and 6 commands (with wheel speeds) is
+  // ~2.5 KB, ~550 MB an hour at 60 frames/s; two cameras about twice that.
+  std::uint64_t max_bytes = std::uint64_t{1} << 30;
 
   bool operator==(const FrameLogConfig&) const = default;
 };
