@@ -416,6 +416,16 @@ struct FrameLog::State {
   bool reported_full = false;
   std::uint64_t failures_since_success = 0;
 
+  // Set by close() when it leaves a stuck writer behind: from then on the writer says nothing, as
+  // the logger's sink may be gone with its owner.
+  std::atomic<bool> abandoned{false};
+
+  template <typename... Args>
+  void say(LogLevel level, fmt::format_string<Args...> f, Args&&... args) const {
+    if (abandoned.load(std::memory_order_acquire) || !log.enabled(level)) return;
+    log.log(level, "frame_log", fmt::format(f, std::forward<Args>(args)...));
+  }
+
   [[nodiscard]] bool past_close_deadline() const {
     return closing_flag.load(std::memory_order_acquire) && SteadyClock::now() >= close_deadline;
   }
@@ -426,9 +436,9 @@ struct FrameLog::State {
     if (std::find(reported_errnos.begin(), reported_errnos.end(), error) != reported_errnos.end())
       return;
     reported_errnos.push_back(error);
-    log.error("frame_log",
-              "{}: {} failed: {}; frames are dropped (and counted) until writing works again",
-              path.string(), call, std::strerror(error));
+    say(LogLevel::kError,
+        "{}: {} failed: {}; frames are dropped (and counted) until writing works again",
+        path.string(), call, std::strerror(error));
   }
 
   enum class WriteResult { kWritten, kFailed, kAbandoned };
@@ -474,8 +484,8 @@ struct FrameLog::State {
       dropped_cap.fetch_add(1, std::memory_order_relaxed);
       if (!reported_cap) {
         reported_cap = true;
-        log.warn("frame_log", "{}: reached its cap of {} bytes; later frames are not logged",
-                 path.string(), config.max_bytes);
+        say(LogLevel::kWarn, "{}: reached its cap of {} bytes; later frames are not logged",
+            path.string(), config.max_bytes);
       }
       return true;
     }
@@ -484,8 +494,8 @@ struct FrameLog::State {
         bytes.fetch_add(line.size(), std::memory_order_relaxed);
         if (is_record) records_written.fetch_add(1, std::memory_order_relaxed);
         if (failures_since_success > 0) {
-          log.info("frame_log", "{}: writing again after {} failed calls", path.string(),
-                   failures_since_success);
+          say(LogLevel::kInfo, "{}: writing again after {} failed calls", path.string(),
+              failures_since_success);
           failures_since_success = 0;
         }
         dirty = true;
@@ -549,14 +559,14 @@ struct FrameLog::State {
         go_on = write_line(to_json_line(record) + "\n", true);
       } catch (const std::exception& e) {  // std::bad_alloc: this record is lost, not the log
         dropped_error.fetch_add(1, std::memory_order_relaxed);
-        log.error("frame_log", "{}: a record could not be written: {}", path.string(), e.what());
+        say(LogLevel::kError, "{}: a record could not be written: {}", path.string(), e.what());
       }
       if (!reported_full && dropped_full.load(std::memory_order_relaxed) > 0) {
         reported_full = true;
-        log.warn("frame_log",
-                 "{}: the queue of {} records was full; frames are dropped (and "
-                 "counted) while the disk is slower than the loop",
-                 path.string(), config.queue_records);
+        say(LogLevel::kWarn,
+            "{}: the queue of {} records was full; frames are dropped (and "
+            "counted) while the disk is slower than the loop",
+            path.string(), config.queue_records);
       }
       if (dirty && SteadyClock::now() - last_sync >= sync_interval) sync();
       if (past_close_deadline()) break;
@@ -691,6 +701,7 @@ void FrameLog::close(double budget_s) {
   if (finished) {
     writer_.join();
   } else {
+    s.abandoned.store(true, std::memory_order_release);
     s.log.warn("frame_log",
                "{}: the disk did not take the last records within {:.2f} s; "
                "shutting down without them",
