@@ -98,13 +98,15 @@ struct FrameLogStats {
 // Parses one record line. False with `*error` saying which key is wrong and how.
 bool from_json_line(std::string_view line, FrameRecord* out, std::string* error);
 
-// Not copyable or movable (owns the writer thread). push() may be called from one thread or
-// several; stats() from any thread. The Logger is called from the writer thread: its sink must be
-// thread-safe and must not block (an AsyncLogSink's logger is both).
+// Not copyable or movable (owns the writer thread). push() and stats() may be called from any
+// thread; close() and is_open() from the owner's. The Logger is called from the writer thread: its
+// sink must be thread-safe and must not block (an AsyncLogSink's logger is both).
 class FrameLog {
  public:
-  // Creates the folder and opens a new file for this run (see above). When that fails the error
-  // is logged, the log stays closed (is_open() false) and every push() counts as dropped_error.
+  // Creates the folder and opens a new file for this run (see above), on the caller's thread: at
+  // start-up, not in the frame. When that fails the error is logged, the log stays closed
+  // (is_open() false) and every push() counts as dropped_error. An empty path: closed, silent.
+  // Throws std::invalid_argument for queue_records 0 or a non-positive sync_interval_s.
   FrameLog(FrameLogConfig config, Logger log);
   // Writes to `fd` (taken over, closed at the end) under the name `name`, for tests: a FIFO that
   // nobody reads stalls the writer, /dev/full fails every write with ENOSPC.
@@ -124,6 +126,7 @@ class FrameLog {
   // does not answer) is left behind rather than waited for. Idempotent.
   void close(double budget_s = 0.5);
 
+  // A file is open and the writer runs (false after close()).
   [[nodiscard]] bool is_open() const;
   // The file actually written (the timestamped name); empty when none could be opened.
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
