@@ -32,5 +32,5 @@ grsim:
   port: 20011
 
 weights_path: ../running.plb  # learned play weights, loaded at start, saved atomically
-frame_log: ../logs/frame_log.jsonl  # one JSON line per frame, appended and flushed as it goes
+frame_log: ../logs/frame_log.jsonl  # one JSON line a frame; one file per run, named with its UTC start
 seed: 1

@@ -18,6 +18,7 @@
 
 #include "commands.h"
 #include "competition_loop.h"
+#include "playmaker/core/async_log.h"
 #include "playmaker/core/log.h"
 
 namespace playmaker::app {
@@ -78,8 +79,11 @@ int run_command(const RunOptions& o) {
     fmt::print(stderr, "playmaker run: --log-level: expected debug, info, warn, error or off\n");
     return 2;
   }
-  const Logger log(level);
   install_handlers();
+  // Every line to stderr goes through a writer thread: a stalled terminal or a full pipe drops
+  // lines (counted, and said when it drains) instead of stopping the frame.
+  AsyncLogSink sink;
+  const Logger log = sink.logger(level);
   try {
     const std::filesystem::path path =
         o.config_path.empty()
@@ -122,6 +126,7 @@ int run_command(const RunOptions& o) {
         c.console_referee ? "; console referee on stdin" : "");
     loop.run(g_stop, &g_reload, o.duration_s);
     fmt::print("{}", to_text(loop.stats()));
+    if (sink.dropped() > 0) fmt::print("log: {} lines dropped (stderr too slow)\n", sink.dropped());
     return 0;
   } catch (const config::ConfigError& e) {
     fmt::print(stderr, "{}\n", e.what());
@@ -150,7 +155,7 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--duration", opts->duration_s,
                   "Stop after this many seconds (0: until a signal)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--frame-log", opts->frame_log, "Frame log file (JSON lines, appended)");
+  cmd->add_option("--frame-log", opts->frame_log, "Frame log (JSON lines; the run's UTC start is added to the name)");
   cmd->add_option("--weights", opts->weights, "Learned weights file (.plb)");
   cmd->add_flag("--no-console", opts->no_console, "Do not read referee commands from stdin");
   cmd->add_option("--log-level", opts->log_level, "debug | info | warn | error | off");

@@ -49,33 +49,6 @@ class CameraInput final : public LoopVisionSource {
   vision::CameraVisionSource source_;
 };
 
-// Robot-frame JSON numbers: fixed precision keeps the log compact and diffable.
-void append_number(std::string& out, double v) {
-  if (!std::isfinite(v)) {
-    out += "null";
-    return;
-  }
-  fmt::format_to(std::back_inserter(out), "{:.4f}", v);
-}
-
-void append_robots(std::string& out, const std::vector<RobotDetection>& robots) {
-  out += '[';
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const RobotDetection& r = robots[i];
-    if (i) out += ',';
-    fmt::format_to(std::back_inserter(out), "[{},", r.id);
-    append_number(out, r.pos_m.x());
-    out += ',';
-    append_number(out, r.pos_m.y());
-    out += ',';
-    append_number(out, r.orientation_rad);
-    out += ',';
-    append_number(out, r.confidence);
-    out += ']';
-  }
-  out += ']';
-}
-
 }  // namespace
 
 std::unique_ptr<LoopVisionSource> make_ssl_vision_input(const io::SslVisionSourceConfig& config,
@@ -171,12 +144,19 @@ std::string to_text(const LoopStats& s) {
       "command gate: {} missing, {} foreign, {} non-finite, {} clamped, {} duplicate\n"
       "field updates {}; reloads {} ({} kept the old playbook); weight saves {} ({} refused: "
       "writer busy)\n"
+      "frame log: {} records written, {} dropped (queue full {}, size cap {}, disk errors {}), "
+      "{} write errors\n"
       "frame time: mean {:.3f} ms  p50 {:.3f} ms  p99 {:.3f} ms  max {:.3f} ms  worst start "
       "{:.3f} ms late  worst send {:.3f} ms after the start\n",
       s.ticks, s.overruns, s.failed_frames, s.vision_frames, s.vision_malformed, s.referee_messages,
       s.referee_malformed, s.halt_ticks, s.stale_ticks, s.unseen_robot_ticks, s.gate.missing,
       s.gate.foreign, s.gate.non_finite, s.gate.clamped, s.gate.duplicates, s.field_updates,
-      s.reloads, s.reloads_kept_old, s.weight_saves, s.weight_saves_refused, s.tick_mean_s * 1e3,
+      s.reloads, s.reloads_kept_old, s.weight_saves, s.weight_saves_refused,
+      s.frame_log.records_written,
+      s.frame_log.dropped_full + s.frame_log.dropped_cap + s.frame_log.dropped_error +
+          s.frame_log.dropped_closed,
+      s.frame_log.dropped_full, s.frame_log.dropped_cap, s.frame_log.dropped_error,
+      s.frame_log.write_errors, s.tick_mean_s * 1e3,
       s.tick_p50_s * 1e3, s.tick_p99_s * 1e3, s.tick_max_s * 1e3, s.late_max_s * 1e3,
       s.send_max_s * 1e3);
 }
@@ -205,14 +185,10 @@ CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts
           save_weights_async(std::move(w), std::move(header));
         });
   if (!settings_.frame_log.empty()) {
-    std::error_code ec;
-    if (settings_.frame_log.has_parent_path())
-      std::filesystem::create_directories(settings_.frame_log.parent_path(), ec);
-    // Appended, never truncated: the last game's log is still worth having.
-    frame_log_ = std::fopen(settings_.frame_log.c_str(), "a");
-    if (frame_log_ == nullptr)
-      log_.error("run", "cannot open the frame log {}: {}", settings_.frame_log.string(),
-                 std::strerror(errno));
+    io::FrameLogConfig fl;
+    fl.path = settings_.frame_log;
+    frame_log_.emplace(fl, log_);
+    if (frame_log_->is_open()) log_.info("run", "frame log {}", frame_log_->path().string());
   }
   last_commands_.team = app_.team.color;
   field_ = app_.field;
@@ -221,7 +197,6 @@ CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts
 
 CompetitionLoop::~CompetitionLoop() {
   shutdown();
-  if (frame_log_) std::fclose(frame_log_);
 }
 
 void CompetitionLoop::save_weights_async(std::vector<play::WeightEntry> weights,
@@ -302,10 +277,11 @@ void CompetitionLoop::settle(double budget_s) {
   take_reload();
 }
 
-void CompetitionLoop::send(const TeamCommands& commands, bool halt) {
-  gate_.apply(commands, halt, &gated_);
+int CompetitionLoop::send(const TeamCommands& commands, bool halt) {
+  const int corrections = gate_.apply(commands, halt, &gated_);
   parts_.link->send(gated_, halt);
   last_commands_ = gated_;
+  return corrections;
 }
 
 void CompetitionLoop::background_work() {
@@ -341,11 +317,11 @@ void CompetitionLoop::step() {
     // One source of the halt bit: the world model's game state, whichever referee spoke.
     last_halt_ = trace.vision_stale || trace.referee_halt;
     if (last_halt_) ++stats_.halt_ticks;
-    send(commands, last_halt_);
+    const int corrections = send(commands, last_halt_);
     sent = true;
-    stats_.send_max_s =
-        std::max(stats_.send_max_s,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double send_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats_.send_max_s = std::max(stats_.send_max_s, send_s);
 
     // After the send: nothing below delays this frame's packets.
     // A new HALT (one after the game ran, not the start of the program) is the time between
@@ -355,7 +331,7 @@ void CompetitionLoop::step() {
     if (!trace.referee_halt) game_has_run_ = true;
     prev_referee_halt_ = trace.referee_halt;
     background_work();
-    write_log(frames, referee_, last_commands_, last_halt_);
+    write_log(std::move(frames), referee_, corrections, send_s);
   } catch (const std::exception& e) {
     // Nothing outside input does may stop the loop; the robots stop for this frame.
     ++stats_.failed_frames;
@@ -376,74 +352,25 @@ void CompetitionLoop::step() {
   if (tick_s_.size() < (1U << 22)) tick_s_.push_back(static_cast<float>(dt_s));
 }
 
-void CompetitionLoop::write_log(const std::vector<DetectionFrame>& frames,
-                                const io::RefereeInput& referee, const TeamCommands& commands,
-                                bool halt) {
-  if (frame_log_ == nullptr) return;
-  std::string out;
-  out.reserve(1024);
-  out += "{\"t\":";
-  append_number(out, commands.t_s);
-  out += ",\"frames\":[";
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const DetectionFrame& f = frames[i];
-    if (i) out += ',';
-    fmt::format_to(std::back_inserter(out),
-                   "{{\"camera\":{},\"frame\":{},\"t_capture\":", f.camera_id, f.frame_number);
-    append_number(out, f.t_capture_s);
-    out += ",\"balls\":[";
-    for (std::size_t b = 0; b < f.balls.size(); ++b) {
-      if (b) out += ',';
-      out += '[';
-      append_number(out, f.balls[b].pos_m.x());
-      out += ',';
-      append_number(out, f.balls[b].pos_m.y());
-      out += ',';
-      append_number(out, f.balls[b].confidence);
-      out += ']';
-    }
-    out += "],\"blue\":";
-    append_robots(out, f.robots_blue);
-    out += ",\"yellow\":";
-    append_robots(out, f.robots_yellow);
-    out += '}';
-  }
-  out += "],\"referee\":[";
-  for (std::size_t i = 0; i < referee.messages.size(); ++i) {
-    const RefereeMessage& m = referee.messages[i];
-    if (i) out += ',';
-    fmt::format_to(
-        std::back_inserter(out),
-        "{{\"command\":\"{}\",\"counter\":{},\"stage\":\"{}\",\"blue\":{},\"yellow\":{}}}",
-        to_string(m.command), m.command_counter, to_string(m.stage), m.score_blue, m.score_yellow);
-  }
-  out += "],\"legacy\":\"";
-  for (const char ch : referee.legacy)
-    if (std::isalnum(static_cast<unsigned char>(ch)) || ch == ' ') out += ch;
-  fmt::format_to(std::back_inserter(out), "\",\"halt\":{},\"stale\":{},\"play\":\"",
-                 halt ? "true" : "false", controller_->trace().vision_stale ? "true" : "false");
-  for (const char ch : controller_->trace().play)
-    if (ch != '"' && ch != '\\' && static_cast<unsigned char>(ch) >= 0x20) out += ch;
-  out += "\",\"commands\":[";
-  for (std::size_t i = 0; i < commands.robots.size(); ++i) {
-    const RobotCommand& c = commands.robots[i];
-    if (i) out += ',';
-    fmt::format_to(std::back_inserter(out), "[{},", c.id);
-    append_number(out, c.vel_robot_mps.x());
-    out += ',';
-    append_number(out, c.vel_robot_mps.y());
-    out += ',';
-    append_number(out, c.angular_radps);
-    out += ',';
-    append_number(out, c.kick_speed_mps);
-    fmt::format_to(std::back_inserter(out), ",{},", c.chip ? 1 : 0);
-    append_number(out, c.dribbler);
-    out += ']';
-  }
-  out += "]}\n";
-  // Flushed every frame: a crash or a pulled plug loses at most the frame being written.
-  std::fwrite(out.data(), 1, out.size(), frame_log_);
-  std::fflush(frame_log_);
+void CompetitionLoop::write_log(std::vector<DetectionFrame> frames, const io::RefereeInput& referee,
+                                int gate_corrections, double frame_time_s) {
+  if (!frame_log_) return;
+  // The record is handed over (moved) to the writer thread: no I/O and no formatting here.
+  io::FrameRecord r;
+  r.t_s = last_commands_.t_s;
+  r.frames = std::move(frames);
+  r.referee = referee.messages;
+  r.legacy_referee.assign(referee.legacy.begin(), referee.legacy.end());
+  r.halt = last_halt_;
+  r.stale = controller_->trace().vision_stale;
+  r.play = controller_->trace().play;
+  r.play_step = controller_->trace().step;
+  r.commands = last_commands_.robots;
+  for (const RobotCommand& c : r.commands)
+    if (c.halt) r.halted_ids.push_back(c.id);
+  r.gate_corrections = gate_corrections;
+  r.frame_time_s = frame_time_s;  // up to the send: what the robots waited for
+  (void)frame_log_->push(std::move(r));
 }
 
 void CompetitionLoop::run(const std::atomic<bool>& stop, std::atomic<bool>* reload,
@@ -490,12 +417,13 @@ void CompetitionLoop::shutdown() {
   if (!worker_.drain(settings_.shutdown_save_budget_s))
     log_.error("run", "the writer did not finish in {:.1f} s (a stalled disk?)",
                settings_.shutdown_save_budget_s);
-  if (frame_log_) std::fflush(frame_log_);
+  if (frame_log_) frame_log_->close(1.0);
 }
 
 LoopStats CompetitionLoop::stats() const {
   LoopStats s = stats_;
   s.gate = gate_.stats();
+  if (frame_log_) s.frame_log = frame_log_->stats();
   s.vision_malformed = parts_.vision->malformed();
   for (const auto& r : parts_.referees) {
     s.referee_messages += r->stats().received;

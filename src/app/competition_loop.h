@@ -19,11 +19,8 @@
 // (first), then the learned weights are saved. Pure wiring: the sources and the link are handed
 // in, so tests run the loop on loopback sockets and a null link.
 //
-// The frame log (for replay) is JSON lines, one a frame, appended and flushed as it goes:
-//   {"t": loop time s, "frames": [{"camera", "frame", "t_capture", "balls": [[x, y, conf]],
-//    "blue"/"yellow": [[id, x, y, orientation, conf]]}] (metres, radians, vision frame),
-//    "referee": [{"command", "counter", "stage", "blue", "yellow"}], "legacy": "chars",
-//    "halt", "stale", "play", "commands": [[id, vx, vy, w, kick, chip, dribbler]] (robot frame)}
+// The frame log (io/frame_log.h: JSON lines, one file per run with the start time in its name)
+// gets one record a frame, handed to its writer thread after the send.
 
 #include <atomic>
 #include <cstdint>
@@ -43,6 +40,7 @@
 #include "playmaker/core/field.h"
 #include "playmaker/core/log.h"
 #include "playmaker/io/command_gate.h"
+#include "playmaker/io/frame_log.h"
 #include "playmaker/io/grsim_link.h"
 #include "playmaker/io/referee_source.h"
 #include "playmaker/io/robot_link.h"
@@ -102,6 +100,8 @@ struct LoopSettings {
   std::filesystem::path frame_log;     // empty: no frame log
   bool reload_on_halt = true;
   std::uint64_t seed = 1;
+  // The frame log's writer calls the loop's Logger from its thread: give it a thread-safe one
+  // (an AsyncLogSink's); Logger::null() is fine too.
   // Set once the shutdown's first halt frame is out (a second SIGINT may then exit at once).
   std::atomic<bool>* halt_sent = nullptr;
   // How long the shutdown waits for the weights to reach the disk.
@@ -136,6 +136,7 @@ struct LoopStats {
   std::uint64_t field_updates = 0;
   std::uint64_t failed_frames = 0;  // an exception in the frame: every robot halted
   io::GateStats gate;               // what the command gate corrected
+  io::FrameLogStats frame_log;      // records written, dropped, write errors
   // Per-frame processing time (poll, tick, send, log), seconds.
   double tick_mean_s = 0.0, tick_p50_s = 0.0, tick_p99_s = 0.0, tick_max_s = 0.0;
   double late_max_s = 0.0;  // how far behind its deadline a frame started, at worst
@@ -174,6 +175,10 @@ class CompetitionLoop {
   [[nodiscard]] const play::PlaybookReloader& reloader() const { return reloader_; }
   [[nodiscard]] const TeamCommands& last_commands() const { return last_commands_; }
   [[nodiscard]] bool last_halt() const { return last_halt_; }
+  // The file this run's frame log writes (timestamped); empty when there is none.
+  [[nodiscard]] std::filesystem::path frame_log_path() const {
+    return frame_log_ ? frame_log_->path() : std::filesystem::path();
+  }
 
  private:
   struct PendingReload {
@@ -182,16 +187,17 @@ class CompetitionLoop {
     std::optional<tactics::TacticsConfig> tactics;
     std::string tactics_error;
   };
-  // Through the gate to the link; what went out becomes last_commands_.
-  void send(const TeamCommands& commands, bool halt);
+  // Through the gate to the link; what went out becomes last_commands_. Returns the gate's
+  // corrections.
+  int send(const TeamCommands& commands, bool halt);
   // After the send: start a requested reload on the writer thread, take a finished one.
   void background_work();
   void start_reload();
   void take_reload();
   void apply_reload(PendingReload& done);
   void save_weights_async(std::vector<play::WeightEntry> weights, std::string header);
-  void write_log(const std::vector<DetectionFrame>& frames, const io::RefereeInput& referee,
-                 const TeamCommands& commands, bool halt);
+  void write_log(std::vector<DetectionFrame> frames, const io::RefereeInput& referee,
+                 int gate_corrections, double frame_time_s);
 
   AppConfig app_;
   LoopSettings settings_;
@@ -207,7 +213,7 @@ class CompetitionLoop {
   std::optional<PendingReload> finished_reload_;  // guarded by reload_mutex_
   bool reload_in_flight_ = false;
   std::unique_ptr<Controller> controller_;
-  std::FILE* frame_log_ = nullptr;
+  std::optional<io::FrameLog> frame_log_;
   FieldGeometry field_;  // the field in use (from the config, then from SSL-Vision)
   io::RefereeInput referee_;
   bool prev_referee_halt_ = true;  // the game state starts halted, before any referee message

@@ -304,6 +304,9 @@ FrameRecord read_record(const Json& j) {
   const Json& halted = as_array(member(j, w, "halted"), "halted");
   for (std::size_t i = 0; i < halted.size(); ++i)
     r.halted_ids.push_back(as_int(halted[i], at("halted", i)));
+  // A command's halt bit is written once, as its id in "halted".
+  for (RobotCommand& c : r.commands)
+    c.halt = std::find(r.halted_ids.begin(), r.halted_ids.end(), c.id) != r.halted_ids.end();
   r.gate_corrections = as_int(member(j, w, "gate_corrections"), "gate_corrections");
   r.frame_time_s = as_number(member(j, w, "frame_time"), "frame_time");
   return r;

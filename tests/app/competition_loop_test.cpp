@@ -248,15 +248,18 @@ TEST_F(CompetitionLoopTest, RunStopsOnTheFlagHaltsTheRobotsSavesWeightsAndLogsEv
   for (const RobotCommand& r : link_->last().robots) EXPECT_EQ(r.vel_robot_mps.norm(), 0.0);
   EXPECT_TRUE(fs::exists(dir_ / "running.plb"));
 
-  std::ifstream log(dir_ / "logs" / "frames.jsonl");
-  std::string line;
-  std::uint64_t lines = 0;
-  while (std::getline(log, line)) {
-    ++lines;
-    EXPECT_EQ(line.rfind("{\"t\":", 0), 0U) << line;
-    EXPECT_NE(line.find("\"commands\":[["), std::string::npos) << line;
-  }
-  EXPECT_EQ(lines, s.ticks);
+  // One file for this run, with its start time in the name, read back by the frame log's reader.
+  const fs::path written = loop_->frame_log_path();
+  EXPECT_EQ(written.parent_path(), dir_ / "logs");
+  EXPECT_EQ(written.extension(), ".jsonl");
+  EXPECT_NE(written.filename().string().rfind("frames-", 0), std::string::npos) << written;
+  loop_.reset();  // closes the log
+  const io::FrameLogRead log = io::read_frame_log(written);
+  ASSERT_TRUE(log.ok);
+  EXPECT_TRUE(log.diagnostics.empty());
+  EXPECT_EQ(log.records.size(), s.ticks);
+  for (const io::FrameRecord& r : log.records)
+    EXPECT_EQ(r.commands.size(), app_.team.robot_ids.size()) << "every robot in every frame";
   EXPECT_GT(s.tick_max_s, 0.0);
   EXPECT_FALSE(to_text(s).empty());
 }

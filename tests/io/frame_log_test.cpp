@@ -138,6 +138,7 @@ FrameRecord full_record(int i, std::string play) {
   c.wheel_speeds_radps = {1.0, -2.0, 3.5, -4.25};
   RobotCommand stopped;
   stopped.id = 4;
+  stopped.halt = true;  // written as its id in "halted"
   r.commands = {c, stopped};
   r.halted_ids = {4};
   r.gate_corrections = 3;

@@ -5,4 +5,5 @@ target_link_libraries(test_safety PRIVATE playmaker_io playmaker_play GTest::gte
 target_compile_definitions(test_safety PRIVATE PLAYMAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            PLAYMAKER_BINARY="$<TARGET_FILE:playmaker>")
 add_dependencies(test_safety playmaker)
-gtest_discover_tests(test_safety DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS safety)
+# RUN_SERIAL: the frame-time figures are about the process, not about the tests beside it.
+gtest_discover_tests(test_safety DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS safety RUN_SERIAL TRUE)
