@@ -155,7 +155,8 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--duration", opts->duration_s,
                   "Stop after this many seconds (0: until a signal)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--frame-log", opts->frame_log, "Frame log (JSON lines; the run's UTC start is added to the name)");
+  cmd->add_option("--frame-log", opts->frame_log,
+                  "Frame log (JSON lines; the run's UTC start is added to the name)");
   cmd->add_option("--weights", opts->weights, "Learned weights file (.plb)");
   cmd->add_flag("--no-console", opts->no_console, "Do not read referee commands from stdin");
   cmd->add_option("--log-level", opts->log_level, "debug | info | warn | error | off");

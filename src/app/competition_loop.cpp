@@ -156,9 +156,8 @@ std::string to_text(const LoopStats& s) {
       s.frame_log.dropped_full + s.frame_log.dropped_cap + s.frame_log.dropped_error +
           s.frame_log.dropped_closed,
       s.frame_log.dropped_full, s.frame_log.dropped_cap, s.frame_log.dropped_error,
-      s.frame_log.write_errors, s.tick_mean_s * 1e3,
-      s.tick_p50_s * 1e3, s.tick_p99_s * 1e3, s.tick_max_s * 1e3, s.late_max_s * 1e3,
-      s.send_max_s * 1e3);
+      s.frame_log.write_errors, s.tick_mean_s * 1e3, s.tick_p50_s * 1e3, s.tick_p99_s * 1e3,
+      s.tick_max_s * 1e3, s.late_max_s * 1e3, s.send_max_s * 1e3);
 }
 
 CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts parts,

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "playmaker/io/frame_log.h"
 #include "playmaker/play/weights.h"
 #include "support.h"
 
@@ -27,6 +28,11 @@ const std::vector<int> kIds{0, 1, 2, 3, 4};
 constexpr double kTimeout_s = 0.25;  // loop.vision_timeout_s of the run files
 constexpr double kFrame_s = 1.0 / 60.0;
 constexpr double kSlack_s = 4 * kFrame_s;
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kSlowestFrame_s = 0.008;  // the sanitizers' own cost
+#else
+constexpr double kSlowestFrame_s = 0.002;  // the bound: no frame over 2 ms
+#endif
 
 void sleep_s(double s) {
   std::this_thread::sleep_for(std::chrono::duration<double>(s));
@@ -84,6 +90,7 @@ class CompetitionSafety : public ::testing::Test {
   std::unique_ptr<RadioPeer> radio_;
   std::unique_ptr<FieldSenders> senders_;
   std::unique_ptr<Process> process_;
+  double process_start_s_ = 0.0;
 };
 
 TEST_F(CompetitionSafety, EveryFaultStopsTheRobotsAndTheRunEndsHalted) {
@@ -180,9 +187,11 @@ TEST_F(CompetitionSafety, EveryFaultStopsTheRobotsAndTheRunEndsHalted) {
 
   // The radio unplugged and back: the process reconnects by itself and every robot gets packets.
   const std::uint64_t garbage_before = radio_->garbage_bytes();
+  const double t_unplug = now_s();
   radio_->unplug();
   sleep_s(0.6);
   t0 = now_s();
+  const double t_plug = t0;
   radio_->plug();
   ASSERT_TRUE(wait_for_packets(*radio_, 3.0)) << "no packets after the radio came back\n"
                                               << stderr_text();
@@ -219,6 +228,28 @@ TEST_F(CompetitionSafety, EveryFaultStopsTheRobotsAndTheRunEndsHalted) {
   ASSERT_TRUE(w);
   EXPECT_FALSE(w->entries.empty());
   EXPECT_EQ(radio_->garbage_bytes(), garbage_before);
+  // The frames while the radio was away and coming back, from the process's own frame log (its
+  // loop clock starts a little after the spawn: the window is widened by 0.2 s each side).
+  {
+    std::vector<fs::path> logs;
+    for (const auto& e : fs::directory_iterator(files_.dir / "logs")) logs.push_back(e.path());
+    ASSERT_EQ(logs.size(), 1u) << "one frame log file per run";
+    const io::FrameLogRead log = io::read_frame_log(logs.front());
+    ASSERT_TRUE(log.ok);
+    const double from_s = t_unplug - 0.2 - process_start_s_, to_s = t_plug + 1.2 - process_start_s_;
+    double worst_s = 0.0;
+    int frames = 0;
+    for (const io::FrameRecord& r : log.records) {
+      if (r.t_s < from_s || r.t_s > to_s) continue;
+      ++frames;
+      worst_s = std::max(worst_s, r.frame_time_s);
+    }
+    EXPECT_GT(frames, 60);
+    EXPECT_LT(worst_s, kSlowestFrame_s) << "a frame waited for the radio";
+    report.push_back(
+        fmt::format("radio away and back: {} frames, the slowest {:.3f} ms to its send", frames,
+                    worst_s * 1e3));
+  }
   std::printf("exit after SIGINT in %.0f ms\n", (t1 - t0) * 1e3);
   for (const std::string& line : report) std::printf("%s\n", line.c_str());
   std::printf("%s", read_text(files_.dir / "stdout.txt").c_str());
