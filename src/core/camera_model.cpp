@@ -1,10 +1,13 @@
 #include "playmaker/core/camera_model.h"
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace playmaker {
@@ -99,6 +102,53 @@ std::optional<Vec2> CameraCalibration::unproject(const Vec2& pixel, double heigh
   return Vec2{hit.x(), hit.y()};
 }
 
+std::optional<config::Problem> validate(const CameraCalibration& c) {
+  using L = CameraLimits;
+  const auto problem = [](const char* key, std::string message) {
+    return config::Problem{key, std::move(message)};
+  };
+  if (c.image_width_px < L::kMinImageSidePx || c.image_height_px < L::kMinImageSidePx ||
+      c.image_width_px > L::kMaxImageSidePx || c.image_height_px > L::kMaxImageSidePx)
+    return problem("image_size_px",
+                   fmt::format("{} x {} px is not between {} and {}", c.image_width_px,
+                               c.image_height_px, L::kMinImageSidePx, L::kMaxImageSidePx));
+  for (const auto& [key, f] :
+       {std::pair{"fx_px", c.intrinsics.fx_px}, std::pair{"fy_px", c.intrinsics.fy_px}}) {
+    if (!(f >= L::kMinFocalPx && f <= L::kMaxFocalPx))
+      return problem(key, fmt::format("focal length {} px is not within [{}, {}]", f,
+                                      L::kMinFocalPx, L::kMaxFocalPx));
+  }
+  for (const auto& [key, p] :
+       {std::pair{"cx_px", c.intrinsics.cx_px}, std::pair{"cy_px", c.intrinsics.cy_px}}) {
+    if (!(std::abs(p) <= L::kMaxAbsPrincipalPx))
+      return problem(
+          key, fmt::format("principal point {} px is not within ±{}", p, L::kMaxAbsPrincipalPx));
+  }
+  const LensDistortion& d = c.distortion;
+  for (const auto& [name, k] : {std::pair{"k1", d.k1}, std::pair{"k2", d.k2}, std::pair{"p1", d.p1},
+                                std::pair{"p2", d.p2}, std::pair{"k3", d.k3}}) {
+    if (!(std::abs(k) < L::kMaxAbsDistortion))
+      return problem("distortion",
+                     fmt::format("{} = {} is not within ±{}", name, k, L::kMaxAbsDistortion));
+  }
+  const CameraPose& pose = c.pose;
+  if (!pose.rotation.allFinite() || !pose.translation_m.allFinite())
+    return problem("pose", "the rotation or translation is not finite");
+  const double off = (pose.rotation.transpose() * pose.rotation - Eigen::Matrix3d::Identity())
+                         .cwiseAbs()
+                         .maxCoeff();
+  if (off > 1e-6 || pose.rotation.determinant() < 0.0)
+    return problem("pose", fmt::format("the rotation is not a rotation (R^T R is {:.2g} off the "
+                                       "identity, det {:.3f})",
+                                       off, pose.rotation.determinant()));
+  const double z_m = pose.position_m().z();
+  if (!(z_m > 0.0 && z_m <= L::kMaxHeightM))
+    return problem("pose", fmt::format("the camera is at height {:.3f} m, not above the floor "
+                                       "and below {} m",
+                                       z_m, L::kMaxHeightM));
+  return std::nullopt;
+}
+
 namespace {
 
 Vec3 read_vec3(config::Node& n, std::string_view key, const Vec3& fallback) {
@@ -117,7 +167,9 @@ void read(config::Node& n, CameraCalibration& c) {
   std::vector<int> size;
   n.get("image_size_px", size);
   if (!size.empty()) {
-    if (size.size() != 2 || size[0] < 16 || size[1] < 16 || size[0] > 8192 || size[1] > 8192)
+    if (size.size() != 2 || size[0] < CameraLimits::kMinImageSidePx ||
+        size[1] < CameraLimits::kMinImageSidePx || size[0] > CameraLimits::kMaxImageSidePx ||
+        size[1] > CameraLimits::kMaxImageSidePx)
       throw n.error("image_size_px", "expected [width, height] between 16 and 8192");
     c.image_width_px = size[0];
     c.image_height_px = size[1];
@@ -139,6 +191,8 @@ void read(config::Node& n, CameraCalibration& c) {
       const Vec3 rvec = read_vec3(*p, "rvec", Vec3::Zero());
       const Vec3 tvec = read_vec3(*p, "tvec_m", Vec3::Zero());
       p->finish();
+      if (rvec.norm() > 1e3)  // finite (the reader saw to that), but no rotation in radians
+        throw p->error("rvec", "expected a Rodrigues vector of a few radians");
       c.pose = CameraPose::from_rodrigues(rvec, tvec);
     } else {
       const Vec3 position = read_vec3(*p, "position_m", c.pose.position_m());
@@ -156,6 +210,9 @@ void read(config::Node& n, CameraCalibration& c) {
     }
   }
   n.finish();
+  // Ranges were checked where each value was read; what is left (the distortion, where the pose
+  // puts the camera) is located at its key.
+  if (const auto problem = validate(c)) throw n.error(problem->key, problem->message);
 }
 
 }  // namespace playmaker

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -75,8 +76,8 @@ std::optional<YAML::Node> Node::take(std::string_view key) {
 
 Node& Node::get(std::string_view key, double& value, double lo, double hi) {
   if (const auto v = take(key)) {
-    const double d = as_double(*this, *v, key);
-    if (d < lo || d > hi) {
+    const double d = as_double(*this, *v, key);  // finite, or it throws
+    if (!(d >= lo && d <= hi)) {
       throw error_at(*v, key, fmt::format("{} is out of range [{}, {}]", d, lo, hi));
     }
     value = d;
@@ -184,11 +185,17 @@ ConfigError located(const Node& owner, const YAML::Node& v, std::string_view key
 
 double as_double(const Node& owner, const YAML::Node& v, std::string_view key) {
   if (!v.IsScalar()) throw located(owner, v, key, "a number");
+  double d = 0.0;
   try {
-    return v.as<double>();
+    d = v.as<double>();
   } catch (const YAML::Exception&) {
     throw owner.error_at(v, key, "expected a number, saw '" + v.Scalar() + "'");
   }
+  // yaml-cpp reads .nan, .inf and -.inf (1e999 fails above). No setting of ours means
+  // any of them, and NaN would pass a range check (each comparison is false).
+  if (!std::isfinite(d))
+    throw owner.error_at(v, key, "expected a finite number, saw '" + v.Scalar() + "'");
+  return d;
 }
 
 int as_int(const Node& owner, const YAML::Node& v, std::string_view key) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cmath>
+
 #include "playmaker/core/random.h"
 
 namespace playmaker {
@@ -116,6 +119,84 @@ TEST(CameraModel, BadConfigNamesFileLineAndKey) {
   EXPECT_NE(bad("pose: {position_m: [0, 0, -1]}\n").find("must be above"), std::string::npos);
   EXPECT_NE(bad("fx_px: 0\n").find("cam.yaml:1:8"), std::string::npos);
   EXPECT_NE(bad("lens: 3\n").find("lens"), std::string::npos);
+}
+
+// Each bad camera in the file is refused with the error located at its key; the message pins the
+// rule (validate(): finite, focal lengths positive, |k| < 10, image size positive, above the
+// floor).
+struct BadCamera {
+  const char* what;
+  const char* text;
+  const char* expected;
+};
+
+class CameraConfigErrors : public ::testing::TestWithParam<BadCamera> {};
+
+TEST_P(CameraConfigErrors, NameFileLineKeyAndRule) {
+  const BadCamera& c = GetParam();
+  try {
+    auto n = config::Node::load_string(c.text, "cam.yaml");
+    CameraCalibration cal;
+    read(n, cal);
+    FAIL() << "no error for " << c.what;
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), c.expected) << c.what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, CameraConfigErrors,
+    ::testing::Values(
+        BadCamera{"nan focal length", "fx_px: .nan\n",
+                  "cam.yaml:1:8: error: fx_px: expected a finite number, saw '.nan'"},
+        BadCamera{"negative focal length", "fy_px: -900\n",
+                  "cam.yaml:1:8: error: fy_px: -900 is out of range [1, 100000]"},
+        BadCamera{"infinite principal point", "cx_px: .inf\n",
+                  "cam.yaml:1:8: error: cx_px: expected a finite number, saw '.inf'"},
+        BadCamera{"nan distortion", "distortion: [.nan, 0, 0, 0, 0]\n",
+                  "cam.yaml:1:14: error: distortion: expected a finite number, saw '.nan'"},
+        BadCamera{"huge radial distortion", "distortion: [-0.1, 12, 0, 0, 0]\n",
+                  "cam.yaml:1:13: error: distortion: k2 = 12 is not within ±10"},
+        BadCamera{"huge tangential distortion", "distortion: [0, 0, 0, -10, 0]\n",
+                  "cam.yaml:1:13: error: distortion: p2 = -10 is not within ±10"},
+        BadCamera{"zero image size", "image_size_px: [0, 580]\n",
+                  "cam.yaml:1:16: error: image_size_px: expected [width, height] between 16 "
+                  "and 8192"},
+        BadCamera{"negative image size", "image_size_px: [780, -580]\n",
+                  "cam.yaml:1:16: error: image_size_px: expected [width, height] between 16 "
+                  "and 8192"},
+        BadCamera{"nan camera position", "pose: {position_m: [0, .nan, 4]}\n",
+                  "cam.yaml:1:24: error: pose.position_m: expected a finite number, saw '.nan'"},
+        BadCamera{"infinite translation", "pose: {rvec: [3.14159, 0, 0], tvec_m: [0, 0, -.inf]}\n",
+                  "cam.yaml:1:46: error: pose.tvec_m: expected a finite number, saw '-.inf'"},
+        BadCamera{"camera under the floor (OpenCV pose)",
+                  "pose: {rvec: [3.14159265, 0, 0], tvec_m: [0, 0, -4]}\n",
+                  "cam.yaml:1:7: error: pose: the camera is at height -4.000 m, not above the "
+                  "floor and below 30 m"},
+        BadCamera{"camera on the floor looking at a point below it",
+                  "pose: {position_m: [0, 0, 0], look_at_m: [0, 0, -1]}\n",
+                  "cam.yaml:1:7: error: pose: the camera is at height 0.000 m, not above the "
+                  "floor and below 30 m"},
+        BadCamera{"camera through the roof", "pose: {position_m: [0, 0, 300]}\n",
+                  "cam.yaml:1:7: error: pose: the camera is at height 300.000 m, not above the "
+                  "floor and below 30 m"}),
+    [](const ::testing::TestParamInfo<BadCamera>& info) {
+      std::string name = info.param.what;
+      for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      return name;
+    });
+
+TEST(CameraModel, ValidateAcceptsTheDefaultAndRefusesABrokenRotation) {
+  CameraCalibration c;
+  EXPECT_EQ(validate(c), std::nullopt);
+  c.pose.rotation(0, 0) = 2.0;
+  const auto problem = validate(c);
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(problem->key, "pose");
+  EXPECT_NE(problem->message.find("not a rotation"), std::string::npos) << problem->message;
+  c = CameraCalibration{};
+  c.intrinsics.fx_px = std::nan("");
+  EXPECT_EQ(validate(c)->to_string(), "fx_px: focal length nan px is not within [1, 100000]");
 }
 
 }  // namespace

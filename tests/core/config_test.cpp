@@ -58,6 +58,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"too few wheels", "wheel_angles_deg: [0, 180]\n",
                   "robot.yaml:1:19: error: wheel_angles_deg: a holonomic robot needs at least "
                   "three wheels"},
+        BadConfig{"nan passes no range", "max_speed_mps: .nan\n",
+                  "robot.yaml:1:16: error: max_speed_mps: expected a finite number, saw '.nan'"},
+        BadConfig{"NaN spelled in capitals", "radius_m: .NaN\n",
+                  "robot.yaml:1:11: error: radius_m: expected a finite number, saw '.NaN'"},
+        BadConfig{"plus infinity", "max_accel_mps2: .inf\n",
+                  "robot.yaml:1:17: error: max_accel_mps2: expected a finite number, saw '.inf'"},
+        BadConfig{"minus infinity", "kick_cooldown_s: -.Inf\n",
+                  "robot.yaml:1:18: error: kick_cooldown_s: expected a finite number, saw "
+                  "'-.Inf'"},
+        BadConfig{"overflow is not a number", "mass_kg: 1e999\n",
+                  "robot.yaml:1:10: error: mass_kg: expected a number, saw '1e999'"},
+        BadConfig{"nan in an unranged list", "wheel_angles_deg: [60, .nan, 200]\n",
+                  "robot.yaml:1:24: error: wheel_angles_deg: expected a finite number, saw "
+                  "'.nan'"},
         BadConfig{"yaml syntax", "radius_m: [0.09\n",
                   "robot.yaml:2:1: error: end of sequence flow not found"},
         BadConfig{"not a mapping", "- 1\n- 2\n",
@@ -80,6 +94,38 @@ TEST(Config, TeamErrors) {
   check("robot_ids: [1, 2]\ngoalie_id: 3\n",
         "team.yaml:2:12: error: goalie_id: the goalie is not one of robot_ids");
   check("goalie_id: 1.5\n", "team.yaml:1:12: error: goalie_id: expected an integer, saw '1.5'");
+}
+
+// Every way a number is read (plain, ranged, a pair, a list) refuses NaN and infinities with the
+// location of the value.
+TEST(Config, NonFiniteNumbersAreRefusedByEveryReader) {
+  struct Case {
+    const char* text;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"x: .nan\n", "t.yaml:1:4: error: x: expected a finite number, saw '.nan'"},
+      {"x: -.inf\n", "t.yaml:1:4: error: x: expected a finite number, saw '-.inf'"},
+      {"p: [1, .inf]\n", "t.yaml:1:8: error: p: expected a finite number, saw '.inf'"},
+      {"l: [.nan]\n", "t.yaml:1:5: error: l: expected a finite number, saw '.nan'"},
+      {"r: .NAN\n", "t.yaml:1:4: error: r: expected a finite number, saw '.NAN'"},
+  };
+  for (const Case& c : cases) {
+    config::Node n = config::Node::load_string(c.text, "t.yaml");
+    double x = 1.0;
+    double r = 0.5;
+    Vec2 p{0.0, 0.0};
+    std::vector<double> l;
+    try {
+      n.get("x", x).get("p", p).get("l", l).get("r", r, 0.0, 1.0);
+      ADD_FAILURE() << "no error for " << c.text;
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()), c.expected);
+    }
+    // Nothing non-finite was stored on the way.
+    EXPECT_EQ(x, 1.0);
+    EXPECT_EQ(r, 0.5);
+  }
 }
 
 TEST(Config, ShippedFilesLoad) {

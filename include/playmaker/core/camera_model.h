@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 
 #include "playmaker/core/config.h"
 #include "playmaker/core/geometry.h"
@@ -92,11 +93,34 @@ struct CameraCalibration {
   bool operator==(const CameraCalibration&) const = default;
 };
 
+// Limits of validate(), shared with the config reader.
+struct CameraLimits {
+  static constexpr int kMinImageSidePx = 16;
+  static constexpr int kMaxImageSidePx = 8192;
+  static constexpr double kMinFocalPx = 1.0;
+  static constexpr double kMaxFocalPx = 1e5;
+  static constexpr double kMaxAbsPrincipalPx = 1e4;
+  // A sanity bound, not a property of lenses: calibrated SSL cameras have |k| well under 1 (a
+  // wide-angle lens k1 ≈ -0.3). A coefficient of 10 or more is a typo or a unit mix-up (and makes
+  // undistort()'s Newton steps diverge inside the image), so it is refused rather than used.
+  static constexpr double kMaxAbsDistortion = 10.0;
+  // Above the floor (z > 0) and below the roof of any hall the SSL has played in.
+  static constexpr double kMaxHeightM = 30.0;
+};
+
+// The rules for a camera, whoever supplies it (a config file, solvePnP, an SSL-Vision geometry
+// packet): every number finite; image size within [16, 8192] px; focal lengths within [1, 1e5] px
+// (positive); the principal point within ±1e4 px; every distortion coefficient |k| < 10; the
+// rotation orthonormal; the camera's optical centre above the floor (0 < z <= 30 m). nullopt
+// when usable; otherwise the first problem, named by its key in read()'s format
+// ("image_size_px", "fx_px", "distortion", "pose", ...).
+[[nodiscard]] std::optional<config::Problem> validate(const CameraCalibration& calibration);
+
 // Reads one camera: `id`, `image_size_px: [w, h]`, `fx_px`, `fy_px`, `cx_px`, `cy_px`,
 // `distortion: [k1, k2, p1, p2, k3]` and `pose:` with either `rvec` + `tvec_m` (OpenCV) or
 // `position_m: [x, y, z]`, optional `look_at_m: [x, y, z]` (default: straight below) and
 // `yaw_deg`. Calls node.finish(): a caller that reads more keys of the same mapping reads them
-// first.
+// first. The result passes validate(); a problem is located at its key.
 void read(config::Node& node, CameraCalibration& calibration);
 
 }  // namespace playmaker

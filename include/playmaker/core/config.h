@@ -42,6 +42,17 @@ class ConfigError : public std::runtime_error {
   std::string message_;
 };
 
+// What is wrong with a value that was read (from a file or a packet): the config key it concerns
+// and why, e.g. {"length_m", "45 is out of range [1, 30]"}. The validate() functions beside the
+// config structs return it; a reader turns it into a ConfigError located at the key.
+struct Problem {
+  std::string key;
+  std::string message;
+
+  [[nodiscard]] std::string to_string() const { return key + ": " + message; }
+  bool operator==(const Problem&) const = default;
+};
+
 // One YAML mapping being read into a struct, with the file it came from. Not thread-safe.
 class Node {
  public:

@@ -3,6 +3,7 @@
 // attack once the world model has flipped the view; DESIGN.md §4). Defaults are the 2002 F180
 // field that the CMDragons plays were written for (play-language-facts.md §1.3).
 
+#include <optional>
 #include <string>
 
 #include "playmaker/core/config.h"
@@ -60,6 +61,13 @@ struct FieldGeometry {
   bool operator==(const FieldGeometry&) const = default;
 };
 
+// The one set of rules for a field, whoever supplies it (a config file through read(), an
+// SSL-Vision geometry packet mid-game through io::SslVisionSource): every length finite and within
+// its range, the goal and the defense areas inside the field. nullopt when the field is usable;
+// otherwise the first problem found, named by its key in config/fields/*.yaml.
+[[nodiscard]] std::optional<config::Problem> validate(const FieldGeometry& field);
+
+// Reads the keys named as the members; every error is located at its key (validate()'s rules).
 void read(config::Node& node, FieldGeometry& field);
 
 }  // namespace playmaker
