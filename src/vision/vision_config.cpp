@@ -45,7 +45,13 @@ void read(config::Node& n, CameraConfig& c) {
           "field_points",
           fmt::format("the solved pose reprojects the points {:.2f} px off (limit {:.2f})",
                       solution->rms_reprojection_error_px, c.max_reprojection_error_px));
-    c.calibration.pose = solution->pose;
+    CameraCalibration solved = c.calibration;
+    solved.pose = solution->pose;
+    // solvePnP fits any four points, also ones typed in the wrong order or unit: a fit that puts
+    // the camera under the floor is refused as a calibration from the file would be.
+    if (const auto problem = validate(solved))
+      throw n.error("field_points", "the solved pose is not usable: " + problem->to_string());
+    c.calibration = solved;
   }
 }
 

@@ -82,5 +82,30 @@ TEST(PoseSolver, ConfigFieldPointsReplaceThePose) {
   }
 }
 
+// Field points that only a camera under the floor sees as given (the pixels of one looking up):
+// solvePnP fits them, and the config refuses the fit as it would refuse such a pose typed in.
+TEST(PoseSolver, ConfigRefusesASolvedPoseUnderTheFloor) {
+  CameraCalibration below = truth();
+  below.pose = CameraPose::look_at({0.15, -0.1, -4.0}, {0.05, 0.05, 0.0}, 0.03);
+  Rng rng(4);
+  std::string text =
+      "calibration: {fx_px: 900, fy_px: 900, cx_px: 390, cy_px: 290, distortion: "
+      "[-0.08, 0.01, 0, 0, 0]}\nfield_points:\n";
+  for (const auto& p : observe(below, 0.0, rng))
+    text += "  - {field_m: [" + std::to_string(p.field_m.x()) + ", " +
+            std::to_string(p.field_m.y()) + "], pixel: [" + std::to_string(p.pixel.x()) + ", " +
+            std::to_string(p.pixel.y()) + "]}\n";
+  auto n = config::Node::load_string(text, "camera.yaml");
+  CameraConfig c;
+  try {
+    read(n, c);
+    FAIL() << "a camera 4 m under the floor was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).substr(0, 80),
+              "camera.yaml:3:3: error: field_points: the solved pose is not usable: pose: the c");
+    EXPECT_NE(std::string(e.what()).find("height -4.000 m"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace playmaker::vision
