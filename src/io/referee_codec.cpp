@@ -35,6 +35,8 @@ std::optional<RefereeMessage> decode_referee(std::span<const std::uint8_t> bytes
   if (packet.has_blue_team_on_positive_half()) {
     m.blue_on_positive_half = packet.blue_team_on_positive_half();
   }
+  m.blue_team_name = packet.blue().name();
+  m.yellow_team_name = packet.yellow().name();
   return m;
 }
 
@@ -47,9 +49,10 @@ std::vector<std::uint8_t> encode_referee(const RefereeMessage& m) {
   packet.set_command_counter(m.command_counter);
   packet.set_command_timestamp(static_cast<std::uint64_t>(m.t_s * 1e6));
   for (auto [info, score, goalie, name] :
-       {std::tuple{packet.mutable_blue(), m.score_blue, m.goalie_blue, "blue"},
-        std::tuple{packet.mutable_yellow(), m.score_yellow, m.goalie_yellow, "yellow"}}) {
-    info->set_name(name);
+       {std::tuple{packet.mutable_blue(), m.score_blue, m.goalie_blue, &m.blue_team_name},
+        std::tuple{packet.mutable_yellow(), m.score_yellow, m.goalie_yellow,
+                   &m.yellow_team_name}}) {
+    info->set_name(*name);
     info->set_score(static_cast<std::uint32_t>(score));
     info->set_red_cards(0);
     info->set_yellow_cards(0);

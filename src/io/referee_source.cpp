@@ -1,6 +1,8 @@
 #include "playmaker/io/referee_source.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 
 #include "playmaker/io/referee_codec.h"
 
@@ -9,7 +11,32 @@ namespace playmaker::io {
 void read(config::Node& n, GameControllerConfig& c) {
   if (auto net = n.child("network")) read(*net, c.network);
   n.get("max_packets_per_poll", c.max_packets_per_poll, 1, 10000);
+  n.get("team_name", c.team_name);
   n.finish();
+}
+
+namespace {
+
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+bool same_name(std::string_view a, std::string_view b) {
+  a = trimmed(a);
+  b = trimmed(b);
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+}  // namespace
+
+bool names_our_team(const RefereeMessage& m, std::string_view team_name) {
+  if (trimmed(team_name).empty()) return true;
+  return same_name(m.blue_team_name, team_name) || same_name(m.yellow_team_name, team_name);
 }
 
 GameControllerRefereeSource::GameControllerRefereeSource(GameControllerConfig config,
@@ -17,14 +44,28 @@ GameControllerRefereeSource::GameControllerRefereeSource(GameControllerConfig co
     : config_(std::move(config)),
       clock_(&clock),
       log_(std::move(log)),
-      receiver_(config_.network),
+      receiver_(config_.network, &clock, log_, "io.referee"),
       // A Referee message is a few hundred bytes; game events make it longer, never 64 KiB.
-      buffer_(65536) {}
+      buffer_(65536) {
+  warn_if_default_interface(config_.network, log_, "io.referee", "game controller",
+                            "referee.game_controller.network.interface");
+}
+
+void GameControllerRefereeSource::sync_network_stats() {
+  const MulticastReceiverStats& net = receiver_.stats();
+  if (net.errors != socket_errors_seen_) {
+    stats_.failures += net.errors - socket_errors_seen_;
+    socket_errors_seen_ = net.errors;
+  }
+  stats_.foreign_senders = net.foreign;
+  stats_.rejoins = net.rejoins;
+}
 
 void GameControllerRefereeSource::poll(RefereeInput* out) {
   for (int i = 0; i < config_.max_packets_per_poll; ++i) {
     const std::optional<ReceiveResult> r = receiver_.receive(buffer_);
     if (!r) break;
+    if (r->foreign) continue;  // counted and reported by the receiver
     std::string error;
     std::optional<RefereeMessage> m;
     if (r->truncated) {
@@ -40,13 +81,27 @@ void GameControllerRefereeSource::poll(RefereeInput* out) {
                   config_.network.group, config_.network.port, stats_.malformed, error);
       continue;
     }
+    if (!names_our_team(*m, config_.team_name)) {
+      // Another field's game controller on a shared network, or a mistyped team_name: either
+      // way its commands are not for us. One line per pair of names.
+      ++stats_.foreign_teams;
+      std::pair<std::string, std::string> names{m->blue_team_name, m->yellow_team_name};
+      if (std::find(foreign_teams_seen_.begin(), foreign_teams_seen_.end(), names) ==
+              foreign_teams_seen_.end() &&
+          foreign_teams_seen_.size() < 32) {
+        log_.error("io.referee",
+                   "{}:{}: ignoring referee messages for blue '{}' and yellow '{}': neither is "
+                   "our team_name '{}' (reported once per pair of names; counted)",
+                   config_.network.group, config_.network.port, names.first, names.second,
+                   config_.team_name);
+        foreign_teams_seen_.push_back(std::move(names));
+      }
+      continue;
+    }
     ++stats_.received;
     out->messages.push_back(std::move(*m));
   }
-  if (receiver_.errors() != socket_errors_seen_) {
-    stats_.failures += receiver_.errors() - socket_errors_seen_;
-    socket_errors_seen_ = receiver_.errors();
-  }
+  sync_network_stats();
 }
 
 void read(config::Node& n, SerialRefereeConfig& c) {

@@ -81,6 +81,130 @@ TEST(GameControllerRefereeSource, PollWithNothingWaitingReturnsAtOnce) {
   EXPECT_TRUE(in.messages.empty());
 }
 
+std::size_t count_containing(const std::vector<LogRecord>& records, const std::string& text) {
+  std::size_t n = 0;
+  for (const LogRecord& r : records) n += r.message.find(text) != std::string::npos;
+  return n;
+}
+
+RefereeMessage named(RefereeCommand command, std::uint32_t counter, std::string blue,
+                     std::string yellow) {
+  RefereeMessage m;
+  m.command = command;
+  m.command_counter = counter;
+  m.blue_team_name = std::move(blue);
+  m.yellow_team_name = std::move(yellow);
+  return m;
+}
+
+// Another field's game controller on a shared network: its messages name other teams. They are
+// ignored, counted, and said once per pair of names; ours arrive whichever colour we play.
+TEST(GameControllerRefereeSource, IgnoresMessagesThatDoNotNameOurTeam) {
+  SimClock clock;
+  GameControllerConfig config;
+  config.network = loopback_referee();
+  config.network.port += 1;
+  config.team_name = "Playmaker";
+  std::vector<LogRecord> records;
+  GameControllerRefereeSource source(config, clock, Logger::capture(&records));
+  UdpMulticastSender sender(config.network);
+  ASSERT_TRUE(
+      sender.send(encode_referee(named(RefereeCommand::kForceStart, 1, "TIGERs", "ER-Force"))));
+  ASSERT_TRUE(
+      sender.send(encode_referee(named(RefereeCommand::kForceStart, 2, "TIGERs", "ER-Force"))));
+  ASSERT_TRUE(sender.send(encode_referee(named(RefereeCommand::kStop, 3, " playmaker", "KIKS"))));
+  ASSERT_TRUE(sender.send(encode_referee(named(RefereeCommand::kNormalStart, 4, "", ""))));
+  ASSERT_TRUE(sender.send(encode_referee(named(RefereeCommand::kHalt, 5, "KIKS", "PLAYMAKER"))));
+  RefereeInput in;
+  for (int i = 0; i < 200 && source.stats().received + source.stats().foreign_teams < 5; ++i) {
+    source.poll(&in);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_EQ(in.messages.size(), 2u);
+  EXPECT_EQ(in.messages[0].command, RefereeCommand::kStop);
+  EXPECT_EQ(in.messages[0].blue_team_name, " playmaker");
+  EXPECT_EQ(in.messages[1].command, RefereeCommand::kHalt);
+  EXPECT_EQ(source.stats().received, 2u);
+  EXPECT_EQ(source.stats().foreign_teams, 3u);
+  EXPECT_EQ(count_containing(records,
+                             "ignoring referee messages for blue 'TIGERs' and yellow "
+                             "'ER-Force': neither is our team_name 'Playmaker'"),
+            1u);
+  EXPECT_EQ(count_containing(records, "for blue '' and yellow ''"), 1u);
+}
+
+TEST(GameControllerRefereeSource, AnEmptyTeamNameAcceptsAnyTeams) {
+  RefereeMessage m = named(RefereeCommand::kStop, 1, "TIGERs", "ER-Force");
+  EXPECT_TRUE(names_our_team(m, ""));
+  EXPECT_TRUE(names_our_team(m, "  "));
+  EXPECT_TRUE(names_our_team(m, "er-force "));
+  EXPECT_FALSE(names_our_team(m, "ER"));
+  EXPECT_FALSE(names_our_team(RefereeMessage{}, "Playmaker"));
+}
+
+TEST(GameControllerRefereeSource, DropsAndCountsPacketsFromSendersNotAllowed) {
+  SimClock clock;
+  GameControllerConfig config;
+  config.network = loopback_referee();
+  config.network.port += 2;
+  config.network.allowed_sources = {"10.1.2.3"};
+  std::vector<LogRecord> records;
+  GameControllerRefereeSource source(config, clock, Logger::capture(&records));
+  UdpMulticastSender sender(config.network);
+  for (std::uint32_t i = 0; i < 4; ++i)
+    ASSERT_TRUE(sender.send(encode_referee(named(RefereeCommand::kHalt, i, "a", "b"))));
+  RefereeInput in;
+  for (int i = 0; i < 200 && source.stats().foreign_senders < 4; ++i) {
+    source.poll(&in);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  EXPECT_TRUE(in.messages.empty());
+  EXPECT_EQ(source.stats().foreign_senders, 4u);
+  EXPECT_EQ(source.stats().received, 0u);
+  EXPECT_EQ(source.stats().malformed, 0u);
+  EXPECT_EQ(count_containing(records, "dropping datagrams from 127.0.0.1"), 1u);
+}
+
+TEST(GameControllerRefereeSource, RejoinsAfterSilenceOnItsClockAndWarnsOfNoInterface) {
+  SimClock clock;
+  GameControllerConfig config;
+  config.network = loopback_referee();
+  config.network.port += 3;
+  config.network.rejoin_after_s = 0.5;
+  std::vector<LogRecord> records;
+  GameControllerRefereeSource source(config, clock, Logger::capture(&records));
+  RefereeInput in;
+  source.poll(&in);
+  clock.advance(0.5);
+  source.poll(&in);
+  source.poll(&in);
+  EXPECT_EQ(source.stats().rejoins, 1u);
+  EXPECT_EQ(count_containing(records, "no network interface"), 0u) << "127.0.0.1 is named";
+
+  config.network.port += 1;
+  config.network.interface_address.clear();
+  records.clear();
+  try {
+    GameControllerRefereeSource any(config, clock, Logger::capture(&records));
+  } catch (const std::runtime_error& e) {
+    GTEST_SKIP() << "no default multicast route here: " << e.what();
+  }
+  EXPECT_EQ(count_containing(records, "Set referee.game_controller.network.interface"), 1u);
+}
+
+TEST(GameControllerConfig, ReadsTeamNameAndNetworkFilters) {
+  auto n = config::Node::load_string(
+      "team_name: Playmaker\nnetwork: {allowed_sources: [10.0.0.7], rejoin_after_s: 3}\n",
+      "gc.yaml");
+  GameControllerConfig c;
+  read(n, c);
+  EXPECT_EQ(c.team_name, "Playmaker");
+  EXPECT_EQ(c.network.allowed_sources, std::vector<std::string>{"10.0.0.7"});
+  EXPECT_DOUBLE_EQ(c.network.rejoin_after_s, 3.0);
+  EXPECT_EQ(c.network.group, "224.5.23.1") << "the game controller's defaults stay";
+  EXPECT_TRUE(GameControllerConfig{}.team_name.empty());
+}
+
 // A pseudo-terminal: we write what the referee box would send to the master side, the source
 // reads the slave side as its serial port.
 struct Pty {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "playmaker/core/geometry.h"
@@ -67,6 +68,10 @@ struct RefereeMessage {
   int goalie_yellow = -1;
   std::optional<Vec2> designated_position_m;  // ball placement target, vision frame
   std::optional<bool> blue_on_positive_half;  // blue's goal at +x
+  // The teams' names as the game controller has them (TeamInfo.name); empty from sources that
+  // do not name teams (the legacy box, the console, the simulator).
+  std::string blue_team_name;
+  std::string yellow_team_name;
 
   bool operator==(const RefereeMessage&) const = default;
 };

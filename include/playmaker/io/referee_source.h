@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "playmaker/core/clock.h"
@@ -36,6 +38,10 @@ struct RefereeSourceStats {
   std::uint64_t malformed = 0;  // packets or lines dropped as bad
   std::uint64_t failures = 0;   // socket errors, a lost port
   std::uint64_t reopens = 0;    // successful re-opens after a failure
+  // Network sources only:
+  std::uint64_t foreign_senders = 0;  // datagrams from a sender not in allowed_sources, dropped
+  std::uint64_t foreign_teams = 0;    // messages whose team names do not include ours, ignored
+  std::uint64_t rejoins = 0;          // multicast group re-joined after silence
 };
 
 class RefereeSource {
@@ -58,17 +64,27 @@ class RefereeSource {
 struct GameControllerConfig {
   MulticastConfig network = game_controller_network();
   int max_packets_per_poll = 64;  // the game controller sends a few per second
+  // Our team's name as the game controller knows it (TeamInfo.name). A message that names
+  // neither team so (another field's game controller on a shared network) is reported once per
+  // pair of names and ignored. Compared ignoring case and surrounding blanks. Empty: any.
+  std::string team_name;
 
   bool operator==(const GameControllerConfig&) const = default;
 };
 
-// `network: {group, port, interface, ...}`, `max_packets_per_poll`.
+// `network: {group, port, interface, allowed_sources, rejoin_after_s, ...}`,
+// `max_packets_per_poll`, `team_name`.
 void read(config::Node& node, GameControllerConfig& config);
+
+// True when `message` names `team_name` as blue or as yellow (ignoring case and surrounding
+// blanks), or when `team_name` is empty.
+[[nodiscard]] bool names_our_team(const RefereeMessage& message, std::string_view team_name);
 
 // Owns the socket; not copyable. `clock` stamps the messages and must outlive the source.
 class GameControllerRefereeSource final : public RefereeSource {
  public:
-  // Throws std::runtime_error when the socket cannot be set up (a load-time error).
+  // Throws std::runtime_error when the socket cannot be set up (a load-time error). Warns loudly
+  // when the config names no network interface.
   GameControllerRefereeSource(GameControllerConfig config, const Clock& clock,
                               Logger log = Logger::null());
 
@@ -81,9 +97,12 @@ class GameControllerRefereeSource final : public RefereeSource {
   const Clock* clock_;
   Logger log_;
   UdpMulticastReceiver receiver_;
+  void sync_network_stats();
+
   std::vector<std::uint8_t> buffer_;
   RefereeSourceStats stats_;
   std::uint64_t socket_errors_seen_ = 0;
+  std::vector<std::pair<std::string, std::string>> foreign_teams_seen_;  // reported (bounded)
 };
 
 struct SerialRefereeConfig {
