@@ -49,6 +49,10 @@ GameControllerRefereeSource::GameControllerRefereeSource(GameControllerConfig co
       buffer_(65536) {
   warn_if_default_interface(config_.network, log_, "io.referee", "game controller",
                             "referee.game_controller.network.interface");
+  if (trimmed(config_.team_name).empty())
+    log_.warn("io.referee",
+              "referee.game_controller.team_name is empty: referee messages for any teams are "
+              "obeyed, also those of another field's game controller on the same network");
 }
 
 void GameControllerRefereeSource::sync_network_stats() {

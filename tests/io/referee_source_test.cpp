@@ -131,6 +131,13 @@ TEST(GameControllerRefereeSource, IgnoresMessagesThatDoNotNameOurTeam) {
                              "'ER-Force': neither is our team_name 'Playmaker'"),
             1u);
   EXPECT_EQ(count_containing(records, "for blue '' and yellow ''"), 1u);
+  EXPECT_EQ(count_containing(records, "team_name is empty"), 0u);
+
+  config.team_name = "";
+  config.network.port += 10;
+  records.clear();
+  GameControllerRefereeSource any(config, clock, Logger::capture(&records));
+  EXPECT_EQ(count_containing(records, "team_name is empty: referee messages for any teams"), 1u);
 }
 
 TEST(GameControllerRefereeSource, AnEmptyTeamNameAcceptsAnyTeams) {

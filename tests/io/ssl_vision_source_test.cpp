@@ -223,7 +223,9 @@ TEST(SslVisionSource, RefusesAnInvalidGeometryOnceWithTheReasonAndKeepsTheGoodFi
       "wider than the field; keeping the 9.000 x 6.000 m field 'ssl-vision'";
   EXPECT_EQ(count_containing(records, expected), 1u) << "once per distinct packet";
   for (const LogRecord& r : records) {
-    if (r.message == expected) EXPECT_EQ(r.level, LogLevel::kError);
+    if (r.message == expected) {
+      EXPECT_EQ(r.level, LogLevel::kError);
+    }
   }
 
   // A different bad packet is a different line; a good one is applied again.
