@@ -136,7 +136,9 @@ std::optional<SslVisionPacket> SslVisionDecoder::decode(std::span<const std::uin
       cal.pose.translation_m = t;
       out.cameras.push_back(cal);
     }
-    field_ = field;
+    // Later packets fill what they leave out from this one: only a field that passes the
+    // config's own checks may be that base (the source refuses the others as a whole).
+    if (!validate(field)) field_ = field;
     out.field = field;
   }
   if (out.detection) ++stats_.detections;

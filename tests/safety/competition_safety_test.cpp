@@ -130,6 +130,35 @@ TEST_F(CompetitionSafety, EveryFaultStopsTheRobotsAndTheRunEndsHalted) {
       EXPECT_FALSE(halted_since(p, id, t0 + 1.0, t1)) << "robot " << id << " stopped too";
   }
 
+  // Two cameras, robots 0 and 1 seen only by camera 1; then camera 1 dies: only they stop.
+  scene = Scene{};
+  scene.camera_ids = {0, 1};
+  scene.only_on_camera = {{0, 1}, {1, 1}};
+  senders_->set_scene(scene);
+  sleep_s(1.0);
+  scene.camera_ids = {0};
+  t0 = now_s();
+  senders_->set_scene(scene);
+  sleep_s(1.5);
+  t1 = now_s();
+  {
+    const auto p = radio_->packets(t0, t1);
+    expect_every_id_at_frame_rate(t0, t1, "one camera of two dies");
+    double worst = 0.0;
+    for (const int id : {0, 1}) {
+      const auto since = halted_since(p, id, t0, t1);
+      ASSERT_TRUE(since) << "camera 1 died: robot " << id << " (only it saw) was not stopped";
+      worst = std::max(worst, *since - t0);
+    }
+    EXPECT_LE(worst, kTimeout_s + kSlack_s);
+    for (const int id : {2, 3})
+      EXPECT_FALSE(halted_since(p, id, t0 + 0.5, t1))
+          << "camera 1 died: robot " << id << " (camera 0 sees it) stopped too";
+    report.push_back(fmt::format(
+        "one camera of two dies: the robots only it saw halted {:.0f} ms after its last frame",
+        worst * 1e3));
+  }
+
   // Vision back for all, then frames that hold nothing: everybody stops.
   senders_->set_scene(Scene{});
   sleep_s(1.0);
@@ -257,6 +286,25 @@ TEST_F(CompetitionSafety, EveryFaultStopsTheRobotsAndTheRunEndsHalted) {
   std::istringstream err(stderr_text());
   for (std::string line; std::getline(err, line);)
     if (line.find("] gate:") != std::string::npos) std::printf("%s\n", line.c_str());
+}
+
+TEST_F(CompetitionSafety, ASecondSigintExitsAtOnceWithTheRobotsHalted) {
+  start("second_sigint");
+  sleep_s(1.0);
+  const double t0 = now_s();
+  process_->signal(SIGINT);
+  sleep_s(0.005);
+  process_->signal(SIGINT);
+  const std::optional<int> code = process_->wait(5.0);
+  const double t1 = now_s();
+  ASSERT_TRUE(code) << "no exit after two SIGINTs";
+  EXPECT_TRUE(*code == 0 || *code == 130) << *code << "\n" << stderr_text();
+  sleep_s(0.05);
+  const auto p = radio_->packets(t0, now_s());
+  for (const int id : kIds)
+    EXPECT_TRUE(halted_since(p, id, t0, now_s())) << "robot " << id << " not halted at the exit";
+  EXPECT_LT(t1 - t0, 1.0);
+  std::printf("two SIGINTs: exit %d after %.0f ms, every robot halted\n", *code, (t1 - t0) * 1e3);
 }
 
 }  // namespace

@@ -198,7 +198,10 @@ void FieldSenders::vision_loop() {
             f.balls.push_back({{0.4, 0.2}, 0.95, Vec2(0.0, 0.0)});
             int k = 0;
             for (const int id : our_ids_) {
-              if (!scene_.hidden_ids.count(id))
+              const auto only = scene_.only_on_camera.find(id);
+              const bool on_this_camera =
+                  only == scene_.only_on_camera.end() || only->second == camera;
+              if (!scene_.hidden_ids.count(id) && on_this_camera)
                 f.robots_blue.push_back(
                     {id, {-1.1 + 0.2 * k, -0.8 + 0.35 * k}, 0.0, 0.9, Vec2(0.0, 0.0)});
               f.robots_yellow.push_back(

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -81,6 +82,8 @@ struct Scene {
   bool empty = false;              // frames that hold no robots and no ball
   std::set<int> hidden_ids;        // our robots left out of the detections
   std::vector<int> camera_ids{0};  // each frame is sent once per camera id
+  // Robots that only one camera sees (id -> camera id); the others are seen by every camera.
+  std::map<int, int> only_on_camera;
 };
 
 // SSL-Vision at 60 Hz and the game controller at 10 Hz, each on a thread of its own.
