@@ -20,6 +20,9 @@ template <typename Robots>
 bool read_robots(const Robots& in, std::vector<RobotDetection>& out, double limit_m, int max) {
   if (in.size() > max) return false;
   for (const auto& r : in) {
+    // Pattern ids are 0..15. Checked on the wire's uint32: cast first, 2^31 and up would read
+    // negative and pass for "no id".
+    if (r.has_robot_id() && r.robot_id() > 15) return false;
     RobotDetection d;
     d.pos_m = {r.x() * kMmToM, r.y() * kMmToM};
     d.orientation_rad = r.has_orientation() ? r.orientation() : 0.0;
@@ -30,7 +33,6 @@ bool read_robots(const Robots& in, std::vector<RobotDetection>& out, double limi
         !std::isfinite(d.orientation_rad) || !std::isfinite(d.confidence) ||
         !std::isfinite(d.pixel.x()) || !std::isfinite(d.pixel.y()))
       return false;
-    if (d.id > 15) return false;  // pattern ids are 0..15
     d.orientation_rad = wrap_angle(d.orientation_rad);
     d.confidence = std::clamp(d.confidence, 0.0, 1.0);
     out.push_back(d);
@@ -121,14 +123,22 @@ std::optional<SslVisionPacket> SslVisionDecoder::decode(std::span<const std::uin
                         c.principal_point_y()};
       cal.distortion = {};
       cal.distortion.k1 = c.distortion();
-      if (c.has_pixel_image_width()) cal.image_width_px = static_cast<int>(c.pixel_image_width());
+      // An image size that does not fit an int (it would read negative) is not a camera's.
+      constexpr std::uint32_t kMaxImageSidePx = 1u << 20;
+      if (c.has_pixel_image_width())
+        cal.image_width_px = static_cast<int>(std::min(c.pixel_image_width(), kMaxImageSidePx + 1));
       if (c.has_pixel_image_height())
-        cal.image_height_px = static_cast<int>(c.pixel_image_height());
+        cal.image_height_px =
+            static_cast<int>(std::min(c.pixel_image_height(), kMaxImageSidePx + 1));
       const Eigen::Quaterniond q(c.q3(), c.q0(), c.q1(), c.q2());
       const Vec3 t{c.tx() * kMmToM, c.ty() * kMmToM, c.tz() * kMmToM};
-      const bool finite = std::isfinite(q.norm()) && q.norm() > 1e-6 && t.allFinite() &&
-                          std::isfinite(cal.intrinsics.fx_px) && cal.intrinsics.fx_px > 0;
-      if (!finite) {
+      const bool valid = std::isfinite(q.norm()) && q.norm() > 1e-6 && t.allFinite() &&
+                         std::isfinite(cal.intrinsics.fx_px) && cal.intrinsics.fx_px > 0 &&
+                         std::isfinite(cal.intrinsics.cx_px) &&
+                         std::isfinite(cal.intrinsics.cy_px) && std::isfinite(cal.distortion.k1) &&
+                         cal.image_width_px <= static_cast<int>(kMaxImageSidePx) &&
+                         cal.image_height_px <= static_cast<int>(kMaxImageSidePx);
+      if (!valid) {
         ++stats_.invalid;
         return std::nullopt;
       }
