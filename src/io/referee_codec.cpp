@@ -3,6 +3,9 @@
 #include "ssl_gc_referee.pb.h"
 
 namespace playmaker::io {
+namespace {
+constexpr double kMaxDesignatedPositionMm = 20000.0;
+}  // namespace
 
 std::optional<RefereeMessage> decode_referee(std::span<const std::uint8_t> bytes, double now_s,
                                              std::string* error) {
@@ -29,8 +32,11 @@ std::optional<RefereeMessage> decode_referee(std::span<const std::uint8_t> bytes
   m.goalie_blue = static_cast<int>(packet.blue().goalkeeper());
   m.goalie_yellow = static_cast<int>(packet.yellow().goalkeeper());
   if (packet.has_designated_position()) {
-    m.designated_position_m =
-        Vec2(packet.designated_position().x() * 1e-3, packet.designated_position().y() * 1e-3);
+    // A placement target must be a point near a field (the console's bound), never NaN. A bad
+    // one is dropped, not the message: the command it comes with (a HALT) must get through.
+    const Vec2 p_mm(packet.designated_position().x(), packet.designated_position().y());
+    if (p_mm.allFinite() && p_mm.cwiseAbs().maxCoeff() <= kMaxDesignatedPositionMm)
+      m.designated_position_m = p_mm * 1e-3;
   }
   if (packet.has_blue_team_on_positive_half()) {
     m.blue_on_positive_half = packet.blue_team_on_positive_half();

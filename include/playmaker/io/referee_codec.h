@@ -14,7 +14,8 @@
 namespace playmaker::io {
 
 // A protobuf Referee packet received at `now_s`. nullopt, with why in `*error`, when it is not a
-// complete Referee message (truncated, missing required fields, an unknown command or stage).
+// complete Referee message (truncated, missing required fields, an unknown command or stage). A
+// designated position that is not finite or lies more than 20 m out is left out of the message.
 [[nodiscard]] std::optional<RefereeMessage> decode_referee(std::span<const std::uint8_t> bytes,
                                                            double now_s, std::string* error);
 // The inverse, for tests and for our own referee console.
