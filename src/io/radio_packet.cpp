@@ -6,11 +6,13 @@
 namespace playmaker::io {
 namespace {
 
+// Clamped before rounding: lround of a value beyond the range of long (1e300, or an infinity
+// that a finite velocity times 1000 can become) returns LONG_MIN, full reverse.
 std::int16_t saturate16(double v) {
-  return static_cast<std::int16_t>(std::clamp(std::lround(v), -32767L, 32767L));
+  return static_cast<std::int16_t>(std::lround(std::clamp(v, -32767.0, 32767.0)));
 }
 std::uint8_t saturate8(double v) {
-  return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
 }
 void put16(std::vector<std::uint8_t>* out, std::int16_t v) {
   const auto u = static_cast<std::uint16_t>(v);

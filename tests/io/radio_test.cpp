@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <limits>
 #include <vector>
 
 #include "playmaker/core/clock.h"
@@ -185,6 +186,35 @@ TEST(SerialRadioLink, LostPortIsReportedAndReopened) {
   EXPECT_EQ(link.stats().reopens, 1u);
   EXPECT_EQ(pty->read_all().size(), kPacketSize);
   std::filesystem::remove(device);
+}
+
+// Also an invariant of tools/fuzz/fuzz_radio_packet: lround of a value beyond the range of long
+// returns LONG_MIN, so a huge finite forward speed (or one whose millimetres overflow to infinity)
+// went out as full reverse and a huge kick speed as no kick.
+TEST(RadioPacket, HugeFiniteValuesSaturateTowardTheirSign) {
+  for (const double v : {1e16, 1e300, std::numeric_limits<double>::max()}) {
+    RobotCommand c;
+    c.id = 2;
+    c.vel_robot_mps = {v, -v};
+    c.angular_radps = v;
+    c.kick_speed_mps = v;
+    c.dribbler = v;
+    std::vector<std::uint8_t> bytes;
+    encode_packet(c, 0, false, &bytes);
+    const auto p = decode_packet(bytes);
+    ASSERT_TRUE(p) << v;
+    EXPECT_DOUBLE_EQ(p->command.vel_robot_mps.x(), 32.767) << v;
+    EXPECT_DOUBLE_EQ(p->command.vel_robot_mps.y(), -32.767) << v;
+    EXPECT_DOUBLE_EQ(p->command.angular_radps, 32.767) << v;
+    EXPECT_DOUBLE_EQ(p->command.kick_speed_mps, 12.75) << v;
+    EXPECT_DOUBLE_EQ(p->command.dribbler, 1.0) << v;
+    bytes.clear();
+    encode_cmdragons_packet(c, false, &bytes);
+    const auto q = decode_cmdragons_packet(bytes);
+    ASSERT_TRUE(q) << v;
+    EXPECT_DOUBLE_EQ(q->command.vel_robot_mps.x(), 2.55) << v;
+    EXPECT_DOUBLE_EQ(q->command.vel_robot_mps.y(), -2.55) << v;
+  }
 }
 
 }  // namespace
