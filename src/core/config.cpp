@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -31,6 +32,11 @@ ConfigError::ConfigError(std::string file, int line, int column, const std::stri
       message_(message) {}
 
 Node Node::load_file(const std::filesystem::path& path) {
+  // A folder opens as a stream that reads nothing: it would load as an empty mapping, all defaults
+  // (`field: .`, or `field: ""`, the section's own folder).
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path.string(), 0, 0, "is a folder, not a YAML file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path.string(), 0, 0, "cannot open the file");
   std::stringstream text;
@@ -184,11 +190,16 @@ ConfigError located(const Node& owner, const YAML::Node& v, std::string_view key
 
 double as_double(const Node& owner, const YAML::Node& v, std::string_view key) {
   if (!v.IsScalar()) throw located(owner, v, key, "a number");
+  double d = 0.0;
   try {
-    return v.as<double>();
+    d = v.as<double>();
   } catch (const YAML::Exception&) {
     throw owner.error_at(v, key, "expected a number, saw '" + v.Scalar() + "'");
   }
+  // yaml-cpp reads .nan and .inf, which no setting means and a range check does not catch.
+  if (!std::isfinite(d))
+    throw owner.error_at(v, key, "expected a finite number, saw '" + v.Scalar() + "'");
+  return d;
 }
 
 int as_int(const Node& owner, const YAML::Node& v, std::string_view key) {

@@ -112,6 +112,18 @@ TEST(Config, ChildFromAnotherFileAndInline) {
   EXPECT_NO_THROW(top.finish());
   EXPECT_FALSE(top.child("missing"));
 
+  // A folder is not a section that keeps every default.
+  for (const char* text : {"field: .\n", "field: \"\"\n"}) {
+    config::Node folder = config::Node::load_string(text, (dir / "top.yaml").string());
+    try {
+      (void)folder.child("field");
+      FAIL() << text;
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.line(), 1) << e.what();
+      EXPECT_EQ(e.column(), 8) << e.what();
+    }
+  }
+
   std::ofstream(dir / "broken.yaml") << "field: nowhere.yaml\n";
   config::Node broken = config::Node::load_file(dir / "broken.yaml");
   try {
@@ -121,6 +133,27 @@ TEST(Config, ChildFromAnotherFileAndInline) {
     EXPECT_EQ(e.line(), 1);
     EXPECT_EQ(e.column(), 8);
   }
+}
+
+// Also an invariant of tools/fuzz/fuzz_config: yaml-cpp reads .nan and .inf, which passed every
+// range check (NaN compares false) and unranged keys.
+TEST(Config, NonFiniteNumbersAreErrors) {
+  const auto read_robot = [](const char* text) {
+    config::Node n = config::Node::load_string(text, "robot.yaml");
+    RobotModel m;
+    read(n, m);
+  };
+  for (const char* text : {"radius_m: .nan\n", "max_speed_mps: .inf\n",
+                           "wheel_angles_deg: [60, -.Inf, 300]\n", "mass_kg: .NaN\n"}) {
+    try {
+      read_robot(text);
+      FAIL() << "no error for " << text;
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.line(), 1) << text;
+      EXPECT_NE(e.message().find("expected a finite number"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(read_robot("radius_m: 0.09\nwheel_angles_deg: [60, 180, 300]\n"));
 }
 
 }  // namespace
