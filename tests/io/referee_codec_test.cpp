@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
+#include "ssl_gc_referee.pb.h"
+
 namespace playmaker::io {
 namespace {
 
@@ -69,6 +74,44 @@ TEST(RefereeCodec, LegacyPacket) {
   EXPECT_EQ(*p, (LegacyRefereePacket{'K', 5, 2, 1, 300}));
   EXPECT_FALSE(decode_legacy_referee(std::span(bytes).first(5), &error));
   EXPECT_EQ(error, "a legacy referee packet has 6 bytes, this one 5");
+}
+
+// Also an invariant of tools/fuzz/fuzz_referee: a NaN (or absurd) designated position became the
+// placement target. The position is dropped and the command kept, so that a HALT still gets
+// through.
+TEST(RefereeCodec, DropsANonFiniteOrFarDesignatedPositionButKeepsTheCommand) {
+  for (const double x_m : {std::nan(""), std::numeric_limits<double>::infinity(), 1e30, -20.5}) {
+    RefereeMessage sent = sample();
+    sent.designated_position_m = Vec2(x_m, 0.5);
+    std::string error;
+    const auto m = decode_referee(encode_referee(sent), 1.0, &error);
+    ASSERT_TRUE(m) << x_m << ": " << error;
+    EXPECT_EQ(m->command, RefereeCommand::kBallPlacementBlue) << x_m;
+    EXPECT_FALSE(m->designated_position_m.has_value()) << x_m;
+  }
+  RefereeMessage sent = sample();
+  sent.designated_position_m = Vec2(-19.5, 19.5);
+  std::string error;
+  const auto m = decode_referee(encode_referee(sent), 1.0, &error);
+  ASSERT_TRUE(m && m->designated_position_m) << error;
+  EXPECT_NEAR(m->designated_position_m->x(), -19.5, 1e-6);
+}
+
+// Found by tools/fuzz/fuzz_referee: a team name that is not UTF-8 made protobuf write an error
+// line to stderr, outside our logger, for every such packet. Names are read as bytes.
+TEST(RefereeCodec, TeamNameThatIsNotUtf8IsReadSilently) {
+  ssl::Referee packet;
+  ASSERT_TRUE(packet.ParseFromArray(encode_referee(sample()).data(),
+                                    static_cast<int>(encode_referee(sample()).size())));
+  packet.mutable_blue()->set_name(std::string("\xff\xfe\xc3", 3));
+  const std::string bytes = packet.SerializeAsString();
+  ::testing::internal::CaptureStderr();
+  std::string error;
+  const auto m = decode_referee(
+      std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), 0.0, &error);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  ASSERT_TRUE(m) << error;
+  EXPECT_EQ(m->command, RefereeCommand::kBallPlacementBlue);
 }
 
 }  // namespace

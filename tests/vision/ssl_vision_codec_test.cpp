@@ -99,6 +99,17 @@ std::vector<BadPacket> bad_packets() {
   t.push_back({"robot id 16",
                with_detection([&](auto* d) { d->mutable_robots_yellow(0)->set_robot_id(16); }),
                &S::invalid});
+  // Also an invariant of tools/fuzz/fuzz_ssl_vision: ids of 2^31 and up were cast to int first and
+  // read negative, passing the check for ids above 15 (and 2^32 - 1 passed for "no id").
+  t.push_back({"blue robot id 2^31", with_detection([&](auto* d) {
+                 d->add_robots_blue()->CopyFrom(d->robots_yellow(0));
+                 d->mutable_robots_blue(0)->set_robot_id(1u << 31);
+               }),
+               &S::invalid});
+  t.push_back({"yellow robot id 2^32 - 1", with_detection([&](auto* d) {
+                 d->mutable_robots_yellow(0)->set_robot_id(0xFFFFFFFFu);
+               }),
+               &S::invalid});
   t.push_back({"NaN capture time", with_detection([&](auto* d) { d->set_t_capture(std::nan("")); }),
                &S::invalid});
   t.push_back({"oversized", good + std::string(70000, '\0'), &S::oversized});
@@ -112,6 +123,23 @@ std::vector<BadPacket> bad_packets() {
     f->set_boundary_width(300);
     t.push_back({"negative field length", w.SerializeAsString(), &S::invalid});
   }
+  // Also an invariant of tools/fuzz/fuzz_ssl_vision: a camera's principal point and distortion were
+  // not checked, and an image size of 2^31 and up read negative.
+  const auto with_camera =
+      [&](const std::function<void(ssl::SSL_GeometryCameraCalibration*)>& edit) {
+        ssl::SSL_WrapperPacket w;
+        w.ParseFromString(encode_ssl_geometry(FieldGeometry{}, {CameraCalibration{}}));
+        edit(w.mutable_geometry()->mutable_calib(0));
+        return w.SerializeAsString();
+      };
+  t.push_back({"camera principal point NaN",
+               with_camera([&](auto* c) { c->set_principal_point_x(nan); }), &S::invalid});
+  t.push_back({"camera principal point infinite",
+               with_camera([&](auto* c) { c->set_principal_point_y(-inf); }), &S::invalid});
+  t.push_back({"camera distortion NaN", with_camera([&](auto* c) { c->set_distortion(nan); }),
+               &S::invalid});
+  t.push_back({"camera image width 2^32 - 1",
+               with_camera([&](auto* c) { c->set_pixel_image_width(0xFFFFFFFFu); }), &S::invalid});
   return t;
 }
 
@@ -133,6 +161,26 @@ TEST(SslVisionCodec, UnknownFieldsAreSkipped) {
   bytes += std::string("\x22\x02\x08\x01", 4);
   SslVisionDecoder d;
   EXPECT_TRUE(d.decode(bytes).has_value());
+}
+
+// A field line name that is not UTF-8 made protobuf write an error line to stderr, outside our
+// logger, for every such packet (tools/fuzz/fuzz_referee found it for the referee's team names).
+// Names are read as bytes.
+TEST(SslVisionCodec, LineNameThatIsNotUtf8IsReadSilently) {
+  ssl::SSL_WrapperPacket w;
+  ASSERT_TRUE(w.ParseFromString(encode_ssl_geometry(FieldGeometry{})));
+  auto* line = w.mutable_geometry()->mutable_field()->add_field_lines();
+  line->set_name(std::string("\xff\xfe\xc3", 3));
+  for (auto* p : {line->mutable_p1(), line->mutable_p2()}) {
+    p->set_x(0.0f);
+    p->set_y(0.0f);
+  }
+  line->set_thickness(10.0f);
+  ::testing::internal::CaptureStderr();
+  SslVisionDecoder d;
+  const auto packet = d.decode(w.SerializeAsString());
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  EXPECT_TRUE(packet && packet->field);
 }
 
 }  // namespace
