@@ -49,7 +49,10 @@ std::optional<SslVisionPacket> SslVisionDecoder::decode(std::span<const std::uin
     return std::nullopt;
   }
   ssl::SSL_WrapperPacket wrapper;
-  if (!wrapper.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+  // ParsePartial, then the check of required fields ourselves: ParseFromArray also writes a line
+  // to stderr, outside our logger, for every packet that misses one.
+  if (!wrapper.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size())) ||
+      !wrapper.IsInitialized()) {
     ++stats_.malformed;
     return std::nullopt;
   }

@@ -155,6 +155,17 @@ TEST(SslVisionCodec, MalformedPacketsAreCountedAndDropped) {
   }
 }
 
+// Found by tools/fuzz/fuzz_ssl_vision: ParseFromArray wrote a line to stderr, outside our logger,
+// for every packet that misses a required field (500 lines in 60 s of fuzzing).
+TEST(SslVisionCodec, MalformedPacketsAreDroppedWithoutWritingToStderr) {
+  ::testing::internal::CaptureStderr();
+  for (const BadPacket& b : bad_packets()) {
+    SslVisionDecoder d;
+    EXPECT_FALSE(d.decode(b.bytes).has_value()) << b.what;
+  }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
 TEST(SslVisionCodec, UnknownFieldsAreSkipped) {
   // Field 4 of the wrapper (ssl-protocol-defs' SSL_VPConfig) is not ours: skipped, not an error.
   std::string bytes = encode_ssl_detection(sample());
