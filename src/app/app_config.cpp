@@ -15,9 +15,13 @@ void read(config::Node& n, NavConfig& nav) {
 }
 
 AppConfig load_app_config(const std::filesystem::path& path) {
-  AppConfig c;
-  c.source_file = path.string();
   config::Node root = config::Node::load_file(path);
+  return read_app_config(root);
+}
+
+AppConfig read_app_config(config::Node& root) {
+  AppConfig c;
+  c.source_file = root.file();
   if (auto n = root.child("field")) read(*n, c.field);
   if (auto n = root.child("robot")) read(*n, c.robot);
   if (auto n = root.child("team")) read(*n, c.team);

@@ -62,6 +62,9 @@ struct AppConfig {
 // Reads the top-level file and every section. Throws config::ConfigError naming the file, line
 // and key of the first error.
 [[nodiscard]] AppConfig load_app_config(const std::filesystem::path& path);
+// The same from a top-level mapping already loaded (e.g. config::Node::load_string, as the config
+// fuzzer does); sections given as paths are relative to root.folder().
+[[nodiscard]] AppConfig read_app_config(config::Node& root);
 
 // config/playmaker.yaml of the source tree.
 [[nodiscard]] std::filesystem::path default_config_path();
