@@ -1,0 +1,3 @@
+# grsim
+address: 127.0.0.1
+port: 20011

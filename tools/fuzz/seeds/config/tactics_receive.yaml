@@ -1,0 +1,6 @@
+# receive
+# receive_pass, receive_deflection (tactics_config.h ReceiveConfig).
+dribbler: 1.0                   # 0..1 while waiting
+received_distance_m: 0.03       # ball surface within this of the front: received
+pass_min_speed_mps: 0.3         # slower than this it is a loose ball: collect it
+deflect_kick_speed_mps: 5.0     # receive_deflection's one-touch kick
