@@ -8,9 +8,12 @@
 //     known phase, scores >= 0, goalie ids 0..15 or -1, a finite placement target).
 // Seeds: tools/fuzz/seeds/referee/. Run by `tools/test --fuzz`.
 
+#include <google/protobuf/stubs/logging.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <span>
 #include <string>
@@ -52,7 +55,20 @@ void check_state(const playmaker::world::RefereeState& referee) {
   check(s.phase != GamePhase::kHalt || s.restart_owner == playmaker::world::Side::kNone);
 }
 
+// protobuf's own log lines go to stderr, outside our logger and its bounded sink: a packet that
+// makes protobuf log (a missing required field, a string that is not UTF-8) is a finding.
+void abort_on_protobuf_log(google::protobuf::LogLevel, const char* file, int line,
+                           const std::string& message) {
+  std::fprintf(stderr, "protobuf logged at %s:%d: %s\n", file, line, message.c_str());
+  std::abort();
+}
+
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  google::protobuf::SetLogHandler(abort_on_protobuf_log);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> bytes(data, size);

@@ -11,13 +11,16 @@
 // Seeds: tools/fuzz/seeds/ssl_vision/. Run by `tools/test --fuzz`.
 
 #include <fuzzer/FuzzedDataProvider.h>
+#include <google/protobuf/stubs/logging.h>
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "playmaker/vision/ssl_vision_codec.h"
@@ -178,7 +181,20 @@ void round_trip_geometry(FuzzedDataProvider& in) {
   check(std::abs(packet->field->length_m - field.length_m) < 1e-9);
 }
 
+// protobuf's own log lines go to stderr, outside our logger and its bounded sink: a packet that
+// makes protobuf log (a missing required field, a string that is not UTF-8) is a finding.
+void abort_on_protobuf_log(google::protobuf::LogLevel, const char* file, int line,
+                           const std::string& message) {
+  std::fprintf(stderr, "protobuf logged at %s:%d: %s\n", file, line, message.c_str());
+  std::abort();
+}
+
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  google::protobuf::SetLogHandler(abort_on_protobuf_log);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   decode_raw(std::span<const std::uint8_t>(data, size));
