@@ -1,10 +1,28 @@
 #include "playmaker/io/referee_codec.h"
 
+#include <cmath>
+#include <limits>
+
 #include "ssl_gc_referee.pb.h"
 
 namespace playmaker::io {
 namespace {
 constexpr double kMaxDesignatedPositionMm = 20000.0;
+
+// Seconds to whole microseconds of the wire's integer type, saturated at its range (NaN: 0). A
+// plain cast of a value beyond the range is undefined: a stage_time_left of INT64_MAX us, read
+// into a double, rounds up to 2^63 and did not fit on the way back.
+template <typename Int>
+Int to_us(double t_s) {
+  const double us = t_s * 1e6;
+  if (std::isnan(us)) return 0;
+  // Both bounds are powers of two, exact as doubles; max() + 1 is the first that does not fit.
+  constexpr double kMin = static_cast<double>(std::numeric_limits<Int>::min());
+  constexpr double kEnd = 2.0 * static_cast<double>(std::numeric_limits<Int>::max() / 2 + 1);
+  if (us <= kMin) return std::numeric_limits<Int>::min();
+  if (us >= kEnd) return std::numeric_limits<Int>::max();
+  return static_cast<Int>(us);
+}
 }  // namespace
 
 std::optional<RefereeMessage> decode_referee(std::span<const std::uint8_t> bytes, double now_s,
@@ -46,12 +64,12 @@ std::optional<RefereeMessage> decode_referee(std::span<const std::uint8_t> bytes
 
 std::vector<std::uint8_t> encode_referee(const RefereeMessage& m) {
   ssl::Referee packet;
-  packet.set_packet_timestamp(static_cast<std::uint64_t>(m.t_s * 1e6));
+  packet.set_packet_timestamp(to_us<std::uint64_t>(m.t_s));
   packet.set_stage(static_cast<ssl::Referee::Stage>(m.stage));
-  packet.set_stage_time_left(static_cast<std::int64_t>(m.stage_time_left_s * 1e6));
+  packet.set_stage_time_left(to_us<std::int64_t>(m.stage_time_left_s));
   packet.set_command(static_cast<ssl::Referee::Command>(m.command));
   packet.set_command_counter(m.command_counter);
-  packet.set_command_timestamp(static_cast<std::uint64_t>(m.t_s * 1e6));
+  packet.set_command_timestamp(to_us<std::uint64_t>(m.t_s));
   for (auto [info, score, goalie, name] :
        {std::tuple{packet.mutable_blue(), m.score_blue, m.goalie_blue, "blue"},
         std::tuple{packet.mutable_yellow(), m.score_yellow, m.goalie_yellow, "yellow"}}) {

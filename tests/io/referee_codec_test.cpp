@@ -114,5 +114,33 @@ TEST(RefereeCodec, TeamNameThatIsNotUtf8IsReadSilently) {
   EXPECT_EQ(m->command, RefereeCommand::kBallPlacementBlue);
 }
 
+// Found by tools/fuzz/fuzz_referee (UBSan): a stage_time_left of INT64_MAX us decodes to a double
+// that rounds up to 2^63 us, and the encoder's cast back to int64 was undefined (on x86 it gave
+// INT64_MIN, an hour-long stage becoming a negative one). The encoder saturates.
+TEST(RefereeCodec, EncoderSaturatesTimesBeyondTheWireRange) {
+  for (const double t_s : {9.3e12, 1e300, std::numeric_limits<double>::infinity()}) {
+    RefereeMessage sent = sample();
+    sent.stage_time_left_s = t_s;
+    std::string error;
+    auto m = decode_referee(encode_referee(sent), 0.0, &error);
+    ASSERT_TRUE(m) << t_s << ": " << error;
+    EXPECT_GT(m->stage_time_left_s, 9.2e12) << t_s;
+    sent.stage_time_left_s = -t_s;
+    m = decode_referee(encode_referee(sent), 0.0, &error);
+    ASSERT_TRUE(m) << -t_s << ": " << error;
+    EXPECT_LT(m->stage_time_left_s, -9.2e12) << -t_s;
+  }
+  ssl::Referee packet;
+  RefereeMessage sent = sample();
+  sent.t_s = 1e300;
+  const auto bytes = encode_referee(sent);
+  ASSERT_TRUE(packet.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())));
+  EXPECT_EQ(packet.packet_timestamp(), std::numeric_limits<std::uint64_t>::max());
+  sent.t_s = -5.0;
+  const auto negative = encode_referee(sent);
+  ASSERT_TRUE(packet.ParseFromArray(negative.data(), static_cast<int>(negative.size())));
+  EXPECT_EQ(packet.packet_timestamp(), 0u);
+}
+
 }  // namespace
 }  // namespace playmaker::io
