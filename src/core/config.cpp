@@ -32,6 +32,11 @@ ConfigError::ConfigError(std::string file, int line, int column, const std::stri
       message_(message) {}
 
 Node Node::load_file(const std::filesystem::path& path) {
+  // A folder opens as a stream that reads nothing: it would load as an empty mapping, all defaults
+  // (`field: .`, or `field: ""`, the section's own folder).
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path.string(), 0, 0, "is a folder, not a YAML file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path.string(), 0, 0, "cannot open the file");
   std::stringstream text;
