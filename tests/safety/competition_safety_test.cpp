@@ -90,7 +90,6 @@ class CompetitionSafety : public ::testing::Test {
   std::unique_ptr<RadioPeer> radio_;
   std::unique_ptr<FieldSenders> senders_;
   std::unique_ptr<Process> process_;
-  double process_start_s_ = 0.0;
 };
 
 TEST_F(CompetitionSafety, EveryFaultStopsTheRobotsAndTheRunEndsHalted) {
@@ -257,15 +256,19 @@ TEST_F(CompetitionSafety, EveryFaultStopsTheRobotsAndTheRunEndsHalted) {
   ASSERT_TRUE(w);
   EXPECT_FALSE(w->entries.empty());
   EXPECT_EQ(radio_->garbage_bytes(), garbage_before);
-  // The frames while the radio was away and coming back, from the process's own frame log (its
-  // loop clock starts a little after the spawn: the window is widened by 0.2 s each side).
+  // The frames while the radio was away and coming back, from the process's own frame log. Its
+  // loop clock is put on ours by the first frame: its packets reached the pty within a frame.
   {
     std::vector<fs::path> logs;
     for (const auto& e : fs::directory_iterator(files_.dir / "logs")) logs.push_back(e.path());
     ASSERT_EQ(logs.size(), 1u) << "one frame log file per run";
     const io::FrameLogRead log = io::read_frame_log(logs.front());
     ASSERT_TRUE(log.ok);
-    const double from_s = t_unplug - 0.2 - process_start_s_, to_s = t_plug + 1.2 - process_start_s_;
+    ASSERT_FALSE(log.records.empty());
+    const std::vector<Packet> all = radio_->packets(0.0, now_s());
+    ASSERT_FALSE(all.empty());
+    const double offset_s = all.front().t_s - log.records.front().t_s;
+    const double from_s = t_unplug - 0.1 - offset_s, to_s = t_plug + 1.0 - offset_s;
     double worst_s = 0.0;
     int frames = 0;
     for (const io::FrameRecord& r : log.records) {
