@@ -36,6 +36,9 @@ camera:
   occlusion: true            # robots hide the ball from the camera
   height_m: 4.0              # camera above the field
 
+radio:
+  command_loss_probability: 0.0  # per robot per frame: the robot keeps its last command
+
 referee:
   enabled: true              # false: no commands, no placement (goals are still listed)
   start_with_kickoff: true   # false: the game starts running (scenarios)

@@ -44,6 +44,11 @@ void read(config::Node& n, CameraConfig& c) {
   n.finish();
 }
 
+void read(config::Node& n, RadioConfig& c) {
+  n.get("command_loss_probability", c.command_loss_probability, 0.0, 1.0);
+  n.finish();
+}
+
 void read(config::Node& n, RefereeConfig& c) {
   n.get("enabled", c.enabled);
   n.get("start_with_kickoff", c.start_with_kickoff);
@@ -66,6 +71,7 @@ void read(config::Node& n, SimConfig& c) {
   if (auto s = n.child("ball")) read(*s, c.ball);
   if (auto s = n.child("robot")) read(*s, c.robot);
   if (auto s = n.child("camera")) read(*s, c.camera);
+  if (auto s = n.child("radio")) read(*s, c.radio);
   if (auto s = n.child("referee")) read(*s, c.referee);
   n.finish();
   // A physics step above 1/100 s lets a 6.5 m/s ball cross a robot's flat front between steps
@@ -75,8 +81,12 @@ void read(config::Node& n, SimConfig& c) {
 }
 
 SimConfig load_sim_config(const std::filesystem::path& path) {
+  return load_sim_config(path, SimConfig{});
+}
+
+SimConfig load_sim_config(const std::filesystem::path& path, const SimConfig& base) {
   config::Node n = config::Node::load_file(path);
-  SimConfig c;
+  SimConfig c = base;
   read(n, c);
   return c;
 }

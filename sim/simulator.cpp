@@ -108,6 +108,7 @@ struct Simulator::Impl {
         field(f),
         model(m),
         rng(Rng(seed).fork(1)),
+        radio_rng(Rng(seed).fork(3)),
         camera(c.camera, f, m, c.ball.radius_m, Rng(seed).fork(2)),
         referee(c.referee, f, c.ball.radius_m),
         listener(c.ball, &referee),
@@ -154,7 +155,8 @@ struct Simulator::Impl {
   SimConfig config;
   FieldGeometry field;
   RobotModel model;
-  Rng rng;  // physics randomness (kick speed spread)
+  Rng rng;        // physics randomness (kick speed spread)
+  Rng radio_rng;  // lost commands, its own stream: losses do not shift the kicks' spread
   CameraModel camera;
   AutoReferee referee;
   // Declared before the world so that it outlives the world's last callback.
@@ -168,6 +170,7 @@ struct Simulator::Impl {
   bool sliding = false;           // the ball slides after a kick until it rolls
   double rolling_from_mps = 0.0;  // the speed at which it starts rolling
   std::vector<GoalEvent> goals;
+  std::uint64_t lost_commands = 0;  // packets the simulated radio lost
   std::vector<RefereeMessage> referee_messages;
   std::function<void(const Simulator&)> observer;
 };
@@ -525,16 +528,30 @@ void Simulator::place_ball(const Vec2& pos_m, const Vec2& vel_mps) {
 }
 
 void Simulator::set_commands(const TeamCommands& commands) {
-  for (SimRobot& r : impl_->robots) {
+  Impl& s = *impl_;
+  const double loss_p = s.config.radio.command_loss_probability;
+  for (SimRobot& r : s.robots) {
     if (r.team != commands.team) continue;
-    r.has_command = false;
-    for (const RobotCommand& c : commands.robots) {
-      if (c.id == r.id) {
-        r.command = c;
-        r.has_command = true;
-      }
+    const RobotCommand* sent = nullptr;
+    for (const RobotCommand& c : commands.robots)
+      if (c.id == r.id) sent = &c;
+    // A robot the team sends nothing brakes (it is not in the team); a sent packet that the radio
+    // loses leaves the robot on its last command. One draw per robot per call whatever is sent,
+    // so that one robot's packet does not shift another's losses.
+    const bool lost = loss_p > 0.0 && s.radio_rng.bernoulli(loss_p);
+    if (sent == nullptr) {
+      r.has_command = false;
+    } else if (lost) {
+      ++s.lost_commands;
+    } else {
+      r.command = *sent;
+      r.has_command = true;
     }
   }
+}
+
+std::uint64_t Simulator::lost_commands() const {
+  return impl_->lost_commands;
 }
 
 void Simulator::step() {

@@ -1,7 +1,10 @@
 // playmaker sim [--config FILE] [--seed N] [--duration S] [--blue PLAYBOOK] [--yellow PLAYBOOK]
-//               [--json] [--log-level LEVEL]
+//               [--realism] [--json] [--log-level LEVEL]
 //   plays a headless match in the simulator, a Playmaker controller on each side, and prints the
-//   score, the plays chosen, their outcomes and the adapted weights.
+//   score, the plays chosen, their outcomes, the adapted weights and the safety report (commands
+//   and motion against the robot model, the worst tick). --realism reads config/sim_realistic.yaml
+//   over the configuration's sim section: latency, missed detections, two cameras, lost commands,
+//   kick-speed spread.
 // playmaker sim --scenario FILE [--seed N] [--json] [--tracks]
 //   runs a simulator scenario (sim/scenarios/*.yaml) and prints what happened: goals, referee
 //   commands, final positions, and the ball's and robots' tracks on request. Exit code 1 when the
@@ -18,6 +21,7 @@
 #include "match.h"
 #include "playmaker/core/log.h"
 #include "playmaker/sim/scenario.h"
+#include "playmaker/sim/sim_config.h"
 
 namespace playmaker::app {
 namespace {
@@ -29,6 +33,7 @@ struct SimOptions {
   bool json = false;
   bool tracks = false;
   // Match options.
+  bool realism = false;
   std::string config_path;
   double duration_s = 0.0;
   std::string blue_playbook;
@@ -50,6 +55,7 @@ int run_match_command(const SimOptions& o) {
     MatchSettings s;
     s.config = load_app_config(o.config_path.empty() ? default_config_path()
                                                      : std::filesystem::path(o.config_path));
+    if (o.realism) s.config.sim = sim::load_sim_config(realistic_sim_config_path(), s.config.sim);
     s.seed = o.seed_given ? o.seed : 1;
     s.duration_s = o.duration_s;
     s.blue_playbook = o.blue_playbook;
@@ -98,6 +104,9 @@ void add_sim_command(CLI::App& app, int* exit_code) {
                   "simulated seconds to play (default: two halves, as the referee says)");
   cmd->add_option("--blue", o->blue_playbook, "blue's playbook (default: the config's)");
   cmd->add_option("--yellow", o->yellow_playbook, "yellow's playbook (default: the config's)");
+  cmd->add_flag("--realism", o->realism,
+                "the realistic simulation preset: config/sim_realistic.yaml over the sim section "
+                "(35 ms latency, missed detections, two cameras, lost commands, kick spread)");
   cmd->add_option("--log-level", o->log_level, "debug, info (every selection), warn (default)");
   cmd->add_option("--vision", o->vision,
                   "model: the simulator's detections (default); camera: render the overhead "

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <nlohmann/json.hpp>
@@ -89,6 +90,20 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   std::vector<DetectionFrame> frames;
   std::vector<RefereeMessage> referee;
   sim::RenderScene scene;
+  sim::SafetyMonitor safety(s.config.robot);
+  std::vector<double> tick_s;  // every tick's wall-clock time, for the report's max and p99
+  tick_s.reserve(
+      2 * static_cast<std::size_t>(
+              (s.duration_s > 0.0 ? s.duration_s : 2.0 * sim_config.referee.half_length_s + 60.0) /
+              sim_config.physics.frame_dt_s));
+  const auto timed_tick = [&](Controller& c, const TickInput& input) {
+    const auto start = std::chrono::steady_clock::now();
+    TeamCommands commands = c.tick(input);
+    tick_s.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    safety.observe(commands);
+    return commands;
+  };
   while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) {
     frames = sim.take_detections();
     if (camera) {
@@ -109,9 +124,10 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
     referee = sim.take_referee_messages();
     const TickInput input{
         .now_s = sim.time_s(), .frames = frames, .referee = referee, .legacy_referee = {}};
-    sim.set_commands(blue.tick(input));
-    sim.set_commands(yellow.tick(input));
+    sim.set_commands(timed_tick(blue, input));
+    sim.set_commands(timed_tick(yellow, input));
     sim.step();
+    safety.observe(sim.truth());
   }
 
   MatchReport r;
@@ -124,7 +140,20 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.score_yellow = sim.referee().score_yellow;
   r.blue = report_for(blue, blue_path, r.score_blue);
   r.yellow = report_for(yellow, yellow_path, r.score_yellow);
+  r.safety = safety.report();
+  r.robot = s.config.robot;
+  r.lost_commands = sim.lost_commands();
+  if (!tick_s.empty()) {
+    const auto p99 = tick_s.begin() + static_cast<std::ptrdiff_t>(0.99 * (tick_s.size() - 1));
+    std::nth_element(tick_s.begin(), p99, tick_s.end());
+    r.tick_p99_s = *p99;
+    r.tick_max_s = *std::max_element(tick_s.begin(), tick_s.end());
+  }
   return r;
+}
+
+std::filesystem::path realistic_sim_config_path() {
+  return std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config" / "sim_realistic.yaml";
 }
 
 namespace {
@@ -145,6 +174,33 @@ nlohmann::json team_json(const TeamReport& t) {
   return {{"playbook", t.playbook}, {"goals", t.goals}, {"plays", plays}};
 }
 
+nlohmann::json safety_json(const MatchReport& r) {
+  const sim::SafetyReport& s = r.safety;
+  return {
+      {"violations", s.violations()},
+      {"commands", s.commands},
+      {"non_finite_commands", s.non_finite_commands},
+      {"over_speed_commands", s.over_speed_commands},
+      {"over_angular_commands", s.over_angular_commands},
+      {"over_kick_commands", s.over_kick_commands},
+      {"bad_dribbler_commands", s.bad_dribbler_commands},
+      {"max_command_speed_mps", s.max_command_speed_mps},
+      {"speed_limit_mps", r.robot.max_speed_mps},
+      {"max_command_angular_radps", s.max_command_angular_radps},
+      {"angular_limit_radps", r.robot.max_angular_speed_radps},
+      {"max_command_kick_speed_mps", s.max_command_kick_speed_mps},
+      {"kick_limit_mps", r.robot.max_kick_speed_mps},
+      {"command_dribbler_range", {s.min_command_dribbler, s.max_command_dribbler}},
+      {"non_finite_robots", s.non_finite_robots},
+      {"over_speed_robots", s.over_speed_robots},
+      {"max_robot_speed_mps", s.max_robot_speed_mps},
+      {"first_violation", s.first_violation},
+      {"lost_commands", r.lost_commands},
+      {"tick_max_ms", 1e3 * r.tick_max_s},
+      {"tick_p99_ms", 1e3 * r.tick_p99_s},
+  };
+}
+
 }  // namespace
 
 std::string to_json(const MatchReport& r) {
@@ -159,6 +215,7 @@ std::string to_json(const MatchReport& r) {
       {"speed_x", r.speed_x},
       {"goals", goals},
       {"plays", {{"blue", team_json(r.blue)}, {"yellow", team_json(r.yellow)}}},
+      {"safety", safety_json(r)},
   };
   return j.dump(2);
 }
@@ -171,6 +228,13 @@ std::string to_text(const MatchReport& r) {
   for (const auto& g : r.goals) {
     out += fmt::format("  goal {} at {:.1f} s\n", to_string(g.scored_by), g.t_s);
   }
+  const sim::SafetyReport& sr = r.safety;
+  out += fmt::format(
+      "Safety: {} violations in {} commands; fastest command {:.3f} of {:.3f} m/s, robot {:.3f} "
+      "m/s; {} commands lost; tick max {:.2f} ms, p99 {:.2f} ms\n",
+      sr.violations(), sr.commands, sr.max_command_speed_mps, r.robot.max_speed_mps,
+      sr.max_robot_speed_mps, r.lost_commands, 1e3 * r.tick_max_s, 1e3 * r.tick_p99_s);
+  if (!sr.first_violation.empty()) out += fmt::format("  first: {}\n", sr.first_violation);
   for (const TeamReport* t : {&r.blue, &r.yellow}) {
     out += fmt::format("\n{} ({}): {} goals\n", to_string(t->color), t->playbook, t->goals);
     out += fmt::format("  {:<34} {:>5} {:>5} {:>5} {:>5} {:>5} {:>9}\n", "play", "sel", "succ",

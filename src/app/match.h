@@ -12,6 +12,7 @@
 #include "app_config.h"
 #include "playmaker/core/log.h"
 #include "playmaker/exec/strategy.h"
+#include "playmaker/sim/safety_monitor.h"
 #include "playmaker/sim/truth.h"
 
 namespace playmaker::app {
@@ -48,11 +49,22 @@ struct MatchReport {
   std::vector<sim::GoalEvent> goals;
   TeamReport blue;
   TeamReport yellow;
+  // Both teams' commands and the robots' motion against the robot model (sim/safety_monitor.h).
+  sim::SafetyReport safety;
+  RobotModel robot;                 // the limits the safety report is judged against
+  std::uint64_t lost_commands = 0;  // robot commands the simulated radio lost
+  // Wall-clock time of one controller's tick (either team), over the match.
+  double tick_max_s = 0.0;
+  double tick_p99_s = 0.0;
 };
 
 // Plays the match. Throws config::ConfigError or std::runtime_error when a playbook cannot be
 // loaded (a load-time error, before the first frame).
 [[nodiscard]] MatchReport run_match(const MatchSettings& settings, const Logger& log);
+
+// config/sim_realistic.yaml of the source tree: the realistic simulation preset (`playmaker sim
+// --realism`), read over a configuration's sim section with sim::load_sim_config(path, base).
+[[nodiscard]] std::filesystem::path realistic_sim_config_path();
 
 [[nodiscard]] std::string to_json(const MatchReport& report);
 [[nodiscard]] std::string to_text(const MatchReport& report);

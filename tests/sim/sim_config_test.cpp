@@ -24,6 +24,29 @@ TEST(SimConfig, CheckedInFileHoldsTheDefaults) {
   EXPECT_EQ(from_file, SimConfig{});
 }
 
+TEST(SimConfig, RealisticPresetChangesOnlyItsKeysOverTheBase) {
+  SimConfig base;
+  base.referee.half_length_s = 60.0;
+  const SimConfig c = load_sim_config(kSource / "config/sim_realistic.yaml", base);
+  EXPECT_EQ(c.camera.latency_s, 0.035);
+  EXPECT_EQ(c.camera.ball_miss_probability, 0.05);
+  EXPECT_EQ(c.camera.robot_miss_probability, 0.03);
+  EXPECT_EQ(c.camera.count, 2);
+  EXPECT_GT(c.camera.overlap_m, 0.0);
+  EXPECT_EQ(c.radio.command_loss_probability, 0.03);
+  EXPECT_GT(c.robot.kick_speed_sigma_mps, 0.0);
+  // Everything else is the base's.
+  SimConfig rest = c;
+  rest.camera.latency_s = base.camera.latency_s;
+  rest.camera.ball_miss_probability = base.camera.ball_miss_probability;
+  rest.camera.robot_miss_probability = base.camera.robot_miss_probability;
+  rest.camera.count = base.camera.count;
+  rest.camera.overlap_m = base.camera.overlap_m;
+  rest.radio = base.radio;
+  rest.robot.kick_speed_sigma_mps = base.robot.kick_speed_sigma_mps;
+  EXPECT_EQ(rest, base);
+}
+
 TEST(SimConfig, ReadsOverridesOverTheValuesAlreadyThere) {
   config::Node n = config::Node::load_string(
       "camera:\n  latency_s: 0.03\n  count: 2\nreferee:\n  first_kickoff: yellow\n", "s.yaml");

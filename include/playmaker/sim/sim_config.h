@@ -66,6 +66,16 @@ struct CameraConfig {
   bool operator==(const CameraConfig&) const = default;
 };
 
+// The radio between the controllers and the simulated robots.
+struct RadioConfig {
+  // A lost packet: per robot per frame, the frame's new command does not arrive and the robot
+  // keeps its last one (as a real robot does until a later packet gets through). 0..1; a real
+  // SSL radio in a crowded hall loses 1-5 %.
+  double command_loss_probability = 0.0;
+
+  bool operator==(const RadioConfig&) const = default;
+};
+
 struct RefereeConfig {
   bool enabled = true;  // off: no commands, no placement (goals are still listed)
   // True: the game starts with STOP and a kickoff; false: it starts running (FORCE_START at 0 s),
@@ -93,6 +103,7 @@ struct SimConfig {
   BallConfig ball;
   RobotSimConfig robot;
   CameraConfig camera;
+  RadioConfig radio;
   RefereeConfig referee;
 
   [[nodiscard]] double physics_dt_s() const { return physics.frame_dt_s / physics.substeps; }
@@ -100,16 +111,20 @@ struct SimConfig {
   bool operator==(const SimConfig&) const = default;
 };
 
-// Reads a sim configuration (the keys of config/sim.yaml: physics, ball, robot, camera, referee,
-// each optional) over the values `config` already holds. Throws config::ConfigError.
+// Reads a sim configuration (the keys of config/sim.yaml: physics, ball, robot, camera, radio,
+// referee, each optional) over the values `config` already holds. Throws config::ConfigError.
 void read(config::Node& node, SimConfig& config);
 void read(config::Node& node, PhysicsConfig& config);
 void read(config::Node& node, BallConfig& config);
 void read(config::Node& node, RobotSimConfig& config);
 void read(config::Node& node, CameraConfig& config);
+void read(config::Node& node, RadioConfig& config);
 void read(config::Node& node, RefereeConfig& config);
 
-// config/sim.yaml of the source tree.
+// Reads the sim configuration at `path` over the defaults.
 [[nodiscard]] SimConfig load_sim_config(const std::filesystem::path& path);
+// Reads the sim configuration at `path` over `base` (an overlay such as config/sim_realistic.yaml
+// changes only the keys it names).
+[[nodiscard]] SimConfig load_sim_config(const std::filesystem::path& path, const SimConfig& base);
 
 }  // namespace playmaker::sim

@@ -53,7 +53,11 @@ class Simulator {
   void place_ball(const Vec2& pos_m, const Vec2& vel_mps = {0.0, 0.0});
 
   // The team's commands, held until replaced; its robots without a command brake to a stop.
+  // With config.radio.command_loss_probability > 0 a robot's new command is lost now and then
+  // (seeded): the robot keeps the command it had.
   void set_commands(const TeamCommands& commands);
+  // How many robot commands the simulated radio has lost so far.
+  [[nodiscard]] std::uint64_t lost_commands() const;
 
   // One control frame: config.physics.substeps physics steps, then the camera and the referee.
   void step();

@@ -26,9 +26,14 @@ namespace {
 // 48-39 with 7 lost (98-87 and 16 lost over 40), and naive.plb against itself went 75-76 over
 // 40. The matches are chaotic: the same build gives the same scores, but any change reshuffles
 // them, and a 20-match goal difference is noisy by about +-10. 1-2 minutes on two threads;
-// PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES try another playbook or more seeds.
+// PLAYMAKER_MATCH_PLAYBOOK / PLAYMAKER_MATCHES try another playbook or more seeds;
+// PLAYMAKER_MATCH_REALISM=1 plays them under the realistic simulation preset
+// (config/sim_realistic.yaml, as `playmaker sim --realism`): not a gate (see
+// realism_safety_test.cpp for what must hold there).
 TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
-  const app::AppConfig config = default_app_config();
+  const char* realism_env = std::getenv("PLAYMAKER_MATCH_REALISM");
+  const bool realism = realism_env != nullptr && std::string(realism_env) == "1";
+  const app::AppConfig config = realism ? realistic_app_config() : default_app_config();
   // For trying a playbook against naive.plb over the same matches: PLAYMAKER_MATCH_PLAYBOOK
   // (relative to the source tree), PLAYMAKER_MATCHES (more matches, seeds 1..N).
   const char* book_env = std::getenv("PLAYMAKER_MATCH_PLAYBOOK");
@@ -52,6 +57,7 @@ TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
   second.join();
 
   int ours_total = 0, theirs_total = 0, lost = 0, won = 0, area_frames = 0, goalie_frames = 0;
+  std::uint64_t safety_violations = 0;
   for (int i = 0; i < kMatches; ++i) {
     const CheckedMatch& m = results[i];
     const bool ours_blue = i % 2 == 0;
@@ -63,13 +69,19 @@ TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
     won += ours > theirs ? 1 : 0;
     area_frames += m.field_in_own_area_frames_blue + m.field_in_own_area_frames_yellow;
     goalie_frames += m.goalie_outside_frames_blue + m.goalie_outside_frames_yellow;
-    std::printf("match %2d (seed %2d, ours %s): main %d - %d naive  [%.0f s]%s%s\n", i + 1, i + 1,
-                ours_blue ? "blue" : "yellow", ours, theirs, m.sim_seconds,
+    safety_violations += m.safety.violations();
+    std::printf("match %2d (seed %2d, ours %s): main %d - %d naive  [%.0f s]%s%s%s%s\n", i + 1,
+                i + 1, ours_blue ? "blue" : "yellow", ours, theirs, m.sim_seconds,
                 m.first_violation.empty() ? "" : "  first defense-area violation: ",
-                m.first_violation.c_str());
+                m.first_violation.c_str(),
+                m.safety.first_violation.empty() ? "" : "  first safety violation: ",
+                m.safety.first_violation.c_str());
   }
-  std::printf("total: main %d - %d naive; won %d, lost %d of %d\n", ours_total, theirs_total, won,
-              lost, kMatches);
+  std::printf(
+      "total%s: main %d - %d naive; won %d, lost %d of %d; %d defense-area frames, %d "
+      "goalie-outside frames, %llu safety violations\n",
+      realism ? " (realistic preset)" : "", ours_total, theirs_total, won, lost, kMatches,
+      area_frames, goalie_frames, static_cast<unsigned long long>(safety_violations));
   RecordProperty("main_goals", ours_total);
   RecordProperty("naive_goals", theirs_total);
   RecordProperty("lost", lost);
@@ -77,6 +89,7 @@ TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
   EXPECT_LE(lost * 4, kMatches);
   EXPECT_EQ(area_frames, 0);
   EXPECT_EQ(goalie_frames, 0);
+  EXPECT_EQ(safety_violations, 0u);
 }
 
 }  // namespace

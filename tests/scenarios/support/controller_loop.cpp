@@ -4,12 +4,19 @@
 
 #include <filesystem>
 
+#include "match.h"
 #include "playmaker/play/parser.h"
 
 namespace playmaker::scenarios {
 
 app::AppConfig default_app_config() {
   return app::load_app_config(app::default_config_path());
+}
+
+app::AppConfig realistic_app_config() {
+  app::AppConfig c = default_app_config();
+  c.sim = sim::load_sim_config(app::realistic_sim_config_path(), c.sim);
+  return c;
 }
 
 play::Playbook playbook_from_text(const std::vector<std::string>& play_texts) {
@@ -50,7 +57,8 @@ ControllerLoop::ControllerLoop(const app::AppConfig& config, std::uint64_t seed,
     : config_(config),
       seed_(seed),
       referee_(referee),
-      sim_(sim_config(config, referee), config.field, config.robot, seed) {}
+      sim_(sim_config(config, referee), config.field, config.robot, seed),
+      safety_(config.robot) {}
 
 void ControllerLoop::add_team(TeamSetup team) {
   app::AppConfig c = config_;
@@ -87,8 +95,13 @@ void ControllerLoop::step() {
   }
   const app::TickInput input{
       .now_s = sim_.time_s(), .frames = frames, .referee = referee, .legacy_referee = {}};
-  for (auto& c : controllers_) sim_.set_commands(c->tick(input));
+  for (auto& c : controllers_) {
+    const TeamCommands commands = c->tick(input);
+    safety_.observe(commands);
+    sim_.set_commands(commands);
+  }
   sim_.step();
+  safety_.observe(sim_.truth());
 }
 
 int goals(const sim::Simulator& sim, TeamColor team, bool positive_x_goal) {
@@ -176,6 +189,8 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
   m.score_blue = sim.referee().score_blue;
   m.score_yellow = sim.referee().score_yellow;
   m.sim_seconds = sim.time_s();
+  m.safety = loop.safety();
+  m.lost_commands = sim.lost_commands();
   return m;
 }
 

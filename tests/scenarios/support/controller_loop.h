@@ -15,6 +15,7 @@
 #include "app_config.h"
 #include "controller.h"
 #include "playmaker/play/ast.h"
+#include "playmaker/sim/safety_monitor.h"
 #include "playmaker/sim/simulator.h"
 
 namespace playmaker::scenarios {
@@ -46,9 +47,12 @@ class ControllerLoop {
   // The team's robots must already be in the simulator (add_robot or a formation).
   void add_team(TeamSetup team);
 
-  void step();  // one control frame: detections and referee -> every controller -> sim step
+  // One control frame: detections and referee -> every controller -> sim step. Every command
+  // sent and the robots' motion after the step go through the safety monitor.
+  void step();
 
   [[nodiscard]] sim::Simulator& sim() { return sim_; }
+  [[nodiscard]] const sim::SafetyReport& safety() const { return safety_.report(); }
   [[nodiscard]] app::Controller& controller(TeamColor color);
 
  private:
@@ -57,8 +61,13 @@ class ControllerLoop {
   bool referee_;
   bool started_ = false;
   sim::Simulator sim_;
+  sim::SafetyMonitor safety_;
   std::vector<std::unique_ptr<app::Controller>> controllers_;
 };
+
+// config/playmaker.yaml with the realistic simulation preset (config/sim_realistic.yaml) read over
+// its sim section, as `playmaker sim --realism` plays.
+[[nodiscard]] app::AppConfig realistic_app_config();
 
 // Goals of `team` into the goal at +x (`positive`) or -x so far.
 [[nodiscard]] int goals(const sim::Simulator& sim, TeamColor team, bool positive_x_goal);
@@ -68,7 +77,8 @@ class ControllerLoop {
 namespace playmaker::scenarios {
 
 // A whole match like run_match (kickoff formation, the auto-referee, two halves), with the
-// truth checked every frame against the defense-area rules.
+// truth checked every frame against the defense-area rules, and the commands and motion against
+// the robot model's limits.
 struct CheckedMatch {
   int score_blue = 0;
   int score_yellow = 0;
@@ -80,6 +90,8 @@ struct CheckedMatch {
   int goalie_outside_frames_blue = 0;
   int goalie_outside_frames_yellow = 0;
   std::string first_violation;  // when and who, for the test's message
+  sim::SafetyReport safety;     // both teams' commands and every robot's motion
+  std::uint64_t lost_commands = 0;
 };
 
 [[nodiscard]] CheckedMatch run_checked_match(const app::AppConfig& config,
