@@ -1,5 +1,7 @@
 #include "playmaker/sim/safety_monitor.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -20,11 +22,11 @@ bool finite(const RobotCommand& c) {
 }
 
 std::string describe(const TeamCommands& team, const RobotCommand& c) {
-  return std::string(to_string(team.team)) + " robot " + std::to_string(c.id) + " at " +
-         std::to_string(team.t_s) + " s: vel (" + std::to_string(c.vel_robot_mps.x()) + ", " +
-         std::to_string(c.vel_robot_mps.y()) + ") m/s, " + std::to_string(c.angular_radps) +
-         " rad/s, kick " + std::to_string(c.kick_speed_mps) + " m/s, dribbler " +
-         std::to_string(c.dribbler);
+  return fmt::format(
+      "{} robot {} at {:.3f} s: vel ({:.6f}, {:.6f}) m/s (|v| {:.9f}), {:.6f} rad/s, kick {:.3f} "
+      "m/s, dribbler {:.3f}",
+      to_string(team.team), c.id, team.t_s, c.vel_robot_mps.x(), c.vel_robot_mps.y(),
+      c.vel_robot_mps.norm(), c.angular_radps, c.kick_speed_mps, c.dribbler);
 }
 
 }  // namespace
@@ -53,19 +55,19 @@ void SafetyMonitor::observe(const TeamCommands& commands) {
     r.max_command_dribbler =
         seen_finite_ ? std::max(r.max_command_dribbler, c.dribbler) : c.dribbler;
     seen_finite_ = true;
-    if (speed > model_.max_speed_mps + tol) {
+    if (speed > model_.max_speed_mps * (1.0 + kCommandSpeedTolerance)) {
       ++r.over_speed_commands;
-      note("speed over " + std::to_string(model_.max_speed_mps) + " m/s: " + describe(commands, c));
+      note(fmt::format("speed over {} m/s: {}", model_.max_speed_mps, describe(commands, c)));
     }
     if (w > model_.max_angular_speed_radps + tol) {
       ++r.over_angular_commands;
-      note("angular rate over " + std::to_string(model_.max_angular_speed_radps) +
-           " rad/s: " + describe(commands, c));
+      note(fmt::format("angular rate over {} rad/s: {}", model_.max_angular_speed_radps,
+                       describe(commands, c)));
     }
     if (c.kick_speed_mps > model_.max_kick_speed_mps + tol || c.kick_speed_mps < 0.0) {
       ++r.over_kick_commands;
-      note("kick speed outside 0.." + std::to_string(model_.max_kick_speed_mps) +
-           " m/s: " + describe(commands, c));
+      note(fmt::format("kick speed outside 0..{} m/s: {}", model_.max_kick_speed_mps,
+                       describe(commands, c)));
     }
     if (c.dribbler < 0.0 || c.dribbler > 1.0 + tol) {
       ++r.bad_dribbler_commands;
@@ -82,17 +84,16 @@ void SafetyMonitor::observe(const TruthState& truth) {
     if (!finite(robot.pose.pos_m) || !std::isfinite(robot.pose.theta_rad) ||
         !finite(robot.vel_mps) || !std::isfinite(robot.angular_radps)) {
       ++r.non_finite_robots;
-      note("non-finite state of " + std::string(to_string(robot.team)) + " robot " +
-           std::to_string(robot.id) + " at " + std::to_string(truth.t_s) + " s");
+      note(fmt::format("non-finite state of {} robot {} at {:.3f} s", to_string(robot.team),
+                       robot.id, truth.t_s));
       continue;
     }
     const double speed = robot.vel_mps.norm();
     r.max_robot_speed_mps = std::max(r.max_robot_speed_mps, speed);
     if (speed > limit_mps) {
       ++r.over_speed_robots;
-      note(std::string(to_string(robot.team)) + " robot " + std::to_string(robot.id) + " at " +
-           std::to_string(truth.t_s) + " s moves at " + std::to_string(speed) + " m/s, over " +
-           std::to_string(limit_mps));
+      note(fmt::format("{} robot {} at {:.3f} s moves at {:.6f} m/s, over {:.6f}",
+                       to_string(robot.team), robot.id, truth.t_s, speed, limit_mps));
     }
   }
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace playmaker::sim {
@@ -36,10 +37,15 @@ TEST(SafetyMonitor, CommandsAtTheLimitsAreWithinThem) {
   RobotCommand idle;
   idle.id = 0;
   monitor.observe(one(idle));
+  // Motion control's turn compensation: 1 / sinc(w dt / 2) at the full turn rate.
+  RobotCommand turning = at_limits(m);
+  const double half_turn = 0.5 * m.max_angular_speed_radps / 60.0;
+  turning.vel_robot_mps *= half_turn / std::sin(half_turn);
+  monitor.observe(one(turning));
   const SafetyReport& r = monitor.report();
-  EXPECT_EQ(r.commands, 2u);
+  EXPECT_EQ(r.commands, 3u);
   EXPECT_EQ(r.violations(), 0u) << r.first_violation;
-  EXPECT_NEAR(r.max_command_speed_mps, m.max_speed_mps, 1e-12);
+  EXPECT_NEAR(r.max_command_speed_mps, m.max_speed_mps, 0.002);
   EXPECT_EQ(r.max_command_angular_radps, m.max_angular_speed_radps);
   EXPECT_EQ(r.max_command_kick_speed_mps, m.max_kick_speed_mps);
   EXPECT_EQ(r.min_command_dribbler, 0.0);
@@ -100,7 +106,7 @@ TEST(SafetyMonitor, EachKindOfBadCommandIsCountedWhereItBelongs) {
     const SafetyReport& r = monitor.report();
     EXPECT_EQ(r.*bad.counter, 1u) << bad.what;
     EXPECT_EQ(r.violations(), 1u) << bad.what;
-    EXPECT_NE(r.first_violation.find("yellow robot 3 at 12.5"), std::string::npos)
+    EXPECT_NE(r.first_violation.find("yellow robot 3 at 12.500 s"), std::string::npos)
         << bad.what << ": " << r.first_violation;
   }
 }
@@ -125,7 +131,7 @@ TEST(SafetyMonitor, RobotMovingPastItsDriveIsCountedAndPushesWithinTheToleranceA
   EXPECT_EQ(monitor.report().non_finite_robots, 1u);
   EXPECT_EQ(monitor.report().robot_frames, 3u);
   EXPECT_EQ(monitor.report().violations(), 2u);
-  EXPECT_NE(monitor.report().first_violation.find("blue robot 1 at 3.0"), std::string::npos)
+  EXPECT_NE(monitor.report().first_violation.find("blue robot 1 at 3.000 s"), std::string::npos)
       << monitor.report().first_violation;
 }
 

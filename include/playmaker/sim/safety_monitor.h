@@ -25,7 +25,7 @@ struct SafetyReport {
   // Commands.
   std::uint64_t commands = 0;
   std::uint64_t non_finite_commands = 0;    // a velocity, rate, kick, dribbler or wheel NaN or inf
-  std::uint64_t over_speed_commands = 0;    // |vel_robot_mps| above max_speed_mps
+  std::uint64_t over_speed_commands = 0;    // |vel_robot_mps| above max_speed_mps (see below)
   std::uint64_t over_angular_commands = 0;  // |angular_radps| above max_angular_speed_radps
   std::uint64_t over_kick_commands = 0;     // kick_speed_mps above max_kick_speed_mps or below 0
   std::uint64_t bad_dribbler_commands = 0;  // dribbler outside 0..1
@@ -54,6 +54,11 @@ class SafetyMonitor {
  public:
   // A command exactly at a limit is within it; this much above is rounding, not a violation.
   static constexpr double kCommandTolerance = 1e-6;
+  // A commanded speed may exceed max_speed_mps by this fraction: motion control divides the
+  // robot-frame velocity by sinc(w·dt/2) to restore the chord a turning robot cuts
+  // (src/motion/motion_controller.cpp), 0.074 % at 8 rad/s and 60 Hz. Measured under the realistic
+  // preset: 2.0000104 m/s for 2 m/s at 0.67 rad/s.
+  static constexpr double kCommandSpeedTolerance = 1e-3;
   // A robot's true speed may exceed its drive's limit by this factor (1.1: 10 %) when it is
   // pushed or bumped; beyond that something drives it past its limits.
   static constexpr double kMotionTolerance = 1.1;
