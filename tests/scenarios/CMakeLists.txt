@@ -16,7 +16,7 @@ gtest_discover_tests(test_scenario_matches DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
                      matches)
 
 # The safety invariants of the matches under the realistic simulation preset (issue 13): its own
-# executable and CTest label (`ctest -L realism`), about 20 s on two threads.
+# executable and CTest label (`ctest -L realism`): about 50 s of CPU on two threads.
 add_executable(test_scenario_realism matches/realism_safety_test.cpp)
 target_link_libraries(test_scenario_realism PRIVATE playmaker_scenario_support GTest::gtest
                       GTest::gtest_main)

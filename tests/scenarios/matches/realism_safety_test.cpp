@@ -5,7 +5,7 @@
 // or non-finite, no robot moving past its limits, no field robot in its own defense area and the
 // goalie never outside it. The score is not checked here (PLAYMAKER_MATCH_REALISM=1 runs the
 // 20-match comparison). Its own executable (CTest label `realism`): 4 matches of 2 x 5 simulated
-// minutes on two threads, about 20 s.
+// minutes on two threads, about 50 s of CPU.
 
 #include <gtest/gtest.h>
 
