@@ -57,8 +57,8 @@ struct FrameRecord {
   int play_step = 0;
   std::vector<RobotCommand> commands;  // what was sent, after the command gate
   std::vector<int> halted_ids;  // the robots sent a halt this frame (their commands' halt bit)
-  int gate_corrections = 0;            // commands the gate corrected this frame
-  double frame_time_s = 0.0;           // the frame's processing time, wall clock
+  int gate_corrections = 0;     // commands the gate corrected this frame
+  double frame_time_s = 0.0;    // the frame's processing time, wall clock
 
   bool operator==(const FrameRecord&) const = default;
 };
