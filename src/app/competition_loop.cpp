@@ -34,6 +34,11 @@ class SslVisionInput final : public LoopVisionSource {
     const auto& s = source_.stats();
     return s.malformed + source_.truncated();
   }
+  std::uint64_t refused() const override {
+    return source_.source_stats().geometries_refused + source_.source_stats().cameras_refused +
+           source_.network_stats().foreign;
+  }
+  std::uint64_t rejoins() const override { return source_.network_stats().rejoins; }
 
  private:
   io::SslVisionSource source_;
@@ -137,8 +142,8 @@ LoopParts make_loop_parts(const CompetitionConfig& c, const AppConfig& app, cons
 
 std::string to_text(const LoopStats& s) {
   return fmt::format(
-      "frames {}  overruns {}  failed {}  vision frames {} (malformed {})  referee messages {} "
-      "(malformed {})\n"
+      "frames {}  overruns {}  failed {}  vision frames {} (malformed {}, refused {})  referee "
+      "messages {} (malformed {}, ignored {})  multicast re-joins {}\n"
       "halted frames {}; the team watchdog stopped the robots for {} frames, the per-robot one "
       "{} robot-frames\n"
       "command gate: {} missing, {} foreign, {} non-finite, {} clamped, {} duplicate\n"
@@ -148,11 +153,11 @@ std::string to_text(const LoopStats& s) {
       "{} write errors\n"
       "frame time: mean {:.3f} ms  p50 {:.3f} ms  p99 {:.3f} ms  max {:.3f} ms  worst start "
       "{:.3f} ms late  worst send {:.3f} ms after the start\n",
-      s.ticks, s.overruns, s.failed_frames, s.vision_frames, s.vision_malformed, s.referee_messages,
-      s.referee_malformed, s.halt_ticks, s.stale_ticks, s.unseen_robot_ticks, s.gate.missing,
-      s.gate.foreign, s.gate.non_finite, s.gate.clamped, s.gate.duplicates, s.field_updates,
-      s.reloads, s.reloads_kept_old, s.weight_saves, s.weight_saves_refused,
-      s.frame_log.records_written,
+      s.ticks, s.overruns, s.failed_frames, s.vision_frames, s.vision_malformed, s.vision_refused,
+      s.referee_messages, s.referee_malformed, s.referee_ignored, s.rejoins, s.halt_ticks,
+      s.stale_ticks, s.unseen_robot_ticks, s.gate.missing, s.gate.foreign, s.gate.non_finite,
+      s.gate.clamped, s.gate.duplicates, s.field_updates, s.reloads, s.reloads_kept_old,
+      s.weight_saves, s.weight_saves_refused, s.frame_log.records_written,
       s.frame_log.dropped_full + s.frame_log.dropped_cap + s.frame_log.dropped_error +
           s.frame_log.dropped_closed,
       s.frame_log.dropped_full, s.frame_log.dropped_cap, s.frame_log.dropped_error,
@@ -424,9 +429,13 @@ LoopStats CompetitionLoop::stats() const {
   s.gate = gate_.stats();
   if (frame_log_) s.frame_log = frame_log_->stats();
   s.vision_malformed = parts_.vision->malformed();
+  s.vision_refused = parts_.vision->refused();
+  s.rejoins = parts_.vision->rejoins();
   for (const auto& r : parts_.referees) {
     s.referee_messages += r->stats().received;
     s.referee_malformed += r->stats().malformed;
+    s.referee_ignored += r->stats().foreign_senders + r->stats().foreign_teams;
+    s.rejoins += r->stats().rejoins;
   }
   if (!tick_s_.empty()) {
     std::vector<float> sorted = tick_s_;

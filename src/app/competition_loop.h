@@ -61,6 +61,10 @@ class LoopVisionSource {
   [[nodiscard]] virtual std::optional<FieldGeometry> take_field_update() { return std::nullopt; }
   // Packets dropped as malformed so far (0 where the notion does not apply).
   [[nodiscard]] virtual std::uint64_t malformed() const { return 0; }
+  // What the source refused from the network: geometries and cameras that fail validation,
+  // datagrams from senders not allowed; and the multicast re-joins after silence.
+  [[nodiscard]] virtual std::uint64_t refused() const { return 0; }
+  [[nodiscard]] virtual std::uint64_t rejoins() const { return 0; }
 };
 
 // SSL-Vision multicast (224.5.23.2:10006; grSim: 10020).
@@ -126,6 +130,9 @@ struct LoopStats {
   std::uint64_t vision_malformed = 0;
   std::uint64_t referee_messages = 0;
   std::uint64_t referee_malformed = 0;
+  std::uint64_t vision_refused = 0;      // geometry or cameras refused, foreign senders
+  std::uint64_t referee_ignored = 0;     // foreign senders, messages not naming our team
+  std::uint64_t rejoins = 0;             // multicast groups re-joined after silence
   std::uint64_t stale_ticks = 0;         // ticks the vision watchdog stopped the robots
   std::uint64_t halt_ticks = 0;          // ticks with the halt bit set (HALT or the watchdog)
   std::uint64_t unseen_robot_ticks = 0;  // robot-frames halted by the per-robot watchdog
