@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 
+#include "playmaker/io/command_gate.h"
 #include "playmaker/motion/wheel_kinematics.h"
 #include "playmaker/nav/obstacles.h"
 #include "playmaker/tactics/tactics_config.h"
@@ -114,10 +115,7 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
         log_.warn("controller", "robot {} not seen for {:.2f} s: it stops", ids[i],
                   input.now_s - last_seen_s_[i]);
       unseen_reported_[i] = true;
-      RobotCommand halted;
-      halted.id = ids[i];
-      halted.halt = true;
-      cmds.robots.push_back(std::move(halted));
+      cmds.robots.push_back(io::halted_command(ids[i]));
       trace_.unseen_ids.push_back(ids[i]);
       continue;
     }
