@@ -42,6 +42,8 @@ find_package(Protobuf REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+set(PLAYMAKER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+configure_file(cmake/source_tree.h.in ${PLAYMAKER_GENERATED_DIR}/playmaker/source_tree.h @ONLY)
 include(cmake/playmaker.cmake)
 
 # The executables land at the top of the build directory (README, tools/run).

@@ -9,8 +9,8 @@ function(playmaker_module name)
   add_library(playmaker_${name} STATIC ${sources} ${ARG_SOURCES})
   target_include_directories(playmaker_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
   target_link_libraries(playmaker_${name} PUBLIC ${ARG_DEPS})
-  target_compile_definitions(playmaker_${name} PUBLIC
-    PLAYMAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # The generated source_tree.h (PLAYMAKER_SOURCE_DIR, PLAYMAKER_REFERENCE_DIR).
+  target_include_directories(playmaker_${name} PUBLIC ${PLAYMAKER_GENERATED_DIR})
   set_property(GLOBAL APPEND PROPERTY PLAYMAKER_LIBRARIES playmaker_${name})
 endfunction()
 
@@ -25,8 +25,5 @@ function(playmaker_test name)
   endif()
   add_executable(test_${name} ${sources})
   target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
-  target_compile_definitions(test_${name} PRIVATE
-    PLAYMAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    PLAYMAKER_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

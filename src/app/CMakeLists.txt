@@ -6,7 +6,6 @@ get_property(module_libs GLOBAL PROPERTY PLAYMAKER_LIBRARIES)
 add_library(playmaker_app STATIC ${app_sources})
 target_include_directories(playmaker_app PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(playmaker_app PUBLIC ${module_libs} CLI11::CLI11 Threads::Threads)
-target_compile_definitions(playmaker_app PUBLIC PLAYMAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(playmaker main.cpp)
 target_link_libraries(playmaker PRIVATE playmaker_app)

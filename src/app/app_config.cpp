@@ -1,4 +1,5 @@
 #include "app_config.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::app {
 

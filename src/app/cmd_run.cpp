@@ -20,6 +20,7 @@
 #include "competition_loop.h"
 #include "playmaker/core/async_log.h"
 #include "playmaker/core/log.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::app {
 namespace {

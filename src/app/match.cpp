@@ -13,6 +13,7 @@
 #include "playmaker/sim/formation.h"
 #include "playmaker/sim/simulator.h"
 #include "playmaker/sim_render/rendered_vision.h"
+#include "playmaker/source_tree.h"
 #include "playmaker/vision/vision_config.h"
 
 namespace playmaker::app {

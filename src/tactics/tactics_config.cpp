@@ -1,4 +1,5 @@
 #include "playmaker/tactics/tactics_config.h"
+#include "playmaker/source_tree.h"
 
 #include <array>
 #include <string>

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "playmaker/source_tree.h"
 #include "playmaker/vision/pose_solver.h"
 
 namespace playmaker::vision {

@@ -19,6 +19,7 @@
 #include "playmaker/io/null_link.h"
 #include "playmaker/io/referee_codec.h"
 #include "playmaker/io/udp_multicast.h"
+#include "playmaker/source_tree.h"
 #include "playmaker/vision/ssl_vision_codec.h"
 
 namespace playmaker::app {

@@ -9,6 +9,7 @@
 #include "playmaker/core/field.h"
 #include "playmaker/core/robot_model.h"
 #include "playmaker/core/team.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker {
 namespace {

@@ -1,4 +1,5 @@
 #include "playmaker/exec/strategy_config.h"
+#include "playmaker/source_tree.h"
 
 #include <gtest/gtest.h>
 

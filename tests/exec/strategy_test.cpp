@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "playmaker/source_tree.h"
 #include "test_support.h"
 
 // Playbook entries are written with designated initializers; their spans stay default.

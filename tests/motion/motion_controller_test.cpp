@@ -7,6 +7,7 @@
 #include "playmaker/core/random.h"
 #include "playmaker/motion/wheel_kinematics.h"
 #include "playmaker/nav/path_planner.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::motion {
 namespace {

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "playmaker/play/parser.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::play {
 namespace {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "playmaker/play/parser.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::play {
 namespace {

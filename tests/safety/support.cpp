@@ -16,6 +16,7 @@
 
 #include "playmaker/io/radio_packet.h"
 #include "playmaker/io/referee_codec.h"
+#include "playmaker/source_tree.h"
 #include "playmaker/vision/ssl_vision_codec.h"
 
 namespace playmaker::safety {

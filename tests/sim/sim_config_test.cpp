@@ -8,6 +8,7 @@
 
 #include "playmaker/sim/scenario.h"
 #include "playmaker/sim/sim_config.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::sim {
 namespace {

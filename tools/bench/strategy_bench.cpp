@@ -7,6 +7,7 @@
 #include "playmaker/core/log.h"
 #include "playmaker/exec/strategy.h"
 #include "playmaker/play/parser.h"
+#include "playmaker/source_tree.h"
 #include "playmaker/tactics/tactics_config.h"
 
 namespace playmaker {

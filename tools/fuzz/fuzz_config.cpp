@@ -26,6 +26,7 @@
 #include "playmaker/io/udp_multicast.h"
 #include "playmaker/play/adaptation.h"
 #include "playmaker/sim_render/camera_renderer.h"
+#include "playmaker/source_tree.h"
 #include "playmaker/vision/vision_config.h"
 
 namespace {

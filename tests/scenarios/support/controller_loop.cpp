@@ -119,6 +119,7 @@ int goals(const sim::Simulator& sim, TeamColor team, bool positive_x_goal) {
 #include <cstdlib>
 
 #include "playmaker/sim/formation.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::scenarios {
 
