@@ -49,14 +49,12 @@ include(cmake/playmaker.cmake)
 # The executables land at the top of the build directory (README, tools/run).
 set(PLAYMAKER_BIN_DIR ${CMAKE_BINARY_DIR})
 
+# Every module is built: a missing one is a configure error, not a silently smaller program.
+# tools/check_layers.py (CTest `layers`) checks that each links and includes only earlier ones.
 foreach(module core vision world play tactics exec nav motion io)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/src/${module}/CMakeLists.txt)
-    add_subdirectory(src/${module})
-  endif()
+  add_subdirectory(src/${module})
 endforeach()
-if(EXISTS ${CMAKE_SOURCE_DIR}/sim/CMakeLists.txt)
-  add_subdirectory(sim)
-endif()
+add_subdirectory(sim)
 add_subdirectory(src/app)
 
 if(PLAYMAKER_TESTS)

@@ -2,7 +2,7 @@
 # (DESIGN.md §2); never on the strategy modules.
 playmaker_module(sim DEPS playmaker_core box2d::box2d)
 
-# The camera-image renderer lives in sim/render/ when it is there.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
+# The camera-image renderer (sim/render/, core and OpenCV only), and the glue that runs its
+# images through the real vision (sim/vision/, after the vision module).
+add_subdirectory(render)
+add_subdirectory(vision)

@@ -12,7 +12,7 @@
 #include "playmaker/play/parser.h"
 #include "playmaker/sim/formation.h"
 #include "playmaker/sim/simulator.h"
-#include "playmaker/sim_render/rendered_vision.h"
+#include "playmaker/sim_vision/rendered_vision.h"
 #include "playmaker/source_tree.h"
 #include "playmaker/vision/vision_config.h"
 

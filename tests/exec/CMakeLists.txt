@@ -1,3 +1,1 @@
-if(TARGET playmaker_exec)
-  playmaker_test(exec LIBS playmaker_exec)
-endif()
+playmaker_test(exec LIBS playmaker_exec)

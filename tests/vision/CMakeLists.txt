@@ -1,1 +1,1 @@
-playmaker_test(vision LIBS playmaker_vision playmaker_sim_render)
+playmaker_test(vision LIBS playmaker_vision playmaker_sim_vision)

@@ -1,7 +1,7 @@
 // The whole vision on rendered images with known truth: every id, any orientation, across the
 // field, through lens distortion, with noise and a lighting gradient.
 
-#include "playmaker/sim_render/rendered_vision.h"
+#include "playmaker/sim_vision/rendered_vision.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,6 @@
 // Box2D bodies driven by its own motion model, not the filter's: this is the test where the
 // filter's model is not the truth's.
 
-#ifdef PLAYMAKER_HAVE_SIM
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -129,4 +127,3 @@ TEST(SimTracking, TracksTheSimulatorsCameraAgainstItsTruth) {
 }  // namespace
 }  // namespace playmaker::world
 
-#endif  // PLAYMAKER_HAVE_SIM

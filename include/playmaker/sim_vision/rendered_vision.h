@@ -1,7 +1,7 @@
 #pragma once
 // The rendered camera run through the real vision: what `playmaker sim --vision camera` and the
-// vision tests use. Header-only glue between playmaker_sim_render (core only) and
-// playmaker_vision, so that neither library depends on the other; link both.
+// vision tests use. Header-only glue (the playmaker_sim_vision target) between
+// playmaker_sim_render (core only) and playmaker_vision, so that neither depends on the other.
 //
 //   sim::RenderedVision camera_vision(vision_config, field, render_config, seed);
 //   std::vector<DetectionFrame> frames = camera_vision.detect(scene, frame_number, t_s);
