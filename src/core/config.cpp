@@ -1,6 +1,7 @@
 #include "playmaker/core/config.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,20 @@
 #include <sstream>
 
 namespace playmaker::config {
+
+// The one place yaml-cpp's node type is seen (config.h keeps it out of every other header).
+struct Value::Impl {
+  YAML::Node node;
+};
+
 namespace {
+
+Value wrap(YAML::Node node) {
+  return Value(std::make_unique<Value::Impl>(Value::Impl{std::move(node)}));
+}
+const YAML::Node& yaml(const Value& v) {
+  return v.impl().node;
+}
 
 std::string scalar_text(const YAML::Node& v) {
   if (v.IsScalar()) return v.Scalar();
@@ -23,6 +37,26 @@ std::string location(const std::string& file, int line, int column) {
 }
 
 }  // namespace
+
+Value::Value(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Value::Value(const Value& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+Value::Value(Value&& other) noexcept = default;
+Value& Value::operator=(const Value& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
+Value& Value::operator=(Value&& other) noexcept = default;
+Value::~Value() = default;
+
+bool Value::is_sequence() const {
+  return impl_->node.IsSequence();
+}
+std::size_t Value::size() const {
+  return impl_->node.size();
+}
+Value Value::operator[](std::size_t index) const {
+  return wrap(impl_->node[index]);
+}
 
 ConfigError::ConfigError(std::string file, int line, int column, const std::string& message)
     : std::runtime_error(location(file, line, column) + ": error: " + message),
@@ -56,24 +90,24 @@ Node Node::load_string(std::string_view text, std::string name) {
     throw ConfigError(name, root.Mark().line + 1, root.Mark().column + 1,
                       "expected a mapping of keys at the top of the file");
   }
-  return Node(root, std::move(name), "");
+  return Node(wrap(root), std::move(name), "");
 }
 
-Node::Node(YAML::Node node, std::string file, std::string key_path)
+Node::Node(Value node, std::string file, std::string key_path)
     : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)) {}
 
 bool Node::has(std::string_view key) const {
-  for (const auto& kv : node_) {
+  for (const auto& kv : yaml(node_)) {
     if (kv.first.Scalar() == key) return true;
   }
   return false;
 }
 
-std::optional<YAML::Node> Node::take(std::string_view key) {
-  for (const auto& kv : node_) {
+std::optional<Value> Node::take(std::string_view key) {
+  for (const auto& kv : yaml(node_)) {
     if (kv.first.Scalar() == key) {
       read_keys_.emplace_back(key);
-      return kv.second;
+      return wrap(kv.second);
     }
   }
   return std::nullopt;
@@ -102,42 +136,43 @@ Node& Node::get(std::string_view key, int& value, int lo, int hi) {
 }
 
 std::optional<Node> Node::child(std::string_view key) {
-  const auto v = take(key);
-  if (!v) return std::nullopt;
-  if (v->IsScalar()) {
-    const std::filesystem::path path = folder() / v->Scalar();
+  const auto taken = take(key);
+  if (!taken) return std::nullopt;
+  const YAML::Node& v = yaml(*taken);
+  if (v.IsScalar()) {
+    const std::filesystem::path path = folder() / v.Scalar();
     try {
       Node sub = load_file(path);
       sub.key_path_ = qualified(key);
       return sub;
     } catch (const ConfigError& e) {
-      if (e.line() == 0) throw error_at(*v, key, "cannot open '" + path.string() + "'");
+      if (e.line() == 0) throw error_at(*taken, key, "cannot open '" + path.string() + "'");
       throw;
     }
   }
-  if (v->IsNull()) return Node(YAML::Node(YAML::NodeType::Map), file_, qualified(key));
-  if (!v->IsMap()) throw error_at(*v, key, "expected a mapping or the path of a YAML file");
-  return Node(*v, file_, qualified(key));
+  if (v.IsNull()) return Node(wrap(YAML::Node(YAML::NodeType::Map)), file_, qualified(key));
+  if (!v.IsMap()) throw error_at(*taken, key, "expected a mapping or the path of a YAML file");
+  return Node(*taken, file_, qualified(key));
 }
 
 std::vector<Node> Node::children(std::string_view key) {
   std::vector<Node> out;
-  const auto v = take(key);
-  if (!v || v->IsNull()) return out;
-  if (!v->IsSequence()) throw error_at(*v, key, "expected a list of mappings");
+  const auto taken = take(key);
+  if (!taken || yaml(*taken).IsNull()) return out;
+  if (!taken->is_sequence()) throw error_at(*taken, key, "expected a list of mappings");
   int index = 0;
-  for (const auto& e : *v) {
+  for (const auto& e : yaml(*taken)) {
     const std::string path = fmt::format("{}[{}]", qualified(key), index++);
     if (!e.IsMap())
       throw ConfigError(file_, e.Mark().line + 1, e.Mark().column + 1,
                         path + ": expected a mapping");
-    out.emplace_back(e, file_, path);
+    out.emplace_back(wrap(e), file_, path);
   }
   return out;
 }
 
 void Node::finish() const {
-  for (const auto& kv : node_) {
+  for (const auto& kv : yaml(node_)) {
     const std::string& key = kv.first.Scalar();
     if (std::find(read_keys_.begin(), read_keys_.end(), key) == read_keys_.end()) {
       const auto mark = kv.first.Mark();
@@ -148,12 +183,12 @@ void Node::finish() const {
 }
 
 void Node::mark_all_read() {
-  for (const auto& kv : node_) read_keys_.push_back(kv.first.Scalar());
+  for (const auto& kv : yaml(node_)) read_keys_.push_back(kv.first.Scalar());
 }
 
 ConfigError Node::error(std::string_view key, const std::string& message) const {
-  for (const auto& kv : node_) {
-    if (kv.first.Scalar() == key) return error_at(kv.second, key, message);
+  for (const auto& kv : yaml(node_)) {
+    if (kv.first.Scalar() == key) return error_at(wrap(kv.second), key, message);
   }
   return error_here(qualified(key) + ": " + message);
 }
@@ -162,14 +197,14 @@ std::filesystem::path Node::folder() const {
   return std::filesystem::path(file_).parent_path();
 }
 
-ConfigError Node::error_at(const YAML::Node& at, std::string_view key,
+ConfigError Node::error_at(const Value& at, std::string_view key,
                            const std::string& message) const {
-  const auto mark = at.Mark();
+  const auto mark = yaml(at).Mark();
   return ConfigError(file_, mark.line + 1, mark.column + 1, qualified(key) + ": " + message);
 }
 
 ConfigError Node::error_here(const std::string& message) const {
-  const auto mark = node_.Mark();
+  const auto mark = yaml(node_).Mark();
   return ConfigError(file_, mark.line + 1, mark.column + 1, message);
 }
 
@@ -182,55 +217,60 @@ std::string Node::qualified(std::string_view key) const {
 }
 
 namespace {
-ConfigError located(const Node& owner, const YAML::Node& v, std::string_view key,
+ConfigError located(const Node& owner, const Value& value, std::string_view key,
                     const std::string& what) {
-  return owner.error_at(v, key, "expected " + what + ", saw " + scalar_text(v));
+  return owner.error_at(value, key, "expected " + what + ", saw " + scalar_text(yaml(value)));
 }
 }  // namespace
 
-double as_double(const Node& owner, const YAML::Node& v, std::string_view key) {
-  if (!v.IsScalar()) throw located(owner, v, key, "a number");
+double as_double(const Node& owner, const Value& value, std::string_view key) {
+  const YAML::Node& v = yaml(value);
+  if (!v.IsScalar()) throw located(owner, value, key, "a number");
   double d = 0.0;
   try {
     d = v.as<double>();
   } catch (const YAML::Exception&) {
-    throw owner.error_at(v, key, "expected a number, saw '" + v.Scalar() + "'");
+    throw owner.error_at(value, key, "expected a number, saw '" + v.Scalar() + "'");
   }
   // yaml-cpp reads .nan, .inf and -.inf (1e999 fails above). No setting of ours means
   // any of them, and NaN would pass a range check (each comparison is false).
   if (!std::isfinite(d))
-    throw owner.error_at(v, key, "expected a finite number, saw '" + v.Scalar() + "'");
+    throw owner.error_at(value, key, "expected a finite number, saw '" + v.Scalar() + "'");
   return d;
 }
 
-int as_int(const Node& owner, const YAML::Node& v, std::string_view key) {
-  if (!v.IsScalar()) throw located(owner, v, key, "an integer");
+int as_int(const Node& owner, const Value& value, std::string_view key) {
+  const YAML::Node& v = yaml(value);
+  if (!v.IsScalar()) throw located(owner, value, key, "an integer");
   try {
     return v.as<int>();
   } catch (const YAML::Exception&) {
-    throw owner.error_at(v, key, "expected an integer, saw '" + v.Scalar() + "'");
+    throw owner.error_at(value, key, "expected an integer, saw '" + v.Scalar() + "'");
   }
 }
 
-bool as_bool(const Node& owner, const YAML::Node& v, std::string_view key) {
-  if (!v.IsScalar()) throw located(owner, v, key, "true or false");
+bool as_bool(const Node& owner, const Value& value, std::string_view key) {
+  const YAML::Node& v = yaml(value);
+  if (!v.IsScalar()) throw located(owner, value, key, "true or false");
   try {
     return v.as<bool>();
   } catch (const YAML::Exception&) {
-    throw owner.error_at(v, key, "expected true or false, saw '" + v.Scalar() + "'");
+    throw owner.error_at(value, key, "expected true or false, saw '" + v.Scalar() + "'");
   }
 }
 
-std::string as_string(const Node& owner, const YAML::Node& v, std::string_view key) {
-  if (!v.IsScalar()) throw located(owner, v, key, "a string");
+std::string as_string(const Node& owner, const Value& value, std::string_view key) {
+  const YAML::Node& v = yaml(value);
+  if (!v.IsScalar()) throw located(owner, value, key, "a string");
   return v.Scalar();
 }
 
-Vec2 as_vec2(const Node& owner, const YAML::Node& v, std::string_view key) {
+Vec2 as_vec2(const Node& owner, const Value& value, std::string_view key) {
+  const YAML::Node& v = yaml(value);
   if (!v.IsSequence() || v.size() != 2) {
-    throw owner.error_at(v, key, "expected a pair [x, y]");
+    throw owner.error_at(value, key, "expected a pair [x, y]");
   }
-  return {as_double(owner, v[0], key), as_double(owner, v[1], key)};
+  return {as_double(owner, value[0], key), as_double(owner, value[1], key)};
 }
 
 }  // namespace playmaker::config

@@ -11,10 +11,10 @@
 // Every error names the file, the line, the column and the key, GNU style:
 //   config/robot.yaml:4:16: error: max_speed_mps: expected a number, saw 'fast'
 
-#include <yaml-cpp/yaml.h>
-
+#include <cstddef>
 #include <filesystem>
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -53,6 +53,28 @@ struct Problem {
   bool operator==(const Problem&) const = default;
 };
 
+// One value of a YAML document: a handle on yaml-cpp's node (shared with its document), so that
+// yaml-cpp stays out of the headers: only config.cpp sees it. Copyable; copies share the value.
+class Value {
+ public:
+  struct Impl;  // defined in config.cpp
+  explicit Value(std::unique_ptr<Impl> impl);
+  Value(const Value& other);
+  Value(Value&& other) noexcept;
+  Value& operator=(const Value& other);
+  Value& operator=(Value&& other) noexcept;
+  ~Value();
+
+  [[nodiscard]] bool is_sequence() const;
+  // Of a sequence: its length, and one element.
+  [[nodiscard]] std::size_t size() const;
+  [[nodiscard]] Value operator[](std::size_t index) const;
+  [[nodiscard]] const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 // One YAML mapping being read into a struct, with the file it came from. Not thread-safe.
 class Node {
  public:
@@ -60,7 +82,7 @@ class Node {
   [[nodiscard]] static Node load_file(const std::filesystem::path& path);
   [[nodiscard]] static Node load_string(std::string_view text, std::string name = "<string>");
 
-  Node(YAML::Node node, std::string file, std::string key_path);
+  Node(Value node, std::string file, std::string key_path);
 
   [[nodiscard]] bool has(std::string_view key) const;
 
@@ -114,34 +136,33 @@ class Node {
 
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] std::filesystem::path folder() const;
-  [[nodiscard]] const YAML::Node& yaml() const { return node_; }
-  // An error located at the YAML node `at`, which belongs to `key`.
-  [[nodiscard]] ConfigError error_at(const YAML::Node& at, std::string_view key,
+  // An error located at the YAML value `at`, which belongs to `key`.
+  [[nodiscard]] ConfigError error_at(const Value& at, std::string_view key,
                                      const std::string& message) const;
   // Marks every key as read (for a section another component reads later).
   void mark_all_read();
 
  private:
-  std::optional<YAML::Node> take(std::string_view key);
+  std::optional<Value> take(std::string_view key);
   [[nodiscard]] ConfigError error_here(const std::string& message) const;
   [[nodiscard]] std::string fmt_missing(std::string_view key) const;
   [[nodiscard]] std::string qualified(std::string_view key) const;
 
   template <typename T>
-  T convert(const YAML::Node& v, std::string_view key) const;
+  T convert(const Value& v, std::string_view key) const;
 
-  YAML::Node node_;
+  Value node_;
   std::string file_;
   std::string key_path_;  // "sim.camera" for messages; empty at the top
   std::vector<std::string> read_keys_;
 };
 
 // Conversion of one scalar or sequence; throws ConfigError located at `v`.
-[[nodiscard]] double as_double(const Node& owner, const YAML::Node& v, std::string_view key);
-[[nodiscard]] int as_int(const Node& owner, const YAML::Node& v, std::string_view key);
-[[nodiscard]] bool as_bool(const Node& owner, const YAML::Node& v, std::string_view key);
-[[nodiscard]] std::string as_string(const Node& owner, const YAML::Node& v, std::string_view key);
-[[nodiscard]] Vec2 as_vec2(const Node& owner, const YAML::Node& v, std::string_view key);
+[[nodiscard]] double as_double(const Node& owner, const Value& v, std::string_view key);
+[[nodiscard]] int as_int(const Node& owner, const Value& v, std::string_view key);
+[[nodiscard]] bool as_bool(const Node& owner, const Value& v, std::string_view key);
+[[nodiscard]] std::string as_string(const Node& owner, const Value& v, std::string_view key);
+[[nodiscard]] Vec2 as_vec2(const Node& owner, const Value& v, std::string_view key);
 
 namespace detail {
 template <typename T>
@@ -151,7 +172,7 @@ struct IsVector<std::vector<T, A>> : std::true_type {};
 }  // namespace detail
 
 template <typename T>
-T Node::convert(const YAML::Node& v, std::string_view key) const {
+T Node::convert(const Value& v, std::string_view key) const {
   if constexpr (std::is_same_v<T, double>) {
     return as_double(*this, v, key);
   } else if constexpr (std::is_same_v<T, bool>) {
@@ -163,9 +184,10 @@ T Node::convert(const YAML::Node& v, std::string_view key) const {
   } else if constexpr (std::is_same_v<T, Vec2>) {
     return as_vec2(*this, v, key);
   } else if constexpr (detail::IsVector<T>::value) {
-    if (!v.IsSequence()) throw error_at(v, key, "expected a list");
+    if (!v.is_sequence()) throw error_at(v, key, "expected a list");
     T out;
-    for (const auto& e : v) out.push_back(convert<typename T::value_type>(e, key));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out.push_back(convert<typename T::value_type>(v[i], key));
     return out;
   } else {
     static_assert(sizeof(T) == 0, "unsupported config type");
