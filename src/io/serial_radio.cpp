@@ -1,5 +1,7 @@
 #include "playmaker/io/serial_radio.h"
 
+#include "playmaker/core/invariant.h"
+
 namespace playmaker::io {
 
 void read(config::Node& n, RadioConfig& r) {
@@ -72,7 +74,9 @@ void SerialRadioLink::send(const TeamCommands& commands, bool halt) {
   }
   const std::size_t head = buffer_.size();
   for (const RobotCommand& c : commands.robots) {
-    if (c.id < 0 || c.id > 15) continue;
+    // The command gate passes only our configured ids (0..15, checked at load): an id out of the
+    // radio's range here is our bug, and its packet is not sent.
+    if (!PLAYMAKER_INVARIANT(c.id >= 0 && c.id <= 15)) continue;
     if (config_.protocol == RadioProtocol::kPlaymaker) {
       encode_packet(c, sequence_[static_cast<std::size_t>(c.id)]++, halt, &buffer_);
     } else {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "playmaker/core/invariant.h"
 #include "playmaker/world/high_level.h"
 
 namespace playmaker::world {
@@ -190,6 +191,7 @@ std::optional<MotionTarget> WorldModel::target_at(int id, double t_s) const {
 
 double WorldModel::next_command_change(int id, double from_s, double to_s) const {
   double next = to_s;
+  if (!PLAYMAKER_INVARIANT(id >= 0 && id < kMaxIds)) return next;  // no change to come
   const CommandHistory& h = commands_[static_cast<std::size_t>(id)];
   for (int k = 0; k < h.count; ++k) {
     const auto& r =
@@ -205,6 +207,8 @@ double WorldModel::next_command_change(int id, double from_s, double to_s) const
 void WorldModel::predict_robot(int team, int id, RobotTrack& track, double t_s,
                                bool with_covariance) const {
   if (t_s <= track.t_s) return;
+  // Callers walk robots_ by [team][id]; a bad pair would read another robot's commands.
+  if (!PLAYMAKER_INVARIANT(team >= 0 && team < 2 && id >= 0 && id < kMaxIds)) return;
   if (team != our_team_index() || commands_[static_cast<std::size_t>(id)].count == 0) {
     track.filter.predict(t_s - track.t_s, std::nullopt, limits_, with_covariance);
     track.t_s = t_s;
@@ -229,6 +233,7 @@ bool WorldModel::in_dribbler_zone(const Vec2& ball_m, const Pose2& robot) const 
 
 void WorldModel::place_held_ball(BallFilter& ball, int team, int id,
                                  const RobotFilter& robot) const {
+  if (!PLAYMAKER_INVARIANT(team >= 0 && team < 2 && id >= 0 && id < kMaxIds)) return;
   const Pose2 pose = robot.pose();
   const Vec2 front = pose.pos_m + (robot_model_.front_distance_m + config_.ball.radius_m) *
                                       unit_vector(pose.theta_rad);
