@@ -76,16 +76,13 @@ void install_handlers() {
 
 int run_command(const RunOptions& o) {
   LogLevel level = LogLevel::kInfo;
-  if (!parse_log_level(o.log_level, &level)) {
-    fmt::print(stderr, "playmaker run: --log-level: expected debug, info, warn, error or off\n");
-    return 2;
-  }
+  if (!parse_log_level_option("run", o.log_level, &level)) return 2;
   install_handlers();
   // Every line to stderr goes through a writer thread: a stalled terminal or a full pipe drops
   // lines (counted, and said when it drains) instead of stopping the frame.
   AsyncLogSink sink;
   const Logger log = sink.logger(level);
-  try {
+  return guarded("run", [&] {
     const std::filesystem::path path =
         o.config_path.empty()
             ? std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config" / "competition.yaml"
@@ -107,7 +104,7 @@ int run_command(const RunOptions& o) {
     if (o.no_console) c.console_referee = false;
 
     const AppConfig app = load_app_config(c.controller_config);
-    const MonotonicClock clock;
+    MonotonicClock clock;
     LoopParts parts = make_loop_parts(c, app, clock, log);
     LoopSettings settings{.weights_path = c.weights_path,
                           .frame_log = c.frame_log,
@@ -129,12 +126,7 @@ int run_command(const RunOptions& o) {
     fmt::print("{}", to_text(loop.stats()));
     if (sink.dropped() > 0) fmt::print("log: {} lines dropped (stderr too slow)\n", sink.dropped());
     return 0;
-  } catch (const config::ConfigError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "playmaker run: {}\n", e.what());
-  }
-  return 1;
+  });
 }
 
 }  // namespace
@@ -160,7 +152,7 @@ void add_run_command(CLI::App& app, int* exit_code) {
                   "Frame log (JSON lines; the run's UTC start is added to the name)");
   cmd->add_option("--weights", opts->weights, "Learned weights file (.plb)");
   cmd->add_flag("--no-console", opts->no_console, "Do not read referee commands from stdin");
-  cmd->add_option("--log-level", opts->log_level, "debug | info | warn | error | off");
+  add_log_level_option(cmd, &opts->log_level);
   cmd->callback([opts, exit_code] { *exit_code = run_command(*opts); });
 }
 

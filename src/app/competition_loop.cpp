@@ -166,7 +166,7 @@ std::string to_text(const LoopStats& s) {
 }
 
 CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts parts,
-                                 const Clock& clock, Logger log)
+                                 Clock& clock, Logger log)
     : app_(std::move(app)),
       settings_(std::move(settings)),
       parts_(std::move(parts)),
@@ -379,25 +379,20 @@ void CompetitionLoop::write_log(std::vector<DetectionFrame> frames, const io::Re
 
 void CompetitionLoop::run(const std::atomic<bool>& stop, std::atomic<bool>* reload,
                           double max_duration_s) {
-  using clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<clock::duration>(
-      std::chrono::duration<double>(app_.loop.frame_period_s));
-  const auto start = clock::now();
-  auto next = start;
+  const double period_s = app_.loop.frame_period_s;
+  const double start_s = clock_->now_s();
+  double next_s = start_s;
   while (!stop.load(std::memory_order_relaxed)) {
-    const auto now = clock::now();
-    if (max_duration_s > 0.0 &&
-        std::chrono::duration<double>(now - start).count() >= max_duration_s)
-      break;
-    stats_.late_max_s =
-        std::max(stats_.late_max_s, std::chrono::duration<double>(now - next).count());
+    const double now_s = clock_->now_s();
+    if (max_duration_s > 0.0 && now_s - start_s >= max_duration_s) break;
+    stats_.late_max_s = std::max(stats_.late_max_s, now_s - next_s);
     if (reload && reload->exchange(false)) request_reload();
     step();
-    next += period;
+    next_s += period_s;
     // Behind by more than a frame (a stall): start again from now rather than racing to catch
     // up with frames whose camera images are long gone.
-    if (clock::now() > next + period) next = clock::now();
-    std::this_thread::sleep_until(next);
+    if (clock_->now_s() > next_s + period_s) next_s = clock_->now_s();
+    clock_->sleep_until(next_s);
   }
   shutdown();
 }
@@ -410,7 +405,7 @@ void CompetitionLoop::shutdown() {
   for (int i = 0; i < 3; ++i) {
     send(stopped_team(app_.team.color, app_.team.robot_ids, clock_->now_s()), true);
     if (i == 0 && settings_.halt_sent) settings_.halt_sent->store(true);
-    if (i < 2) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (i < 2) clock_->sleep_until(clock_->now_s() + 0.02);
   }
   last_halt_ = true;
   // Then the disk: the weight save queued last (after any still running) and waited for.

@@ -155,9 +155,9 @@ struct LoopStats {
 // Owns the controller, the reloader, the sources, the link and the frame log. Not copyable.
 class CompetitionLoop {
  public:
-  // Loads the playbook (throws std::runtime_error when not even a partial one loads).
-  CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts parts, const Clock& clock,
-                  Logger log);
+  // Loads the playbook (throws std::runtime_error when not even a partial one loads). `clock`
+  // stamps the frames and paces run() (not const: run() waits on it); it must outlive the loop.
+  CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts parts, Clock& clock, Logger log);
   ~CompetitionLoop();
   CompetitionLoop(const CompetitionLoop&) = delete;
   CompetitionLoop& operator=(const CompetitionLoop&) = delete;
@@ -209,7 +209,7 @@ class CompetitionLoop {
   AppConfig app_;
   LoopSettings settings_;
   LoopParts parts_;
-  const Clock* clock_;
+  Clock* clock_;
   Logger log_;
   play::PlaybookReloader reloader_;
   io::CommandGate gate_;

@@ -59,7 +59,9 @@ void write_text(const fs::path& path, const std::string& text) {
 
 class CompetitionLoopTest : public ::testing::Test {
  protected:
-  void start(const std::string& name) {
+  // `clock`: the loop's clock when not the fixture's own.
+  void start(const std::string& name, Clock* clock = nullptr) {
+    Clock& loop_clock = clock ? *clock : clock_;
     dir_ = scratch(name);
     app_ = load_app_config(default_config_path());
     app_.playbook = dir_ / "plays" / "main.plb";
@@ -68,9 +70,9 @@ class CompetitionLoopTest : public ::testing::Test {
     io::GameControllerConfig referee;
     referee.network = loopback("224.5.23.1");
     LoopParts parts;
-    parts.vision = make_ssl_vision_input(vision, clock_, app_.field, Logger::null());
+    parts.vision = make_ssl_vision_input(vision, loop_clock, app_.field, Logger::null());
     parts.referees.push_back(
-        std::make_unique<io::GameControllerRefereeSource>(referee, clock_, Logger::null()));
+        std::make_unique<io::GameControllerRefereeSource>(referee, loop_clock, Logger::null()));
     auto link = std::make_unique<io::NullRobotLink>();
     link_ = link.get();
     parts.link = std::move(link);
@@ -79,8 +81,8 @@ class CompetitionLoopTest : public ::testing::Test {
     LoopSettings settings;
     settings.weights_path = dir_ / "running.plb";
     settings.frame_log = dir_ / "logs" / "frames.jsonl";
-    loop_ =
-        std::make_unique<CompetitionLoop>(app_, settings, std::move(parts), clock_, Logger::null());
+    loop_ = std::make_unique<CompetitionLoop>(app_, settings, std::move(parts), loop_clock,
+                                              Logger::null());
   }
   void TearDown() override {
     loop_.reset();
@@ -111,17 +113,20 @@ class CompetitionLoopTest : public ::testing::Test {
     m.goalie_yellow = 4;
     ASSERT_TRUE(referee_out_->send(io::encode_referee(m)));
   }
-  // Steps at about 60 Hz for `duration_s`, sending vision each frame (when `vision`) and the
-  // referee's command every sixth.
+  // Steps the loop for `duration_s` of the simulated clock, a frame period at a time, sending
+  // vision each frame (when `vision`) and the referee's command every sixth. The watchdogs and
+  // timeouts see exactly `duration_s`, however loaded the machine: the short real wait is only for
+  // the loopback packets to arrive (one that is late is read a frame later).
   void play_for(double duration_s, bool vision, RefereeCommand command, std::uint32_t counter) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
-    for (int i = 0; std::chrono::steady_clock::now() < end; ++i) {
+    const double period_s = app_.loop.frame_period_s;
+    const int frames = static_cast<int>(std::lround(duration_s / period_s));
+    for (int i = 0; i < frames; ++i) {
       if (vision) send_vision();
       if (i % 6 == 0) send_referee(command, counter);
       std::this_thread::sleep_for(std::chrono::milliseconds(3));  // loopback delivery
       loop_->step();
       check_frame();
-      std::this_thread::sleep_for(std::chrono::milliseconds(12));
+      clock_.advance(period_s);
     }
   }
   void check_frame() {
@@ -135,7 +140,7 @@ class CompetitionLoopTest : public ::testing::Test {
     if (ids != want) ++frames_missing_robots_;
   }
 
-  MonotonicClock clock_;
+  SimClock clock_;
   fs::path dir_;
   AppConfig app_;
   io::NullRobotLink* link_ = nullptr;
@@ -226,25 +231,35 @@ TEST_F(CompetitionLoopTest, GeometryPacketsUpdateTheField) {
   EXPECT_EQ(frames_missing_robots_, 0);
 }
 
+// The clock run() paces itself by, simulated: its waits jump to the next frame, and once it reaches
+// `stop_at_s` it raises the stop flag, as the signal handler would.
+class StopAtClock final : public Clock {
+ public:
+  StopAtClock(double stop_at_s, std::atomic<bool>* stop) : stop_at_s_(stop_at_s), stop_(stop) {}
+  [[nodiscard]] double now_s() const override { return now_s_; }
+  void sleep_until(double t_s) override {
+    now_s_ = std::max(now_s_, t_s);
+    if (now_s_ >= stop_at_s_) stop_->store(true);
+  }
+
+ private:
+  double now_s_ = 0.0;
+  double stop_at_s_;
+  std::atomic<bool>* stop_;
+};
+
 TEST_F(CompetitionLoopTest, RunStopsOnTheFlagHaltsTheRobotsSavesWeightsAndLogsEveryFrame) {
-  start("run");
   std::atomic<bool> stop{false};
   std::atomic<bool> reload{false};
-  std::thread feeder([&] {
-    // The outside world for 0.6 s, then the "signal".
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
-    for (int i = 0; std::chrono::steady_clock::now() < end; ++i) {
-      send_vision();
-      if (i % 6 == 0) send_referee(RefereeCommand::kForceStart, 1);
-      std::this_thread::sleep_for(std::chrono::milliseconds(16));
-    }
-    stop = true;
-  });
-  loop_->run(stop, &reload, 5.0);  // the duration is only a bound
-  feeder.join();
+  // The "signal" 0.6 s in (a hair early, so that 36 periods' rounding cannot add a 37th frame).
+  StopAtClock clock(0.6 - 1e-9, &stop);
+  start("run", &clock);
+  send_vision();
+  send_referee(RefereeCommand::kForceStart, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(3));  // loopback delivery
+  loop_->run(stop, &reload, 5.0);                             // the duration is only a bound
   const LoopStats s = loop_->stats();
-  EXPECT_GE(s.ticks, 20U);  // ~36 at 60 Hz
-  EXPECT_LE(s.ticks, 100U);
+  EXPECT_EQ(s.ticks, 36U) << "0.6 s at 60 Hz";
   EXPECT_TRUE(link_->last_halt());
   for (const RobotCommand& r : link_->last().robots) EXPECT_EQ(r.vel_robot_mps.norm(), 0.0);
   EXPECT_TRUE(fs::exists(dir_ / "running.plb"));

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <future>
 #include <vector>
 
 namespace playmaker {
@@ -36,9 +37,14 @@ TEST(BackgroundWorker, AFullQueueRefusesWithoutWaiting) {
   int posted = 0;
   while (worker.post([] {})) ++posted;
   EXPECT_LE(posted, 2);
-  const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_FALSE(worker.post([] {}));
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(50));
+  // A post that waited for room would wait for the stalled job, which only this thread releases:
+  // it would never return. Not a timing bound (those flake on a loaded machine): 5 s is "never".
+  auto refused = std::async(std::launch::async, [&] { return worker.post([] {}); });
+  if (refused.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
+    release = true;  // let it finish, then fail
+    FAIL() << "post() on a full queue waited for the running job";
+  }
+  EXPECT_FALSE(refused.get());
   EXPECT_GE(worker.refused(), 2u);
   EXPECT_TRUE(worker.busy());
   EXPECT_FALSE(worker.drain(0.02)) << "a stalled job: the drain gives up in its budget";

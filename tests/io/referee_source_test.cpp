@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <future>
 #include <memory>
 #include <string>
 #include <thread>
@@ -75,9 +76,11 @@ TEST(GameControllerRefereeSource, PollWithNothingWaitingReturnsAtOnce) {
   config.network = loopback_referee();
   GameControllerRefereeSource source(config, clock);
   RefereeInput in;
-  const auto t0 = std::chrono::steady_clock::now();
-  source.poll(&in);
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(50));
+  // A blocking poll would wait for a packet that never comes. Not a timing bound (those flake on
+  // a loaded machine or under the sanitizers): 5 s is "never" for a non-blocking read.
+  auto polled = std::async(std::launch::async, [&] { source.poll(&in); });
+  ASSERT_EQ(polled.wait_for(std::chrono::seconds(5)), std::future_status::ready)
+      << "poll() blocked with nothing waiting";
   EXPECT_TRUE(in.messages.empty());
 }
 

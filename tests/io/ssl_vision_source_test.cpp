@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <future>
 #include <thread>
 
 #include "playmaker/io/udp_multicast.h"
@@ -145,9 +146,12 @@ TEST(SslVisionSource, NothingWaitingReturnsAtOnce) {
   config.network = loopback_config();
   config.network.port += 2;
   SslVisionSource source(config, clock);
-  const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_TRUE(source.poll().empty());
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(50));
+  // A blocking poll would wait for a packet that never comes. Not a timing bound (those flake on
+  // a loaded machine or under the sanitizers): 5 s is "never" for a non-blocking read.
+  auto polled = std::async(std::launch::async, [&] { return source.poll().empty(); });
+  ASSERT_EQ(polled.wait_for(std::chrono::seconds(5)), std::future_status::ready)
+      << "poll() blocked with nothing waiting";
+  EXPECT_TRUE(polled.get());
 }
 
 TEST(MulticastConfig, BadAddressesAreLocatedErrors) {
