@@ -80,40 +80,19 @@ std::optional<Sample> parse_sample(const std::string& text, bool region, std::st
   return s;
 }
 
-int percentile(std::vector<int>& v, double p) {
+// By value: nth_element reorders, and the caller's channels must stay in step (y[i], u[i], v[i] are
+// one pixel). Reordering them in place scrambled the pixels that report_fit() classifies.
+int percentile(std::vector<int> v, double p) {
   const auto k = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * (v.size() - 1));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
 
-int run_calibrate(const CalibrateOptions& o) {
-  vision::VisionConfig config;
-  try {
-    config = vision::load_vision_config(o.config);
-  } catch (const config::ConfigError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 1;
-  }
-  std::vector<Sample> samples;
-  std::string error;
-  for (const auto& s : o.samples) {
-    auto p = parse_sample(s, false, &error);
-    if (!p) return fmt::print(stderr, "--sample {}\n", error), 2;
-    samples.push_back(*p);
-  }
-  for (const auto& s : o.regions) {
-    auto p = parse_sample(s, true, &error);
-    if (!p) return fmt::print(stderr, "--region {}\n", error), 2;
-    samples.push_back(*p);
-  }
-  std::vector<cv::Mat> images;
-  for (const auto& path : o.images) {
-    cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);
-    if (m.empty()) return fmt::print(stderr, "{}: error: cannot read the image\n", path), 1;
-    images.push_back(m);
-  }
-  // YUV of every sampled pixel, per class.
-  std::map<vision::ColorClass, std::array<std::vector<int>, 3>> yuv;
+// The YUV values of every sampled pixel, per class, over all images. Each channel is a list.
+using SampledYuv = std::map<vision::ColorClass, std::array<std::vector<int>, 3>>;
+
+SampledYuv sample_pixels(const std::vector<cv::Mat>& images, const std::vector<Sample>& samples) {
+  SampledYuv yuv;
   for (const cv::Mat& m : images) {
     const cv::Rect bounds(0, 0, m.cols, m.rows);
     for (const Sample& s : samples) {
@@ -132,10 +111,16 @@ int run_calibrate(const CalibrateOptions& o) {
         }
     }
   }
-  vision::ColorConfig colors = config.colors;
-  for (auto& [color, channels] : yuv) {
+  return yuv;
+}
+
+// Each sampled class's box: its samples' 1st to 99th percentile per channel, widened by the
+// margins (robust to a few stray pixels in a sample). Classes without samples keep theirs.
+vision::ColorConfig fit_classes(vision::ColorConfig colors, const SampledYuv& yuv, int luma_margin,
+                                int chroma_margin) {
+  for (const auto& [color, channels] : yuv) {
     auto& t = colors.classes[static_cast<int>(color)];
-    const int margins[3] = {o.luma_margin, o.chroma_margin, o.chroma_margin};
+    const int margins[3] = {luma_margin, chroma_margin, chroma_margin};
     std::array<int, 2>* ranges[3] = {&t.y, &t.u, &t.v};
     for (int k = 0; k < 3; ++k) {
       const int lo = percentile(channels[k], 0.01), hi = percentile(channels[k], 0.99);
@@ -143,10 +128,15 @@ int run_calibrate(const CalibrateOptions& o) {
     }
     t.enabled = true;
   }
-  // How the new tables classify the samples.
+  return colors;
+}
+
+// Prints how the new tables classify the samples; 3 when some class's samples fall in another
+// class (which wins, being listed earlier), else 0.
+int report_fit(const vision::ColorConfig& colors, const SampledYuv& yuv) {
   const vision::ColorTable table(colors);
   int status = 0;
-  for (auto& [color, channels] : yuv) {
+  for (const auto& [color, channels] : yuv) {
     std::array<int, vision::kColorClassCount> got{};
     for (std::size_t i = 0; i < channels[0].size(); ++i)
       ++got[static_cast<int>(table.classify_yuv(channels[0][i], channels[1][i], channels[2][i]))];
@@ -163,31 +153,74 @@ int run_calibrate(const CalibrateOptions& o) {
         status = 3;
       }
   }
-  const std::filesystem::path out =
-      o.output.empty() ? std::filesystem::path(o.config).parent_path() / "colors.yaml"
-                       : std::filesystem::path(o.output);
+  return status;
+}
+
+// Writes the colour file through a temporary and a rename, so that a reader (a running
+// controller reloading it) sees the old file or the new one, never half of one.
+bool write_colors(const std::filesystem::path& out, const vision::ColorConfig& colors,
+                  std::size_t samples, std::size_t images) {
   const std::filesystem::path tmp = out.string() + ".tmp";
   {
     std::ofstream f(tmp);
     f << "# Colour classes of the blob vision: boxes in YUV (BT.601 YCbCr, full range), 0..255.\n"
-      << "# Written by `playmaker calibrate-colors` from " << samples.size() << " samples in "
-      << images.size() << " image(s).\n"
+      << "# Written by `playmaker calibrate-colors` from " << samples << " samples in " << images
+      << " image(s).\n"
       << vision::to_yaml(colors);
-    if (!f) return fmt::print(stderr, "{}: error: cannot write\n", tmp.string()), 1;
+    if (!f) return fmt::print(stderr, "{}: error: cannot write\n", tmp.string()), false;
   }
-  std::filesystem::rename(tmp, out);  // atomic: a reader sees the old file or the new one
+  std::filesystem::rename(tmp, out);
   fmt::print("wrote {}\n", out.string());
-  if (!o.debug_image.empty() && !images.empty()) {
-    vision::VisionPipeline pipeline(config);
-    pipeline.set_colors(colors);
-    const vision::ImageView view = vision::view_of(images.front());
-    const int camera = config.cameras.empty() ? 0 : config.cameras.front().calibration.camera_id;
-    const DetectionFrame f = pipeline.process(view, camera);
-    cv::Mat debug = vision::draw_debug_image(view, pipeline.table(), pipeline.segmenter(), f);
-    for (const Sample& s : samples) cv::rectangle(debug, s.rect, vision::display_color(s.color), 1);
-    if (!cv::imwrite(o.debug_image, debug))
-      return fmt::print(stderr, "{}: error: cannot write the debug image\n", o.debug_image), 1;
+  return true;
+}
+
+// The first image through the vision with the new colours, the samples drawn on it.
+bool write_debug_image(const std::string& path, const vision::VisionConfig& config,
+                       const vision::ColorConfig& colors, const cv::Mat& image,
+                       const std::vector<Sample>& samples) {
+  vision::VisionPipeline pipeline(config);
+  pipeline.set_colors(colors);
+  const vision::ImageView view = vision::view_of(image);
+  const int camera = config.cameras.empty() ? 0 : config.cameras.front().calibration.camera_id;
+  const DetectionFrame f = pipeline.process(view, camera);
+  cv::Mat debug = vision::draw_debug_image(view, pipeline.table(), pipeline.segmenter(), f);
+  for (const Sample& s : samples) cv::rectangle(debug, s.rect, vision::display_color(s.color), 1);
+  if (!cv::imwrite(path, debug))
+    return fmt::print(stderr, "{}: error: cannot write the debug image\n", path), false;
+  return true;
+}
+
+int run_calibrate(const CalibrateOptions& o) {
+  const vision::VisionConfig config = vision::load_vision_config(o.config);  // guarded()
+  std::vector<Sample> samples;
+  std::string error;
+  for (const auto& s : o.samples) {
+    auto p = parse_sample(s, false, &error);
+    if (!p) return fmt::print(stderr, "--sample {}\n", error), 2;
+    samples.push_back(*p);
   }
+  for (const auto& s : o.regions) {
+    auto p = parse_sample(s, true, &error);
+    if (!p) return fmt::print(stderr, "--region {}\n", error), 2;
+    samples.push_back(*p);
+  }
+  std::vector<cv::Mat> images;
+  for (const auto& path : o.images) {
+    cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);
+    if (m.empty()) return fmt::print(stderr, "{}: error: cannot read the image\n", path), 1;
+    images.push_back(m);
+  }
+  const SampledYuv yuv = sample_pixels(images, samples);
+  const vision::ColorConfig colors =
+      fit_classes(config.colors, yuv, o.luma_margin, o.chroma_margin);
+  const int status = report_fit(colors, yuv);
+  const std::filesystem::path out =
+      o.output.empty() ? std::filesystem::path(o.config).parent_path() / "colors.yaml"
+                       : std::filesystem::path(o.output);
+  if (!write_colors(out, colors, samples.size(), images.size())) return 1;
+  if (!o.debug_image.empty() && !images.empty() &&
+      !write_debug_image(o.debug_image, config, colors, images.front(), samples))
+    return 1;
   return status;
 }
 
@@ -215,12 +248,7 @@ void add_calibrate_colors_command(CLI::App& app, int* exit_code) {
       *exit_code = 2;
       return;
     }
-    try {
-      *exit_code = run_calibrate(*o);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "playmaker calibrate-colors: error: {}\n", e.what());
-      *exit_code = 1;
-    }
+    *exit_code = guarded("calibrate-colors", [&] { return run_calibrate(*o); });
   });
 }
 

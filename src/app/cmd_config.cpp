@@ -12,16 +12,13 @@ void add_config_command(CLI::App& app, int* exit_code) {
   auto path = std::make_shared<std::string>(default_config_path().string());
   cmd->add_option("file", *path, "the top-level configuration (default config/playmaker.yaml)");
   cmd->callback([path, exit_code] {
-    try {
+    *exit_code = guarded("config", [&] {
       const AppConfig c = load_app_config(*path);
       fmt::print("{}: field {} ({:.2f} x {:.2f} m), team {} with {} robots, goalie {}\n",
                  c.source_file, c.field.name, c.field.length_m, c.field.width_m,
                  to_string(c.team.color), c.team.robot_ids.size(), c.team.goalie_id);
-      *exit_code = 0;
-    } catch (const config::ConfigError& e) {
-      fmt::print(stderr, "{}\n", e.what());
-      *exit_code = 1;
-    }
+      return 0;
+    });
   });
 }
 

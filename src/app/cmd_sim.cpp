@@ -46,12 +46,9 @@ struct SimOptions {
 // The match half of `playmaker sim`; returns the exit code.
 int run_match_command(const SimOptions& o) {
   LogLevel level = LogLevel::kWarn;
-  if (!parse_log_level(o.log_level, &level)) {
-    fmt::print(stderr, "playmaker sim: --log-level: expected debug, info, warn, error or off\n");
-    return 2;
-  }
+  if (!parse_log_level_option("sim", o.log_level, &level)) return 2;
   const Logger log(level);
-  try {
+  return guarded("sim", [&] {
     MatchSettings s;
     s.config = load_app_config(o.config_path.empty() ? default_config_path()
                                                      : std::filesystem::path(o.config_path));
@@ -65,27 +62,19 @@ int run_match_command(const SimOptions& o) {
     const MatchReport report = run_match(s, log);
     fmt::print("{}\n", o.json ? to_json(report) : to_text(report));
     return 0;
-  } catch (const config::ConfigError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "playmaker sim: {}\n", e.what());
-  }
-  return 1;
+  });
 }
 
 // The scenario half of `playmaker sim`; returns the exit code.
 int run_scenario_command(const SimOptions& o) {
-  try {
+  return guarded("sim", [&] {
     const sim::Scenario scenario = sim::load_scenario(o.scenario);
     const std::uint64_t seed = o.seed_given ? o.seed : scenario.seed.value_or(1);
     const sim::ScenarioResult result = sim::run_scenario(scenario, seed, o.tracks);
     fmt::print("{}",
                o.json ? sim::format_json(result, o.tracks) : sim::format_text(result, o.tracks));
     return result.expectations_met() ? 0 : 1;
-  } catch (const config::ConfigError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 1;
-  }
+  });
 }
 
 }  // namespace
@@ -107,7 +96,7 @@ void add_sim_command(CLI::App& app, int* exit_code) {
   cmd->add_flag("--realism", o->realism,
                 "the realistic simulation preset: config/sim_realistic.yaml over the sim section "
                 "(35 ms latency, missed detections, two cameras, lost commands, kick spread)");
-  cmd->add_option("--log-level", o->log_level, "debug, info (every selection), warn (default)");
+  add_log_level_option(cmd, &o->log_level);  // info: every play selection
   cmd->add_option("--vision", o->vision,
                   "model: the simulator's detections (default); camera: render the overhead "
                   "camera image and run our own vision on it")

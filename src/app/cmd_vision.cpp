@@ -75,13 +75,7 @@ void print_text(const DetectionFrame& f) {
 }
 
 int run_vision(const VisionOptions& o) {
-  vision::VisionConfig config;
-  try {
-    config = vision::load_vision_config(o.config);
-  } catch (const config::ConfigError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 1;
-  }
+  const vision::VisionConfig config = vision::load_vision_config(o.config);  // guarded()
   if (config.cameras.empty()) {
     fmt::print(stderr, "{}: error: no cameras configured\n", o.config);
     return 1;
@@ -187,12 +181,7 @@ void add_vision_command(CLI::App& app, int* exit_code) {
       *exit_code = 2;
       return;
     }
-    try {
-      *exit_code = run_vision(*o);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "playmaker vision: error: {}\n", e.what());
-      *exit_code = 1;
-    }
+    *exit_code = guarded("vision", [&] { return run_vision(*o); });
   });
 }
 
