@@ -137,50 +137,62 @@ std::optional<Vec2> AutoReferee::update(double t_s, const Vec2& ball_m) {
 std::optional<Vec2> AutoReferee::step(double t_s, const Vec2& ball_m) {
   state_.t_s = t_s;
   if (!config_.enabled) return std::nullopt;
-  if (!started_) {
-    started_ = true;
-    if (config_.start_with_kickoff) {
-      state_.stage = RefereeStage::kNormalFirstHalfPre;
-      stop_then(t_s, {RestartKind::kKickoff, config_.first_kickoff, {0.0, 0.0}});
-    } else {
-      state_.stage = RefereeStage::kNormalFirstHalf;
-      half_start_s_ = t_s;
-      half_started_ = true;
-      phase_ = Phase::kRunning;
-      progress_anchor_m_ = ball_m;
-      progress_anchor_s_ = t_s;
-      issue(t_s, RefereeCommand::kForceStart);
-    }
-  }
+  if (!started_) start(t_s, ball_m);
   if (phase_ == Phase::kOver) return std::nullopt;
+  if (end_half_when_due(t_s)) return std::nullopt;
+  const PhaseStep next = advance_phase(t_s, ball_m);
+  if (next.frame_done) return next.place;
+  if (phase_ != Phase::kRunning && phase_ != Phase::kKickoffReady && phase_ != Phase::kFreeKick)
+    return std::nullopt;
+  watch_ball(t_s, ball_m);
+  return std::nullopt;
+}
 
-  const bool first_half = state_.stage == RefereeStage::kNormalFirstHalf;
-  if (half_started_ && (first_half || state_.stage == RefereeStage::kNormalSecondHalf)) {
-    const double left_s = config_.half_length_s - (t_s - half_start_s_);
-    state_.stage_time_left_s = std::max(0.0, left_s);
-    if (left_s <= 0.0) {
-      half_started_ = false;
-      if (first_half) {
-        state_.stage = RefereeStage::kNormalHalfTime;
-        state_.stage_time_left_s = config_.half_time_break_s;
-        phase_ = Phase::kHalfTime;
-        restart_at_s_ = t_s + config_.half_time_break_s;
-        // The teams change ends (the simulator carries the robots over in the break's STOP).
-        if (config_.swap_sides_at_half_time) {
-          blue_positive_ = !blue_positive_;
-          state_.blue_on_positive_half = blue_positive_;
-        }
-        issue(t_s, RefereeCommand::kStop);
-      } else {
-        state_.stage = RefereeStage::kPostGame;
-        state_.stage_time_left_s = 0.0;
-        phase_ = Phase::kOver;
-        issue(t_s, RefereeCommand::kHalt);
-      }
-      return std::nullopt;
-    }
+void AutoReferee::start(double t_s, const Vec2& ball_m) {
+  started_ = true;
+  if (config_.start_with_kickoff) {
+    state_.stage = RefereeStage::kNormalFirstHalfPre;
+    stop_then(t_s, {RestartKind::kKickoff, config_.first_kickoff, {0.0, 0.0}});
+    return;
   }
+  state_.stage = RefereeStage::kNormalFirstHalf;
+  half_start_s_ = t_s;
+  half_started_ = true;
+  phase_ = Phase::kRunning;
+  progress_anchor_m_ = ball_m;
+  progress_anchor_s_ = t_s;
+  issue(t_s, RefereeCommand::kForceStart);
+}
 
+bool AutoReferee::end_half_when_due(double t_s) {
+  const bool first_half = state_.stage == RefereeStage::kNormalFirstHalf;
+  if (!half_started_ || !(first_half || state_.stage == RefereeStage::kNormalSecondHalf))
+    return false;
+  const double left_s = config_.half_length_s - (t_s - half_start_s_);
+  state_.stage_time_left_s = std::max(0.0, left_s);
+  if (left_s > 0.0) return false;
+  half_started_ = false;
+  if (first_half) {
+    state_.stage = RefereeStage::kNormalHalfTime;
+    state_.stage_time_left_s = config_.half_time_break_s;
+    phase_ = Phase::kHalfTime;
+    restart_at_s_ = t_s + config_.half_time_break_s;
+    // The teams change ends (the simulator carries the robots over in the break's STOP).
+    if (config_.swap_sides_at_half_time) {
+      blue_positive_ = !blue_positive_;
+      state_.blue_on_positive_half = blue_positive_;
+    }
+    issue(t_s, RefereeCommand::kStop);
+  } else {
+    state_.stage = RefereeStage::kPostGame;
+    state_.stage_time_left_s = 0.0;
+    phase_ = Phase::kOver;
+    issue(t_s, RefereeCommand::kHalt);
+  }
+  return true;
+}
+
+AutoReferee::PhaseStep AutoReferee::advance_phase(double t_s, const Vec2& ball_m) {
   switch (phase_) {
     case Phase::kHalfTime:
       state_.stage_time_left_s = std::max(0.0, restart_at_s_ - t_s);
@@ -189,32 +201,10 @@ std::optional<Vec2> AutoReferee::step(double t_s, const Vec2& ball_m) {
         state_.stage_time_left_s = 0.0;
         stop_then(t_s, {RestartKind::kKickoff, opponent(config_.first_kickoff), {0.0, 0.0}});
       }
-      return std::nullopt;
-    case Phase::kStopped: {
-      if (t_s < restart_at_s_) return std::nullopt;
-      restart_spot_m_ = restart_.pos_m;
-      progress_anchor_m_ = restart_.pos_m;
-      progress_anchor_s_ = t_s;
-      last_touch_.reset();
-      switch (restart_.kind) {
-        case RestartKind::kKickoff:
-          phase_ = Phase::kPrepareKickoff;
-          restart_at_s_ = t_s + config_.prepare_kickoff_s;
-          issue(t_s, kickoff_for(restart_.team));
-          break;
-        case RestartKind::kFreeKick:
-          phase_ = Phase::kFreeKick;
-          issue(t_s, free_kick_for(restart_.team), restart_.pos_m);
-          break;
-        case RestartKind::kForceStart:
-          phase_ = Phase::kRunning;
-          issue(t_s, RefereeCommand::kForceStart);
-          break;
-      }
-      // Placed when the STOP began; again only if a robot moved it off the spot meanwhile.
-      if ((ball_m - restart_.pos_m).norm() > kPlacedTolerance_m) return restart_.pos_m;
-      return std::nullopt;
-    }
+      return {.frame_done = true, .place = std::nullopt};
+    case Phase::kStopped:
+      if (t_s < restart_at_s_) return {.frame_done = true, .place = std::nullopt};
+      return {.frame_done = true, .place = take_restart(t_s, ball_m)};
     case Phase::kPrepareKickoff:
       if (t_s >= restart_at_s_) {
         if (state_.stage == RefereeStage::kNormalFirstHalfPre ||
@@ -230,7 +220,7 @@ std::optional<Vec2> AutoReferee::step(double t_s, const Vec2& ball_m) {
         progress_anchor_s_ = t_s;
         issue(t_s, RefereeCommand::kNormalStart);
       }
-      return std::nullopt;
+      return {.frame_done = true, .place = std::nullopt};
     case Phase::kKickoffReady:
     case Phase::kFreeKick:
       if ((ball_m - restart_spot_m_).norm() > kTakenDistance_m) {
@@ -242,34 +232,58 @@ std::optional<Vec2> AutoReferee::step(double t_s, const Vec2& ball_m) {
         phase_ = Phase::kRunning;
         progress_anchor_s_ = t_s;
         issue(t_s, RefereeCommand::kForceStart);
-        return std::nullopt;
+        return {.frame_done = true, .place = std::nullopt};
       }
-      break;
+      return {};
     case Phase::kRunning:
     case Phase::kOver:
+      return {};
+  }
+  return {};
+}
+
+std::optional<Vec2> AutoReferee::take_restart(double t_s, const Vec2& ball_m) {
+  restart_spot_m_ = restart_.pos_m;
+  progress_anchor_m_ = restart_.pos_m;
+  progress_anchor_s_ = t_s;
+  last_touch_.reset();
+  switch (restart_.kind) {
+    case RestartKind::kKickoff:
+      phase_ = Phase::kPrepareKickoff;
+      restart_at_s_ = t_s + config_.prepare_kickoff_s;
+      issue(t_s, kickoff_for(restart_.team));
+      break;
+    case RestartKind::kFreeKick:
+      phase_ = Phase::kFreeKick;
+      issue(t_s, free_kick_for(restart_.team), restart_.pos_m);
+      break;
+    case RestartKind::kForceStart:
+      phase_ = Phase::kRunning;
+      issue(t_s, RefereeCommand::kForceStart);
       break;
   }
-  if (phase_ != Phase::kRunning && phase_ != Phase::kKickoffReady && phase_ != Phase::kFreeKick)
-    return std::nullopt;
+  // Placed when the STOP began; again only if a robot moved it off the spot meanwhile.
+  if ((ball_m - restart_.pos_m).norm() > kPlacedTolerance_m) return restart_.pos_m;
+  return std::nullopt;
+}
 
+void AutoReferee::watch_ball(double t_s, const Vec2& ball_m) {
   const double hl = field_.half_length_m(), hw = field_.half_width_m();
   const bool past_touch_line = std::abs(ball_m.y()) > hw + ball_radius_m_;
   const bool past_goal_line = std::abs(ball_m.x()) > hl + ball_radius_m_ &&
                               std::abs(ball_m.y()) >= 0.5 * field_.goal_width_m;
   if (past_touch_line || past_goal_line) {
     ball_out(t_s, ball_m);
-    return std::nullopt;
+    return;
   }
-  if (phase_ == Phase::kRunning) {
-    if ((ball_m - progress_anchor_m_).norm() > config_.no_progress_distance_m) {
-      progress_anchor_m_ = ball_m;
-      progress_anchor_s_ = t_s;
-    } else if (t_s - progress_anchor_s_ > config_.no_progress_s) {
-      stop_then(t_s,
-                {RestartKind::kForceStart, opponent(config_.first_kickoff), neutral_spot(ball_m)});
-    }
+  if (phase_ != Phase::kRunning) return;
+  if ((ball_m - progress_anchor_m_).norm() > config_.no_progress_distance_m) {
+    progress_anchor_m_ = ball_m;
+    progress_anchor_s_ = t_s;
+  } else if (t_s - progress_anchor_s_ > config_.no_progress_s) {
+    stop_then(t_s,
+              {RestartKind::kForceStart, opponent(config_.first_kickoff), neutral_spot(ball_m)});
   }
-  return std::nullopt;
 }
 
 std::vector<RefereeMessage> AutoReferee::take_messages() {

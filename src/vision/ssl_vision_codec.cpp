@@ -40,6 +40,94 @@ bool read_robots(const Robots& in, std::vector<RobotDetection>& out, double limi
   return true;
 }
 
+// One detection frame; nullopt when anything in it is out of range or not finite (the frame is
+// dropped whole: a half-read frame would be tracked as robots that vanished).
+std::optional<DetectionFrame> read_detection(const ssl::SSL_DetectionFrame& d,
+                                             const SslVisionDecoderConfig& config) {
+  const double limit = config.max_abs_coordinate_m;
+  DetectionFrame f;
+  f.camera_id = static_cast<int>(std::min<std::uint32_t>(d.camera_id(), 1u << 20));
+  f.frame_number = d.frame_number();
+  f.t_capture_s = d.t_capture();
+  f.t_sent_s = d.t_sent();
+  if (!std::isfinite(f.t_capture_s) || !std::isfinite(f.t_sent_s) ||
+      d.balls_size() > config.max_balls)
+    return std::nullopt;
+  for (const auto& b : d.balls()) {
+    BallDetection ball;
+    ball.pos_m = {b.x() * kMmToM, b.y() * kMmToM};
+    ball.confidence = b.confidence();
+    ball.pixel = {b.pixel_x(), b.pixel_y()};
+    if (!finite_within(ball.pos_m.x(), limit) || !finite_within(ball.pos_m.y(), limit) ||
+        !std::isfinite(ball.confidence) || !std::isfinite(ball.pixel.x()) ||
+        !std::isfinite(ball.pixel.y()))
+      return std::nullopt;
+    ball.confidence = std::clamp(ball.confidence, 0.0, 1.0);
+    f.balls.push_back(ball);
+  }
+  if (!read_robots(d.robots_blue(), f.robots_blue, limit, config.max_robots_per_team) ||
+      !read_robots(d.robots_yellow(), f.robots_yellow, limit, config.max_robots_per_team))
+    return std::nullopt;
+  return f;
+}
+
+// The field sizes over `base` (what earlier packets said; the optional sizes a packet leaves
+// out keep their value). nullopt when a size is not positive or larger than the coordinates allow.
+std::optional<FieldGeometry> read_field(const ssl::SSL_GeometryFieldSize& s, FieldGeometry base,
+                                        double limit_m) {
+  auto mm = [](std::int32_t v) { return v * kMmToM; };
+  const bool sizes_ok = s.field_length() > 0 && s.field_width() > 0 && s.goal_width() > 0 &&
+                        s.goal_depth() >= 0 && s.boundary_width() >= 0 &&
+                        mm(s.field_length()) <= 2 * limit_m && mm(s.field_width()) <= 2 * limit_m;
+  if (!sizes_ok) return std::nullopt;
+  FieldGeometry field = std::move(base);
+  field.name = "ssl-vision";
+  field.length_m = mm(s.field_length());
+  field.width_m = mm(s.field_width());
+  field.goal_width_m = mm(s.goal_width());
+  field.goal_depth_m = mm(s.goal_depth());
+  field.boundary_width_m = mm(s.boundary_width());
+  if (s.has_penalty_area_depth() && s.penalty_area_depth() > 0)
+    field.defense_depth_m = mm(s.penalty_area_depth());
+  if (s.has_penalty_area_width() && s.penalty_area_width() > 0)
+    field.defense_width_m = mm(s.penalty_area_width());
+  if (s.has_center_circle_radius() && s.center_circle_radius() > 0)
+    field.center_circle_radius_m = mm(s.center_circle_radius());
+  if (s.has_line_thickness() && s.line_thickness() > 0) field.line_width_m = mm(s.line_thickness());
+  if (s.has_goal_center_to_penalty_mark() && s.goal_center_to_penalty_mark() > 0)
+    field.penalty_mark_distance_m = mm(s.goal_center_to_penalty_mark());
+  return field;
+}
+
+// One camera's calibration; nullopt when it is not a camera's (no rotation, a non-finite or
+// non-positive focal length, an image side that does not fit an int).
+std::optional<CameraCalibration> read_camera(const ssl::SSL_GeometryCameraCalibration& c) {
+  CameraCalibration cal;
+  cal.camera_id = static_cast<int>(std::min<std::uint32_t>(c.camera_id(), 1u << 20));
+  cal.intrinsics = {c.focal_length(), c.focal_length(), c.principal_point_x(),
+                    c.principal_point_y()};
+  cal.distortion = {};
+  cal.distortion.k1 = c.distortion();
+  // An image size that does not fit an int (it would read negative) is not a camera's.
+  constexpr std::uint32_t kMaxImageSidePx = 1u << 20;
+  if (c.has_pixel_image_width())
+    cal.image_width_px = static_cast<int>(std::min(c.pixel_image_width(), kMaxImageSidePx + 1));
+  if (c.has_pixel_image_height())
+    cal.image_height_px = static_cast<int>(std::min(c.pixel_image_height(), kMaxImageSidePx + 1));
+  const Eigen::Quaterniond q(c.q3(), c.q0(), c.q1(), c.q2());
+  const Vec3 t{c.tx() * kMmToM, c.ty() * kMmToM, c.tz() * kMmToM};
+  const bool valid = std::isfinite(q.norm()) && q.norm() > 1e-6 && t.allFinite() &&
+                     std::isfinite(cal.intrinsics.fx_px) && cal.intrinsics.fx_px > 0 &&
+                     std::isfinite(cal.intrinsics.cx_px) && std::isfinite(cal.intrinsics.cy_px) &&
+                     std::isfinite(cal.distortion.k1) &&
+                     cal.image_width_px <= static_cast<int>(kMaxImageSidePx) &&
+                     cal.image_height_px <= static_cast<int>(kMaxImageSidePx);
+  if (!valid) return std::nullopt;
+  cal.pose.rotation = q.normalized().toRotationMatrix();
+  cal.pose.translation_m = t;
+  return cal;
+}
+
 }  // namespace
 
 std::optional<SslVisionPacket> SslVisionDecoder::decode(std::span<const std::uint8_t> bytes) {
@@ -60,99 +148,35 @@ std::optional<SslVisionPacket> SslVisionDecoder::decode(std::span<const std::uin
     ++stats_.empty;
     return std::nullopt;
   }
-  const double limit = config_.max_abs_coordinate_m;
+  // A packet is taken whole or not at all: one bad part makes it invalid.
   SslVisionPacket out;
   if (wrapper.has_detection()) {
-    const auto& d = wrapper.detection();
-    DetectionFrame f;
-    f.camera_id = static_cast<int>(std::min<std::uint32_t>(d.camera_id(), 1u << 20));
-    f.frame_number = d.frame_number();
-    f.t_capture_s = d.t_capture();
-    f.t_sent_s = d.t_sent();
-    bool ok = std::isfinite(f.t_capture_s) && std::isfinite(f.t_sent_s) &&
-              d.balls_size() <= config_.max_balls;
-    for (int i = 0; ok && i < d.balls_size(); ++i) {
-      const auto& b = d.balls(i);
-      BallDetection ball;
-      ball.pos_m = {b.x() * kMmToM, b.y() * kMmToM};
-      ball.confidence = b.confidence();
-      ball.pixel = {b.pixel_x(), b.pixel_y()};
-      ok = finite_within(ball.pos_m.x(), limit) && finite_within(ball.pos_m.y(), limit) &&
-           std::isfinite(ball.confidence) && std::isfinite(ball.pixel.x()) &&
-           std::isfinite(ball.pixel.y());
-      ball.confidence = std::clamp(ball.confidence, 0.0, 1.0);
-      f.balls.push_back(ball);
-    }
-    ok = ok && read_robots(d.robots_blue(), f.robots_blue, limit, config_.max_robots_per_team) &&
-         read_robots(d.robots_yellow(), f.robots_yellow, limit, config_.max_robots_per_team);
-    if (!ok) {
+    out.detection = read_detection(wrapper.detection(), config_);
+    if (!out.detection) {
       ++stats_.invalid;
       return std::nullopt;
     }
-    out.detection = std::move(f);
   }
   if (wrapper.has_geometry()) {
     const auto& g = wrapper.geometry();
-    const auto& s = g.field();
-    FieldGeometry field = field_;
-    field.name = "ssl-vision";
-    auto mm = [](std::int32_t v) { return v * kMmToM; };
-    const bool sizes_ok = s.field_length() > 0 && s.field_width() > 0 && s.goal_width() > 0 &&
-                          s.goal_depth() >= 0 && s.boundary_width() >= 0 &&
-                          mm(s.field_length()) <= 2 * limit && mm(s.field_width()) <= 2 * limit;
-    if (!sizes_ok) {
+    std::optional<FieldGeometry> field =
+        read_field(g.field(), field_, config_.max_abs_coordinate_m);
+    if (!field) {
       ++stats_.invalid;
       return std::nullopt;
     }
-    field.length_m = mm(s.field_length());
-    field.width_m = mm(s.field_width());
-    field.goal_width_m = mm(s.goal_width());
-    field.goal_depth_m = mm(s.goal_depth());
-    field.boundary_width_m = mm(s.boundary_width());
-    if (s.has_penalty_area_depth() && s.penalty_area_depth() > 0)
-      field.defense_depth_m = mm(s.penalty_area_depth());
-    if (s.has_penalty_area_width() && s.penalty_area_width() > 0)
-      field.defense_width_m = mm(s.penalty_area_width());
-    if (s.has_center_circle_radius() && s.center_circle_radius() > 0)
-      field.center_circle_radius_m = mm(s.center_circle_radius());
-    if (s.has_line_thickness() && s.line_thickness() > 0)
-      field.line_width_m = mm(s.line_thickness());
-    if (s.has_goal_center_to_penalty_mark() && s.goal_center_to_penalty_mark() > 0)
-      field.penalty_mark_distance_m = mm(s.goal_center_to_penalty_mark());
     for (const auto& c : g.calib()) {
-      CameraCalibration cal;
-      cal.camera_id = static_cast<int>(std::min<std::uint32_t>(c.camera_id(), 1u << 20));
-      cal.intrinsics = {c.focal_length(), c.focal_length(), c.principal_point_x(),
-                        c.principal_point_y()};
-      cal.distortion = {};
-      cal.distortion.k1 = c.distortion();
-      // An image size that does not fit an int (it would read negative) is not a camera's.
-      constexpr std::uint32_t kMaxImageSidePx = 1u << 20;
-      if (c.has_pixel_image_width())
-        cal.image_width_px = static_cast<int>(std::min(c.pixel_image_width(), kMaxImageSidePx + 1));
-      if (c.has_pixel_image_height())
-        cal.image_height_px =
-            static_cast<int>(std::min(c.pixel_image_height(), kMaxImageSidePx + 1));
-      const Eigen::Quaterniond q(c.q3(), c.q0(), c.q1(), c.q2());
-      const Vec3 t{c.tx() * kMmToM, c.ty() * kMmToM, c.tz() * kMmToM};
-      const bool valid = std::isfinite(q.norm()) && q.norm() > 1e-6 && t.allFinite() &&
-                         std::isfinite(cal.intrinsics.fx_px) && cal.intrinsics.fx_px > 0 &&
-                         std::isfinite(cal.intrinsics.cx_px) &&
-                         std::isfinite(cal.intrinsics.cy_px) && std::isfinite(cal.distortion.k1) &&
-                         cal.image_width_px <= static_cast<int>(kMaxImageSidePx) &&
-                         cal.image_height_px <= static_cast<int>(kMaxImageSidePx);
-      if (!valid) {
+      std::optional<CameraCalibration> camera = read_camera(c);
+      if (!camera) {
         ++stats_.invalid;
         return std::nullopt;
       }
-      cal.pose.rotation = q.normalized().toRotationMatrix();
-      cal.pose.translation_m = t;
-      out.cameras.push_back(cal);
+      out.cameras.push_back(std::move(*camera));
     }
     // Later packets fill what they leave out from this one: only a field that passes the
     // config's own checks may be that base (the source refuses the others as a whole).
-    if (!validate(field)) field_ = field;
-    out.field = field;
+    if (!validate(*field)) field_ = *field;
+    out.field = std::move(field);
   }
   if (out.detection) ++stats_.detections;
   if (out.field) ++stats_.geometries;

@@ -64,8 +64,25 @@ class AutoReferee {
     Vec2 pos_m{0.0, 0.0};
   };
 
+  // What advance_phase() did to this frame: whether the frame ends there (nothing more to watch),
+  // and the ball's placement it asks for.
+  struct PhaseStep {
+    bool frame_done = false;
+    std::optional<Vec2> place;
+  };
+
   // update() less the STOP's placement: the phases, and the placement again at the restart.
   [[nodiscard]] std::optional<Vec2> step(double t_s, const Vec2& ball_m);
+  // The first frame: a kickoff after a STOP, or straight into play.
+  void start(double t_s, const Vec2& ball_m);
+  // The half's clock; at its end, half time or the end of the match. True when it ended now.
+  bool end_half_when_due(double t_s);
+  // The break, the STOP, the kickoff's preparation and a restart waiting to be taken.
+  [[nodiscard]] PhaseStep advance_phase(double t_s, const Vec2& ball_m);
+  // The end of a STOP: the restart it was for; the placement when the ball is off its spot.
+  [[nodiscard]] std::optional<Vec2> take_restart(double t_s, const Vec2& ball_m);
+  // The ball in play: out of the field, or no progress for too long.
+  void watch_ball(double t_s, const Vec2& ball_m);
   void issue(double t_s, RefereeCommand command, std::optional<Vec2> designated = std::nullopt);
   void stop_then(double t_s, const Restart& restart);
   void ball_out(double t_s, const Vec2& ball_m);
