@@ -90,7 +90,8 @@ SegmentCircleHits intersect(const Segment& s, const Circle& c) {
   if (disc < 0.0) return hits;
   const double sq = std::sqrt(disc);
   for (const double t : {(-b - sq) / (2.0 * a), (-b + sq) / (2.0 * a)}) {
-    if (t >= 0.0 && t <= 1.0 && (hits.count == 0 || t != hits.t[0])) hits.t[hits.count++] = t;
+    if (t >= 0.0 && t <= 1.0 && (hits.count == 0 || t != hits.t[0]))
+      hits.t[static_cast<std::size_t>(hits.count++)] = t;
   }
   return hits;
 }

@@ -837,14 +837,14 @@ class PlayParser {
                                  play_.fixed_roles.size(), play_.fixed_roles.size() == 1 ? "" : "s",
                                  n_roles, n_roles == 1 ? "" : "s"));
       } else {
-        std::vector<bool> seen(n_roles, false);
-        for (int slot : play_.fixed_roles) {
-          if (slot >= n_roles || seen[slot]) {
+        std::vector<bool> seen(static_cast<std::size_t>(n_roles), false);
+        for (const int slot : play_.fixed_roles) {  // 0-based: the reader checked >= 0
+          if (slot >= n_roles || seen[static_cast<std::size_t>(slot)]) {
             diags_.error(fixedroles_span_,
                          fmt::format("FIXEDROLES must list each slot 1 to {} once", n_roles));
             break;
           }
-          seen[slot] = true;
+          seen[static_cast<std::size_t>(slot)] = true;
         }
       }
     }

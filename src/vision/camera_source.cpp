@@ -82,7 +82,8 @@ ImageView view_of_capture(const cv::Mat& frame, PixelFormat format, int width_px
     return view_of(frame, format == PixelFormat::kYuyv ? format : PixelFormat::kUyvy);
   // V4L2 without conversion hands back the raw buffer as one row of bytes.
   if (frame.channels() == 1 && frame.isContinuous() && format != PixelFormat::kBgr &&
-      frame.total() == static_cast<std::size_t>(width_px) * height_px * 2) {
+      frame.total() ==
+          static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 2) {
     ImageView v;
     v.data = frame.data;
     v.width_px = width_px;

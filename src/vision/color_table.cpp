@@ -15,11 +15,14 @@ Yuv bgr_to_yuv(int b, int g, int r) {
 }
 
 ColorTable::ColorTable(const ColorConfig& config)
-    : config_(config), yuv_(kSize, 0), bgr_(kSize, 0), chroma_any_(1 << (2 * kBits), 0) {
+    : config_(config),
+      yuv_(kSize, 0),
+      bgr_(kSize, 0),
+      chroma_any_(std::size_t{1} << (2 * kBits), 0) {
   const int step = 1 << (8 - kBits);
   const int half = step / 2;
   auto classify = [&](int y, int u, int v) -> std::uint8_t {
-    for (int c = 1; c < kColorClassCount; ++c)
+    for (std::size_t c = 1; c < config_.classes.size(); ++c)
       if (config_.classes[c].contains(y, u, v)) return static_cast<std::uint8_t>(c);
     return 0;
   };
@@ -27,9 +30,9 @@ ColorTable::ColorTable(const ColorConfig& config)
   for (int a = 0; a < 256; a += step) {
     for (int b = 0; b < 256; b += step) {
       for (int c = 0; c < 256; c += step) {
-        const int i = index(a, b, c);
+        const std::size_t i = index(a, b, c);
         yuv_[i] = classify(a + half, b + half, c + half);
-        if (yuv_[i] != 0) chroma_any_[i & ((1 << (2 * kBits)) - 1)] = 1;
+        if (yuv_[i] != 0) chroma_any_[i & ((std::size_t{1} << (2 * kBits)) - 1)] = 1;
         const Yuv yuv = bgr_to_yuv(a + half, b + half, c + half);
         bgr_[i] = classify(yuv.y, yuv.u, yuv.v);
       }
@@ -51,7 +54,7 @@ std::array<int, 2> read_range(config::Node& n, std::string_view key, std::array<
 }  // namespace
 
 void read(config::Node& n, ColorConfig& colors) {
-  for (int c = 1; c < kColorClassCount; ++c) {
+  for (std::size_t c = 1; c < colors.classes.size(); ++c) {
     const std::string_view name = kColorClassNames[c];
     auto child = n.child(name);
     if (!child) continue;
@@ -67,9 +70,9 @@ void read(config::Node& n, ColorConfig& colors) {
 }
 
 std::string to_yaml(const ColorConfig& colors, int indent) {
-  const std::string pad(indent, ' ');
+  const std::string pad(static_cast<std::size_t>(std::max(indent, 0)), ' ');
   std::string out;
-  for (int c = 1; c < kColorClassCount; ++c) {
+  for (std::size_t c = 1; c < colors.classes.size(); ++c) {
     const ColorThresholds& t = colors.classes[c];
     out += fmt::format(
         "{}{}: {{enabled: {}, y: [{}, {}], u: [{}, {}], v: [{}, {}], min_area_px: {}}}\n", pad,

@@ -46,37 +46,37 @@ namespace {
 struct PatternFit {
   double theta_rad = 0.0;
   double residual_rad2 = 1e9;
-  std::array<int, 4> slot_of_dot{-1, -1, -1, -1};
+  std::array<std::size_t, 4> slot_of_dot{};  // the first `count` entries: the dots' slots
 };
 
 // Tries every assignment of the (2..4) dots to distinct slots and keeps the one whose angles
 // around the centre best match the pattern under one rotation.
-PatternFit fit_pattern(const std::array<double, 4>& dot_angle_rad, int count) {
+PatternFit fit_pattern(const std::array<double, 4>& dot_angle_rad, std::size_t count) {
   static const std::array<double, 4> slot_angle = [] {
     std::array<double, 4> a{};
-    for (int s = 0; s < 4; ++s) a[s] = angle_of(kIdDotOffsetsM()[s]);
+    for (std::size_t s = 0; s < 4; ++s) a[s] = angle_of(kIdDotOffsetsM()[s]);
     return a;
   }();
   PatternFit best;
-  std::array<int, 4> perm{0, 1, 2, 3};
+  std::array<std::size_t, 4> perm{0, 1, 2, 3};
   do {
     // Each permutation's first `count` entries are an assignment; skip repeats of that prefix.
     double sx = 0.0, sy = 0.0;
-    for (int k = 0; k < count; ++k) {
+    for (std::size_t k = 0; k < count; ++k) {
       const double d = dot_angle_rad[k] - slot_angle[perm[k]];
       sx += std::cos(d);
       sy += std::sin(d);
     }
     const double theta = std::atan2(sy, sx);
     double res = 0.0;
-    for (int k = 0; k < count; ++k) {
+    for (std::size_t k = 0; k < count; ++k) {
       const double e = wrap_angle(dot_angle_rad[k] - slot_angle[perm[k]] - theta);
       res += e * e;
     }
     if (res < best.residual_rad2) {
       best.residual_rad2 = res;
       best.theta_rad = theta;
-      for (int k = 0; k < 4; ++k) best.slot_of_dot[k] = k < count ? perm[k] : -1;
+      best.slot_of_dot = perm;
     }
   } while (std::next_permutation(perm.begin(), perm.end()));
   return best;
@@ -100,14 +100,14 @@ void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
     if (ratio < config_.center_min_area_ratio || ratio > config_.center_max_area_ratio) continue;
 
     // The id dots: up to four nearest the pattern's radius.
-    std::array<int, 4> pick{-1, -1, -1, -1};
+    std::array<std::size_t, 4> pick{};  // the first `count` entries: indexes into `dots`
     std::array<double, 4> pick_err{1e9, 1e9, 1e9, 1e9};
-    int count = 0;
-    for (int i = 0; i < static_cast<int>(dots.size()); ++i) {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < dots.size(); ++i) {
       const double err = std::abs((dots[i].pos_m - *center).norm() - dot_r);
       if (err > config_.dot_distance_tolerance_m) continue;
       // Insert into the sorted four-best list.
-      int k = std::min(count, 3);
+      std::size_t k = std::min<std::size_t>(count, 3);
       if (count == 4 && err >= pick_err[3]) continue;
       while (k > 0 && pick_err[k - 1] > err) {
         pick[k] = pick[k - 1];
@@ -116,30 +116,30 @@ void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
       }
       pick[k] = i;
       pick_err[k] = err;
-      count = std::min(count + 1, 4);
+      count = std::min<std::size_t>(count + 1, 4);
     }
     if (count < 2) continue;
     std::array<double, 4> angle{};
-    for (int k = 0; k < count; ++k) angle[k] = angle_of(dots[pick[k]].pos_m - *center);
+    for (std::size_t k = 0; k < count; ++k) angle[k] = angle_of(dots[pick[k]].pos_m - *center);
     const PatternFit fit = fit_pattern(angle, count);
 
     RobotDetection d;
     d.orientation_rad = wrap_angle(fit.theta_rad);
     // The centre from all markers: the centre dot and each id dot moved back by its offset.
     Vec2 sum = *center;
-    for (int k = 0; k < count; ++k)
+    for (std::size_t k = 0; k < count; ++k)
       sum += dots[pick[k]].pos_m - rotate(kIdDotOffsetsM()[fit.slot_of_dot[k]], d.orientation_rad);
-    d.pos_m = sum / (count + 1);
+    d.pos_m = sum / static_cast<double>(count + 1);
     if (count == 4) {
       std::array<bool, 4> pink{};
-      for (int k = 0; k < 4; ++k) pink[fit.slot_of_dot[k]] = dots[pick[k]].pink;
+      for (std::size_t k = 0; k < 4; ++k) pink[fit.slot_of_dot[k]] = dots[pick[k]].pink;
       d.id = pattern_id(pink);
     }
     if (const auto px = camera.project({d.pos_m.x(), d.pos_m.y(), h}))
       d.pixel = *px;
     else
       d.pixel = {r.cx_px, r.cy_px};
-    const double rms_rad = std::sqrt(fit.residual_rad2 / count);
+    const double rms_rad = std::sqrt(fit.residual_rad2 / static_cast<double>(count));
     const double area_score = std::min(ratio, 1.0 / ratio);
     const double count_score = count == 4 ? 1.0 : (count == 3 ? 0.6 : 0.3);
     d.confidence = std::clamp(

@@ -28,12 +28,12 @@ constexpr std::array<std::array<bool, 4>, 16> kTable{{
 
 std::array<bool, 4> pattern_pink(int id) {
   if (id < 0 || id > 15) return {false, false, false, false};
-  return kTable[id];
+  return kTable[static_cast<std::size_t>(id)];
 }
 
 int pattern_id(const std::array<bool, 4>& pink) {
-  for (int id = 0; id < 16; ++id)
-    if (kTable[id] == pink) return id;
+  for (std::size_t id = 0; id < kTable.size(); ++id)
+    if (kTable[id] == pink) return static_cast<int>(id);
   return -1;
 }
 

@@ -42,7 +42,7 @@ std::optional<PoseSolution> solve_camera_pose(const CameraCalibration& cal,
     if (!px) return std::nullopt;  // a point behind the solved camera: a wrong solution
     sum += (*px - p.pixel).squaredNorm();
   }
-  s.rms_reprojection_error_px = std::sqrt(sum / points.size());
+  s.rms_reprojection_error_px = std::sqrt(sum / static_cast<double>(points.size()));
   if (!std::isfinite(s.rms_reprojection_error_px)) return std::nullopt;
   return s;
 }

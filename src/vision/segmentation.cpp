@@ -131,12 +131,17 @@ void Segmenter::encode_row(int y) {
 
 namespace {
 
+// Run and region numbers are int32 (they are stored in Run::parent); as an index, unsigned.
+inline std::size_t ix(std::int32_t i) {
+  return static_cast<std::size_t>(i);
+}
+
 inline std::int32_t find_root(std::vector<Run>& runs, std::int32_t i) {
   std::int32_t root = i;
-  while (runs[root].parent != root) root = runs[root].parent;
-  while (runs[i].parent != root) {  // path compression
-    const std::int32_t next = runs[i].parent;
-    runs[i].parent = root;
+  while (runs[ix(root)].parent != root) root = runs[ix(root)].parent;
+  while (runs[ix(i)].parent != root) {  // path compression
+    const std::int32_t next = runs[ix(i)].parent;
+    runs[ix(i)].parent = root;
     i = next;
   }
   return root;
@@ -147,17 +152,17 @@ inline std::int32_t find_root(std::vector<Run>& runs, std::int32_t i) {
 void Segmenter::merge_rows(int prev_begin, int prev_end, int cur_begin, int cur_end) {
   int i = prev_begin, j = cur_begin;
   while (i < prev_end && j < cur_end) {
-    const Run& a = runs_[i];
-    const Run& b = runs_[j];
+    const Run& a = runs_[ix(i)];
+    const Run& b = runs_[ix(j)];
     if (a.x0 < b.x1 && b.x0 < a.x1 && a.color == b.color) {
       const std::int32_t ra = find_root(runs_, i);
       const std::int32_t rb = find_root(runs_, j);
       if (ra != rb) {
         // The smaller index is the root, so a region's root is its first run in scan order.
         if (ra < rb)
-          runs_[rb].parent = ra;
+          runs_[ix(rb)].parent = ra;
         else
-          runs_[ra].parent = rb;
+          runs_[ix(ra)].parent = rb;
       }
     }
     if (a.x1 < b.x1)
@@ -171,9 +176,9 @@ void Segmenter::collect_regions(const ColorConfig& config) {
   all_.clear();
   sums_.clear();
   const int n = static_cast<int>(runs_.size());
-  region_of_run_.resize(n);
+  region_of_run_.resize(ix(n));
   for (int i = 0; i < n; ++i) {
-    Run& r = runs_[i];
+    Run& r = runs_[ix(i)];
     int region;
     if (r.parent == i) {
       region = static_cast<int>(all_.size());
@@ -187,11 +192,11 @@ void Segmenter::collect_regions(const ColorConfig& config) {
     } else {
       // Roots come first, so the parent's root already has its region.
       const std::int32_t root = find_root(runs_, i);
-      region = region_of_run_[root];
+      region = region_of_run_[ix(root)];
     }
-    region_of_run_[i] = region;
-    Region& g = all_[region];
-    Sums& s = sums_[region];
+    region_of_run_[ix(i)] = region;
+    Region& g = all_[ix(region)];
+    Sums& s = sums_[ix(region)];
     const int len = r.x1 - r.x0;
     g.area_px += len;
     s.sum_x += static_cast<long long>(r.x0 + r.x1 - 1) * len;  // twice the sum of x
@@ -203,7 +208,7 @@ void Segmenter::collect_regions(const ColorConfig& config) {
   for (auto& v : by_class_) v.clear();
   for (std::size_t k = 0; k < all_.size(); ++k) {
     Region& g = all_[k];
-    const int c = static_cast<int>(g.color);
+    const auto c = static_cast<std::size_t>(g.color);
     if (g.area_px < config.classes[c].min_area_px) continue;
     g.cx_px = 0.5 * static_cast<double>(sums_[k].sum_x) / g.area_px;
     g.cy_px = static_cast<double>(sums_[k].sum_y) / g.area_px;
@@ -226,7 +231,7 @@ void Segmenter::segment(const ImageView& image, const ColorTable& table) {
   }
   width_ = image.width_px;
   height_ = image.height_px;
-  if (static_cast<int>(row_.size()) < width_ + 8) row_.assign(width_ + 8, 0);
+  if (static_cast<int>(row_.size()) < width_ + 8) row_.assign(ix(width_ + 8), 0);
   int prev_begin = 0, prev_end = 0;
   for (int y = 0; y < height_; ++y) {
     classify_row(image, y, table);

@@ -77,8 +77,10 @@ class ColorTable {
 
   explicit ColorTable(const ColorConfig& config = {});
 
-  [[nodiscard]] static int index(int a, int b, int c) {
-    return ((a >> (8 - kBits)) << (2 * kBits)) | ((b >> (8 - kBits)) << kBits) | (c >> (8 - kBits));
+  // a, b, c in 0..255 (channel values; the top kBits of each make the cell).
+  [[nodiscard]] static std::size_t index(int a, int b, int c) {
+    return static_cast<std::size_t>(((a >> (8 - kBits)) << (2 * kBits)) |
+                                    ((b >> (8 - kBits)) << kBits) | (c >> (8 - kBits)));
   }
   // Indexed by index(y, u, v).
   [[nodiscard]] const std::uint8_t* yuv() const { return yuv_.data(); }

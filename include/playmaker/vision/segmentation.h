@@ -46,7 +46,7 @@ class Segmenter {
 
   // Regions of one class with at least the class's min_area_px, largest first.
   [[nodiscard]] const std::vector<Region>& regions(ColorClass c) const {
-    return by_class_[static_cast<int>(c)];
+    return by_class_[static_cast<std::size_t>(c)];
   }
   [[nodiscard]] const std::vector<Run>& runs() const { return runs_; }
   [[nodiscard]] int runs_dropped() const { return runs_dropped_; }
