@@ -104,7 +104,7 @@ CameraRenderer::CameraRenderer(CameraCalibration camera, FieldGeometry field, Re
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + x;
-      const Vec3 d = camera_.ray_field({static_cast<double>(x), static_cast<double>(y)});
+      const Vec3 d = camera_.ray_vision({static_cast<double>(x), static_cast<double>(y)});
       rays_[i] = {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())};
       const double gx =
           config_.light_gain_left +

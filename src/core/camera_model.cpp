@@ -85,7 +85,7 @@ std::optional<Vec2> CameraCalibration::project(const Vec3& field_point_m) const 
               intrinsics.fy_px * d.y() + intrinsics.cy_px};
 }
 
-Vec3 CameraCalibration::ray_field(const Vec2& pixel) const {
+Vec3 CameraCalibration::ray_vision(const Vec2& pixel) const {
   const Vec2 d{(pixel.x() - intrinsics.cx_px) / intrinsics.fx_px,
                (pixel.y() - intrinsics.cy_px) / intrinsics.fy_px};
   const Vec2 n = distortion.undistort(d);
@@ -94,7 +94,7 @@ Vec3 CameraCalibration::ray_field(const Vec2& pixel) const {
 
 std::optional<Vec2> CameraCalibration::unproject(const Vec2& pixel, double height_m) const {
   const Vec3 origin = pose.position_m();
-  const Vec3 dir = ray_field(pixel);
+  const Vec3 dir = ray_vision(pixel);
   if (std::abs(dir.z()) < 1e-12) return std::nullopt;
   const double t = (height_m - origin.z()) / dir.z();
   if (!(t > 0.0) || !std::isfinite(t)) return std::nullopt;

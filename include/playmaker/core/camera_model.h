@@ -3,9 +3,11 @@
 // field) and the simulator's renderer (field → pixel). Pure Eigen: the pose solver (solvePnP)
 // lives in vision, which has OpenCV.
 //
-// Frames: the field frame is the vision (SSL-Vision) frame in metres, z up from the floor. The
-// camera frame is OpenCV's: +x to the image right, +y to the image bottom, +z along the optical
-// axis. The pose maps field to camera: p_cam = rotation * p_field + translation_m.
+// Frames (named in the variables, as Drake does): the vision frame is SSL-Vision's, in metres, z
+// up from the floor, whichever goal we attack; not the attack frame (`_attack`, +x toward the
+// goal we attack) that the strategy works in. The camera frame is OpenCV's: +x to the image
+// right, +y to the image bottom, +z along the optical axis. The pose maps vision to camera:
+// p_cam = rotation * p_vision + translation_m.
 
 #include <Eigen/Core>
 #include <optional>
@@ -54,7 +56,7 @@ struct CameraPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Vec3 translation_m = Vec3::Zero();
 
-  // Where the camera's optical centre is in the field frame.
+  // Where the camera's optical centre is in the vision frame.
   [[nodiscard]] Vec3 position_m() const { return -rotation.transpose() * translation_m; }
 
   // A camera at `position_m` looking at `target_m`; `yaw_rad` is the field direction (in the floor
@@ -83,8 +85,8 @@ struct CameraCalibration {
   // Pixel → the field point on the horizontal plane z = height_m seen through that pixel;
   // nullopt when the ray does not meet the plane in front of the camera.
   [[nodiscard]] std::optional<Vec2> unproject(const Vec2& pixel, double height_m = 0.0) const;
-  // The unit viewing ray through a pixel, in the field frame (from position_m()).
-  [[nodiscard]] Vec3 ray_field(const Vec2& pixel) const;
+  // The unit viewing ray through a pixel, in the vision frame (from position_m()).
+  [[nodiscard]] Vec3 ray_vision(const Vec2& pixel) const;
   [[nodiscard]] bool in_image(const Vec2& pixel, double margin_px = 0.0) const {
     return pixel.x() >= -margin_px && pixel.y() >= -margin_px &&
            pixel.x() <= image_width_px + margin_px && pixel.y() <= image_height_px + margin_px;

@@ -1,7 +1,8 @@
 #pragma once
-// Field geometry, in metres, in the field frame (origin at the centre, +x toward the goal we
-// attack once the world model has flipped the view; DESIGN.md §4). Defaults are the 2002 F180
-// field that the CMDragons plays were written for (play-language-facts.md §1.3).
+// Field geometry, in metres, in the attack frame (DESIGN.md §4's field frame: origin at the
+// centre, +x toward the goal we attack once the world model has flipped the view). It is
+// symmetric, so the same sizes hold in the vision frame (core/camera_model.h). Defaults are the
+// 2002 F180 field that the CMDragons plays were written for (play-language-facts.md §1.3).
 
 #include <optional>
 #include <string>

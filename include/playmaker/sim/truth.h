@@ -1,5 +1,5 @@
 #pragma once
-// What the simulator knows exactly (field frame = vision frame, metres): the ground truth that
+// What the simulator knows exactly (the vision frame, metres): the ground truth that
 // the camera model observes with noise and that tests and the match runner check against.
 
 #include <vector>
@@ -13,7 +13,7 @@ struct RobotTruth {
   TeamColor team = TeamColor::kBlue;
   int id = -1;
   Pose2 pose;
-  Vec2 vel_mps{0.0, 0.0};  // field frame
+  Vec2 vel_mps{0.0, 0.0};  // vision frame
   double angular_radps = 0.0;
   bool has_ball = false;  // the dribbler holds the ball
 

@@ -103,7 +103,7 @@ class CameraRenderer {
   FieldGeometry field_;
   RenderConfig config_;
   Vec3 origin_m_;
-  std::vector<Ray> rays_;     // per pixel, field frame, unit
+  std::vector<Ray> rays_;     // per pixel, vision frame, unit
   std::vector<float> gain_;   // lighting per pixel
   cv::Mat background_;        // the field, before lighting and noise
   std::vector<float> noise_;  // a table of N(0, sigma) samples
