@@ -160,7 +160,8 @@ void SerialRefereeSource::poll(RefereeInput* out) {
       return;
     }
     if (n == 0) return;
-    for (long k = 0; k < n; ++k) out->legacy.push_back(static_cast<char>(chunk[k]));
+    for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k)
+      out->legacy.push_back(static_cast<char>(chunk[k]));
     stats_.received += static_cast<std::uint64_t>(n);
     if (n < static_cast<long>(chunk.size())) return;
   }

@@ -33,7 +33,8 @@ bool segment_clear(const PlanRequest& req, const Segment& s, double tol) {
 
 int first_collision(const PlanRequest& req, const std::vector<Vec2>& w, int first, double tol) {
   for (int i = std::max(0, first); i + 1 < static_cast<int>(w.size()); ++i) {
-    if (!segment_clear(req, {w[i], w[i + 1]}, tol)) return i;
+    const auto k = static_cast<std::size_t>(i);  // >= 0: the loop starts at max(0, first)
+    if (!segment_clear(req, {w[k], w[k + 1]}, tol)) return i;
   }
   return -1;
 }
