@@ -9,6 +9,12 @@ namespace playmaker::sim {
 
 namespace {
 
+// Row-major pixel (x, y) of a w-pixel-wide image, as an index (x, y, w >= 0: the loops stay in
+// the image).
+inline std::size_t pixel_index(int x, int y, int w) {
+  return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+}
+
 // The standard 2010 pattern (ssl-protocols.md §4): dot centres in the robot frame and, per id,
 // which of FL, FR, BL, BR are pink. Kept here as well as in vision so that sim depends on core
 // only; the vision tests check that the two agree by reading every id back.
@@ -96,14 +102,14 @@ CameraRenderer::CameraRenderer(CameraCalibration camera, FieldGeometry field, Re
     : camera_(std::move(camera)), field_(std::move(field)), config_(config) {
   const int w = camera_.image_width_px, h = camera_.image_height_px;
   origin_m_ = camera_.pose.position_m();
-  rays_.resize(static_cast<std::size_t>(w) * h);
+  rays_.resize(pixel_index(0, h, w));
   gain_.resize(rays_.size());
   background_.create(h, w, CV_8UC3);
   const double cx = 0.5 * (w - 1), cy = 0.5 * (h - 1);
   const double r2_max = cx * cx + cy * cy;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      const std::size_t i = pixel_index(x, y, w);
       const Vec3 d = camera_.ray_vision({static_cast<double>(x), static_cast<double>(y)});
       rays_[i] = {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())};
       const double gx =
@@ -159,7 +165,7 @@ cv::Mat CameraRenderer::render(const RenderScene& scene, Rng& rng) const {
 void CameraRenderer::render_into(const RenderScene& scene, Rng& rng, cv::Mat& out) const {
   const int w = camera_.image_width_px, h = camera_.image_height_px;
   background_.copyTo(out);
-  std::vector<float> depth(static_cast<std::size_t>(w) * h, std::numeric_limits<float>::infinity());
+  std::vector<float> depth(pixel_index(0, h, w), std::numeric_limits<float>::infinity());
   const double ox = origin_m_.x(), oy = origin_m_.y(), oz = origin_m_.z();
   auto put = [&](int x, int y, const Bgr& c) {
     auto* px = out.ptr<std::uint8_t>(y) + 3 * x;
@@ -172,11 +178,11 @@ void CameraRenderer::render_into(const RenderScene& scene, Rng& rng, cv::Mat& ou
     if (!pixel_box(camera_, robot.pose.pos_m, rr, 0.0, rh, &x0, &y0, &x1, &y1)) continue;
     const double c = std::cos(robot.pose.theta_rad), s = std::sin(robot.pose.theta_rad);
     const double px0 = robot.pose.pos_m.x(), py0 = robot.pose.pos_m.y();
-    const auto& pink = kPink[std::clamp(robot.id, 0, 15)];
+    const auto& pink = kPink[static_cast<std::size_t>(std::clamp(robot.id, 0, 15))];
     const Bgr team = robot.team == TeamColor::kBlue ? config_.blue : config_.yellow;
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y) * w + x;
+        const std::size_t i = pixel_index(x, y, w);
         const Ray& d = rays_[i];
         double best_t = depth[i];
         const Bgr* color = nullptr;
@@ -192,7 +198,7 @@ void CameraRenderer::render_into(const RenderScene& scene, Rng& rng, cv::Mat& ou
               if (lx * lx + ly * ly <= kCenterDotRadiusM * kCenterDotRadiusM) {
                 top = team;
               } else {
-                for (int k = 0; k < 4; ++k) {
+                for (std::size_t k = 0; k < 4; ++k) {
                   const double ex = lx - kDotOffsetsM[k][0], ey = ly - kDotOffsetsM[k][1];
                   if (ex * ex + ey * ey <= kIdDotRadiusM * kIdDotRadiusM) {
                     top = pink[k] ? config_.pink : config_.green;
@@ -238,7 +244,7 @@ void CameraRenderer::render_into(const RenderScene& scene, Rng& rng, cv::Mat& ou
     const double ex = ox - ball.pos_m.x(), ey = oy - ball.pos_m.y(), ez = oz - bz;
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y) * w + x;
+        const std::size_t i = pixel_index(x, y, w);
         const Ray& d = rays_[i];
         const double b = ex * d.dx + ey * d.dy + ez * d.dz;  // rays are unit
         const double cc = ex * ex + ey * ey + ez * ez - br * br;
@@ -262,7 +268,7 @@ void CameraRenderer::render_into(const RenderScene& scene, Rng& rng, cv::Mat& ou
   const int row_values = 3 * w;
   for (int y = 0; y < h; ++y) {
     std::uint8_t* p = out.ptr<std::uint8_t>(y);
-    const float* g = gain_.data() + static_cast<std::size_t>(y) * w;
+    const float* g = gain_.data() + pixel_index(0, y, w);
     const float* n = noise_.data();
     if (config_.noise_sigma > 0.0 && row_values < kNoiseTableSize)
       n += rng.uniform_int(0, kNoiseTableSize - row_values);

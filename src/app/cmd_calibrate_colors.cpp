@@ -47,7 +47,7 @@ std::optional<Sample> parse_sample(const std::string& text, bool region, std::st
   }
   const std::string name = text.substr(0, colon);
   Sample s;
-  for (int c = 1; c < vision::kColorClassCount; ++c)
+  for (std::size_t c = 1; c < vision::kColorClassNames.size(); ++c)
     if (vision::kColorClassNames[c] == name) s.color = static_cast<vision::ColorClass>(c);
   if (s.color == vision::ColorClass::kNone) {
     *error = fmt::format("'{}': unknown colour class '{}' (orange, yellow, blue, pink, green)",
@@ -83,7 +83,8 @@ std::optional<Sample> parse_sample(const std::string& text, bool region, std::st
 // By value: nth_element reorders, and the caller's channels must stay in step (y[i], u[i], v[i] are
 // one pixel). Reordering them in place scrambled the pixels that report_fit() classifies.
 int percentile(std::vector<int> v, double p) {
-  const auto k = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * (v.size() - 1));
+  const auto k =
+      static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
@@ -119,10 +120,10 @@ SampledYuv sample_pixels(const std::vector<cv::Mat>& images, const std::vector<S
 vision::ColorConfig fit_classes(vision::ColorConfig colors, const SampledYuv& yuv, int luma_margin,
                                 int chroma_margin) {
   for (const auto& [color, channels] : yuv) {
-    auto& t = colors.classes[static_cast<int>(color)];
+    auto& t = colors.classes[static_cast<std::size_t>(color)];
     const int margins[3] = {luma_margin, chroma_margin, chroma_margin};
     std::array<int, 2>* ranges[3] = {&t.y, &t.u, &t.v};
-    for (int k = 0; k < 3; ++k) {
+    for (std::size_t k = 0; k < 3; ++k) {
       const int lo = percentile(channels[k], 0.01), hi = percentile(channels[k], 0.99);
       *ranges[k] = {std::clamp(lo - margins[k], 0, 255), std::clamp(hi + margins[k], 0, 255)};
     }
@@ -139,14 +140,15 @@ int report_fit(const vision::ColorConfig& colors, const SampledYuv& yuv) {
   for (const auto& [color, channels] : yuv) {
     std::array<int, vision::kColorClassCount> got{};
     for (std::size_t i = 0; i < channels[0].size(); ++i)
-      ++got[static_cast<int>(table.classify_yuv(channels[0][i], channels[1][i], channels[2][i]))];
-    const auto& t = colors.classes[static_cast<int>(color)];
+      ++got[static_cast<std::size_t>(
+          table.classify_yuv(channels[0][i], channels[1][i], channels[2][i]))];
+    const auto& t = colors.classes[static_cast<std::size_t>(color)];
     const double n = static_cast<double>(channels[0].size());
     fmt::print("{:7} y [{:3}, {:3}] u [{:3}, {:3}] v [{:3}, {:3}]  {:5.1f} % of {} samples hit\n",
                vision::to_string(color), t.y[0], t.y[1], t.u[0], t.u[1], t.v[0], t.v[1],
-               100.0 * got[static_cast<int>(color)] / n, channels[0].size());
-    for (int c = 1; c < vision::kColorClassCount; ++c)
-      if (c != static_cast<int>(color) && got[c] > 0) {
+               100.0 * got[static_cast<std::size_t>(color)] / n, channels[0].size());
+    for (std::size_t c = 1; c < got.size(); ++c)
+      if (c != static_cast<std::size_t>(color) && got[c] > 0) {
         fmt::print(
             "        warning: {:.1f} % of its samples fall in {} (listed earlier, so it wins)\n",
             100.0 * got[c] / n, vision::kColorClassNames[c]);
