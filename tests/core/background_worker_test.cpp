@@ -29,14 +29,17 @@ TEST(BackgroundWorker, RunsJobsInOrderOffTheCallersThread) {
 
 TEST(BackgroundWorker, AFullQueueRefusesWithoutWaiting) {
   std::atomic<bool> release{false};
+  std::atomic<bool> started{false};
   BackgroundWorker worker(2);
   ASSERT_TRUE(worker.post([&] {
+    started = true;
     while (!release) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }));
-  // The first job may still be queued or already running: fill what is left.
+  // Once the stalled job runs, nothing leaves the queue: the two that fit are its whole room.
+  while (!started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   int posted = 0;
   while (worker.post([] {})) ++posted;
-  EXPECT_LE(posted, 2);
+  EXPECT_EQ(posted, 2);
   // A post that waited for room would wait for the stalled job, which only this thread releases:
   // it would never return. Not a timing bound (those flake on a loaded machine): 5 s is "never".
   auto refused = std::async(std::launch::async, [&] { return worker.post([] {}); });
