@@ -4,3 +4,18 @@ approach_distance_m: 0.1        # behind the contact point before the final appr
 final_approach_speed_mps: 0.6   # slow enough that the ball does not bounce off
 behind_angle_rad: 0.35
 lead_time_s: 0.1                # a moving ball is met this far ahead in time
+intercept_beyond_m: 0.3         # ... within reach + this; farther, at its interception point
+# Without a kick order (steal, dribbling): the tolerances of lining up and of giving up.
+aim_tolerance_scale: 2.0        # times common.heading_tolerance_rad
+lateral_tolerance_m: 0.03
+abort_heading_rad: 0.4
+abort_lateral_m: 0.06
+# The ball skill's phase changes (skills.h BallSkill::next_phase), for every kick too.
+final_entry_tolerance_scale: 2.0  # the final approach starts within this multiple of the tolerances
+final_entry_past_contact_m: 0.01  # ... with the centre at most this past the contact point
+final_entry_slack_m: 0.05         # ... and at most this behind the approach point
+final_abort_reach_fraction: 0.5   # given up nearer the ball than this fraction of the reach
+final_abort_slack_m: 0.15         # ... or this farther back than the approach point
+push_past_contact_m: 0.01       # unarmed: aim this past the contact point (onto the dribbler)
+kick_through_m: 0.05            # armed: aim this past the ball (the kicker fires on contact)
+on_front_tolerance_m: 0.03      # the ball within this of the front's middle is held

@@ -8,5 +8,6 @@ stop_max_speed_mps: 1.5         # STOP: SSL rule
 ball_rolling_decel_mps2: 0.4    # the simulator's carpet (sim BallConfig)
 ball_radius_m: 0.0215
 kick_detect_speed_mps: 0.8      # a ball faster than this leaving an armed kicker was kicked
+kick_detect_window_s: 0.3         # ... within this long after arming it
 ball_still_speed_mps: 0.1       # below this the ball lies still
 wall_clearance_m: 0.01          # robot centres stay radius + this from the walls (nav boundary margin 0.005 + tracking)

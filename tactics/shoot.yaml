@@ -9,4 +9,8 @@ kick_run_speed_mps: 0.8         # the final run into the ball, kicker armed
 min_open_angle_rad: 0.02        # narrower than this the goal is closed: shoot at its centre
 aim_obstacle_margin_m: 0.03     # robots grown by this for the aim (ball radius + tracking)
 deflect_kick_speed_mps: 3.5     # shoot D: pass speed at the deflector
+charge_aim_tolerance_rad: 0.25   # charge_ball: loose alignment, full speed through the ball
+charge_lateral_tolerance_m: 0.05
+charge_abort_heading_rad: 0.5
+charge_abort_lateral_m: 0.1
 kick_again_after_s: 0.5         # shoot/clear/active_def/charge_ball go for the ball again this long after a kick (<0: never)

@@ -110,11 +110,12 @@ class ChargeBall final : public TacticWith<ChargeBall, NoParams> {
     return time_to_ball_s(ctx, robot, ctx.world.field.their_goal_center());
   }
   Result run(const Context& ctx, const world::RobotState& robot) override {
-    KickOrder order = shoot_order(ctx.config, ctx.config.shoot.kick_speed_mps);
-    order.aim_tolerance_rad = 0.25;
-    order.lateral_tolerance_m = 0.05;
-    order.abort_heading_rad = 0.5;
-    order.abort_lateral_m = 0.1;
+    const ShootConfig& s = ctx.config.shoot;
+    KickOrder order = shoot_order(ctx.config, s.kick_speed_mps);
+    order.aim_tolerance_rad = s.charge_aim_tolerance_rad;
+    order.lateral_tolerance_m = s.charge_lateral_tolerance_m;
+    order.abort_heading_rad = s.charge_abort_heading_rad;
+    order.abort_lateral_m = s.charge_abort_lateral_m;
     order.run_speed_mps = ctx.config.robot.max_speed_mps;
     const auto k = skill_.run(ctx, robot, ctx.world.field.their_goal_center(), order);
     return apply_rules(ctx, robot, Result{k.intent, kick_status(k, Status::kSucceeded)},
@@ -188,16 +189,19 @@ class Clear final : public TacticWith<Clear, NoParams> {
     const FieldGeometry& f = ctx.world.field;
     const Vec2 ball = ctx.world.ball.pos_m;
     if (!aim || skill.phase() == BallSkill::Phase::kApproach) {
-      const Segment far{{f.half_length_m(), -f.half_width_m() + 0.1},
-                        {f.half_length_m(), f.half_width_m() - 0.1}};
+      const double margin = cfg.clear.end_line_margin_m;
+      const Segment far{{f.half_length_m(), -f.half_width_m() + margin},
+                        {f.half_length_m(), f.half_width_m() - margin}};
       const Obstacles obs = aim_obstacles(ctx, robot);
       aim = best_aim(ball, far, obs.view()).point_m;
     }
     KickOrder order = shoot_order(cfg, cfg.clear.kick_speed_mps);
     order.aim_tolerance_rad = cfg.clear.aim_tolerance_rad;
     order.lateral_tolerance_m = cfg.clear.lateral_tolerance_m;
-    order.abort_heading_rad = std::max(order.abort_heading_rad, 2.0 * cfg.clear.aim_tolerance_rad);
-    order.abort_lateral_m = std::max(order.abort_lateral_m, 2.0 * cfg.clear.lateral_tolerance_m);
+    const double scale = cfg.clear.abort_tolerance_scale;
+    order.abort_heading_rad =
+        std::max(order.abort_heading_rad, scale * cfg.clear.aim_tolerance_rad);
+    order.abort_lateral_m = std::max(order.abort_lateral_m, scale * cfg.clear.lateral_tolerance_m);
     return skill.run(ctx, robot, *aim, order);
   }
 
@@ -296,7 +300,7 @@ class ReceivePass final : public TacticWith<ReceivePass, NoParams> {
       // Not kicked yet: while a teammate is at the ball (the passer), wait where we are, facing
       // it. A ball nobody of ours is at is collected like a loose ball.
       bool mate_at_ball = false;
-      const double near = ctx.config.robot.radius_m + 0.2;
+      const double near = ctx.config.robot.radius_m + ctx.config.receive.passer_near_ball_m;
       for (const auto& m : ctx.world.us)
         if (m.id != robot.id && (m.pose.pos_m - b.pos_m).norm() < near) mate_at_ball = true;
       if (!wait_at_) wait_at_ = robot.pose.pos_m;
@@ -343,7 +347,7 @@ class ReceiveDeflection final : public TacticWith<ReceiveDeflection, NoParams> {
                          AreaRule::kFieldRobot);
     const auto rec = receive_ball(ctx, robot, aim.point_m, cfg.receive.deflect_kick_speed_mps);
     const double reach = cfg.robot.front_distance_m + cfg.common.ball_radius_m;
-    if ((b.pos_m - robot.pose.pos_m).norm() < reach + 0.05) touched_ = true;
+    if ((b.pos_m - robot.pose.pos_m).norm() < reach + cfg.receive.deflect_touch_m) touched_ = true;
     return apply_rules(ctx, robot, Result{rec.intent, Status::kInProgress}, AreaRule::kFieldRobot);
   }
 
@@ -413,11 +417,13 @@ class Dribble final : public TacticWith<Dribble, DribbleParams> {
                          AreaRule::kFieldRobot);
     // Facing the way it carries the ball until close, then the goal heading.
     const Vec2 to = goal.pos_m - w.ball.pos_m;
-    double heading = to.norm() > 0.15 ? angle_of(to) : goal.theta_rad;
-    if (p_.kind == DribbleKind::kSpin && to.norm() < 0.3) {
+    const DribbleConfig& dc = cfg.dribble;
+    double heading = to.norm() > dc.face_goal_within_m ? angle_of(to) : goal.theta_rad;
+    if (p_.kind == DribbleKind::kSpin && to.norm() < dc.spin_within_m) {
       // Spin the ball off into the region: turn at the dribbler's safe rate.
-      heading = robot.pose.theta_rad +
-                std::copysign(0.15, angle_diff(goal.theta_rad, robot.pose.theta_rad));
+      heading =
+          robot.pose.theta_rad +
+          std::copysign(dc.held_turn_step_rad, angle_diff(goal.theta_rad, robot.pose.theta_rad));
     }
     const Pose2 centre{goal.pos_m - unit_vector(heading) * reach, heading};
     Intent in = dribble_to(ctx, robot, centre);

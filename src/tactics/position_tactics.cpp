@@ -126,7 +126,8 @@ class PositionForPenalty final : public TacticWith<PositionForPenalty, NoParams>
     const int k = (slot + 1) / 2;
     const double y = (slot % 2 == 1 ? 1.0 : -1.0) * k * pc.penalty_spacing_m;
     const double x = ball.x() - toward * (pc.penalty_behind_m + ctx.config.robot.radius_m);
-    const Vec2 p{x, std::clamp(y, -w.field.half_width_m() + 0.1, w.field.half_width_m() - 0.1)};
+    const double side = pc.penalty_side_margin_m;
+    const Vec2 p{x, std::clamp(y, -w.field.half_width_m() + side, w.field.half_width_m() - side)};
     return {p, facing(p, ball)};
   }
 };
@@ -180,25 +181,29 @@ class PositionInRegion final : public TacticWith<PositionInRegion, RegionParams>
  private:
   double score(const Context& ctx, const world::RobotState& robot, const Vec2& p) const {
     const world::World& w = ctx.world;
+    const PositionConfig& pc = ctx.config.position;
     const Vec2 ball = w.ball.pos_m;
     switch (p_.kind) {
       case RegionKind::kLooseBall:
         // Near where the ball is and closest for us.
-        return -(p - ball).norm() - 0.2 * (p - robot.pose.pos_m).norm();
+        return -(p - ball).norm() - pc.loose_ball_robot_weight * (p - robot.pose.pos_m).norm();
       case RegionKind::kRebound:
       case RegionKind::kPass:
       case RegionKind::kDeflection: {
         const double r = ctx.config.robot.radius_m + ctx.config.shoot.aim_obstacle_margin_m;
         const Obstacles obs = robot_obstacles(w, r, robot.id);
         const double open = best_aim(p, their_goal_target(ctx), obs.view()).open_angle_rad;
-        if (p_.kind == RegionKind::kRebound) return open - 0.1 * (p - ball).norm();
+        if (p_.kind == RegionKind::kRebound)
+          return open - pc.rebound_ball_weight_rad_per_m * (p - ball).norm();
         // A pass needs a free lane from the ball; a deflection a small turn at the spot.
-        const double lane = std::min(0.3, pass_lane_clearance_m(ball, p, obs.view()));
-        double s = open + (lane > 0.0 ? 0.5 * lane : -1.0);
+        const double lane =
+            std::min(pc.pass_lane_cap_m, pass_lane_clearance_m(ball, p, obs.view()));
+        double s = open + (lane > 0.0 ? pc.pass_lane_weight_rad_per_m * lane
+                                      : -pc.blocked_lane_penalty_rad);
         if (p_.kind == RegionKind::kDeflection) {
           const Vec2 a = (ball - p).normalized(),
                      b = (w.field.their_goal_center() - p).normalized();
-          s -= 0.2 * std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+          s -= pc.deflection_turn_weight * std::acos(std::clamp(a.dot(b), -1.0, 1.0));
         }
         return s;
       }
@@ -224,7 +229,8 @@ class PositionInRegion final : public TacticWith<PositionInRegion, RegionParams>
     }
     if (current && r.contains(*current)) {
       const double cs = score(ctx, robot, *current);
-      if (best_s - cs < ctx.config.position.switch_gain * std::max(0.1, std::abs(cs)))
+      const PositionConfig& pc = ctx.config.position;
+      if (best_s - cs < pc.switch_gain * std::max(pc.switch_score_floor, std::abs(cs)))
         return *current;
     }
     return best_p;

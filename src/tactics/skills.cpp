@@ -41,11 +41,6 @@ Vec2 reachable_dir(const Vec2& ball, const Vec2& dir, const Rect& reachable, dou
   return dir;
 }
 
-// A held ball stays on the dribbler while the robot turns slower than the dribbler's limit; a
-// heading target only this far ahead keeps the trapezoidal turn under it (peak speed
-// sqrt(2 * alpha * step) = 3 rad/s for the default 30 rad/s^2).
-constexpr double kHoldingTurnStepRad = 0.15;
-
 }  // namespace
 
 Intent go_to_pose(const Pose2& target, const Vec2& target_vel_mps) {
@@ -84,8 +79,6 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
                               const Vec2& target_m, const std::optional<KickOrder>& kick) {
   const TacticsConfig& cfg = ctx.config;
   const world::BallState& ball = ctx.world.ball;
-  const double reach = reach_m(cfg);
-  Out out;
 
   // Kick detection: shortly after the kicker was armed at the ball, the ball leaves fast along
   // the kick direction and away from us.
@@ -101,104 +94,143 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
       ctx.world.t_s >= kicked_t_s_ + kick->again_after_s)
     *this = BallSkill{};
   if (kicked_) {
+    Out out;
     out.kicked = true;
     out.intent = go_to_pose(robot.pose);  // stay; the play moves on
     return out;
   }
 
+  const Limits lim = limits_for(cfg, kick);
+  const Lineup l = line_up(ctx, robot, target_m, lim);
+  phase_ = next_phase(phase_, l, lim, cfg.capture);
+  Out out = command_for(phase_, l, lim, robot, cfg, kick);
+  if (out.committed) {
+    kick_dir_ = l.dir;
+    armed_until_t_s_ = ctx.world.t_s + cfg.common.kick_detect_window_s;
+  }
+  return out;
+}
+
+BallSkill::Limits BallSkill::limits_for(const TacticsConfig& cfg,
+                                        const std::optional<KickOrder>& kick) {
+  const CaptureConfig& cap = cfg.capture;
+  Limits lim;
+  lim.reach_m = reach_m(cfg);
+  lim.approach_m = kick ? kick->approach_distance_m : cap.approach_distance_m;
+  lim.aim_tolerance_rad =
+      kick ? kick->aim_tolerance_rad : cap.aim_tolerance_scale * cfg.common.heading_tolerance_rad;
+  lim.lateral_tolerance_m = kick ? kick->lateral_tolerance_m : cap.lateral_tolerance_m;
+  lim.abort_heading_rad = kick ? kick->abort_heading_rad : cap.abort_heading_rad;
+  lim.abort_lateral_m = kick ? kick->abort_lateral_m : cap.abort_lateral_m;
+  return lim;
+}
+
+BallSkill::Lineup BallSkill::line_up(const Context& ctx, const world::RobotState& robot,
+                                     const Vec2& target_m, const Limits& lim) {
+  const TacticsConfig& cfg = ctx.config;
+  const world::BallState& ball = ctx.world.ball;
+  const double reach = lim.reach_m;
+  Lineup l;
+  l.ball_now_m = ball.pos_m;
   // The ball where we will meet it: a far rolling ball at its interception point, a near one a
   // little ahead of where it is now.
-  Vec2 ball_ref = ball.pos_m;
+  l.ball_m = ball.pos_m;
   const double speed = ball.vel_mps.norm();
   if (speed > cfg.common.ball_still_speed_mps) {
-    if ((ball.pos_m - robot.pose.pos_m).norm() > reach + 0.3) {
-      ball_ref = intercept_ball(robot, ball.pos_m, ball.vel_mps, cfg.common.ball_rolling_decel_mps2,
+    if ((ball.pos_m - robot.pose.pos_m).norm() > reach + cfg.capture.intercept_beyond_m) {
+      l.ball_m = intercept_ball(robot, ball.pos_m, ball.vel_mps, cfg.common.ball_rolling_decel_mps2,
                                 cfg.robot, ctx.world.field.walled_area(), reach,
                                 cfg.common.ball_still_speed_mps)
                      .ball_m;
     } else {
-      ball_ref = ball.pos_m + ball.vel_mps * cfg.capture.lead_time_s;
+      l.ball_m = ball.pos_m + ball.vel_mps * cfg.capture.lead_time_s;
     }
   }
   const Rect reachable =
       ctx.world.field.walled_area().grown(-(cfg.robot.radius_m + cfg.common.wall_clearance_m));
-  const double approach_m = kick ? kick->approach_distance_m : cfg.capture.approach_distance_m;
-  const Vec2 dir =
-      reachable_dir(ball_ref, unit_or(target_m - ball_ref, unit_vector(robot.pose.theta_rad)),
-                    reachable, reach, approach_m);
-  const double dir_rad = angle_of(dir);
-  const Vec2 contact = ball_ref - dir * reach;
-  const Vec2 rel = robot.pose.pos_m - ball_ref;
-  const double along = rel.dot(dir);
-  const double lateral = std::abs(cross(dir, rel));
-  const double heading_err = std::abs(angle_diff(dir_rad, robot.pose.theta_rad));
-  const bool holding = ball_on_front(robot, ball, cfg);
-
+  l.dir = reachable_dir(l.ball_m, unit_or(target_m - l.ball_m, unit_vector(robot.pose.theta_rad)),
+                        reachable, reach, lim.approach_m);
+  l.dir_rad = angle_of(l.dir);
+  l.contact_m = l.ball_m - l.dir * reach;
+  const Vec2 rel = robot.pose.pos_m - l.ball_m;
+  l.along_m = rel.dot(l.dir);
+  l.lateral_m = std::abs(cross(l.dir, rel));
+  l.heading_err_rad = std::abs(angle_diff(l.dir_rad, robot.pose.theta_rad));
+  l.holding = ball_on_front(robot, ball, cfg, cfg.capture.on_front_tolerance_m);
   // Before the referee lets us play the ball (a kickoff or penalty not yet started, their
   // restart, STOP), wait behind it, lined up, without touching it.
-  if (!ctx.world.game.we_may_touch_ball()) {
-    phase_ = Phase::kApproach;
-    out.intent = go_to_pose({contact - dir * approach_m, dir_rad});
-    out.intent.avoid_ball = true;
-    return out;
+  l.may_touch = ctx.world.game.we_may_touch_ball();
+  return l;
+}
+
+BallSkill::Phase BallSkill::next_phase(Phase now, const Lineup& l, const Limits& lim,
+                                       const CaptureConfig& cap) {
+  if (!l.may_touch) return Phase::kApproach;
+  if (l.holding) return Phase::kHolding;
+  const double reach = lim.reach_m;
+  const double approach = lim.approach_m;
+  if (now == Phase::kHolding) now = Phase::kFinal;  // lost it: try the final run again
+  if (now == Phase::kApproach) {
+    if (l.lateral_m < cap.final_entry_tolerance_scale * lim.lateral_tolerance_m &&
+        l.heading_err_rad < cap.final_entry_tolerance_scale * lim.aim_tolerance_rad &&
+        l.along_m < -reach + cap.final_entry_past_contact_m &&
+        l.along_m > -(reach + approach + cap.final_entry_slack_m))
+      return Phase::kFinal;
+  } else if (now == Phase::kFinal) {
+    if (l.lateral_m > lim.abort_lateral_m || l.heading_err_rad > lim.abort_heading_rad ||
+        l.along_m > -cap.final_abort_reach_fraction * reach ||
+        l.along_m < -(reach + approach + cap.final_abort_slack_m))
+      return Phase::kApproach;
   }
+  return now;
+}
 
-  const double aim_tol = kick ? kick->aim_tolerance_rad : 2.0 * cfg.common.heading_tolerance_rad;
-  const double lat_tol = kick ? kick->lateral_tolerance_m : 0.03;
-  const double abort_heading = kick ? kick->abort_heading_rad : 0.4;
-  const double abort_lateral = kick ? kick->abort_lateral_m : 0.06;
-  const double approach = approach_m;
-
-  if (holding) {
-    phase_ = Phase::kHolding;
-  } else {
-    if (phase_ == Phase::kHolding) phase_ = Phase::kFinal;  // lost it: try the final run again
-    if (phase_ == Phase::kApproach) {
-      if (lateral < 2.0 * lat_tol && heading_err < 2.0 * aim_tol && along < -reach + 0.01 &&
-          along > -(reach + approach + 0.05))
-        phase_ = Phase::kFinal;
-    } else if (phase_ == Phase::kFinal) {
-      if (lateral > abort_lateral || heading_err > abort_heading || along > -0.5 * reach ||
-          along < -(reach + approach + 0.15))
-        phase_ = Phase::kApproach;
-    }
-  }
-
+BallSkill::Out BallSkill::command_for(Phase phase, const Lineup& l, const Limits& lim,
+                                      const world::RobotState& robot, const TacticsConfig& cfg,
+                                      const std::optional<KickOrder>& kick) {
+  const CaptureConfig& cap = cfg.capture;
+  const Vec2& dir = l.dir;
+  const double dir_rad = l.dir_rad;
+  const double reach = lim.reach_m;
+  const double aim_tol = lim.aim_tolerance_rad;
+  const double lat_tol = lim.lateral_tolerance_m;
+  Out out;
   Intent& in = out.intent;
   bool armed = false;
-  switch (phase_) {
+  switch (phase) {
     case Phase::kApproach: {
-      in = go_to_pose({contact - dir * approach, dir_rad});
+      in = go_to_pose({l.contact_m - dir * lim.approach_m, dir_rad});
       in.avoid_ball = true;
       break;
     }
     case Phase::kFinal: {
-      armed = kick.has_value() && heading_err < aim_tol && lateral < lat_tol;
+      armed = kick.has_value() && l.heading_err_rad < aim_tol && l.lateral_m < lat_tol;
       if (armed) {
         // Through the ball: the kicker fires on contact.
-        in = go_to_pose({ball_ref + dir * 0.05, dir_rad}, dir * kick->run_speed_mps);
+        in = go_to_pose({l.ball_m + dir * cap.kick_through_m, dir_rad}, dir * kick->run_speed_mps);
         in.max_speed_mps = kick->run_speed_mps;
       } else {
         // Onto the dribbler, gently.
-        in = go_to_pose({contact + dir * 0.01, dir_rad});
-        in.max_speed_mps = cfg.capture.final_approach_speed_mps;
+        in = go_to_pose({l.contact_m + dir * cap.push_past_contact_m, dir_rad});
+        in.max_speed_mps = cap.final_approach_speed_mps;
       }
       in.avoid_ball = false;
-      in.dribbler = cfg.capture.dribbler;
+      in.dribbler = cap.dribbler;
       break;
     }
     case Phase::kHolding: {
       out.holding = true;
+      const double step_rad = cfg.dribble.held_turn_step_rad;
       const double err = angle_diff(dir_rad, robot.pose.theta_rad);
-      const double step = std::clamp(err, -kHoldingTurnStepRad, kHoldingTurnStepRad);
+      const double step = std::clamp(err, -step_rad, step_rad);
       const double heading = robot.pose.theta_rad + step;
       // Turn about the ball, not about the robot's centre.
-      in = go_to_pose({ball.pos_m - unit_vector(heading) * reach, heading});
+      in = go_to_pose({l.ball_now_m - unit_vector(heading) * reach, heading});
       in.avoid_ball = false;
-      in.dribbler = cfg.capture.dribbler;
+      in.dribbler = cap.dribbler;
       armed = kick.has_value() && std::abs(err) < aim_tol;
       if (armed) {
-        in.target.pos_m = ball.pos_m + dir * 0.05;
+        in.target.pos_m = l.ball_now_m + dir * cap.kick_through_m;
         in.target_vel_mps = dir * kick->run_speed_mps;
         in.max_speed_mps = kick->run_speed_mps;
       }
@@ -208,8 +240,6 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
   if (armed) {
     in.kick_speed_mps = kick->speed_mps;
     out.committed = true;
-    kick_dir_ = dir;
-    armed_until_t_s_ = ctx.world.t_s + 0.3;
   }
   return out;
 }
@@ -219,10 +249,10 @@ Intent dribble_to(const Context& ctx, const world::RobotState& robot, const Pose
   in.avoid_ball = false;
   in.dribbler = ctx.config.dribble.dribbler;
   in.max_speed_mps = ctx.config.dribble.max_speed_mps;
-  // Keep turns slow enough for the dribbler (see kHoldingTurnStepRad).
+  // Keep turns slow enough for the dribbler (dribble.held_turn_step_rad says why).
+  const double step_rad = ctx.config.dribble.held_turn_step_rad;
   const double err = angle_diff(target.theta_rad, robot.pose.theta_rad);
-  in.target.theta_rad =
-      robot.pose.theta_rad + std::clamp(err, -kHoldingTurnStepRad, kHoldingTurnStepRad);
+  in.target.theta_rad = robot.pose.theta_rad + std::clamp(err, -step_rad, step_rad);
   return in;
 }
 
@@ -243,7 +273,7 @@ ReceiveOut receive_ball(const Context& ctx, const world::RobotState& robot,
     // Face the target, unless the ball would then come in from the side or behind: then face
     // halfway between the ball and the target.
     const double to_target = facing(out.meet.ball_m, *kick_at);
-    if (std::abs(angle_diff(to_target, heading)) > 1.0)
+    if (std::abs(angle_diff(to_target, heading)) > cfg.receive.deflect_max_turn_rad)
       heading = angle_of(unit_vector(to_target) + unit_vector(heading));
     else
       heading = to_target;

@@ -17,6 +17,7 @@ void read(config::Node& n, CommonConfig& c) {
   n.get("ball_rolling_decel_mps2", c.ball_rolling_decel_mps2, 0.01, 10.0);
   n.get("ball_radius_m", c.ball_radius_m, 0.005, 0.1);
   n.get("kick_detect_speed_mps", c.kick_detect_speed_mps, 0.05, 10.0);
+  n.get("kick_detect_window_s", c.kick_detect_window_s, 0.0, 5.0);
   n.get("ball_still_speed_mps", c.ball_still_speed_mps, 0.0, 2.0);
   n.get("wall_clearance_m", c.wall_clearance_m, 0.0, 1.0);
   n.finish();
@@ -33,12 +34,20 @@ void read(config::Node& n, ShootConfig& c) {
   n.get("min_open_angle_rad", c.min_open_angle_rad, 0.0, 1.0);
   n.get("aim_obstacle_margin_m", c.aim_obstacle_margin_m, 0.0, 0.5);
   n.get("deflect_kick_speed_mps", c.deflect_kick_speed_mps, 0.1, 10.0);
+  n.get("charge_aim_tolerance_rad", c.charge_aim_tolerance_rad, 0.001, 1.5);
+  n.get("charge_lateral_tolerance_m", c.charge_lateral_tolerance_m, 0.001, 0.2);
+  n.get("charge_abort_heading_rad", c.charge_abort_heading_rad, 0.001, kPi);
+  n.get("charge_abort_lateral_m", c.charge_abort_lateral_m, 0.001, 0.5);
   n.get("kick_again_after_s", c.kick_again_after_s, -1.0, 60.0);
   n.finish();
   if (c.abort_heading_rad < c.aim_tolerance_rad)
     throw n.error("abort_heading_rad", "must be at least aim_tolerance_rad");
   if (c.abort_lateral_m < c.lateral_tolerance_m)
     throw n.error("abort_lateral_m", "must be at least lateral_tolerance_m");
+  if (c.charge_abort_heading_rad < c.charge_aim_tolerance_rad)
+    throw n.error("charge_abort_heading_rad", "must be at least charge_aim_tolerance_rad");
+  if (c.charge_abort_lateral_m < c.charge_lateral_tolerance_m)
+    throw n.error("charge_abort_lateral_m", "must be at least charge_lateral_tolerance_m");
 }
 
 void read(config::Node& n, PassConfig& c) {
@@ -58,6 +67,9 @@ void read(config::Node& n, ReceiveConfig& c) {
   n.get("received_distance_m", c.received_distance_m, 0.0, 0.3);
   n.get("pass_min_speed_mps", c.pass_min_speed_mps, 0.0, 5.0);
   n.get("deflect_kick_speed_mps", c.deflect_kick_speed_mps, 0.1, 10.0);
+  n.get("passer_near_ball_m", c.passer_near_ball_m, 0.0, 2.0);
+  n.get("deflect_touch_m", c.deflect_touch_m, 0.0, 0.5);
+  n.get("deflect_max_turn_rad", c.deflect_max_turn_rad, 0.0, kPi);
   n.finish();
 }
 
@@ -67,6 +79,8 @@ void read(config::Node& n, ClearConfig& c) {
   n.get("lateral_tolerance_m", c.lateral_tolerance_m, 0.001, 0.2);
   n.get("active_def_clear_x_m", c.active_def_clear_x_m, -10.0, 10.0);
   n.get("active_def_hysteresis_m", c.active_def_hysteresis_m, 0.0, 2.0);
+  n.get("end_line_margin_m", c.end_line_margin_m, 0.0, 2.0);
+  n.get("abort_tolerance_scale", c.abort_tolerance_scale, 1.0, 10.0);
   n.finish();
 }
 
@@ -76,7 +90,25 @@ void read(config::Node& n, CaptureConfig& c) {
   n.get("final_approach_speed_mps", c.final_approach_speed_mps, 0.05, 5.0);
   n.get("behind_angle_rad", c.behind_angle_rad, 0.01, kPi);
   n.get("lead_time_s", c.lead_time_s, 0.0, 2.0);
+  n.get("intercept_beyond_m", c.intercept_beyond_m, 0.0, 5.0);
+  n.get("aim_tolerance_scale", c.aim_tolerance_scale, 0.1, 10.0);
+  n.get("lateral_tolerance_m", c.lateral_tolerance_m, 0.001, 0.2);
+  n.get("abort_heading_rad", c.abort_heading_rad, 0.001, kPi);
+  n.get("abort_lateral_m", c.abort_lateral_m, 0.001, 0.5);
+  n.get("final_entry_tolerance_scale", c.final_entry_tolerance_scale, 0.1, 10.0);
+  n.get("final_entry_past_contact_m", c.final_entry_past_contact_m, -0.2, 0.2);
+  n.get("final_entry_slack_m", c.final_entry_slack_m, 0.0, 1.0);
+  n.get("final_abort_reach_fraction", c.final_abort_reach_fraction, 0.0, 1.0);
+  n.get("final_abort_slack_m", c.final_abort_slack_m, 0.0, 1.0);
+  n.get("push_past_contact_m", c.push_past_contact_m, 0.0, 0.2);
+  n.get("kick_through_m", c.kick_through_m, 0.0, 0.5);
+  n.get("on_front_tolerance_m", c.on_front_tolerance_m, 0.0, 0.3);
   n.finish();
+  if (c.abort_lateral_m < c.lateral_tolerance_m)
+    throw n.error("abort_lateral_m", "must be at least lateral_tolerance_m");
+  // Otherwise a robot could enter the final approach where it already gives it up.
+  if (c.final_abort_slack_m < c.final_entry_slack_m)
+    throw n.error("final_abort_slack_m", "must be at least final_entry_slack_m");
 }
 
 void read(config::Node& n, DribbleConfig& c) {
@@ -84,6 +116,9 @@ void read(config::Node& n, DribbleConfig& c) {
   n.get("max_speed_mps", c.max_speed_mps, 0.05, 10.0);
   n.get("spin_radps", c.spin_radps, 0.0, 50.0);
   n.get("shoot_region_samples", c.shoot_region_samples, 1, 100);
+  n.get("held_turn_step_rad", c.held_turn_step_rad, 0.001, 1.0);
+  n.get("face_goal_within_m", c.face_goal_within_m, 0.0, 2.0);
+  n.get("spin_within_m", c.spin_within_m, 0.0, 2.0);
   n.finish();
 }
 
@@ -112,6 +147,14 @@ void read(config::Node& n, PositionConfig& c) {
   n.get("kick_behind_m", c.kick_behind_m, 0.0, 2.0);
   n.get("penalty_behind_m", c.penalty_behind_m, 0.0, 3.0);
   n.get("penalty_spacing_m", c.penalty_spacing_m, 0.0, 2.0);
+  n.get("penalty_side_margin_m", c.penalty_side_margin_m, 0.0, 2.0);
+  n.get("switch_score_floor", c.switch_score_floor, 0.0, 10.0);
+  n.get("loose_ball_robot_weight", c.loose_ball_robot_weight, 0.0, 10.0);
+  n.get("rebound_ball_weight_rad_per_m", c.rebound_ball_weight_rad_per_m, 0.0, 10.0);
+  n.get("pass_lane_weight_rad_per_m", c.pass_lane_weight_rad_per_m, 0.0, 10.0);
+  n.get("pass_lane_cap_m", c.pass_lane_cap_m, 0.0, 5.0);
+  n.get("blocked_lane_penalty_rad", c.blocked_lane_penalty_rad, 0.0, 10.0);
+  n.get("deflection_turn_weight", c.deflection_turn_weight, 0.0, 10.0);
   n.finish();
 }
 

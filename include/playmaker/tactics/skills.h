@@ -24,11 +24,12 @@ namespace playmaker::tactics {
 [[nodiscard]] Vec2 contact_point(const Vec2& ball_m, const Vec2& dir, const TacticsConfig& cfg);
 
 // True when the ball is on the robot's front: the world says so, or the ball lies within
-// `tolerance_m` of the front's middle.
+// `tolerance_m` of the front's middle (capture.on_front_tolerance_m for the ball skill).
 [[nodiscard]] bool ball_on_front(const world::RobotState& robot, const world::BallState& ball,
-                                 const TacticsConfig& cfg, double tolerance_m = 0.03);
+                                 const TacticsConfig& cfg, double tolerance_m);
 
-// How to kick once the ball is lined up.
+// How to kick once the ball is lined up. The defaults are shoot.yaml's (ShootConfig) for a caller
+// that sets only the speed (test_kick); the tactics build theirs from their config.
 struct KickOrder {
   double speed_mps = 0.0;
   double aim_tolerance_rad = 0.04;
@@ -50,7 +51,9 @@ struct KickOrder {
 //             the heading and the lateral offset are within the order's tolerances;
 //   holding:  the ball on the front: turn about the ball toward the target (in small heading
 //             steps, so the dribbler keeps it) and kick when aligned.
-// Movable and copyable (a tactic clones it).
+// run() is the whole skill for one frame; beneath it the phase change (next_phase) and the output
+// of a phase (command_for) are pure functions of a Lineup, so that they can be tested on numbers
+// alone. Movable and copyable (a tactic clones it).
 class BallSkill {
  public:
   enum class Phase { kApproach, kFinal, kHolding };
@@ -61,8 +64,58 @@ class BallSkill {
     bool kicked = false;     // the ball left at speed toward the target (until again_after_s)
   };
 
+  // The tolerances of one run: the kick order's, or capture.yaml's without one (steal, dribbling).
+  struct Limits {
+    double reach_m = 0.0;     // robot centre to ball centre with the ball on the front's middle
+    double approach_m = 0.0;  // the approach point is this far behind the contact point
+    double aim_tolerance_rad = 0.0;
+    double lateral_tolerance_m = 0.0;
+    double abort_heading_rad = 0.0;
+    double abort_lateral_m = 0.0;
+    bool operator==(const Limits&) const = default;
+  };
+  // Where the robot stands against the ball in one frame (attack frame, as the World): what the
+  // phase change and a phase's command are computed from.
+  struct Lineup {
+    Vec2 ball_now_m{0.0, 0.0};  // where the ball is
+    Vec2 ball_m{0.0, 0.0};      // where it is met: there, a little ahead, or where intercepted
+    Vec2 dir{1.0, 0.0};  // unit, from ball_m toward the target (or the nearest reachable way)
+    double dir_rad = 0.0;
+    Vec2 contact_m{0.0, 0.0};      // the robot's centre when the ball touches its front's middle
+    double along_m = 0.0;          // the robot's centre along dir from ball_m: behind it, negative
+    double lateral_m = 0.0;        // ... and its distance from the line through ball_m along dir
+    double heading_err_rad = 0.0;  // |dir_rad - the robot's heading|
+    bool holding = false;          // the ball is on the front
+    bool may_touch = true;         // the referee lets us play the ball
+  };
+
   [[nodiscard]] Out run(const Context& ctx, const world::RobotState& robot, const Vec2& target_m,
                         const std::optional<KickOrder>& kick);
+
+  [[nodiscard]] static Limits limits_for(const TacticsConfig& cfg,
+                                         const std::optional<KickOrder>& kick);
+  [[nodiscard]] static Lineup line_up(const Context& ctx, const world::RobotState& robot,
+                                      const Vec2& target_m, const Limits& lim);
+  // The phase table (capture.yaml holds the numbers):
+  //   the referee does not let us play the ball  -> approach (wait behind it, lined up);
+  //   the ball on the front                      -> holding;
+  //   holding, the ball lost                     -> final (try the final run again), and the
+  //             final's abort below applies at once;
+  //   approach, lined up within final_entry_tolerance_scale times the tolerances, the centre
+  //             between the approach point (plus final_entry_slack_m) and the contact point
+  //             (plus final_entry_past_contact_m)   -> final;
+  //   final, the errors past the abort limits, the centre beside the ball (nearer than
+  //             final_abort_reach_fraction of the reach) or far behind the approach point
+  //             (final_abort_slack_m)              -> approach;
+  //   otherwise the phase stays.
+  [[nodiscard]] static Phase next_phase(Phase now, const Lineup& l, const Limits& lim,
+                                        const CaptureConfig& cap);
+  // What `phase` commands: approach: to the approach point, around the ball; final: into the
+  // ball, dribbler on, the kicker armed when within the tolerances; holding: turn about the ball
+  // and kick when aligned. `committed` is set when the kicker is armed.
+  [[nodiscard]] static Out command_for(Phase phase, const Lineup& l, const Limits& lim,
+                                       const world::RobotState& robot, const TacticsConfig& cfg,
+                                       const std::optional<KickOrder>& kick);
   [[nodiscard]] Phase phase() const { return phase_; }
   [[nodiscard]] bool kicked() const { return kicked_; }
   void reset() { *this = BallSkill{}; }

@@ -31,6 +31,9 @@ struct CommonConfig {
   double ball_radius_m = 0.0215;
   // A ball faster than this, moving away from a robot that was about to kick it, was kicked.
   double kick_detect_speed_mps = 0.8;
+  // ... seen within this long after the kicker was armed at the ball (a later fast ball was
+  // kicked by someone else). Set with the first ball skill (00423e3), not tuned since.
+  double kick_detect_window_s = 0.3;
   // Below this speed the ball counts as lying still (interception = where it lies).
   double ball_still_speed_mps = 0.1;
   // Navigation keeps a robot's centre its radius plus this from the walls (nav.yaml's
@@ -63,6 +66,12 @@ struct ShootConfig {
   double aim_obstacle_margin_m = 0.03;
   // shoot D: the pass speed at the deflector.
   double deflect_kick_speed_mps = 3.5;
+  // charge_ball: the loose alignment of a run straight through the ball at full speed (it
+  // trades aim for time). Hand-tuned in the simulator with the first tactics (00423e3).
+  double charge_aim_tolerance_rad = 0.25;
+  double charge_lateral_tolerance_m = 0.05;
+  double charge_abort_heading_rad = 0.5;
+  double charge_abort_lateral_m = 0.1;
   // After a kick, shoot, clear, active_def and charge_ball go for the ball again this long
   // after it (the play keeps running a completed sequence, as in 2002, and there the robot layer
   // simply took the next command): a blocked shot is shot again. Negative: never.
@@ -95,6 +104,18 @@ struct ReceiveConfig {
   double pass_min_speed_mps = 0.3;
   // receive_deflection: kick speed of the one-touch shot at their goal.
   double deflect_kick_speed_mps = 5.0;
+  // receive_pass before the kick: a teammate whose centre is within its radius plus this of the
+  // ball is the passer, and the receiver waits for it (bb8b6ae, hand-tuned in the simulator's
+  // 1.5 m pass scenario).
+  double passer_near_ball_m = 0.2;
+  // receive_deflection: the ball within the robot's reach plus this of its centre has been
+  // touched (from then on a fast ball toward their goal completes the tactic). Hand-tuned in the
+  // simulator (00423e3).
+  double deflect_touch_m = 0.05;
+  // receive_deflection faces the aim point unless that turns it more than this from facing the
+  // ball (the ball would come in from the side or behind); then it faces halfway between.
+  // Hand-tuned in the simulator (00423e3).
+  double deflect_max_turn_rad = 1.0;
 
   bool operator==(const ReceiveConfig&) const = default;
 };
@@ -107,11 +128,22 @@ struct ClearConfig {
   // active_def clears when the ball is behind this x (metres, attack frame) and steals otherwise.
   double active_def_clear_x_m = 0.0;
   double active_def_hysteresis_m = 0.1;
+  // The clear aims at the widest open point of their end line, this far in from either corner
+  // (a ball into the corner stays in play near their goal). Hand-tuned in the simulator
+  // (00423e3).
+  double end_line_margin_m = 0.1;
+  // The kick run is given up only past this multiple of the clear's tolerances (or the shoot
+  // abort limits when larger): a clear that needs only the general direction keeps going.
+  // Hand-tuned in the simulator (00423e3).
+  double abort_tolerance_scale = 2.0;
 
   bool operator==(const ClearConfig&) const = default;
 };
 
-// tactics/capture.yaml: how every ball-handling tactic gets the ball onto its dribbler.
+// tactics/capture.yaml: how every ball-handling tactic gets the ball onto its dribbler, and the
+// phase changes of the ball skill (skills.h BallSkill) that every kick shares. Unless said
+// otherwise these were hand-tuned in the simulator scenarios with the first ball skill (00423e3)
+// and have not been tuned since.
 struct CaptureConfig {
   double dribbler = 1.0;                  // 0..1
   double approach_distance_m = 0.1;       // behind the contact point, before the final approach
@@ -120,6 +152,34 @@ struct CaptureConfig {
   double behind_angle_rad = 0.35;
   // A moving ball is met where it will be this far ahead in time.
   double lead_time_s = 0.1;
+  // ... when it is within the robot's reach plus this; farther, at its interception point.
+  double intercept_beyond_m = 0.3;
+  // Without a kick order (steal, dribbling, collecting): line up within this multiple of
+  // common.heading_tolerance_rad and within lateral_tolerance_m of the ball->target line, and
+  // give up the final approach past abort_heading_rad / abort_lateral_m.
+  double aim_tolerance_scale = 2.0;
+  double lateral_tolerance_m = 0.03;
+  double abort_heading_rad = 0.4;
+  double abort_lateral_m = 0.06;
+  // The final approach starts within this multiple of the (kick or capture) tolerances, with the
+  // centre at most final_entry_past_contact_m past the contact point and at most
+  // final_entry_slack_m farther back than the approach point.
+  double final_entry_tolerance_scale = 2.0;
+  double final_entry_past_contact_m = 0.01;
+  double final_entry_slack_m = 0.05;
+  // It is given up (back to the approach) when the centre gets nearer the ball than this
+  // fraction of the reach (it is beside the ball, not behind it) or final_abort_slack_m farther
+  // back than the approach point.
+  double final_abort_reach_fraction = 0.5;
+  double final_abort_slack_m = 0.15;
+  // Unarmed, the final approach aims the centre this far past the contact point (a gentle push
+  // onto the dribbler); armed, the kick run aims this far past the ball (through it: the kicker
+  // fires on contact).
+  double push_past_contact_m = 0.01;
+  double kick_through_m = 0.05;
+  // The ball is on the front (holding) when the world says so or it lies within this of the
+  // front's middle.
+  double on_front_tolerance_m = 0.03;
 
   bool operator==(const CaptureConfig&) const = default;
 };
@@ -131,6 +191,17 @@ struct DribbleConfig {
   double max_speed_mps = 0.8;    // faster and the simulated dribbler loses the ball on turns
   double spin_radps = 3.0;       // spin_to_region: below the dribbler's 4 rad/s hold limit
   int shoot_region_samples = 9;  // dribble_to_shoot: candidate spots tried per frame
+  // A held ball stays on the dribbler while the robot turns slower than the dribbler's limit; a
+  // heading target only this far ahead of the robot's keeps the trapezoidal turn under it (peak
+  // speed sqrt(2 * alpha * step) = 3 rad/s for the robot model's 30 rad/s^2). Every turn with
+  // the ball held uses it: the ball skill's holding phase, dribbling, spin_to_region's spin.
+  double held_turn_step_rad = 0.15;
+  // Dribbling faces the way it carries the ball until the ball is within this of the goal point,
+  // then the goal heading. Hand-tuned in the simulator (00423e3).
+  double face_goal_within_m = 0.15;
+  // spin_to_region starts its spin when the ball is within this of the region's centre.
+  // Hand-tuned in the simulator (00423e3).
+  double spin_within_m = 0.3;
 
   bool operator==(const DribbleConfig&) const = default;
 };
@@ -175,6 +246,25 @@ struct PositionConfig {
   double kick_behind_m = 0.15;      // position_for_kick: centre this far behind the ball
   double penalty_behind_m = 0.45;   // position_for_penalty: behind the ball (rule: 0.4 m)
   double penalty_spacing_m = 0.25;  // ... and this far apart
+  // ... and centres at least this far inside the side lines.
+  double penalty_side_margin_m = 0.1;
+  // switch_gain is relative to the current spot's score, but to at least this (a score near 0
+  // would otherwise let any spot win).
+  double switch_score_floor = 0.1;
+  // The region tactics' scores. Hand-tuned in the simulator scenarios with the first tactics
+  // (00423e3); the open angles are in radians and the weights convert metres into them.
+  // position_for_loose_ball: minus the distance to the ball and this times the distance to us.
+  double loose_ball_robot_weight = 0.2;
+  // position_for_rebound: the open angle at their goal minus this times the distance to the
+  // ball.
+  double rebound_ball_weight_rad_per_m = 0.1;
+  // position_for_pass / deflection: plus this times the pass lane's clearance (counted up to
+  // pass_lane_cap_m), or minus blocked_lane_penalty_rad when the lane is blocked ...
+  double pass_lane_weight_rad_per_m = 0.5;
+  double pass_lane_cap_m = 0.3;
+  double blocked_lane_penalty_rad = 1.0;
+  // ... and for a deflection minus this times the turn between the ball and their goal.
+  double deflection_turn_weight = 0.2;
 
   bool operator==(const PositionConfig&) const = default;
 };
