@@ -213,8 +213,8 @@ std::optional<PlayEnd> PlayExecutor::check_end(const world::World& world) {
     if (play::holds(d.terms, world)) {
       const play::Outcome o = map_done(d.outcome, cfg_.map_done_outcomes);
       return PlayEnd{
-          o, fmt::format("DONE {} (line {}) holds{}", play::outcome_name(d.outcome), d.span.line,
-                         o != d.outcome ? fmt::format(", credited as {}", play::outcome_name(o))
+          o, fmt::format("DONE {} (line {}) holds{}", play::to_string(d.outcome), d.span.line,
+                         o != d.outcome ? fmt::format(", credited as {}", play::to_string(o))
                                         : std::string())};
     }
   }

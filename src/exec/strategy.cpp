@@ -176,7 +176,7 @@ void Strategy::credit(Run& run, play::Outcome outcome, const std::string& reason
   PlayStats& s = stats_[run.entry];
   if (!(ran_s > cfg_.credit.credit_min_runtime_s)) {
     log_.info(kLog, "{}: {} ({}) after {:.2f} s: no credit (under {:g} s)", name,
-              play::outcome_name(outcome), reason, ran_s, cfg_.credit.credit_min_runtime_s);
+              play::to_string(outcome), reason, ran_s, cfg_.credit.credit_min_runtime_s);
     return;
   }
   const double before = weights_[run.entry];
@@ -197,7 +197,7 @@ void Strategy::credit(Run& run, play::Outcome outcome, const std::string& reason
       break;
   }
   log_.info(kLog, "{}: {} ({}) after {:.2f} s; weight {:.4g} -> {:.4g} (selected with p={:.3f})",
-            name, play::outcome_name(outcome), reason, ran_s, before, weights_[run.entry],
+            name, play::to_string(outcome), reason, ran_s, before, weights_[run.entry],
             run.probability);
 }
 

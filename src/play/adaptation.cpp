@@ -77,20 +77,6 @@ void adapt(const AdaptationConfig& cfg, std::span<double> weights, std::size_t i
   keep_in_range(cfg, weights);
 }
 
-std::string_view outcome_name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kSucceeded:
-      return "succeeded";
-    case Outcome::kCompleted:
-      return "completed";
-    case Outcome::kAborted:
-      return "aborted";
-    case Outcome::kFailed:
-      return "failed";
-  }
-  return "?";
-}
-
 std::string_view to_string(AdaptationRule rule) {
   switch (rule) {
     case AdaptationRule::kCompetition:

@@ -64,8 +64,6 @@ void keep_in_range(const AdaptationConfig& cfg, std::span<double> weights);
 void adapt(const AdaptationConfig& cfg, std::span<double> weights, std::size_t index,
            double selected_probability, Outcome outcome);
 
-// Named outcome_name, not to_string, so as not to collide with the play language's own helpers.
-[[nodiscard]] std::string_view outcome_name(Outcome outcome);
 [[nodiscard]] std::string_view to_string(AdaptationRule rule);
 
 }  // namespace playmaker::play
