@@ -1,5 +1,6 @@
 #include "playmaker/exec/role_assignment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -163,6 +164,45 @@ double total_cost(const CostMatrix& m, std::span<const int> assignment) {
     if (k >= 0 && k < m.robots) sum += finite_cost(m.at(r, k));
   }
   return sum;
+}
+
+std::vector<std::size_t> assign_default_variants(
+    std::size_t variants, std::span<const int> previous, double switch_bias_s,
+    const std::function<double(int variant, int robot)>& time_s) {
+  const std::size_t robots = previous.size();
+  std::vector<std::size_t> variant(robots, 0);
+  if (robots == 0 || variants == 0) return variant;
+  const int n_variants = static_cast<int>(std::min(variants, robots));
+  const std::vector<int> pick =
+      assign_greedy(n_variants, static_cast<int>(robots), {}, [&](int v, int k) {
+        double t = time_s(v, k);
+        if (!std::isfinite(t)) t = 1e6;
+        if (previous[static_cast<std::size_t>(k)] == v) t -= switch_bias_s;
+        return t;
+      });
+  std::vector<bool> taken(robots, false);
+  for (int v = 0; v < n_variants; ++v) {
+    const int k = pick[static_cast<std::size_t>(v)];
+    if (k < 0) continue;
+    variant[static_cast<std::size_t>(k)] = static_cast<std::size_t>(v);
+    taken[static_cast<std::size_t>(k)] = true;
+  }
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < robots; ++k)
+    if (!taken[k]) variant[k] = next++ % variants;
+  return variant;
+}
+
+int role_of(std::span<const int> role_robot_ids, int robot_id) {
+  for (std::size_t r = 0; r < role_robot_ids.size(); ++r)
+    if (role_robot_ids[r] == robot_id) return static_cast<int>(r);
+  return -1;
+}
+
+int top_role(std::span<const int> role_robot_ids) {
+  for (std::size_t r = 0; r < role_robot_ids.size(); ++r)
+    if (role_robot_ids[r] >= 0) return static_cast<int>(r);
+  return -1;
 }
 
 }  // namespace playmaker::exec

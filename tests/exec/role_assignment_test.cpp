@@ -108,4 +108,54 @@ TEST(RoleAssignment, InfiniteCostsDoNotBreakTheSolvers) {
 }
 
 }  // namespace
+// assign_default_variants with the times of a table (variant-major).
+std::vector<std::size_t> variants_for(std::vector<std::vector<double>> time_s,
+                                      std::vector<int> previous, double bias_s = 0.0) {
+  return assign_default_variants(time_s.size(), previous, bias_s,
+                                 [&](int v, int k) { return time_s.at(v).at(k); });
+}
+
+TEST(DefaultVariants, EachVariantInOrderTakesTheCheapestRobotLeft) {
+  // Variant 0 takes robot 1 (its cheapest); variant 1 would also like robot 1 and gets robot 2.
+  EXPECT_EQ(variants_for({{3, 1, 2}, {5, 0, 4}}, {-1, -1, -1}),
+            (std::vector<std::size_t>{0, 0, 1}));
+}
+
+TEST(DefaultVariants, RobotsBeyondTheVariantsWrapAroundInRobotOrder) {
+  // Variants 0 and 1 take robots 4 and 3; robots 0, 1, 2 wrap around to 0, 1, 0.
+  EXPECT_EQ(variants_for({{5, 5, 5, 5, 0}, {5, 5, 5, 0, 5}}, {-1, -1, -1, -1, -1}),
+            (std::vector<std::size_t>{0, 1, 0, 1, 0}));
+}
+
+TEST(DefaultVariants, LastFramesVariantKeepsItsRobotWithinTheSwitchBias) {
+  // Robot 0 ran variant 0: 1.2 s less the 0.5 s bias beats robot 1's 1.0 s.
+  EXPECT_EQ(variants_for({{1.2, 1.0}, {0, 0}}, {0, -1}, 0.5), (std::vector<std::size_t>{0, 1}));
+  // A clearly better robot takes it anyway.
+  EXPECT_EQ(variants_for({{1.2, 0.5}, {0, 0}}, {0, -1}, 0.5), (std::vector<std::size_t>{1, 0}));
+}
+
+TEST(DefaultVariants, AnImpossibleEstimateCountsAsAMillionSecondsBeforeTheBias) {
+  // Robot 0 cannot (inf: 1e6 s, less the bias); robot 1 takes 2e6 s: robot 0 keeps variant 0.
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(variants_for({{inf, 2e6}, {0, 0}}, {0, -1}, 0.5), (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(DefaultVariants, NoRobotsGiveNoVariants) {
+  EXPECT_TRUE(variants_for({{}}, {}).empty());
+}
+
+TEST(RoleHolders, RoleOfFindsTheRoleARobotHolds) {
+  const std::vector<int> ids{-1, 3, 5};
+  EXPECT_EQ(role_of(ids, 5), 2);
+  EXPECT_EQ(role_of(ids, 3), 1);
+  EXPECT_EQ(role_of(ids, 7), -1);
+}
+
+TEST(RoleHolders, TheTopRoleIsTheHighestPriorityFilledOne) {
+  EXPECT_EQ(top_role(std::vector<int>{-1, 3, 5}), 1);
+  EXPECT_EQ(top_role(std::vector<int>{2, 3}), 0);
+  EXPECT_EQ(top_role(std::vector<int>{-1, -1}), -1);
+  EXPECT_EQ(top_role(std::vector<int>{}), -1);
+}
+
 }  // namespace playmaker::exec

@@ -4,6 +4,7 @@
 // time to carry it out, with the role-switching bias already subtracted for the current holder.
 // Pure functions: the executor builds the matrix, these pick.
 
+#include <cstddef>
 #include <functional>
 #include <span>
 #include <vector>
@@ -51,5 +52,20 @@ struct CostMatrix {
 
 // Sum of the costs of the filled roles of `assignment`.
 [[nodiscard]] double total_cost(const CostMatrix& m, std::span<const int> assignment);
+
+// The robots that run the safe default (extras, holders of a role without a tactic) and its
+// variants (executor.extra_robot_tactics, `variants` of them): assigned like roles, so that two
+// defaults never make robots cross each other to swap places. Each variant in order takes the
+// cheapest robot left by `time_s(variant, robot)` (non-finite counts as 1e6 s), less
+// `switch_bias_s` where `previous[robot]` (last frame's variant, -1: none) is that variant; robots
+// beyond the variants wrap around to the first ones, in robot order. Returns each robot's variant.
+[[nodiscard]] std::vector<std::size_t> assign_default_variants(
+    std::size_t variants, std::span<const int> previous, double switch_bias_s,
+    const std::function<double(int variant, int robot)>& time_s);
+
+// The role (0-based) that `robot_id` holds in `role_robot_ids` (-1: unfilled), or -1.
+[[nodiscard]] int role_of(std::span<const int> role_robot_ids, int robot_id);
+// The highest-priority filled role, or -1: the one that moves on our restart.
+[[nodiscard]] int top_role(std::span<const int> role_robot_ids);
 
 }  // namespace playmaker::exec
