@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "playmaker/exec/role_assignment.h"
-#include "playmaker/play/conditions.h"
 #include "playmaker/play/parser.h"
 #include "playmaker/tactics/evaluation.h"
 #include "playmaker/tactics/tactics_config.h"
@@ -23,23 +22,6 @@ constexpr double kMaxFrameDtS = 1.0;
 // Errors from tactics that are logged per play (the loop goes on; a tactic that throws every
 // frame must not flood the log).
 constexpr int kMaxTacticErrorsLogged = 10;
-
-[[nodiscard]] bool is_restart_phase(world::GamePhase p) {
-  return p == world::GamePhase::kKickoff || p == world::GamePhase::kFreeKick ||
-         p == world::GamePhase::kPenalty || p == world::GamePhase::kBallPlacement;
-}
-[[nodiscard]] bool finished_well(tactics::Status s) {
-  return s == tactics::Status::kSucceeded || s == tactics::Status::kCompleted;
-}
-[[nodiscard]] bool finished_badly(tactics::Status s) {
-  return s == tactics::Status::kFailed || s == tactics::Status::kAborted;
-}
-[[nodiscard]] play::Outcome map_done(play::Outcome o, bool map) {
-  if (!map) return o;
-  if (o == play::Outcome::kSucceeded) return play::Outcome::kCompleted;
-  if (o == play::Outcome::kFailed) return play::Outcome::kAborted;
-  return o;
-}
 
 // Two calls of the same tactic with the same parameters, wherever they were written. Calls with a
 // coordinate, direction or region are never the same: such a tactic's estimate depends on when it
@@ -143,11 +125,6 @@ std::unique_ptr<tactics::Tactic> PlayExecutor::make(const play::TacticCall& call
   return t;
 }
 
-double PlayExecutor::effective_timeout_s() const {
-  if (!play_) return cfg_.default_timeout_s;
-  return play_->timeout_s == play::kDefaultTimeoutS ? cfg_.default_timeout_s : play_->timeout_s;
-}
-
 void PlayExecutor::start(const play::Play& play, double t_s) {
   play_ = play;
   const std::size_t n = play_->roles.size();
@@ -197,7 +174,7 @@ void PlayExecutor::make_step_tactics(bool first) {
   }
 }
 
-std::optional<PlayEnd> PlayExecutor::check_end(const world::World& world) {
+std::optional<PlayEnd> PlayExecutor::advance_and_check_end(const world::World& world) {
   if (!play_) return std::nullopt;
   const double dt = std::clamp(world.t_s - last_t_s_, 0.0, kMaxFrameDtS);
   last_t_s_ = world.t_s;
@@ -209,23 +186,9 @@ std::optional<PlayEnd> PlayExecutor::check_end(const world::World& world) {
     pending_end_.reset();
     return end;
   }
-  for (const auto& d : play_->done) {
-    if (play::holds(d.terms, world)) {
-      const play::Outcome o = map_done(d.outcome, cfg_.map_done_outcomes);
-      return PlayEnd{
-          o, fmt::format("DONE {} (line {}) holds{}", play::to_string(d.outcome), d.span.line,
-                         o != d.outcome ? fmt::format(", credited as {}", play::to_string(o))
-                                        : std::string())};
-    }
-  }
-  const double timeout_s = effective_timeout_s();
-  // The epsilon: a clock summed from frame periods (0.1 s twenty times) lands a hair below 2 s.
-  if (world.game.running() && running_time_s_ >= timeout_s - 1e-9) {
-    return PlayEnd{completed_ ? play::Outcome::kCompleted : play::Outcome::kAborted,
-                   fmt::format("TIMEOUT {:g} s, sequence {}", timeout_s,
-                               completed_ ? "completed" : "not completed")};
-  }
-  return std::nullopt;
+  return end_by_rules(*play_, world, running_time_s_,
+                      play_timeout_s(*play_, cfg_.default_timeout_s), completed_,
+                      cfg_.map_done_outcomes);
 }
 
 tactics::Context PlayExecutor::context(const world::World& world, int role_index) const {
@@ -342,8 +305,7 @@ bool PlayExecutor::shot_is_open(const world::World& world) const {
     }
   }
   const tactics::Obstacles obs = tactics::robot_obstacles(
-      world, tactics_config_->robot.radius_m + tactics_config_->shoot.aim_obstacle_margin_m,
-      shooter);
+      world, tactics_config_->robot.radius_m + tactics_config_->shoot.aim_obstacle_margin_m, shooter);
   const Segment goal =
       tactics::their_goal_target(world.field, tactics_config_->common.ball_radius_m);
   return tactics::open_angle_rad(world.ball.pos_m, goal, obs.view()) >= need;
@@ -358,9 +320,7 @@ void PlayExecutor::choose_opportunist(const world::World& world,
                                                 : nullptr;
   const auto reset = [&] {
     if (opportunist_id_ >= 0) log_.debug(kLog, "opportunist: none (was robot {})", opportunist_id_);
-    opportunist_id_ = -1;
-    opportunist_tactic_.reset();
-    opportunist_busy_ = false;
+    drop_opportunist();
   };
   if (situation != opportunist_situation_) reset();
   opportunist_situation_ = situation;
@@ -368,11 +328,6 @@ void PlayExecutor::choose_opportunist(const world::World& world,
     reset();
     return;
   }
-  const auto role_of = [&](int id) {
-    for (std::size_t r = 0; r < role_robot_ids_.size(); ++r)
-      if (role_robot_ids_[r] == id) return static_cast<int>(r);
-    return -1;
-  };
   // Mid-kick: stay the opportunist.
   if (opportunist_busy_ && opportunist_tactic_) {
     for (const auto* robot : field)
@@ -394,7 +349,7 @@ void PlayExecutor::choose_opportunist(const world::World& world,
   std::optional<bool> open;  // shot_is_open, when first needed
   for (std::size_t k = 0; k < field.size(); ++k) {
     const world::RobotState* robot = field[k];
-    const int r = role_of(robot->id);
+    const int r = role_of(role_robot_ids_, robot->id);
     if (r >= 0) {
       const auto& role = roles_[static_cast<std::size_t>(r)];
       // Busy robots keep their tactic; a robot already running the same tactic needs no override.
@@ -444,9 +399,13 @@ void PlayExecutor::advance_sequence(const std::string& why) {
   }
 }
 
-std::vector<RobotOutput> PlayExecutor::update(const world::World& world) {
-  std::vector<RobotOutput> out(world.us.size());
+void PlayExecutor::drop_opportunist() {
+  opportunist_id_ = -1;
+  opportunist_tactic_.reset();
+  opportunist_busy_ = false;
+}
 
+void PlayExecutor::prepare_robots(const world::World& world, const MovePermissions& may) {
   // The goalie and the field robots (sorted by id, as World::us is).
   const int goalie_id = world.find_us(world.game.our_goalie_id) ? world.game.our_goalie_id : -1;
   if (goalie_id != goalie_id_ || (goalie_id >= 0 && !goalie_tactic_)) {
@@ -457,15 +416,6 @@ std::vector<RobotOutput> PlayExecutor::update(const world::World& world) {
   for (const auto& r : world.us)
     if (r.id != goalie_id_) field_.push_back(&r);
 
-  // Who may move (§1.8).
-  const world::GamePhase phase = world.game.phase;
-  const bool halted = phase == world::GamePhase::kHalt || phase == world::GamePhase::kTimeout;
-  const bool restart = is_restart_phase(phase);
-  const bool our_restart_kick = restart && world.game.restart_owner == world::Side::kUs &&
-                                (phase == world::GamePhase::kFreeKick ||
-                                 phase == world::GamePhase::kBallPlacement || world.game.ready);
-  const bool neutral_restart = restart && world.game.restart_owner == world::Side::kNone;
-
   memo_robots_ = -1;  // no estimates yet this frame
   if (play_) {
     if (!opponent_selectors_.empty())
@@ -473,181 +423,172 @@ std::vector<RobotOutput> PlayExecutor::update(const world::World& world) {
     assign_roles(world, field_);
   }
   const bool ball_in_play = world.game.running() && world.ball.valid;
-  if (cfg_.opportunism && ball_in_play && !halted) {
+  if (cfg_.opportunism && ball_in_play && !may.halted) {
     choose_opportunist(world, field_);
   } else if (opportunist_id_ >= 0) {
-    opportunist_id_ = -1;
-    opportunist_tactic_.reset();
-    opportunist_busy_ = false;
+    drop_opportunist();
   }
+}
 
-  int top_role = -1;
-  for (std::size_t r = 0; r < role_robot_ids_.size(); ++r) {
-    if (role_robot_ids_[r] >= 0) {
-      top_role = static_cast<int>(r);
-      break;
-    }
-  }
-  const auto role_of = [&](int id) {
-    for (std::size_t r = 0; r < role_robot_ids_.size(); ++r)
-      if (role_robot_ids_[r] == id) return static_cast<int>(r);
-    return -1;
-  };
-
-  // Robots that run the safe default: extras, and holders of a role without a tactic. The
-  // variants are assigned like roles: each in order takes the cheapest of those robots (its
-  // estimated time, less the switching bias for the robot that ran it last frame), so that two
-  // defaults never make robots cross each other to swap places. Robots beyond the variants wrap
-  // around to the first ones. An instance is kept while its robot and variant stay the same.
+void PlayExecutor::choose_default_variants(const world::World& world) {
+  // Robots that run the safe default: extras, and holders of a role without a tactic. An
+  // instance is kept while its robot and variant stay the same (default_tactic).
   default_ids_.clear();
   for (const world::RobotState& robot : world.us) {
     if (robot.id == goalie_id_) continue;
-    const int r = role_of(robot.id);
+    const int r = role_of(role_robot_ids_, robot.id);
     if (r < 0 || !roles_[static_cast<std::size_t>(r)].tactic) default_ids_.push_back(&robot);
   }
   default_variant_.assign(default_ids_.size(), 0);
-  if (!default_ids_.empty()) {
-    const int n_variants = static_cast<int>(std::min(extra_calls_.size(), default_ids_.size()));
-    if (default_protos_.size() != extra_calls_.size()) {
-      default_protos_.clear();
-      for (const auto& call : extra_calls_) default_protos_.push_back(make(call));
-    }
-    const auto previous_variant = [&](int id) {
-      for (const auto& e : extras_)
-        if (e.robot_id == id) return static_cast<int>(e.variant);
-      return -1;
-    };
-    const std::vector<int> pick =
-        assign_greedy(n_variants, static_cast<int>(default_ids_.size()), {}, [&](int v, int k) {
-          const auto& proto = default_protos_[static_cast<std::size_t>(v)];
-          const world::RobotState& robot = *default_ids_[static_cast<std::size_t>(k)];
-          double t = proto ? proto->estimated_time_s(context(world, -1), robot) : 0.0;
-          if (!std::isfinite(t)) t = 1e6;
-          if (previous_variant(robot.id) == v) t -= cfg_.role_switch_bias_s;
-          return t;
-        });
-    std::vector<bool> taken(default_ids_.size(), false);
-    for (int v = 0; v < n_variants; ++v) {
-      const int k = pick[static_cast<std::size_t>(v)];
-      if (k < 0) continue;
-      default_variant_[static_cast<std::size_t>(k)] = static_cast<std::size_t>(v);
-      taken[static_cast<std::size_t>(k)] = true;
-    }
-    std::size_t next = 0;
-    for (std::size_t k = 0; k < default_ids_.size(); ++k)
-      if (!taken[k]) default_variant_[k] = next++ % extra_calls_.size();
+  if (default_ids_.empty()) return;
+  if (default_protos_.size() != extra_calls_.size()) {
+    default_protos_.clear();
+    for (const auto& call : extra_calls_) default_protos_.push_back(make(call));
   }
-  const auto default_tactic = [&](int id) -> tactics::Tactic* {
-    std::size_t variant = 0;
-    for (std::size_t k = 0; k < default_ids_.size(); ++k)
-      if (default_ids_[k]->id == id) variant = default_variant_[k];
-    for (auto& e : extras_)
-      if (e.robot_id == id && e.variant == variant) return e.tactic.get();
-    for (auto& e : extras_) {
-      if (e.robot_id == id) {
-        e.variant = variant;
-        e.tactic = make(extra_calls_[variant]);
-        return e.tactic.get();
-      }
+  std::vector<int> previous(default_ids_.size(), -1);
+  for (std::size_t k = 0; k < default_ids_.size(); ++k) {
+    for (const auto& e : extras_) {
+      if (e.robot_id != default_ids_[k]->id) continue;
+      previous[k] = static_cast<int>(e.variant);
+      break;
     }
-    extras_.push_back({id, variant, make(extra_calls_[variant])});
-    return extras_.back().tactic.get();
-  };
-  const auto run = [&](tactics::Tactic* tactic, int role_index, const world::RobotState& robot,
-                       RobotOutput& o) {
-    if (!tactic) return;
-    o.tactic = tactic->name();
-    try {
-      tactics::Result res = tactic->run(context(world, role_index), robot);
-      o.intent = res.intent;
-      o.status = res.status;
-    } catch (const std::exception& e) {
-      o.intent = tactics::Intent{};
-      o.status = tactics::Status::kAborted;
-      if (tactic_errors_logged_++ < kMaxTacticErrorsLogged)
-        log_.error(kLog, "tactic {} on robot {} threw: {}", tactic->name(), robot.id, e.what());
-    }
-  };
+  }
+  default_variant_ = assign_default_variants(
+      extra_calls_.size(), previous, cfg_.role_switch_bias_s, [&](int v, int k) {
+        const auto& proto = default_protos_[static_cast<std::size_t>(v)];
+        const world::RobotState& robot = *default_ids_[static_cast<std::size_t>(k)];
+        return proto ? proto->estimated_time_s(context(world, -1), robot) : 0.0;
+      });
+}
 
-  bool advance = false;
-  std::string advance_why;
-  std::optional<PlayEnd> failure;
-  for (std::size_t i = 0; i < world.us.size(); ++i) {
-    const world::RobotState& robot = world.us[i];
-    RobotOutput& o = out[i];
-    o.robot_id = robot.id;
-    if (robot.id == goalie_id_) {
-      o.job = Job::kGoalie;
-      o.held = halted || (neutral_restart && cfg_.goalie_stops_on_neutral_restart);
-      if (o.held) {
-        o.tactic = goalie_tactic_ ? std::string(goalie_tactic_->name()) : "";
-      } else {
-        run(goalie_tactic_.get(), -1, robot, o);
-      }
-      continue;
-    }
-    const int r = role_of(robot.id);
-    if (r < 0) {
-      o.job = Job::kExtra;
-      o.held = halted || our_restart_kick;
-      tactics::Tactic* t = default_tactic(robot.id);
-      if (o.held) {
-        if (t) o.tactic = t->name();
-      } else if (robot.id == opportunist_id_ && opportunist_tactic_) {
-        o.opportunist = true;
-        run(opportunist_tactic_.get(), -1, robot, o);
-        opportunist_busy_ = o.status == tactics::Status::kBusy;
-      } else {
-        run(t, -1, robot, o);
-      }
-      continue;
-    }
-    o.job = Job::kRole;
-    o.role_index = r;
-    RoleState& role = roles_[static_cast<std::size_t>(r)];
-    o.held = halted || (our_restart_kick && r != top_role);
-    if (o.held) {
-      o.tactic = role.tactic_name;
-      role.busy = false;
-      continue;
-    }
-    if (robot.id == opportunist_id_ && opportunist_tactic_) {
-      o.opportunist = true;
-      run(opportunist_tactic_.get(), r, robot, o);
-      opportunist_busy_ = o.status == tactics::Status::kBusy;
-      role.busy = false;
-      continue;
-    }
-    if (!role.tactic) {
-      run(default_tactic(robot.id), r, robot, o);
-      continue;
-    }
-    run(role.tactic.get(), r, robot, o);
-    role.busy = o.status == tactics::Status::kBusy;
-    if (role.tactic->active()) {
-      if (finished_badly(o.status) && !failure) {
-        failure = PlayEnd{
-            play::Outcome::kAborted,
-            fmt::format("role {} {} {}", r + 1, role.tactic_name, tactics::to_string(o.status))};
-      } else if (finished_well(o.status)) {
-        advance = true;
-        advance_why =
-            fmt::format("role {} {} {}", r + 1, role.tactic_name, tactics::to_string(o.status));
-      }
+tactics::Tactic* PlayExecutor::default_tactic(int robot_id) {
+  std::size_t variant = 0;
+  for (std::size_t k = 0; k < default_ids_.size(); ++k)
+    if (default_ids_[k]->id == robot_id) variant = default_variant_[k];
+  for (auto& e : extras_)
+    if (e.robot_id == robot_id && e.variant == variant) return e.tactic.get();
+  for (auto& e : extras_) {
+    if (e.robot_id == robot_id) {
+      e.variant = variant;
+      e.tactic = make(extra_calls_[variant]);
+      return e.tactic.get();
     }
   }
+  extras_.push_back({robot_id, variant, make(extra_calls_[variant])});
+  return extras_.back().tactic.get();
+}
+
+void PlayExecutor::run_tactic(tactics::Tactic* tactic, int role_index, const world::World& world,
+                              const world::RobotState& robot, RobotOutput& o) {
+  if (!tactic) return;
+  o.tactic = tactic->name();
+  try {
+    tactics::Result res = tactic->run(context(world, role_index), robot);
+    o.intent = res.intent;
+    o.status = res.status;
+  } catch (const std::exception& e) {
+    o.intent = tactics::Intent{};
+    o.status = tactics::Status::kAborted;
+    if (tactic_errors_logged_++ < kMaxTacticErrorsLogged)
+      log_.error(kLog, "tactic {} on robot {} threw: {}", tactic->name(), robot.id, e.what());
+  }
+}
+
+void PlayExecutor::run_goalie(const world::World& world, const world::RobotState& robot,
+                              const MovePermissions& may, RobotOutput& o) {
+  o.job = Job::kGoalie;
+  o.held = goalie_held(may, cfg_.goalie_stops_on_neutral_restart);
+  if (o.held) {
+    o.tactic = goalie_tactic_ ? std::string(goalie_tactic_->name()) : "";
+  } else {
+    run_tactic(goalie_tactic_.get(), -1, world, robot, o);
+  }
+}
+
+void PlayExecutor::run_extra(const world::World& world, const world::RobotState& robot,
+                             const MovePermissions& may, RobotOutput& o) {
+  o.job = Job::kExtra;
+  o.held = extra_held(may);
+  tactics::Tactic* t = default_tactic(robot.id);
+  if (o.held) {
+    if (t) o.tactic = t->name();
+  } else if (robot.id == opportunist_id_ && opportunist_tactic_) {
+    o.opportunist = true;
+    run_tactic(opportunist_tactic_.get(), -1, world, robot, o);
+    opportunist_busy_ = o.status == tactics::Status::kBusy;
+  } else {
+    run_tactic(t, -1, world, robot, o);
+  }
+}
+
+void PlayExecutor::run_role(const world::World& world, const world::RobotState& robot,
+                            int role_index, bool held, StepVerdict& verdict, RobotOutput& o) {
+  o.job = Job::kRole;
+  o.role_index = role_index;
+  RoleState& role = roles_[static_cast<std::size_t>(role_index)];
+  o.held = held;
+  if (held) {
+    o.tactic = role.tactic_name;
+    role.busy = false;
+    return;
+  }
+  if (robot.id == opportunist_id_ && opportunist_tactic_) {
+    o.opportunist = true;
+    run_tactic(opportunist_tactic_.get(), role_index, world, robot, o);
+    opportunist_busy_ = o.status == tactics::Status::kBusy;
+    role.busy = false;
+    return;
+  }
+  if (!role.tactic) {
+    run_tactic(default_tactic(robot.id), role_index, world, robot, o);
+    return;
+  }
+  run_tactic(role.tactic.get(), role_index, world, robot, o);
+  role.busy = o.status == tactics::Status::kBusy;
+  record_step_result(verdict, role_index, role.tactic_name, role.tactic->active(), o.status);
+}
+
+RobotOutput PlayExecutor::run_robot(const world::World& world, const world::RobotState& robot,
+                                    const MovePermissions& may, int top_role,
+                                    StepVerdict& verdict) {
+  RobotOutput o;
+  o.robot_id = robot.id;
+  if (robot.id == goalie_id_) {
+    run_goalie(world, robot, may, o);
+    return o;
+  }
+  const int r = role_of(role_robot_ids_, robot.id);
+  if (r < 0) {
+    run_extra(world, robot, may, o);
+  } else {
+    run_role(world, robot, r, role_held(may, r == top_role), verdict, o);
+  }
+  return o;
+}
+
+std::vector<RobotOutput> PlayExecutor::run_frame(const world::World& world) {
+  const MovePermissions may = move_permissions(world.game);
+  prepare_robots(world, may);
+  choose_default_variants(world);
+  const int top = top_role(role_robot_ids_);
+
+  StepVerdict verdict;
+  std::vector<RobotOutput> out;
+  out.reserve(world.us.size());
+  for (const world::RobotState& robot : world.us)
+    out.push_back(run_robot(world, robot, may, top, verdict));
+
   // Forget default tactics of robots that no longer run one.
   std::erase_if(extras_, [&](const ExtraState& e) {
     for (const auto& o : out)
       if (o.robot_id == e.robot_id) return false;
     return true;
   });
-
   if (play_) {
-    if (failure) {
-      pending_end_ = std::move(failure);
-    } else if (advance) {
-      advance_sequence(advance_why);
+    if (verdict.abort) {
+      pending_end_ = std::move(verdict.abort);
+    } else if (verdict.advance_why) {
+      advance_sequence(*verdict.advance_why);
     }
   }
   return out;

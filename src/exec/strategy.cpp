@@ -5,6 +5,7 @@
 #include <exception>
 #include <system_error>
 
+#include "playmaker/exec/move_permissions.h"
 #include "playmaker/play/adaptation.h"
 #include "playmaker/play/conditions.h"
 
@@ -12,11 +13,6 @@ namespace playmaker::exec {
 namespace {
 
 constexpr std::string_view kLog = "strategy";
-
-[[nodiscard]] bool is_restart_phase(world::GamePhase p) {
-  return p == world::GamePhase::kKickoff || p == world::GamePhase::kFreeKick ||
-         p == world::GamePhase::kPenalty || p == world::GamePhase::kBallPlacement;
-}
 
 [[nodiscard]] std::string_view phase_name(world::GamePhase p) {
   switch (p) {
@@ -314,16 +310,16 @@ StrategyOutput Strategy::update_unguarded(const world::World& world) {
       (void)save_weights(cfg_.weights_path);
   }
 
-  if (current_ && executor_.has_play()) {
-    if (auto end = executor_.check_end(world)) end_current(end->outcome, end->reason, world.t_s);
-  } else if (executor_.has_play()) {
-    // An ended play still running in Stop: keep its clocks.
-    (void)executor_.check_end(world);
-  }
-  if (reselect || !executor_.has_play() || (!current_ && !g.stopped())) select(world);
+  // Between the executor's end check and its robots: credit the end, then select when the play
+  // ended while the game runs, a referee event asks for it, or nothing runs. An ended play with
+  // nothing selected (in Stop) keeps running, its clocks too.
+  ExecutorFrame frame = executor_.update(world, [&](const std::optional<PlayEnd>& end) {
+    if (end && current_) end_current(end->outcome, end->reason, world.t_s);
+    if (reselect || !executor_.has_play() || (!current_ && !g.stopped())) select(world);
+  });
 
   StrategyOutput out;
-  out.robots = executor_.update(world);
+  out.robots = std::move(frame.robots);
   out.play = current_play();
   out.step = executor_.step();
   prev_game_ = g;

@@ -68,7 +68,7 @@ none
   *find(w, 2) = robot(2, -0.8, 0.5);
   *find(w, 3) = robot(3, -0.8, -0.5);
   ex.start(p, w.t_s);
-  const auto out = ex.update(w);
+  const auto out = ex.update(w).robots;
   EXPECT_EQ(ex.role_robot_ids(), (std::vector<int>{1, 0, 2, 3}));
   EXPECT_EQ(find(out, 1)->role_index, 0);
   EXPECT_EQ(find(out, 0)->role_index, 1);
@@ -82,7 +82,7 @@ TEST(PlayExecutor, FewerFieldRobotsThanRolesLeavesTheLowestPriorityRolesUnfilled
   PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
   world::World w = running_world(2);
   ex.start(parse(kFarPositions), w.t_s);
-  const auto out = ex.update(w);
+  const auto out = ex.update(w).robots;
   ASSERT_EQ(ex.role_robot_ids().size(), 4u);
   EXPECT_GE(ex.role_robot_ids()[0], 0);
   EXPECT_GE(ex.role_robot_ids()[1], 0);
@@ -97,7 +97,7 @@ TEST(PlayExecutor, ExtraRobotsRunTheSafeDefault) {
   PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
   world::World w = running_world(6);
   ex.start(parse(kFarPositions), w.t_s);
-  const auto out = ex.update(w);
+  const auto out = ex.update(w).robots;
   int extras = 0;
   for (const auto& o : out) {
     if (o.job != Job::kExtra) continue;
@@ -111,7 +111,7 @@ TEST(PlayExecutor, ExtraRobotsRunTheSafeDefault) {
 TEST(PlayExecutor, NoPlayMeansEveryFieldRobotDefendsAndTheGoalieKeepsGoal) {
   tactics::TacticsConfig tcfg;
   PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
-  const auto out = ex.update(running_world());
+  const auto out = ex.update(running_world()).robots;
   int blocks = 0, positions = 0;
   for (const auto& o : out) {
     if (o.job == Job::kGoalie) {
@@ -314,13 +314,14 @@ none
   world::World w = running_world();
   ex.start(p, w.t_s);
   for (int f = 0; f < 3; ++f) {
-    ASSERT_FALSE(ex.check_end(w));
-    const auto out = ex.update(w);
+    const ExecutorFrame frame = ex.update(w);
+    ASSERT_FALSE(frame.end);
+    const auto& out = frame.robots;
     EXPECT_EQ(find(out, ex.role_robot_ids()[0])->tactic, "success");
     EXPECT_EQ(find(out, ex.role_robot_ids()[1])->tactic, "stop");
   }
   EXPECT_EQ(ex.step(), 1);  // role 1 completed on its third run
-  const auto out = ex.update(w);
+  const auto out = ex.update(w).robots;
   EXPECT_EQ(find(out, ex.role_robot_ids()[0])->tactic, "complete");
   EXPECT_EQ(find(out, ex.role_robot_ids()[1])->tactic, "position");
   EXPECT_EQ(find(out, ex.role_robot_ids()[2])->tactic, "block");
@@ -337,10 +338,9 @@ TEST(PlayExecutor, AFailingActiveTacticAbortsThePlay) {
   PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::scripted_factory(&scripts));
   world::World w = running_world();
   ex.start(parse("PLAY f\nROLE 1\nsuccess\nROLE 2\nstop\n"), w.t_s);
-  (void)ex.update(w);
-  EXPECT_FALSE(ex.check_end(w));
-  (void)ex.update(w);
-  const auto end = ex.check_end(w);
+  EXPECT_FALSE(ex.update(w).end);
+  EXPECT_FALSE(ex.update(w).end) << "the failure is reported on the next frame";
+  const auto end = ex.update(w).end;
   ASSERT_TRUE(end);
   EXPECT_EQ(end->outcome, play::Outcome::kAborted);
   EXPECT_NE(end->reason.find("failed"), std::string::npos) << end->reason;
@@ -368,7 +368,7 @@ TEST(PlayExecutor, ACompletedSequenceKeepsRunningUnlessConfiguredToEnd) {
     ex.start(parse("PLAY c\nROLE 1\ncomplete\nROLE 2\nstop\n"), w.t_s);
     (void)ex.update(w);  // the real `complete` reports Completed at once
     EXPECT_TRUE(ex.sequence_completed());
-    const auto end = ex.check_end(w);
+    const auto end = ex.update(w).end;
     EXPECT_EQ(end.has_value(), end_on_completion);
     if (end) {
       EXPECT_EQ(end->outcome, play::Outcome::kCompleted);
@@ -386,9 +386,9 @@ TEST(PlayExecutor, DoneConditionsUseThe2002MappingUnlessTurnedOff) {
     world::World w = running_world();
     w.high_level.situation = world::Situation::kDefense;
     ex.start(p, w.t_s);
-    EXPECT_FALSE(ex.check_end(w));
+    EXPECT_FALSE(ex.update(w).end);
     w.high_level.situation = world::Situation::kOffense;
-    const auto end = ex.check_end(w);
+    const auto end = ex.update(w).end;
     ASSERT_TRUE(end);
     EXPECT_EQ(end->outcome, map ? play::Outcome::kCompleted : play::Outcome::kSucceeded);
     EXPECT_NE(end->reason.find("DONE succeeded"), std::string::npos) << end->reason;
@@ -404,8 +404,7 @@ TEST(PlayExecutor, TimeoutCountsOnlyWhileTheGameRuns) {
     w.game.phase = phase;
     for (int i = 0; i < n; ++i) {
       w.t_s += 0.1;
-      if (auto end = ex.check_end(w)) return end;
-      (void)ex.update(w);
+      if (auto end = ex.update(w).end) return end;
     }
     return std::optional<PlayEnd>{};
   };
@@ -427,8 +426,7 @@ TEST(PlayExecutor, TimeoutAfterACompletedSequenceIsCompleted) {
   std::optional<PlayEnd> end;
   for (int i = 0; i < 20 && !end; ++i) {
     w.t_s += 0.1;
-    end = ex.check_end(w);
-    if (!end) (void)ex.update(w);
+    end = ex.update(w).end;
   }
   ASSERT_TRUE(end);
   EXPECT_EQ(end->outcome, play::Outcome::kCompleted);
@@ -443,12 +441,54 @@ TEST(PlayExecutor, TimeoutZeroEndsARestartPlayWhenTheGameResumes) {
   ex.start(parse("PLAY k\nTIMEOUT 0\nROLE 1\nstop\n"), w.t_s);
   for (int i = 0; i < 30; ++i) {
     w.t_s += 0.1;
-    ASSERT_FALSE(ex.check_end(w));
-    (void)ex.update(w);
+    ASSERT_FALSE(ex.update(w).end);
   }
   w.game.phase = world::GamePhase::kRunning;
   w.t_s += 0.1;
-  EXPECT_TRUE(ex.check_end(w));
+  EXPECT_TRUE(ex.update(w).end);
+}
+
+TEST(PlayExecutor, TheOwnerMayReplaceAnEndedPlayBeforeTheRobotsRun) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  const play::Play next = parse("PLAY next\nROLE 1\nposition {0 0}\n");
+  ex.start(parse("PLAY ends\nDONE succeeded offense\nROLE 1\nstop\n"), w.t_s);
+  std::optional<PlayEnd> heard;
+  const ExecutorFrame frame = ex.update(w, [&](const std::optional<PlayEnd>& end) {
+    heard = end;
+    if (end) ex.start(next, w.t_s);
+  });
+  ASSERT_TRUE(frame.end);
+  EXPECT_EQ(heard, frame.end);
+  ASSERT_TRUE(ex.play());
+  EXPECT_EQ(ex.play()->name, "next");
+  EXPECT_EQ(find(frame.robots, ex.role_robot_ids()[0])->tactic, "position")
+      << "the robots run the new play in the same frame";
+}
+
+TEST(PlayExecutor, AnEndedPlayThatIsNotReplacedKeepsRunning) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world();
+  ex.start(parse("PLAY ends\nDONE succeeded offense\nROLE 1\nposition {0 0}\n"), w.t_s);
+  int calls = 0;
+  const ExecutorFrame frame = ex.update(w, [&](const std::optional<PlayEnd>&) { ++calls; });
+  EXPECT_EQ(calls, 1);
+  EXPECT_TRUE(frame.end);
+  EXPECT_TRUE(ex.has_play());
+  EXPECT_EQ(find(frame.robots, ex.role_robot_ids()[0])->tactic, "position");
+}
+
+TEST(PlayExecutor, WithoutAPlayNothingEnds) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  std::optional<PlayEnd> heard = PlayEnd{};
+  const ExecutorFrame frame =
+      ex.update(running_world(), [&](const std::optional<PlayEnd>& end) { heard = end; });
+  EXPECT_FALSE(frame.end);
+  EXPECT_FALSE(heard);
+  EXPECT_EQ(frame.robots.size(), 5u);
 }
 
 TEST(PlayExecutor, OnOurRestartOnlyTheHighestPriorityRoleMoves) {
@@ -460,7 +500,7 @@ TEST(PlayExecutor, OnOurRestartOnlyTheHighestPriorityRoleMoves) {
     w.game.phase = phase;
     w.game.restart_owner = owner;
     w.game.ready = ready;
-    const auto out = ex.update(w);
+    const auto out = ex.update(w).robots;
     std::vector<int> ids;
     for (const auto& o : out)
       if (o.held) ids.push_back(o.robot_id);
@@ -481,7 +521,7 @@ TEST(PlayExecutor, OnOurRestartOnlyTheHighestPriorityRoleMoves) {
   EXPECT_EQ(held(world::GamePhase::kFreeKick, world::Side::kNone, false), std::vector<int>{4});
   EXPECT_EQ(held(world::GamePhase::kHalt, world::Side::kNone, false),
             (std::vector<int>{0, 1, 2, 3, 4}));
-  for (const auto& o : ex.update(w)) EXPECT_EQ(o.intent.mode, tactics::Intent::Mode::kStop);
+  for (const auto& o : ex.update(w).robots) EXPECT_EQ(o.intent.mode, tactics::Intent::Mode::kStop);
 }
 
 // The ball at (0.5, 0); robot 0 just behind it facing their goal, the others far from it.
@@ -501,7 +541,7 @@ TEST(PlayExecutor, OpportunismShootsInOffenseAndClearsInDefense) {
   PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
   world::World w = opportunity_world();
   ex.start(parse(kFarPositions), w.t_s);
-  auto out = ex.update(w);
+  auto out = ex.update(w).robots;
   EXPECT_EQ(ex.opportunist_id(), 0);
   EXPECT_TRUE(find(out, 0)->opportunist);
   EXPECT_EQ(find(out, 0)->tactic, "shoot");
@@ -509,11 +549,11 @@ TEST(PlayExecutor, OpportunismShootsInOffenseAndClearsInDefense) {
   EXPECT_FALSE(find(out, 1)->opportunist);
 
   w.high_level.situation = world::Situation::kDefense;
-  out = ex.update(w);
+  out = ex.update(w).robots;
   EXPECT_EQ(find(out, 0)->tactic, "clear");
 
   w.game.phase = world::GamePhase::kStop;  // the ball is out of play
-  out = ex.update(w);
+  out = ex.update(w).robots;
   EXPECT_EQ(ex.opportunist_id(), -1);
   EXPECT_EQ(find(out, 0)->tactic, "position");
 }
@@ -527,7 +567,7 @@ TEST(PlayExecutor, APassGivesWayToTheShotOnlyWhenTheGoalIsOpen) {
   PlayExecutor ex(cfg, tcfg, Logger::null(), testing::real_factory());
   world::World w = opportunity_world();
   ex.start(pass_play, w.t_s);
-  auto out = ex.update(w);
+  auto out = ex.update(w).robots;
   EXPECT_EQ(find(out, 0)->tactic, "shoot") << "nothing between the ball and their goal";
   EXPECT_TRUE(find(out, 0)->opportunist);
 
@@ -535,14 +575,14 @@ TEST(PlayExecutor, APassGivesWayToTheShotOnlyWhenTheGoalIsOpen) {
   for (int i = 0; i < 3; ++i) w.them.push_back(robot(i, 1.2, -0.2 + 0.2 * i));
   PlayExecutor blocked(cfg, tcfg, Logger::null(), testing::real_factory());
   blocked.start(pass_play, w.t_s);
-  out = blocked.update(w);
+  out = blocked.update(w).robots;
   EXPECT_EQ(blocked.opportunist_id(), -1);
   EXPECT_EQ(find(out, 0)->tactic, "pass");
 
   cfg.opportunism_min_open_angle_rad = 0.0;
   PlayExecutor as_2002(cfg, tcfg, Logger::null(), testing::real_factory());
   as_2002.start(pass_play, w.t_s);
-  EXPECT_EQ(find(as_2002.update(w), 0)->tactic, "shoot") << "0: any shot, as in 2002";
+  EXPECT_EQ(find(as_2002.update(w).robots, 0)->tactic, "shoot") << "0: any shot, as in 2002";
 }
 
 TEST(PlayExecutor, NoOpportunityWhenNobodyCanShootSoon) {

@@ -19,14 +19,18 @@
 //
 // Owns its tactics. Movable, not copyable.
 
+#include <concepts>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "playmaker/core/log.h"
+#include "playmaker/exec/move_permissions.h"
+#include "playmaker/exec/play_progress.h"
 #include "playmaker/exec/strategy_config.h"
 #include "playmaker/play/ast.h"
 #include "playmaker/tactics/tactic.h"
@@ -63,10 +67,11 @@ struct RobotOutput {
   tactics::Status status = tactics::Status::kInProgress;
 };
 
-// How a play ended by itself.
-struct PlayEnd {
-  play::Outcome outcome = play::Outcome::kAborted;
-  std::string reason;
+// One frame of the executor.
+struct ExecutorFrame {
+  // How the play that was running ended by itself this frame; nullopt: it goes on (or none ran).
+  std::optional<PlayEnd> end;
+  std::vector<RobotOutput> robots;  // one per robot of world.us, in that order
 };
 
 class PlayExecutor {
@@ -86,14 +91,23 @@ class PlayExecutor {
   // No play: every field robot runs the default, the goalie the goalie tactic.
   void clear();
 
-  // Once per frame, before update(): advances the play's clocks to `world.t_s` and checks how it
-  // ends by itself (in this order: an active tactic that failed last frame, DONE, TIMEOUT, the end
-  // of the sequence when end_on_sequence_completion). nullopt: it goes on (or there is no play).
-  [[nodiscard]] std::optional<PlayEnd> check_end(const world::World& world);
-
-  // One frame: assigns roles, runs every robot's tactic, sequences. One output per robot of
-  // `world.us`, in that order.
-  [[nodiscard]] std::vector<RobotOutput> update(const world::World& world);
+  // One frame, in this order: advances the play's clocks to `world.t_s` and finds how it ends by
+  // itself (an active tactic that failed last frame, DONE, TIMEOUT, the end of the sequence when
+  // end_on_sequence_completion); calls `between(end)`; then assigns roles, runs every robot's
+  // tactic and sequences. In `between` the owner may start() another play or clear(), and the
+  // robots run that play this same frame (the Strategy selects there); nothing of the executor
+  // is held across the call. An ended play is not stopped: it runs until start() or clear().
+  template <std::invocable<const std::optional<PlayEnd>&> Between>
+  [[nodiscard]] ExecutorFrame update(const world::World& world, Between&& between) {
+    ExecutorFrame frame;
+    frame.end = advance_and_check_end(world);
+    between(std::as_const(frame.end));
+    frame.robots = run_frame(world);
+    return frame;
+  }
+  [[nodiscard]] ExecutorFrame update(const world::World& world) {
+    return update(world, [](const std::optional<PlayEnd>&) {});
+  }
 
   void set_tactics_config(const tactics::TacticsConfig& tactics_config);
 
@@ -122,6 +136,25 @@ class PlayExecutor {
   };
 
   [[nodiscard]] std::unique_ptr<tactics::Tactic> make(const play::TacticCall& call) const;
+  [[nodiscard]] std::optional<PlayEnd> advance_and_check_end(const world::World& world);
+  [[nodiscard]] std::vector<RobotOutput> run_frame(const world::World& world);
+  // The goalie and field_, roles, opponent roles and the opportunist for this frame.
+  void prepare_robots(const world::World& world, const MovePermissions& may);
+  void choose_default_variants(const world::World& world);
+  [[nodiscard]] tactics::Tactic* default_tactic(int robot_id);
+  [[nodiscard]] RobotOutput run_robot(const world::World& world, const world::RobotState& robot,
+                                      const MovePermissions& may, int top_role,
+                                      StepVerdict& verdict);
+  void run_goalie(const world::World& world, const world::RobotState& robot,
+                  const MovePermissions& may, RobotOutput& o);
+  void run_extra(const world::World& world, const world::RobotState& robot,
+                 const MovePermissions& may, RobotOutput& o);
+  void run_role(const world::World& world, const world::RobotState& robot, int role_index,
+                bool held, StepVerdict& verdict, RobotOutput& o);
+  // Runs `tactic` (nullptr: nothing runs) into `o`; a tactic that throws is aborted and logged.
+  void run_tactic(tactics::Tactic* tactic, int role_index, const world::World& world,
+                  const world::RobotState& robot, RobotOutput& o);
+  void drop_opportunist();
   void make_step_tactics(bool first);
   void assign_roles(const world::World& world, const std::vector<const world::RobotState*>& field);
   // Offense: the goal is open enough from the ball for the opportunity shot to replace a role's
@@ -131,7 +164,6 @@ class PlayExecutor {
                           const std::vector<const world::RobotState*>& field);
   void advance_sequence(const std::string& why);
   [[nodiscard]] tactics::Context context(const world::World& world, int role_index) const;
-  [[nodiscard]] double effective_timeout_s() const;
 
   ExecutorConfig cfg_;
   const tactics::TacticsConfig* tactics_config_;

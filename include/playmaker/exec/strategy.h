@@ -10,12 +10,13 @@
 //    responsible_min_runtime_s (2 s) when the game stopped, else the last play if it ended less
 //    than responsible_max_runtime_s (4 s) before. A goal, a restart, or any change into a special
 //    state (kickoff, free kick, penalty, placement) ends the current play and re-selects.
-// 2. The current play may end by itself (PlayExecutor::check_end); it is credited with its
-//    outcome.
+// 2. The current play may end by itself (the end PlayExecutor::update finds before its robots
+//    run); it is credited with its outcome.
 // 3. Credit changes weights only for a run longer than credit_min_runtime_s (1 s).
 // 4. Selection when there is no play, after the events of 1, or when the play ended and the game
 //    is not stopped (in Stop/Halt an ended play keeps running until the game goes on).
-// 5. The executor runs the play.
+// 5. The executor runs the play (2 to 4 happen inside its update(), between its end check and
+//    its robots).
 // Weights are saved (atomically, .plb) when the game enters Stop or Halt and on destruction, when
 // StrategyConfig::weights_path is set, and loaded from there at construction. With a weights sink
 // set (the competition loop's writer thread) the save on Stop/Halt goes to the sink instead, and
