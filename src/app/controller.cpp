@@ -15,9 +15,8 @@ Controller::Controller(const AppConfig& config, play::Playbook playbook, Logger 
                        std::uint64_t seed)
     : config_(config),
       log_(std::move(log)),
-      tactics_(config.tactics),
       world_model_(config.world, config.field, config.team, config.robot, log_),
-      strategy_(config.strategy, std::move(playbook), tactics_, log_, seed),
+      strategy_(config.strategy, std::move(playbook), config.tactics, log_, seed),
       motion_(config.robot, config.motion),
       seed_(seed),
       last_seen_s_(config.team.robot_ids.size(), -1e9),
@@ -26,8 +25,8 @@ Controller::Controller(const AppConfig& config, play::Playbook playbook, Logger 
 }
 
 void Controller::set_tactics_config(const tactics::TacticsConfig& tactics) {
-  tactics_ = tactics;
-  strategy_.set_tactics_config(tactics_);
+  config_.tactics = tactics;
+  strategy_.set_tactics_config(tactics);
 }
 
 void Controller::set_field(const FieldGeometry& field) {

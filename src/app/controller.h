@@ -95,7 +95,6 @@ class Controller {
 
   AppConfig config_;
   Logger log_;
-  tactics::TacticsConfig tactics_;  // the Strategy keeps a reference: declared before it
   world::WorldModel world_model_;
   exec::Strategy strategy_;
   motion::MotionController motion_;

@@ -10,7 +10,6 @@
 #include "playmaker/exec/role_assignment.h"
 #include "playmaker/play/parser.h"
 #include "playmaker/tactics/evaluation.h"
-#include "playmaker/tactics/tactics_config.h"
 #include "playmaker/world/opponent_roles.h"
 
 namespace playmaker::exec {
@@ -97,7 +96,7 @@ std::string_view to_string(Job job) {
 PlayExecutor::PlayExecutor(const ExecutorConfig& cfg, const tactics::TacticsConfig& tactics_config,
                            Logger log, TacticFactory factory)
     : cfg_(cfg),
-      tactics_config_(&tactics_config),
+      tactics_config_(tactics_config),
       log_(std::move(log)),
       factory_(std::move(factory)) {
   goalie_call_ = parse_or_throw(cfg_.goalie_tactic, "executor.goalie_tactic");
@@ -115,7 +114,7 @@ PlayExecutor& PlayExecutor::operator=(PlayExecutor&&) noexcept = default;
 PlayExecutor::~PlayExecutor() = default;
 
 void PlayExecutor::set_tactics_config(const tactics::TacticsConfig& tactics_config) {
-  tactics_config_ = &tactics_config;
+  tactics_config_ = tactics_config;
 }
 
 std::unique_ptr<tactics::Tactic> PlayExecutor::make(const play::TacticCall& call) const {
@@ -192,7 +191,7 @@ std::optional<PlayEnd> PlayExecutor::advance_and_check_end(const world::World& w
 }
 
 tactics::Context PlayExecutor::context(const world::World& world, int role_index) const {
-  return tactics::Context{world, *tactics_config_, role_robot_ids_, opponent_ids_, role_index};
+  return tactics::Context{world, tactics_config_, role_robot_ids_, opponent_ids_, role_index};
 }
 
 void PlayExecutor::assign_roles(const world::World& world,
@@ -305,9 +304,9 @@ bool PlayExecutor::shot_is_open(const world::World& world) const {
     }
   }
   const tactics::Obstacles obs = tactics::robot_obstacles(
-      world, tactics_config_->robot.radius_m + tactics_config_->shoot.aim_obstacle_margin_m, shooter);
+      world, tactics_config_.robot.radius_m + tactics_config_.shoot.aim_obstacle_margin_m, shooter);
   const Segment goal =
-      tactics::their_goal_target(world.field, tactics_config_->common.ball_radius_m);
+      tactics::their_goal_target(world.field, tactics_config_.common.ball_radius_m);
   return tactics::open_angle_rad(world.ball.pos_m, goal, obs.view()) >= need;
 }
 

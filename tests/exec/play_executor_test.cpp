@@ -491,6 +491,16 @@ TEST(PlayExecutor, WithoutAPlayNothingEnds) {
   EXPECT_EQ(frame.robots.size(), 5u);
 }
 
+TEST(PlayExecutor, KeepsItsOwnCopyOfTheTacticsConfig) {
+  // The config given goes away at once: the executor must not refer to it.
+  PlayExecutor ex(ExecutorConfig{}, tactics::TacticsConfig{}, Logger::null(),
+                  testing::real_factory());
+  ex.start(parse(kFarPositions), 10.0);
+  world::World w = running_world();
+  w.ball.pos_m = {0.5, 0.0};
+  for (int f = 0; f < 3; ++f) EXPECT_EQ(ex.update(w).robots.size(), w.us.size());
+}
+
 TEST(PlayExecutor, OnOurRestartOnlyTheHighestPriorityRoleMoves) {
   tactics::TacticsConfig tcfg;
   PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());

@@ -34,6 +34,7 @@
 #include "playmaker/exec/strategy_config.h"
 #include "playmaker/play/ast.h"
 #include "playmaker/tactics/tactic.h"
+#include "playmaker/tactics/tactics_config.h"
 #include "playmaker/world/world.h"
 
 namespace playmaker::exec {
@@ -76,8 +77,8 @@ struct ExecutorFrame {
 
 class PlayExecutor {
  public:
-  // `tactics_config` must outlive the executor (main owns it). Throws std::invalid_argument when a
-  // tactic text of `cfg` does not parse (a load-time error; read() reports it located).
+  // Keeps its own copy of `tactics_config`. Throws std::invalid_argument when a tactic text of
+  // `cfg` does not parse (a load-time error; read() reports it located).
   PlayExecutor(const ExecutorConfig& cfg, const tactics::TacticsConfig& tactics_config, Logger log,
                TacticFactory factory);
   PlayExecutor(const PlayExecutor&) = delete;
@@ -109,6 +110,7 @@ class PlayExecutor {
     return update(world, [](const std::optional<PlayEnd>&) {});
   }
 
+  // Between games: tactics parameters (copied) for the tactics to come and running ones.
   void set_tactics_config(const tactics::TacticsConfig& tactics_config);
 
   [[nodiscard]] bool has_play() const { return play_.has_value(); }
@@ -166,7 +168,7 @@ class PlayExecutor {
   [[nodiscard]] tactics::Context context(const world::World& world, int role_index) const;
 
   ExecutorConfig cfg_;
-  const tactics::TacticsConfig* tactics_config_;
+  tactics::TacticsConfig tactics_config_;
   Logger log_;
   TacticFactory factory_;
   play::TacticCall goalie_call_;

@@ -71,8 +71,8 @@ struct PlayStats {
 
 class Strategy {
  public:
-  // `tactics_config` must outlive the Strategy. Throws std::invalid_argument when a tactic text of
-  // `cfg` does not parse. `factory` defaults to tactics::make_tactic.
+  // Its executor keeps its own copy of `tactics_config`. Throws std::invalid_argument when a
+  // tactic text of `cfg` does not parse. `factory` defaults to tactics::make_tactic.
   Strategy(const StrategyConfig& cfg, play::Playbook playbook,
            const tactics::TacticsConfig& tactics_config, Logger log, std::uint64_t seed,
            TacticFactory factory = {});
