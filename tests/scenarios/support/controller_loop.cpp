@@ -6,6 +6,7 @@
 
 #include "match.h"
 #include "playmaker/play/parser.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::scenarios {
 
