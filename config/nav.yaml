@@ -22,6 +22,15 @@ errt:
   failure_retries: 1         # no path: this many more trees sampling along the obstacles
   own_speed_margin_s: 0.02   # our speed × this widens every circle obstacle...
   max_own_speed_margin_m: 0.04  # ...up to this
+  # The retries' sampler (path_planner.h says how each was set): a sample that is not the goal is
+  # a narrow gap with probability p_gap, else just outside an obstacle with p_boundary, else
+  # uniform.
+  p_gap: 0.4
+  p_boundary: 0.5
+  boundary_offset_steps: 0.5  # a boundary sample lies up to this × step_m outside its obstacle
+  max_gap_m: 0.3              # gaps narrower than this are sampled
+  max_idle_attempts: 100      # a tree gives up after this many attempts in a row add no node...
+  max_idle_attempts_informed: 50  # ...or this many when it only looks for a shorter path
 obstacles:
   robot_speed_margin_s: 0.05      # another robot's speed × this widens its circle...
   max_robot_speed_margin_m: 0.1   # ...up to this

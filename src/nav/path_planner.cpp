@@ -21,10 +21,6 @@ constexpr int kCutBisections = 6;
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 // Doubles per block of two circles in PathPlanner::circle_blocks_.
 constexpr std::size_t kCircleBlock = 6;
-// A tree gives up after this many attempts in a row added no node (blocked or outside the bound).
-// Set on the random scenes: lower ones start to cost found paths or quality.
-constexpr int kMaxIdle = 100;
-constexpr int kMaxIdleInformed = 50;
 
 [[nodiscard]] bool finite(const Vec2& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
@@ -50,6 +46,12 @@ void read(config::Node& n, ErrtConfig& c) {
   n.get("failure_retries", c.failure_retries, 0, 100);
   n.get("own_speed_margin_s", c.own_speed_margin_s, 0.0, 10.0);
   n.get("max_own_speed_margin_m", c.max_own_speed_margin_m, 0.0, 10.0);
+  n.get("p_gap", c.p_gap, 0.0, 1.0);
+  n.get("p_boundary", c.p_boundary, 0.0, 1.0);
+  n.get("boundary_offset_steps", c.boundary_offset_steps, 0.0, 100.0);
+  n.get("max_gap_m", c.max_gap_m, 0.0, 10.0);
+  n.get("max_idle_attempts", c.max_idle_attempts, 1, 10000000);
+  n.get("max_idle_attempts_informed", c.max_idle_attempts_informed, 1, 10000000);
   n.finish();
   if (c.p_goal + c.p_waypoint > 1.0)
     throw n.error("p_waypoint", "p_goal + p_waypoint must not exceed 1");
@@ -331,8 +333,8 @@ void PathPlanner::find_gaps() {
   // passages a short path may need and uniform samples rarely find. Each gives three points along
   // its corridor: the middle of the gap and one to each side where the corridor is twice as wide,
   // so that a tree can thread even a gap of millimetres. 0.3 m: wider gaps are found by the
-  // uniform samples of a tree of 400 nodes.
-  constexpr double kMaxGap_m = 0.3;
+  // uniform samples of a tree of 400 nodes (ErrtConfig::max_gap_m).
+  const double max_gap_m = cfg_.max_gap_m;
   gaps_.clear();
   const std::size_t nc = cx_.size();
   for (std::size_t i = 0; i < nc; ++i) {
@@ -344,7 +346,7 @@ void PathPlanner::find_gaps() {
       const Vec2 d = toward - ci;
       const double n = d.norm();
       const double gap = n - ri - other_r;
-      if (!(gap > 0.0 && gap < kMaxGap_m)) return;
+      if (!(gap > 0.0 && gap < max_gap_m)) return;
       const Vec2 u = d / n, t = perp(u);
       const Vec2 mid = ci + u * (ri + 0.5 * gap);
       gaps_.push_back(mid);
@@ -473,126 +475,163 @@ std::size_t PathPlanner::nearest(const Vec2& p, double& d2_out) const {
   return best;
 }
 
-bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, Sampler sampler, double max_len_m,
-                           int& nodes) {
+// What one tree samples from and how long it keeps trying, fixed when it starts.
+struct PathPlanner::TreeSampling {
+  Sampler sampler = Sampler::kErrt;
+  bool cache = false;   // cached waypoints are targets (the paper's sampler, a non-empty cache)
+  int n_obstacles = 0;  // circles, then rectangles: the boundary sampler's choice
+  // Informed sampling (as in Informed RRT*): a path shorter than max_len_m lies inside the
+  // ellipse with foci start and goal and major axis max_len_m; sample there, and add no node
+  // outside it, when that is smaller than the bounds.
+  bool informed = false;
+  bool sample_ellipse = false;
+  double max_len_m = kNoLimit;
+  Vec2 mid{0.0, 0.0}, axis{1.0, 0.0};
+  double semi_major = 0.0, semi_minor = 0.0;
+  int attempts = 0;  // extension attempts
+  int max_idle = 0;  // attempts in a row that add no node before the tree gives up
+};
+
+// The tree's node nearest to the goal so far (the end of a partial path).
+struct PathPlanner::TreeEnd {
+  int index = 0;
+  double d2 = 0.0;  // its squared distance to the goal
+};
+
+PathPlanner::TreeSampling PathPlanner::tree_sampling(const Vec2& start, const Vec2& goal,
+                                                     Sampler sampler, double max_len_m) const {
+  TreeSampling s;
+  s.sampler = sampler;
+  s.cache = sampler == Sampler::kErrt && !cache_.empty();
+  s.n_obstacles = static_cast<int>(cx_.size() + rx0_.size());
+  s.informed = std::isfinite(max_len_m);
+  s.max_len_m = max_len_m;
+  s.mid = 0.5 * (start + goal);
+  const double focal = 0.5 * (goal - start).norm();
+  s.axis = focal > 1e-12 ? Vec2((goal - start) / (2.0 * focal)) : Vec2(1.0, 0.0);
+  s.semi_major = 0.5 * max_len_m;
+  s.semi_minor =
+      s.informed ? std::sqrt(std::max(0.0, s.semi_major * s.semi_major - focal * focal)) : 0.0;
+  s.sample_ellipse =
+      s.informed && kPi * s.semi_major * s.semi_minor < (bx1_ - bx0_) * (by1_ - by0_);
+  // A tree that has added no node for a while is boxed in (or, when informed, has no room left
+  // for a better path): give up and let the next tree, differently sampled, try.
+  s.max_idle = s.informed ? cfg_.max_idle_attempts_informed : cfg_.max_idle_attempts;
+  s.attempts = sampler == Sampler::kErrt ? cfg_.max_extend_attempts : cfg_.retry_extend_attempts;
+  return s;
+}
+
+void PathPlanner::start_tree(const Vec2& root) {
   nx_.clear();
   ny_.clear();
   parent_.clear();
   cost_.clear();
   grid_on_ = false;
-  nx_.push_back(start.x());
-  ny_.push_back(start.y());
-  cost_.push_back(0.0);
-  parent_.push_back(-1);
-  int closest = 0;
-  double closest_d2 = (start - goal).squaredNorm();
-  bool found = false;
+  push_node(root, 0.0, -1);
+}
+
+void PathPlanner::push_node(const Vec2& p, double cost, int parent) {
+  nx_.push_back(p.x());
+  ny_.push_back(p.y());
+  cost_.push_back(cost);
+  parent_.push_back(parent);
+}
+
+Vec2 PathPlanner::sample_target(const TreeSampling& s, const Vec2& goal, bool& connect) {
+  // The order of the draws is the seeded sequence: a draw moved or added changes every plan.
+  const double r = rng_.uniform();
+  connect = false;
+  if (r < cfg_.p_goal) return goal;
+  if (s.cache && r < cfg_.p_goal + cfg_.p_waypoint)
+    return cache_[rng_.uniform_int(0, static_cast<int>(cache_.size()) - 1)];
+  if (s.sampler == Sampler::kBoundary && !gaps_.empty() && rng_.bernoulli(cfg_.p_gap)) {
+    connect = true;  // a gap is worth reaching in one go when the nearest node sees it
+    return gaps_[rng_.uniform_int(0, static_cast<int>(gaps_.size()) - 1)];
+  }
+  if (s.sampler == Sampler::kBoundary && s.n_obstacles > 0 && rng_.bernoulli(cfg_.p_boundary))
+    return sample_near_obstacle(s.n_obstacles);
+  if (s.sample_ellipse) {
+    const double rho = std::sqrt(rng_.uniform());
+    const double phi = rng_.uniform(-kPi, kPi);
+    return s.mid + (s.semi_major * rho * std::cos(phi)) * s.axis +
+           (s.semi_minor * rho * std::sin(phi)) * perp(s.axis);
+  }
+  const double x = rng_.uniform(bx0_, bx1_);
+  return {x, rng_.uniform(by0_, by1_)};
+}
+
+Vec2 PathPlanner::sample_near_obstacle(int n_obstacles) {
+  // Just outside a random obstacle: shortest paths run along obstacle boundaries and through the
+  // gaps between them, which uniform samples rarely hit.
+  const int k = rng_.uniform_int(0, n_obstacles - 1);
+  const double out = rng_.uniform(0.0, cfg_.boundary_offset_steps * cfg_.step_m);
+  if (k < static_cast<int>(cx_.size())) {
+    return Vec2(cx_[k], cy_[k]) + (std::sqrt(cr2_[k]) + out) * unit_vector(rng_.uniform(-kPi, kPi));
+  }
+  // A rectangle: a point of its perimeter grown by `out` (square corners), by arc length.
+  const std::size_t j = k - cx_.size();
+  const double o = out + rg_;
+  const double w = rx1_[j] - rx0_[j] + 2.0 * o, h = ry1_[j] - ry0_[j] + 2.0 * o;
+  double u = rng_.uniform(0.0, 2.0 * (w + h));
+  const double x0 = rx0_[j] - o, y0 = ry0_[j] - o;
+  if (u < w) return {x0 + u, y0};
+  if ((u -= w) < h) return {x0 + w, y0 + u};
+  if ((u -= h) < w) return {x0 + w - u, y0 + h};
+  return {x0, y0 + h - (u - w)};
+}
+
+PathPlanner::Extension PathPlanner::extend(const TreeSampling& s, const Vec2& target, bool connect,
+                                           const Vec2& goal, TreeEnd& end) {
   const double step = cfg_.step_m;
-  const bool cache = sampler == Sampler::kErrt && !cache_.empty();
-  const int n_obstacles = static_cast<int>(cx_.size() + rx0_.size());
-  // Informed sampling (as in Informed RRT*): a path shorter than max_len_m lies inside the
-  // ellipse with foci start and goal and major axis max_len_m; sample there, and add no node
-  // outside it, when that is smaller than the bounds.
-  const bool informed = std::isfinite(max_len_m);
-  const Vec2 mid = 0.5 * (start + goal);
-  const double focal = 0.5 * (goal - start).norm();
-  const Vec2 axis = focal > 1e-12 ? Vec2((goal - start) / (2.0 * focal)) : Vec2(1.0, 0.0);
-  const double semi_major = 0.5 * max_len_m;
-  const double semi_minor =
-      informed ? std::sqrt(std::max(0.0, semi_major * semi_major - focal * focal)) : 0.0;
-  const bool sample_ellipse =
-      informed && kPi * semi_major * semi_minor < (bx1_ - bx0_) * (by1_ - by0_);
-  // A tree that has added no node for a while is boxed in (or, when informed, has no room left
-  // for a better path): give up and let the next tree, differently sampled, try.
+  double near_d2 = 0.0;
+  const std::size_t near = nearest(target, near_d2);
+  if (near_d2 < 1e-18) return Extension::kAtTarget;
+  const Vec2 from(nx_[near], ny_[near]);
+  const double dist = std::sqrt(near_d2);
+  Vec2 next = dist <= step ? target : Vec2(from + (target - from) * (step / dist));
+  if (connect && dist > step && segment_free(from, target)) {
+    next = target;
+  } else if (!segment_free(from, next)) {
+    return Extension::kBlocked;
+  }
+  // With a bound, a node must leave room for a shorter path by its cost so far (along the
+  // tree) plus the straight rest: later trees then look only for a better way.
+  const double cost = cost_[near] + (next - from).norm();
+  if (s.informed && cost + (next - goal).norm() >= s.max_len_m) return Extension::kBlocked;
+  push_node(next, cost, static_cast<int>(near));
+  grid_add(nx_.size() - 1);
+  const int idx = static_cast<int>(nx_.size()) - 1;
+  const double d2 = (next - goal).squaredNorm();
+  if (d2 < end.d2) end = {idx, d2};
+  // Greedy connection: a node that sees the goal ends the search (the smoothing straightens
+  // what the tree found; waiting for a node to land near the goal only costs time). The goal
+  // node ends the tree, so it needs no grid cell.
+  if (d2 < 1e-18 || segment_free(next, goal)) {
+    if (d2 >= 1e-18) push_node(goal, cost + std::sqrt(d2), idx);
+    end.index = static_cast<int>(nx_.size()) - 1;
+    return Extension::kReachedGoal;
+  }
+  return Extension::kAdded;
+}
+
+bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, Sampler sampler, double max_len_m,
+                           int& nodes) {
+  start_tree(start);
+  const TreeSampling s = tree_sampling(start, goal, sampler, max_len_m);
+  TreeEnd end{0, (start - goal).squaredNorm()};
+  bool found = false;
   int idle = 0;
-  const int max_idle = informed ? kMaxIdleInformed : kMaxIdle;
-  const int attempts =
-      sampler == Sampler::kErrt ? cfg_.max_extend_attempts : cfg_.retry_extend_attempts;
-  for (int attempt = 0; attempt < attempts; ++attempt) {
-    const double r = rng_.uniform();
-    Vec2 target;
-    bool connect = false;  // add the target itself when the nearest node sees it
-    if (r < cfg_.p_goal) {
-      target = goal;
-    } else if (cache && r < cfg_.p_goal + cfg_.p_waypoint) {
-      target = cache_[rng_.uniform_int(0, static_cast<int>(cache_.size()) - 1)];
-    } else if (sampler == Sampler::kBoundary && !gaps_.empty() && rng_.bernoulli(0.4)) {
-      target = gaps_[rng_.uniform_int(0, static_cast<int>(gaps_.size()) - 1)];
-      connect = true;
-    } else if (sampler == Sampler::kBoundary && n_obstacles > 0 && rng_.bernoulli(0.5)) {
-      // Just outside a random obstacle: shortest paths run along obstacle boundaries and
-      // through the gaps between them, which uniform samples rarely hit.
-      const int k = rng_.uniform_int(0, n_obstacles - 1);
-      const double out = rng_.uniform(0.0, 0.5 * step);
-      if (k < static_cast<int>(cx_.size())) {
-        target = Vec2(cx_[k], cy_[k]) +
-                 (std::sqrt(cr2_[k]) + out) * unit_vector(rng_.uniform(-kPi, kPi));
-      } else {
-        const std::size_t j = k - cx_.size();
-        const double o = out + rg_;
-        const double w = rx1_[j] - rx0_[j] + 2.0 * o, h = ry1_[j] - ry0_[j] + 2.0 * o;
-        double u = rng_.uniform(0.0, 2.0 * (w + h));
-        const double x0 = rx0_[j] - o, y0 = ry0_[j] - o;
-        if (u < w) {
-          target = {x0 + u, y0};
-        } else if ((u -= w) < h) {
-          target = {x0 + w, y0 + u};
-        } else if ((u -= h) < w) {
-          target = {x0 + w - u, y0 + h};
-        } else {
-          target = {x0, y0 + h - (u - w)};
-        }
-      }
-    } else if (sample_ellipse) {
-      const double rho = std::sqrt(rng_.uniform());
-      const double phi = rng_.uniform(-kPi, kPi);
-      target = mid + (semi_major * rho * std::cos(phi)) * axis +
-               (semi_minor * rho * std::sin(phi)) * perp(axis);
-    } else {
-      const double x = rng_.uniform(bx0_, bx1_);
-      target = {x, rng_.uniform(by0_, by1_)};
-    }
-    double near_d2 = 0.0;
-    const std::size_t near = nearest(target, near_d2);
-    if (near_d2 < 1e-18) continue;
-    const Vec2 from(nx_[near], ny_[near]);
-    const double dist = std::sqrt(near_d2);
-    Vec2 next = dist <= step ? target : Vec2(from + (target - from) * (step / dist));
-    if (connect && dist > step && segment_free(from, target)) {
-      next = target;
-    } else if (!segment_free(from, next)) {
-      if (++idle >= max_idle) break;
-      continue;
-    }
-    // With a bound, a node must leave room for a shorter path by its cost so far (along the
-    // tree) plus the straight rest: later trees then look only for a better way.
-    const double cost = cost_[near] + (next - from).norm();
-    if (informed && cost + (next - goal).norm() >= max_len_m) {
-      if (++idle >= max_idle) break;
+  for (int attempt = 0; attempt < s.attempts; ++attempt) {
+    bool connect = false;
+    const Vec2 target = sample_target(s, goal, connect);
+    const Extension e = extend(s, target, connect, goal, end);
+    if (e == Extension::kAtTarget) continue;  // neither progress nor a failed try
+    if (e == Extension::kBlocked) {
+      if (++idle >= s.max_idle) break;
       continue;
     }
     idle = 0;
-    nx_.push_back(next.x());
-    ny_.push_back(next.y());
-    cost_.push_back(cost);
-    parent_.push_back(static_cast<int>(near));
-    grid_add(nx_.size() - 1);
-    const int idx = static_cast<int>(nx_.size()) - 1;
-    const double d2 = (next - goal).squaredNorm();
-    if (d2 < closest_d2) {
-      closest_d2 = d2;
-      closest = idx;
-    }
-    // Greedy connection: a node that sees the goal ends the search (the smoothing straightens
-    // what the tree found; waiting for a node to land near the goal only costs time).
-    if (d2 < 1e-18 || segment_free(next, goal)) {
-      if (d2 >= 1e-18) {
-        nx_.push_back(goal.x());
-        ny_.push_back(goal.y());
-        cost_.push_back(cost + std::sqrt(d2));
-        parent_.push_back(idx);
-      }
-      closest = static_cast<int>(nx_.size()) - 1;
+    if (e == Extension::kReachedGoal) {
       found = true;
       break;
     }
@@ -600,7 +639,7 @@ bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, Sampler sampler,
   }
   nodes += static_cast<int>(nx_.size());
   raw_.clear();
-  for (int i = closest; i >= 0; i = parent_[i]) raw_.emplace_back(nx_[i], ny_[i]);
+  for (int i = end.index; i >= 0; i = parent_[i]) raw_.emplace_back(nx_[i], ny_[i]);
   std::reverse(raw_.begin(), raw_.end());
   return found;
 }
@@ -716,7 +755,6 @@ void PathPlanner::plan(const PlanRequest& req, PlanResult& out) {
     previous_path_.clear();
     return;
   }
-
   Vec2 from = start;
   if (!point_free(start)) {
     from = nearest_free_point(start);
@@ -730,93 +768,7 @@ void PathPlanner::plan(const PlanRequest& req, PlanResult& out) {
   }
   out.goal_m = goal;
 
-  const std::vector<Vec2>* chosen = nullptr;
-  if (segment_free(from, goal)) {
-    tmp_.clear();
-    tmp_.push_back(from);
-    tmp_.push_back(goal);
-    chosen = &tmp_;
-    out.status = PlanStatus::kStraight;
-    out.found = true;
-    frames_since_plan_ = 0;
-  } else {
-    const bool reused = cfg_.reuse_previous_path && try_reuse(from, goal);
-    ++frames_since_plan_;
-    const bool refresh =
-        cfg_.refresh_period_frames > 0 && frames_since_plan_ >= cfg_.refresh_period_frames;
-    if (reused && !refresh) {
-      chosen = &tmp_;
-      out.status = PlanStatus::kReused;
-      out.found = true;
-    } else {
-      frames_since_plan_ = 0;
-      int nodes = 0;
-      bool found = run_errt(from, goal, Sampler::kErrt, kNoLimit, nodes);
-      best_.assign(raw_.begin(), raw_.end());
-      if (found) add_to_cache(raw_);
-      smooth(best_);
-      double best_len = path_length(best_);
-      // No path: try again with samples along the obstacles (narrow gaps), unless the last frame
-      // already failed toward this goal (an unreachable goal must not cost this every frame).
-      gaps_.clear();
-      bool gaps_found = false;
-      const auto need_gaps = [&] {
-        if (!gaps_found) find_gaps();
-        gaps_found = true;
-      };
-      const bool failed_before =
-          has_failed_goal_ && (goal - failed_goal_m_).norm() <= cfg_.reuse_goal_tolerance_m;
-      for (int k = 0; !found && !failed_before && k < cfg_.failure_retries; ++k) {
-        need_gaps();
-        if (!run_errt(from, goal, Sampler::kBoundary, kNoLimit, nodes)) continue;
-        found = true;
-        add_to_cache(raw_);
-        best_.swap(raw_);
-        smooth(best_);
-        best_len = path_length(best_);
-      }
-      // A path within quality_ratio of a lower bound of the shortest is good enough; a longer
-      // one may have gone around the wrong side of something.
-      const double bound = cfg_.quality_ratio * length_lower_bound(from, goal);
-      for (int k = 0; found && k < cfg_.quality_retries && best_len > bound; ++k) {
-        need_gaps();
-        // Every other tree grows from the goal: it finds the gaps near the goal that a tree from
-        // the start reaches last.
-        const bool reverse = k % 2 == 0;
-        if (!run_errt(reverse ? goal : from, reverse ? from : goal, Sampler::kBoundary, best_len,
-                      nodes))
-          continue;
-        if (reverse) std::reverse(raw_.begin(), raw_.end());
-        add_to_cache(raw_);
-        smooth(raw_);
-        const double len = path_length(raw_);
-        if (len < best_len) {
-          best_.swap(raw_);
-          best_len = len;
-        }
-      }
-      has_failed_goal_ = !found;
-      failed_goal_m_ = goal;
-      out.nodes = nodes;
-      if (found) {
-        out.found = true;
-        out.status = PlanStatus::kPlanned;
-        chosen = &best_;
-        if (reused && path_length(tmp_) * (1.0 - cfg_.switch_gain) <= best_len) {
-          chosen = &tmp_;
-          out.status = PlanStatus::kReused;
-        }
-      } else if (reused) {
-        chosen = &tmp_;
-        out.found = true;
-        out.status = PlanStatus::kReused;
-      } else if (best_.size() >= 2 && (best_.back() - from).squaredNorm() > 1e-12) {
-        chosen = &best_;
-        out.status = PlanStatus::kPartial;
-      }
-    }
-  }
-
+  const std::vector<Vec2>* chosen = choose_path(from, goal, out);
   if (out.found) {
     previous_path_.assign(chosen->begin(), chosen->end());
     previous_goal_m_ = goal;
@@ -830,6 +782,113 @@ void PathPlanner::plan(const PlanRequest& req, PlanResult& out) {
     }
   }
   out.length_m = path_length(out.waypoints);
+}
+
+const std::vector<Vec2>* PathPlanner::choose_path(const Vec2& from, const Vec2& goal,
+                                                  PlanResult& out) {
+  if (segment_free(from, goal)) {
+    tmp_.clear();
+    tmp_.push_back(from);
+    tmp_.push_back(goal);
+    out.status = PlanStatus::kStraight;
+    out.found = true;
+    frames_since_plan_ = 0;
+    return &tmp_;
+  }
+  const bool reused = cfg_.reuse_previous_path && try_reuse(from, goal);
+  ++frames_since_plan_;
+  const bool refresh =
+      cfg_.refresh_period_frames > 0 && frames_since_plan_ >= cfg_.refresh_period_frames;
+  if (reused && !refresh) {
+    out.status = PlanStatus::kReused;
+    out.found = true;
+    return &tmp_;
+  }
+  frames_since_plan_ = 0;
+  return plan_new_path(from, goal, reused, out);
+}
+
+const std::vector<Vec2>* PathPlanner::plan_new_path(const Vec2& from, const Vec2& goal, bool reused,
+                                                    PlanResult& out) {
+  int nodes = 0;
+  bool found = run_errt(from, goal, Sampler::kErrt, kNoLimit, nodes);
+  best_.assign(raw_.begin(), raw_.end());
+  if (found) add_to_cache(raw_);
+  smooth(best_);
+  double best_len = path_length(best_);
+  gaps_.clear();
+  gaps_ready_ = false;
+  // No path: try again with samples along the obstacles (narrow gaps), unless the last frame
+  // already failed toward this goal (an unreachable goal must not cost this every frame).
+  const bool failed_before =
+      has_failed_goal_ && (goal - failed_goal_m_).norm() <= cfg_.reuse_goal_tolerance_m;
+  if (!found && !failed_before) found = retry_after_failure(from, goal, nodes, best_len);
+  if (found) retry_for_quality(from, goal, nodes, best_len);
+  has_failed_goal_ = !found;
+  failed_goal_m_ = goal;
+  out.nodes = nodes;
+  if (found) {
+    out.found = true;
+    out.status = PlanStatus::kPlanned;
+    if (reused && path_length(tmp_) * (1.0 - cfg_.switch_gain) <= best_len) {
+      out.status = PlanStatus::kReused;
+      return &tmp_;
+    }
+    return &best_;
+  }
+  if (reused) {
+    out.found = true;
+    out.status = PlanStatus::kReused;
+    return &tmp_;
+  }
+  if (best_.size() >= 2 && (best_.back() - from).squaredNorm() > 1e-12) {
+    out.status = PlanStatus::kPartial;
+    return &best_;
+  }
+  return nullptr;
+}
+
+void PathPlanner::ensure_gaps() {
+  if (!gaps_ready_) find_gaps();
+  gaps_ready_ = true;
+}
+
+bool PathPlanner::retry_after_failure(const Vec2& from, const Vec2& goal, int& nodes,
+                                      double& best_len) {
+  for (int k = 0; k < cfg_.failure_retries; ++k) {
+    ensure_gaps();
+    if (!run_errt(from, goal, Sampler::kBoundary, kNoLimit, nodes)) continue;
+    add_to_cache(raw_);
+    best_.swap(raw_);
+    smooth(best_);
+    best_len = path_length(best_);
+    return true;
+  }
+  return false;
+}
+
+void PathPlanner::retry_for_quality(const Vec2& from, const Vec2& goal, int& nodes,
+                                    double& best_len) {
+  // A path within quality_ratio of a lower bound of the shortest is good enough; a longer one
+  // may have gone around the wrong side of something.
+  const double bound = cfg_.quality_ratio * length_lower_bound(from, goal);
+  for (int k = 0; k < cfg_.quality_retries && best_len > bound; ++k) {
+    ensure_gaps();
+    // Every other tree grows from the goal: it finds the gaps near the goal that a tree from the
+    // start reaches last.
+    const bool reverse = k % 2 == 0;
+    if (!run_errt(reverse ? goal : from, reverse ? from : goal, Sampler::kBoundary, best_len,
+                  nodes))
+      continue;
+    if (reverse) std::reverse(raw_.begin(), raw_.end());
+    add_to_cache(raw_);
+    smooth(raw_);
+    const double len = path_length(raw_);
+    if (len < best_len) {
+      best_.swap(raw_);
+      best_len = len;
+    }
+  }
 }
 
 }  // namespace playmaker::nav

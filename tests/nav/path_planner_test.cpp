@@ -317,6 +317,21 @@ TEST(ErrtConfig, ReadsTheShippedFileWithThePaperDefaults) {
   node.finish();
 }
 
+TEST(ErrtConfig, ReadsTheRetriesSamplerMix) {
+  auto node = config::Node::load_string(
+      "p_gap: 0.3\np_boundary: 0.6\nboundary_offset_steps: 1.0\nmax_gap_m: 0.2\n"
+      "max_idle_attempts: 80\nmax_idle_attempts_informed: 40\n",
+      "nav.yaml");
+  ErrtConfig cfg;
+  read(node, cfg);
+  EXPECT_DOUBLE_EQ(cfg.p_gap, 0.3);
+  EXPECT_DOUBLE_EQ(cfg.p_boundary, 0.6);
+  EXPECT_DOUBLE_EQ(cfg.boundary_offset_steps, 1.0);
+  EXPECT_DOUBLE_EQ(cfg.max_gap_m, 0.2);
+  EXPECT_EQ(cfg.max_idle_attempts, 80);
+  EXPECT_EQ(cfg.max_idle_attempts_informed, 40);
+}
+
 TEST(ErrtConfig, RejectsProbabilitiesAboveOne) {
   auto node = config::Node::load_string("p_goal: 0.5\np_waypoint: 0.75\n", "nav.yaml");
   ErrtConfig cfg;

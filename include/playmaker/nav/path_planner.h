@@ -66,6 +66,27 @@ struct ErrtConfig {
   double own_speed_margin_s = 0.02;
   double max_own_speed_margin_m = 0.04;
 
+  // The retries' sampler (narrow gaps and obstacle boundaries, see quality_ratio). A sample that
+  // is not the goal (p_goal) is a narrow gap with probability p_gap, else a point just outside a
+  // random obstacle with probability p_boundary, else uniform (or in the informed ellipse).
+  // 0.4 and 0.5 were set with that sampler and quality_retries (commit 615d7ff), against the
+  // 10,000-scene test (tests/nav: no path over 1.3 × the visibility-graph shortest); they have
+  // not been swept on their own since.
+  double p_gap = 0.4;
+  double p_boundary = 0.5;
+  // A boundary sample lies up to this many step_m outside its obstacle (uniformly): 0.5 keeps it
+  // within half an extension of the boundary; set with p_gap and p_boundary.
+  double boundary_offset_steps = 0.5;
+  // Gaps narrower than this between two obstacles, or an obstacle and the wall, are sampled:
+  // wider ones are found by the uniform samples of a tree of 400 nodes (set on the random scenes
+  // with the defaults above).
+  double max_gap_m = 0.3;
+  // A tree gives up after this many extension attempts in a row added no node (blocked, or
+  // outside the informed bound). Set on the random scenes (commit 9facfcc): lower ones start to
+  // cost found paths or path quality.
+  int max_idle_attempts = 100;
+  int max_idle_attempts_informed = 50;
+
   bool operator==(const ErrtConfig&) const = default;
 };
 
@@ -149,6 +170,36 @@ class PathPlanner {
   // reaches the goal; otherwise raw_ ends at the node closest to the goal. With a finite
   // max_len_m only paths that could be shorter than it are explored.
   bool run_errt(const Vec2& start, const Vec2& goal, Sampler sampler, double max_len_m, int& nodes);
+  // The pieces of run_errt. Each draws from rng_ in the order the tree needs: the seeded
+  // sequence, and so every plan, depends on it.
+  struct TreeSampling;
+  struct TreeEnd;
+  enum class Extension {
+    kAtTarget,     // the nearest node is the target already: nothing to add
+    kBlocked,      // the step is not free (or cannot lead to a shorter path)
+    kAdded,        // one node more
+    kReachedGoal,  // the new node sees the goal: the goal is the last node
+  };
+  [[nodiscard]] TreeSampling tree_sampling(const Vec2& start, const Vec2& goal, Sampler sampler,
+                                           double max_len_m) const;
+  void start_tree(const Vec2& root);
+  void push_node(const Vec2& p, double cost, int parent);
+  [[nodiscard]] Vec2 sample_target(const TreeSampling& s, const Vec2& goal, bool& connect);
+  [[nodiscard]] Vec2 sample_near_obstacle(int n_obstacles);
+  [[nodiscard]] Extension extend(const TreeSampling& s, const Vec2& target, bool connect,
+                                 const Vec2& goal, TreeEnd& end);
+  // The pieces of plan() once the start and goal are free: the path to take (null: none), with
+  // out's status, found and nodes set.
+  [[nodiscard]] const std::vector<Vec2>* choose_path(const Vec2& from, const Vec2& goal,
+                                                     PlanResult& out);
+  [[nodiscard]] const std::vector<Vec2>* plan_new_path(const Vec2& from, const Vec2& goal,
+                                                       bool reused, PlanResult& out);
+  // More trees after the first: with gap and boundary samples when it found nothing (true when
+  // one does, into best_), and informed by best_len while the path is long (the shortest kept).
+  [[nodiscard]] bool retry_after_failure(const Vec2& from, const Vec2& goal, int& nodes,
+                                         double& best_len);
+  void retry_for_quality(const Vec2& from, const Vec2& goal, int& nodes, double& best_len);
+  void ensure_gaps();  // find_gaps() once per plan, when a retry first needs them
   // Shortcuts and corner-cuts `path` in place (path[0] and the last point stay).
   void smooth(std::vector<Vec2>& path);
   void shortcut(std::vector<Vec2>& path);
@@ -180,6 +231,7 @@ class PathPlanner {
   std::vector<int> grid_head_, grid_next_;
   int grid_tx0_ = 0, grid_ty0_ = 0, grid_tx1_ = -1, grid_ty1_ = -1;  // cells the tree covers
   std::vector<Vec2> raw_, tmp_, best_, work_, gaps_;
+  bool gaps_ready_ = false;  // gaps_ holds this plan's gaps
 };
 
 [[nodiscard]] double path_length(const std::vector<Vec2>& waypoints);
