@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
+#include <span>
 
 #include "playmaker/io/command_gate.h"
 #include "playmaker/motion/wheel_kinematics.h"
@@ -215,6 +217,9 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
                                RobotTrace& trace) {
   build_regions(robot, intent);
   const bool goalie = intent.may_enter_our_defense_area;
+  // The regions of build_regions, for the modes that move (kStop only brakes).
+  const std::span<const Rect> keep_out = goalie ? std::span<const Rect>() : keep_out_;
+  const std::optional<Rect> keep_in = goalie ? std::optional<Rect>(keep_in_) : std::nullopt;
   motion::MotionInput in;
   in.pose_field = robot.pose;
   in.vel_field_mps = robot.vel_mps;
@@ -231,9 +236,13 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
       const double vmax = std::min(config_.robot.max_speed_mps,
                                    intent.max_speed_mps > 0.0 ? intent.max_speed_mps : 1e9);
       const Vec2 v = motion::limit_to_regions(
-          robot.pose.pos_m, intent.vel_mps, goalie ? nullptr : &keep_out_,
-          goalie ? &keep_in_ : nullptr, &keep_off_, vmax,
-          config_.robot.max_accel_mps2 * config_.motion.region_brake_fraction, in.dt_s);
+          robot.pose.pos_m, intent.vel_mps,
+          {.keep_out_field = keep_out,
+           .keep_in_field = keep_in,
+           .keep_off_field = keep_off_,
+           .max_speed_mps = vmax,
+           .brake_accel_mps2 = config_.robot.max_accel_mps2 * config_.motion.region_brake_fraction,
+           .dt_s = in.dt_s});
       cmd.vel_robot_mps = field_to_robot_vector(robot.pose, v);
       cmd.angular_radps = intent.angular_radps;
       break;
@@ -250,16 +259,13 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
       // The arrival velocity only where the path reaches the tactic's own target.
       in.target_vel_field_mps =
           plan_.found && !plan_.goal_moved ? intent.target_vel_mps : Vec2(0.0, 0.0);
-      in.waypoints = &plan_.waypoints;
-      in.keep_out_field = goalie ? nullptr : &keep_out_;
-      in.keep_in_field = goalie ? &keep_in_ : nullptr;
-      in.keep_off_field = &keep_off_;
-      if (intent.max_speed_mps > 0.0) {
-        limited_motion_.emplace(limited_model(intent.max_speed_mps), config_.motion);
-        limited_motion_->update(in, motion_out_);
-      } else {
-        motion_.update(in, motion_out_);
-      }
+      in.waypoints = plan_.waypoints;
+      in.keep_out_field = keep_out;
+      in.keep_in_field = keep_in;
+      in.keep_off_field = keep_off_;
+      // STOP's 1.5 m/s or a tactic's own limit (none when 0).
+      in.max_speed_mps = intent.max_speed_mps;
+      motion_.update(in, motion_out_);
       cmd = motion_out_.command;
       break;
     }
@@ -273,12 +279,6 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
         motion::wheel_speeds(config_.robot, cmd.vel_robot_mps, cmd.angular_radps);
   }
   return cmd;
-}
-
-RobotModel Controller::limited_model(double max_speed_mps) const {
-  RobotModel m = config_.robot;
-  m.max_speed_mps = std::min(m.max_speed_mps, max_speed_mps);
-  return m;
 }
 
 }  // namespace playmaker::app

@@ -90,16 +90,13 @@ class Controller {
   void build_regions(const world::RobotState& robot, const tactics::Intent& intent);
   void build_plan_request(const world::RobotState& robot, const tactics::Intent& intent,
                           nav::PlanRequest& req) const;
-  // The robot model with a lower speed limit (STOP's 1.5 m/s, a tactic's own limit).
-  [[nodiscard]] RobotModel limited_model(double max_speed_mps) const;
 
   AppConfig config_;
   Logger log_;
   tactics::TacticsConfig tactics_;  // the Strategy keeps a reference: declared before it
   world::WorldModel world_model_;
   exec::Strategy strategy_;
-  motion::MotionController motion_;
-  std::optional<motion::MotionController> limited_motion_;  // rebuilt when a limit applies
+  motion::MotionController motion_;  // every robot's: a speed limit is part of the input
   motion::MotionOutput motion_out_;
   std::map<int, nav::PathPlanner> planners_;
   std::uint64_t seed_;

@@ -33,40 +33,37 @@ Vec2 with_at_least(const Vec2& v, const Vec2& n, double lo) {
 
 }  // namespace
 
-Vec2 limit_to_regions(const Vec2& pos, Vec2 v, const std::vector<Rect>* keep_out,
-                      const Rect* keep_in, const std::vector<Circle>* keep_off, double vmax,
-                      double a, double dt) {
-  const auto brake_speed = [&](double d) { return discrete_profile_speed(d, 0.0, vmax, a, dt); };
-  if (keep_off != nullptr) {
-    for (const Circle& c : *keep_off) {
-      const Vec2 e = pos - c.center;
-      const double d = e.norm();
-      if (d < 1e-9) continue;
-      v = with_at_least(v, e / d, -brake_speed(std::max(0.0, d - c.radius_m)));
-    }
+Vec2 limit_to_regions(const Vec2& pos, Vec2 v, const RegionLimits& limits) {
+  const double vmax = limits.max_speed_mps;
+  const auto brake_speed = [&](double d) {
+    return discrete_profile_speed(d, 0.0, vmax, limits.brake_accel_mps2, limits.dt_s);
+  };
+  for (const Circle& c : limits.keep_off_field) {
+    const Vec2 e = pos - c.center;
+    const double d = e.norm();
+    if (d < 1e-9) continue;
+    v = with_at_least(v, e / d, -brake_speed(std::max(0.0, d - c.radius_m)));
   }
-  if (keep_out != nullptr) {
-    for (const Rect& r : *keep_out) {
-      const Vec2 q = r.clamp(pos);
-      const Vec2 e = pos - q;
-      const double d = e.norm();
-      if (d > 1e-9) {
-        // Outside: toward the nearest point at most the speed that stops there.
-        v = with_at_least(v, e / d, -brake_speed(d));
-        continue;
-      }
-      // Inside: out by the nearest side.
-      const double dist[4] = {pos.x() - r.min.x(), r.max.x() - pos.x(), pos.y() - r.min.y(),
-                              r.max.y() - pos.y()};
-      const Vec2 normal[4] = {{-1.0, 0.0}, {1.0, 0.0}, {0.0, -1.0}, {0.0, 1.0}};
-      int k = 0;
-      for (int i = 1; i < 4; ++i)
-        if (dist[i] < dist[k]) k = i;
-      v = with_at_least(v, normal[k], brake_speed(dist[k] + kRegionReturn_m));
+  for (const Rect& r : limits.keep_out_field) {
+    const Vec2 q = r.clamp(pos);
+    const Vec2 e = pos - q;
+    const double d = e.norm();
+    if (d > 1e-9) {
+      // Outside: toward the nearest point at most the speed that stops there.
+      v = with_at_least(v, e / d, -brake_speed(d));
+      continue;
     }
+    // Inside: out by the nearest side.
+    const double dist[4] = {pos.x() - r.min.x(), r.max.x() - pos.x(), pos.y() - r.min.y(),
+                            r.max.y() - pos.y()};
+    const Vec2 normal[4] = {{-1.0, 0.0}, {1.0, 0.0}, {0.0, -1.0}, {0.0, 1.0}};
+    int k = 0;
+    for (int i = 1; i < 4; ++i)
+      if (dist[i] < dist[k]) k = i;
+    v = with_at_least(v, normal[k], brake_speed(dist[k] + kRegionReturn_m));
   }
-  if (keep_in != nullptr) {
-    const Rect& r = *keep_in;
+  if (limits.keep_in_field) {
+    const Rect& r = *limits.keep_in_field;
     // Each side on its own: inside, toward it at most what stops there; beyond it, back.
     const double dist[4] = {pos.x() - r.min.x(), r.max.x() - pos.x(), pos.y() - r.min.y(),
                             r.max.y() - pos.y()};
@@ -98,28 +95,31 @@ MotionOutput MotionController::update(const MotionInput& in) const {
 
 void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   const double dt = in.dt_s > 0.0 ? in.dt_s : 1.0 / 60.0;
-  const double vmax = model_.max_speed_mps * cfg_.speed_fraction;
+  // The input's own limit as the controller's robot model with that top speed would have it.
+  const double max_speed = in.max_speed_mps > 0.0 ? std::min(model_.max_speed_mps, in.max_speed_mps)
+                                                  : model_.max_speed_mps;
+  const double vmax = max_speed * cfg_.speed_fraction;
   const double amax = model_.max_accel_mps2 * cfg_.accel_fraction;
   const double wmax = model_.max_angular_speed_radps * cfg_.speed_fraction;
   const double alpha = model_.max_angular_accel_radps2 * cfg_.accel_fraction;
   const Vec2 pos = in.pose_field.pos_m;
 
   // The path ahead: the first waypoint not yet reached, then the rest to the end.
-  const std::vector<Vec2>* wps = in.waypoints;
-  const bool has_path = wps != nullptr && wps->size() >= 2;
-  const Vec2 end = has_path ? wps->back() : in.target_field.pos_m;
+  const std::span<const Vec2> wps = in.waypoints;
+  const bool has_path = wps.size() >= 2;
+  const Vec2 end = has_path ? wps.back() : in.target_field.pos_m;
   std::size_t k = 1;
   if (has_path) {
     // Passed: close to it, or already beyond the line through it across the next segment (a
     // robot that rounded the corner need not go back to it).
-    while (k + 1 < wps->size() && (((*wps)[k] - pos).norm() <= cfg_.waypoint_reached_m ||
-                                   (pos - (*wps)[k]).dot((*wps)[k + 1] - (*wps)[k]) >= 0.0))
+    while (k + 1 < wps.size() && ((wps[k] - pos).norm() <= cfg_.waypoint_reached_m ||
+                                  (pos - wps[k]).dot(wps[k + 1] - wps[k]) >= 0.0))
       ++k;
   }
-  const Vec2 aim = has_path ? (*wps)[k] : end;
+  const Vec2 aim = has_path ? wps[k] : end;
   double rest_m = (aim - pos).norm();
   if (has_path) {
-    for (std::size_t i = k + 1; i < wps->size(); ++i) rest_m += ((*wps)[i] - (*wps)[i - 1]).norm();
+    for (std::size_t i = k + 1; i < wps.size(); ++i) rest_m += (wps[i] - wps[i - 1]).norm();
   }
   const double end_speed = std::min(vmax, in.target_vel_field_mps.norm());
 
@@ -131,9 +131,9 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   } else if (to_aim > 1e-9) {
     const Vec2 dir = (aim - pos) / to_aim;
     double speed = discrete_profile_speed(rest_m, end_speed, vmax, amax, dt);
-    if (has_path && k + 1 < wps->size()) {
+    if (has_path && k + 1 < wps.size()) {
       // Slow for the corner at `aim` by how sharply the path turns there.
-      const Vec2 next = (*wps)[k + 1] - aim;
+      const Vec2 next = wps[k + 1] - aim;
       const double cos_turn = next.norm() > 1e-9 ? dir.dot(next.normalized()) : 1.0;
       const double corner = vmax * std::max(0.0, cos_turn) * cfg_.corner_speed_factor;
       speed = std::min(speed, discrete_profile_speed(to_aim, corner, vmax, amax, dt));
@@ -146,9 +146,14 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
   Vec2 v_cmd = in.vel_field_mps + dv;
   if (v_cmd.norm() > vmax) v_cmd *= vmax / v_cmd.norm();
-  if (in.keep_out_field != nullptr || in.keep_in_field != nullptr || in.keep_off_field != nullptr) {
-    v_cmd = limit_to_regions(pos, v_cmd, in.keep_out_field, in.keep_in_field, in.keep_off_field,
-                             vmax, amax * cfg_.region_brake_fraction, dt);
+  if (!in.keep_out_field.empty() || in.keep_in_field || !in.keep_off_field.empty()) {
+    v_cmd = limit_to_regions(pos, v_cmd,
+                             {.keep_out_field = in.keep_out_field,
+                              .keep_in_field = in.keep_in_field,
+                              .keep_off_field = in.keep_off_field,
+                              .max_speed_mps = vmax,
+                              .brake_accel_mps2 = amax * cfg_.region_brake_fraction,
+                              .dt_s = dt});
   }
 
   // Rotation: the same profile in one dimension.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
 
 #include "playmaker/core/random.h"
 #include "playmaker/motion/wheel_kinematics.h"
@@ -44,7 +45,7 @@ struct DriveLog {
 };
 
 DriveLog drive(const MotionController& ctl, KinematicRobot& robot, const Pose2& target,
-               const std::vector<Vec2>* path, double limit_s = 8.0) {
+               std::span<const Vec2> path, double limit_s = 8.0) {
   DriveLog log;
   Vec2 prev_v = robot.vel_field;
   double prev_w = robot.angular;
@@ -85,7 +86,7 @@ TEST(MotionController, ArrivesWithinLimitsFromRandomStarts) {
     robot.vel_field = rng.uniform(0.0, 1.5) * unit_vector(rng.uniform(-kPi, kPi));
     robot.angular = rng.uniform(-4.0, 4.0);
     const Pose2 target{{rng.uniform(-1.2, 1.2), rng.uniform(-1.0, 1.0)}, rng.uniform(-kPi, kPi)};
-    const DriveLog log = drive(ctl, robot, target, nullptr);
+    const DriveLog log = drive(ctl, robot, target, {});
     ASSERT_TRUE(log.arrived) << "trial " << trial << " at " << robot.pose.pos_m.transpose()
                              << " theta " << robot.pose.theta_rad;
     EXPECT_LE(log.max_speed, model.max_speed_mps + 1e-4) << trial;
@@ -101,7 +102,7 @@ TEST(MotionController, IsNearTimeOptimalOnAStraightLine) {
   const MotionController ctl(model);
   KinematicRobot robot;
   const Pose2 target{{2.0, 0.0}, 0.0};
-  const DriveLog log = drive(ctl, robot, target, nullptr);
+  const DriveLog log = drive(ctl, robot, target, {});
   ASSERT_TRUE(log.arrived);
   // Closed form from rest to rest over 2 m at 2 m/s, 3 m/s^2: 1.6667 s; allow a few frames.
   EXPECT_LT(log.t_s, 1.6667 + 6 * kDt);
@@ -123,7 +124,7 @@ TEST(MotionController, FollowsAPlannedPathAroundAnObstacle) {
   const Pose2 target{req.goal_m, kPi / 2};
   DriveLog log;
   for (int frame = 0; frame < 600 && !log.arrived; ++frame) {
-    log = drive(ctl, robot, target, &plan.waypoints, kDt);
+    log = drive(ctl, robot, target, plan.waypoints, kDt);
     min_clearance = std::min(min_clearance, (robot.pose.pos_m - Vec2(0, 0)).norm() - 0.25 - 0.09);
   }
   EXPECT_TRUE(log.arrived) << robot.pose.pos_m.transpose() << " theta " << robot.pose.theta_rad;
@@ -162,6 +163,36 @@ TEST(MotionController, CommandsAreInTheRobotFrame) {
   EXPECT_LT(out.command.vel_robot_mps.x(), 0.0);  // backwards
   EXPECT_NEAR(out.command.vel_robot_mps.y(), 0.0, 1e-12);
   EXPECT_EQ(out.command.wheel_speeds_radps.size(), 4u);
+}
+
+// The controller keeps one MotionController per team and passes a robot's lower limit in the
+// input: the command must be the one a controller built for that top speed gives.
+TEST(MotionController, AnInputSpeedLimitIsAModelWithThatTopSpeed) {
+  const RobotModel model;
+  const MotionController ctl(model);
+  Rng rng(17);
+  const std::vector<Rect> keep_out{{{0.0, -0.5}, {1.0, 0.5}}};
+  const std::vector<Vec2> path{{-1.0, 0.0}, {-0.5, 0.6}, {0.8, 0.7}};
+  for (int trial = 0; trial < 200; ++trial) {
+    // A limit above the model's top speed leaves the model's.
+    const double limit_mps = rng.uniform(0.2, 1.5 * model.max_speed_mps);
+    RobotModel limited = model;
+    limited.max_speed_mps = std::min(model.max_speed_mps, limit_mps);
+    const MotionController limited_ctl(limited);
+    MotionInput in;
+    in.pose_field = {{rng.uniform(-1.2, 1.2), rng.uniform(-1.0, 1.0)}, rng.uniform(-kPi, kPi)};
+    in.vel_field_mps = rng.uniform(0.0, 2.0) * unit_vector(rng.uniform(-kPi, kPi));
+    in.angular_radps = rng.uniform(-4.0, 4.0);
+    in.target_field = {{rng.uniform(-1.2, 1.2), rng.uniform(-1.0, 1.0)}, rng.uniform(-kPi, kPi)};
+    if (trial % 2 == 0) in.waypoints = path;
+    if (trial % 3 == 0) in.keep_out_field = keep_out;
+    const MotionOutput expected = limited_ctl.update(in);
+    in.max_speed_mps = limit_mps;
+    const MotionOutput out = ctl.update(in);
+    ASSERT_EQ(out.command, expected.command) << trial;
+    ASSERT_EQ(out.vel_field_mps, expected.vel_field_mps) << trial;
+    ASSERT_EQ(out.arrived, expected.arrived) << trial;
+  }
 }
 
 TEST(WheelKinematics, RoundTrip) {
@@ -216,7 +247,7 @@ TEST(MotionRegions, FullSpeedAtAKeepOutRectangleBrakesBeforeItsEdge) {
     robot.vel_field = 2.0 * Vec2(std::cos(angle), std::sin(angle));
     MotionInput in;
     in.target_field = {{0.5, 0.0}, 0.0};
-    in.keep_out_field = &keep_out;
+    in.keep_out_field = keep_out;
     double closest = 1e9;
     for (int i = 0; i < 240; ++i) {
       in.pose_field = robot.pose;
@@ -231,8 +262,9 @@ TEST(MotionRegions, FullSpeedAtAKeepOutRectangleBrakesBeforeItsEdge) {
 
 TEST(MotionRegions, ACentreInsideAKeepOutRectangleLeavesByTheNearestSide) {
   const std::vector<Rect> keep_out{{{0.0, -0.5}, {1.0, 0.5}}};
-  const Vec2 v =
-      limit_to_regions({0.5, 0.45}, {0.0, -1.0}, &keep_out, nullptr, nullptr, 2.0, 2.0, kDt);
+  const Vec2 v = limit_to_regions(
+      {0.5, 0.45}, {0.0, -1.0},
+      {.keep_out_field = keep_out, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt});
   EXPECT_GT(v.y(), 0.2);
 }
 
@@ -244,7 +276,7 @@ TEST(MotionRegions, TheGoalieHeadingOutOfItsAreaStopsInside) {
   robot.vel_field = {0.0, 2.0};
   MotionInput in;
   in.target_field = {{-1.3, 1.0}, 0.0};
-  in.keep_in_field = &keep_in;
+  in.keep_in_field = keep_in;
   for (int i = 0; i < 240; ++i) {
     in.pose_field = robot.pose;
     in.vel_field_mps = robot.vel_field;
@@ -252,8 +284,9 @@ TEST(MotionRegions, TheGoalieHeadingOutOfItsAreaStopsInside) {
     ASSERT_TRUE(keep_in.contains(robot.pose.pos_m)) << "frame " << i;
   }
   // Pushed out, it comes back at once.
-  const Vec2 back =
-      limit_to_regions({-1.3, 0.52}, {0.0, 0.0}, nullptr, &keep_in, nullptr, 2.0, 2.0, kDt);
+  const Vec2 back = limit_to_regions(
+      {-1.3, 0.52}, {0.0, 0.0},
+      {.keep_in_field = keep_in, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt});
   EXPECT_LT(back.y(), -0.1);
 }
 
@@ -261,12 +294,11 @@ TEST(MotionRegions, ARobotAheadIsApproachedOnlyAsFastAsItCanBrakeToTouching) {
   const std::vector<Circle> others{{{0.5, 0.0}, 0.18}};
   // Far away: untouched; at 0.25 m (7 cm gap) at 2 m/s: slowed; touching: no closer, but free to
   // slide past or back off.
-  EXPECT_EQ(limit_to_regions({-1.0, 0.0}, {2.0, 0.0}, nullptr, nullptr, &others, 2.0, 2.0, kDt),
-            Vec2(2.0, 0.0));
-  EXPECT_LT(limit_to_regions({0.25, 0.0}, {2.0, 0.0}, nullptr, nullptr, &others, 2.0, 2.0, kDt).x(),
-            0.6);
-  const Vec2 touching =
-      limit_to_regions({0.32, 0.0}, {1.0, 1.0}, nullptr, nullptr, &others, 2.0, 2.0, kDt);
+  const RegionLimits limits{
+      .keep_off_field = others, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt};
+  EXPECT_EQ(limit_to_regions({-1.0, 0.0}, {2.0, 0.0}, limits), Vec2(2.0, 0.0));
+  EXPECT_LT(limit_to_regions({0.25, 0.0}, {2.0, 0.0}, limits).x(), 0.6);
+  const Vec2 touching = limit_to_regions({0.32, 0.0}, {1.0, 1.0}, limits);
   EXPECT_NEAR(touching.x(), 0.0, 1e-12);
   EXPECT_NEAR(touching.y(), 1.0, 1e-12);
 }
