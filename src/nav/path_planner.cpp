@@ -73,7 +73,10 @@ PathPlanner::PathPlanner(const ErrtConfig& cfg, std::uint64_t seed) : cfg_(cfg),
   grid_next_.reserve(cfg_.max_nodes + 1);
   grid_head_.reserve(4096);
   parent_.reserve(cfg_.max_nodes + 1);
-  for (auto* v : {&raw_, &tmp_, &best_, &work_, &previous_path_}) v->reserve(64);
+  // A tree path has at most max_nodes + 1 points and one smoothing pass at most doubles a
+  // path's corners: reserved for that, the path buffers never grow (they swap storage with each
+  // other, so a smaller reserve moved around and grew again after warm-up).
+  for (auto* v : {&raw_, &tmp_, &best_, &work_, &previous_path_}) v->reserve(path_capacity());
   for (auto* v : {&cx_, &cy_, &cr2_, &rx0_, &ry0_, &rx1_, &ry1_}) v->reserve(32);
   circle_blocks_.reserve(3 * 32);
 }
@@ -119,6 +122,11 @@ void PathPlanner::build_obstacles(const PlanRequest& req) {
     rx1_.push_back(r.max.x());
     ry1_.push_back(r.max.y());
   }
+  // find_gaps() gives at most three points per pair of circles and per circle and rectangle or
+  // wall side: reserved now, so that gaps_ grows only with the obstacles, not when a plan first
+  // needs gaps.
+  const std::size_t nc = cx_.size(), nr = rx0_.size();
+  gaps_.reserve(3 * (nc * (nc > 0 ? nc - 1 : 0) / 2 + nc * (nr + 4)));
   rg_ = g;
   bx0_ = req.bounds.min.x() + g;
   by0_ = req.bounds.min.y() + g;
@@ -735,6 +743,8 @@ PlanResult PathPlanner::plan(const PlanRequest& req) {
 
 void PathPlanner::plan(const PlanRequest& req, PlanResult& out) {
   out.waypoints.clear();
+  // The chosen path, the start and its escape point: once per result, never again.
+  out.waypoints.reserve(path_capacity() + 2);
   out.found = false;
   out.status = PlanStatus::kStopped;
   out.start_in_obstacle = false;

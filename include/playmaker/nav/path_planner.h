@@ -133,9 +133,10 @@ struct PlanResult {
 
 // One per robot: it owns the waypoint cache and the previous path, so that the plan of one frame
 // carries over to the next. Copyable: a copy continues with the same cache, previous path and
-// random sequence (a seeded run repeats exactly). Not thread-safe; distinct planners are
-// independent. After construction, plan() does not allocate unless a request has more obstacles
-// or a longer path than any before it.
+// random sequence (a seeded run repeats exactly; the copy's buffers are reserved again as it
+// needs them). Not thread-safe; distinct planners are independent. After construction, plan()
+// into a PlanResult it has filled before does not allocate unless a request has more obstacles
+// than any before it, or larger bounds (tests/alloc checks it).
 class PathPlanner {
  public:
   explicit PathPlanner(const ErrtConfig& cfg = {}, std::uint64_t seed = 1);
@@ -206,6 +207,11 @@ class PathPlanner {
   // The previous path from `start` on, if still free and toward nearly the same goal, into tmp_.
   bool try_reuse(const Vec2& start, const Vec2& goal);
   void add_to_cache(const std::vector<Vec2>& path);
+  // What the path buffers are reserved for: a tree path (max_nodes + 1 points) with every
+  // corner cut once.
+  [[nodiscard]] std::size_t path_capacity() const {
+    return 2 * (static_cast<std::size_t>(cfg_.max_nodes) + 2);
+  }
 
   ErrtConfig cfg_;
   Rng rng_;
