@@ -6,6 +6,7 @@
 
 #include "match.h"
 #include "playmaker/play/parser.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::scenarios {
 
@@ -119,7 +120,6 @@ int goals(const sim::Simulator& sim, TeamColor team, bool positive_x_goal) {
 #include <cstdlib>
 
 #include "playmaker/sim/formation.h"
-#include "playmaker/source_tree.h"
 
 namespace playmaker::scenarios {
 
