@@ -35,6 +35,24 @@ void Controller::set_field(const FieldGeometry& field) {
   world_model_.set_field(field);
 }
 
+void Controller::set_tactic(int robot_id, std::unique_ptr<tactics::Tactic> tactic, int role_index) {
+  std::erase_if(set_tactics_, [&](const SetTactic& t) { return t.robot_id == robot_id; });
+  if (tactic) set_tactics_.push_back({robot_id, role_index, std::move(tactic), std::nullopt});
+  set_tactic_roles_.clear();
+  for (const SetTactic& t : set_tactics_) {
+    if (t.role_index < 0) continue;  // outside the play, as the goalie is
+    const auto role = static_cast<std::size_t>(t.role_index);
+    if (set_tactic_roles_.size() <= role) set_tactic_roles_.resize(role + 1, -1);
+    set_tactic_roles_[role] = t.robot_id;
+  }
+}
+
+const tactics::Result* Controller::tactic_result(int robot_id) const {
+  for (const SetTactic& t : set_tactics_)
+    if (t.robot_id == robot_id && t.last) return &*t.last;
+  return nullptr;
+}
+
 TeamCommands Controller::tick(const TickInput& input) {
   try {
     return tick_unguarded(input);
@@ -128,6 +146,14 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
       intent = o->intent;
       rt.tactic = o->tactic;
       rt.role_index = o->role_index;
+    }
+    for (SetTactic& t : set_tactics_) {
+      if (t.robot_id != robot->id) continue;
+      const tactics::Context ctx{world_, tactics_, set_tactic_roles_, {}, t.role_index};
+      t.last = t.tactic->run(ctx, *robot);
+      intent = t.last->intent;
+      rt.tactic = std::string(t.tactic->name());
+      rt.role_index = t.role_index;
     }
     rt.intent = intent;
     cmds.robots.push_back(drive(*robot, intent, rt));

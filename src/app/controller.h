@@ -82,7 +82,22 @@ class Controller {
   void set_tactics_config(const tactics::TacticsConfig& tactics);
   void set_field(const FieldGeometry& field);
 
+  // Tactic-level tests (harness.h): robot `robot_id` runs `tactic` for play role `role_index`
+  // (-1: outside the play, as the goalie) instead of what the strategy gives it; the rest of the
+  // frame (world model, watchdogs, navigation, motion control) is the match's own. Its Context's
+  // role ids are those of the robots given a tactic here. nullptr: the strategy's again.
+  void set_tactic(int robot_id, std::unique_ptr<tactics::Tactic> tactic, int role_index = 0);
+  // The last result of the tactic set for `robot_id`; nullptr before its first frame.
+  [[nodiscard]] const tactics::Result* tactic_result(int robot_id) const;
+
  private:
+  struct SetTactic {
+    int robot_id = -1;
+    int role_index = 0;
+    std::unique_ptr<tactics::Tactic> tactic;
+    std::optional<tactics::Result> last;
+  };
+
   TeamCommands tick_unguarded(const TickInput& input);
   [[nodiscard]] RobotCommand drive(const world::RobotState& robot, const tactics::Intent& intent,
                                    RobotTrace& trace);
@@ -115,7 +130,9 @@ class Controller {
   bool seen_frame_ = false;  // before the first sight of our robots they wait without an error
   bool stale_reported_ = false;
   TickTrace trace_;
-  nav::PlanRequest request_;  // scratch, to avoid allocating every frame
+  std::vector<SetTactic> set_tactics_;  // set_tactic's, usually none
+  std::vector<int> set_tactic_roles_;   // robot id per role of set_tactics_ (-1: unfilled)
+  nav::PlanRequest request_;            // scratch, to avoid allocating every frame
   nav::PlanResult plan_;
   std::vector<Rect> keep_out_;    // scratch: a field robot's keep-out rectangles
   Rect keep_in_;                  // the goalie's keep-in rectangle

@@ -4,17 +4,14 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <stdexcept>
 
 #include "controller.h"
+#include "harness.h"
 #include "playmaker/play/parser.h"
-#include "playmaker/sim/formation.h"
-#include "playmaker/sim/simulator.h"
-#include "playmaker/sim_render/rendered_vision.h"
 #include "playmaker/source_tree.h"
-#include "playmaker/vision/vision_config.h"
 
 namespace playmaker::app {
 namespace {
@@ -26,21 +23,6 @@ play::Playbook load_playbook_or_throw(const std::filesystem::path& path, const L
     throw std::runtime_error(path.string() + ": no play could be loaded");
   }
   return std::move(*result.value);
-}
-
-AppConfig team_config(const MatchSettings& s, TeamColor color, bool defends_positive_x) {
-  AppConfig c = s.config;
-  c.team.color = color;
-  c.team.defends_positive_x = defends_positive_x;
-  c.team.robot_ids.clear();
-  for (int i = 0; i < s.robots_per_team; ++i) c.team.robot_ids.push_back(i);
-  c.team.goalie_id = s.robots_per_team > 1 ? s.robots_per_team - 1 : -1;
-  // Learned weights are not persisted in a simulated match: the two teams would share the file.
-  c.strategy.weights_path.clear();
-  // The simulator's camera latency plus the frame the command needs to act (the commands of a
-  // tick drive the robots during the next physics frame).
-  c.world.latency_s = s.config.sim.camera.latency_s + s.config.sim.physics.frame_dt_s;
-  return c;
 }
 
 TeamReport report_for(const Controller& c, const std::filesystem::path& playbook, int goals) {
@@ -61,75 +43,23 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   play::Playbook blue_book = load_playbook_or_throw(blue_path, log);
   play::Playbook yellow_book = load_playbook_or_throw(yellow_path, log);
 
-  sim::SimConfig sim_config = s.config.sim;
-  sim::Simulator sim(sim_config, s.config.field, s.config.robot, s.seed);
-  const bool blue_positive = sim_config.referee.blue_defends_positive_x;
-  const AppConfig blue_config = team_config(s, TeamColor::kBlue, blue_positive);
-  const AppConfig yellow_config = team_config(s, TeamColor::kYellow, !blue_positive);
-  const bool blue_kicks = sim_config.referee.first_kickoff == TeamColor::kBlue;
-  sim::place_kickoff_formation(sim, TeamColor::kBlue, blue_config.team.robot_ids,
-                               blue_config.team.goalie_id, blue_positive, blue_kicks);
-  sim::place_kickoff_formation(sim, TeamColor::kYellow, yellow_config.team.robot_ids,
-                               yellow_config.team.goalie_id, !blue_positive, !blue_kicks);
-  sim.place_ball({0.0, 0.0});
-
-  // Independent seeded streams for the two teams' play selection and planners.
-  Controller blue(blue_config, std::move(blue_book), log.prefixed("blue"), s.seed * 2 + 1);
-  Controller yellow(yellow_config, std::move(yellow_book), log.prefixed("yellow"), s.seed * 2 + 2);
-
-  // The rendered camera: every frame the truth is drawn and run through our vision; the frames
-  // wait out the simulator camera's latency like the detection model's do.
-  std::optional<sim::RenderedVision> camera;
-  std::deque<DetectionFrame> in_flight;
-  if (s.camera_vision) {
-    const auto path = s.vision_config.empty() ? std::filesystem::path(PLAYMAKER_SOURCE_DIR) /
-                                                    "config/vision/vision.yaml"
-                                              : s.vision_config;
-    camera.emplace(vision::load_vision_config(path), s.config.field, sim::RenderConfig{}, s.seed);
-  }
-
-  std::vector<DetectionFrame> frames;
-  std::vector<RefereeMessage> referee;
-  sim::RenderScene scene;
-  sim::SafetyMonitor safety(s.config.robot);
-  std::vector<double> tick_s;  // every tick's wall-clock time, for the report's max and p99
-  tick_s.reserve(
+  Harness h(s.config,
+            {.seed = s.seed,
+             .referee = true,
+             .camera_vision = s.camera_vision,
+             .vision_config = s.vision_config},
+            log);
+  place_match_formation(h, s.robots_per_team);
+  h.add_team(match_team(h, TeamColor::kBlue, s.robots_per_team), std::move(blue_book));
+  h.add_team(match_team(h, TeamColor::kYellow, s.robots_per_team), std::move(yellow_book));
+  const sim::SimConfig& sim_config = h.sim().config();
+  // Every tick's wall-clock time, for the report's max and p99: two a frame.
+  h.reserve_tick_times(
       2 * static_cast<std::size_t>(
               (s.duration_s > 0.0 ? s.duration_s : 2.0 * sim_config.referee.half_length_s + 60.0) /
               sim_config.physics.frame_dt_s));
-  const auto timed_tick = [&](Controller& c, const TickInput& input) {
-    const auto start = std::chrono::steady_clock::now();
-    TeamCommands commands = c.tick(input);
-    tick_s.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    safety.observe(commands);
-    return commands;
-  };
-  while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) {
-    frames = sim.take_detections();
-    if (camera) {
-      const sim::TruthState truth = sim.truth();
-      scene.balls = {{truth.ball.pos_m, 0.0}};
-      scene.robots.clear();
-      for (const auto& r : truth.robots) scene.robots.push_back({r.team, r.id, r.pose});
-      for (DetectionFrame& f : camera->detect(scene, sim.frame_number(), truth.t_s)) {
-        f.t_sent_s = f.t_capture_s + sim_config.camera.latency_s;
-        in_flight.push_back(std::move(f));
-      }
-      frames.clear();
-      while (!in_flight.empty() && in_flight.front().t_sent_s <= sim.time_s() + 1e-9) {
-        frames.push_back(std::move(in_flight.front()));
-        in_flight.pop_front();
-      }
-    }
-    referee = sim.take_referee_messages();
-    const TickInput input{
-        .now_s = sim.time_s(), .frames = frames, .referee = referee, .legacy_referee = {}};
-    sim.set_commands(timed_tick(blue, input));
-    sim.set_commands(timed_tick(yellow, input));
-    sim.step();
-    safety.observe(sim.truth());
-  }
+  const sim::Simulator& sim = h.sim();
+  while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) h.step();
 
   MatchReport r;
   r.sim_seconds = sim.time_s();
@@ -139,11 +69,12 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.goals = sim.goals();
   r.score_blue = sim.referee().score_blue;
   r.score_yellow = sim.referee().score_yellow;
-  r.blue = report_for(blue, blue_path, r.score_blue);
-  r.yellow = report_for(yellow, yellow_path, r.score_yellow);
-  r.safety = safety.report();
+  r.blue = report_for(h.controller(TeamColor::kBlue), blue_path, r.score_blue);
+  r.yellow = report_for(h.controller(TeamColor::kYellow), yellow_path, r.score_yellow);
+  r.safety = h.safety();
   r.robot = s.config.robot;
   r.lost_commands = sim.lost_commands();
+  const std::span<double> tick_s = h.tick_times_s();
   if (!tick_s.empty()) {
     const auto p99 = tick_s.begin() + static_cast<std::ptrdiff_t>(0.99 * (tick_s.size() - 1));
     std::nth_element(tick_s.begin(), p99, tick_s.end());

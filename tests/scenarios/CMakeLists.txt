@@ -1,7 +1,8 @@
-# Simulator-level scenarios. support/: the real stack in the simulator (controller_loop.h: a
-# Controller per team) and the tactics' own minimal closed loop (tactic_loop.h, for tactic-level
-# checks).
-add_library(playmaker_scenario_support STATIC support/tactic_loop.cpp support/controller_loop.cpp)
+# Simulator-level scenarios. support/: what a scenario is set up from (scenario_setup.h), a whole
+# match of the match runner's harness (src/app/harness.h) checked every frame (checked_match.h),
+# and the tactics' own minimal closed loop (tactic_loop.h, for tactic-level checks).
+add_library(playmaker_scenario_support STATIC support/scenario_setup.cpp support/checked_match.cpp
+                                              support/tactic_loop.cpp)
 target_include_directories(playmaker_scenario_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(playmaker_scenario_support PUBLIC playmaker_tactics playmaker_sim
                       playmaker_app GTest::gtest)

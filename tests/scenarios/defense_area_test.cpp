@@ -8,7 +8,8 @@
 #include <cstdio>
 #include <thread>
 
-#include "support/controller_loop.h"
+#include "support/checked_match.h"
+#include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
 namespace {

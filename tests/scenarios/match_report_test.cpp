@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "match.h"
-#include "support/controller_loop.h"
+#include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
 namespace {

@@ -1,13 +1,14 @@
-// Issue 7 acceptance, through the real stack (support/controller_loop.h): a pass between two
-// robots 1.5 m apart is received in >= 80 % of 100 seeds.
+// Issue 7 acceptance, through the real stack (app/harness.h, as `playmaker sim` plays): a pass
+// between two robots 1.5 m apart is received in >= 80 % of 100 seeds.
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
 
+#include "harness.h"
 #include "playmaker/core/random.h"
-#include "support/controller_loop.h"
+#include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
 namespace {
@@ -20,7 +21,7 @@ const char* kPassPlay =
 // Passer at `a` behind the ball, receiver 1.5 m away; received when the receiver holds the ball
 // on its dribbler, or it lies still at the receiver's front.
 bool pass_once(const app::AppConfig& config, std::uint64_t seed) {
-  ControllerLoop loop(config, seed, /*referee=*/false);
+  app::Harness loop(config, {.seed = seed, .referee = false});
   Rng rng(seed * 15485863);
   const double dir = rng.uniform(-kPi, kPi);
   const Vec2 mid{rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2)};
@@ -34,10 +35,8 @@ bool pass_once(const app::AppConfig& config, std::uint64_t seed) {
   const std::string spot = "{C {" + std::to_string(static_cast<int>(b.x() * 1000.0)) + " " +
                            std::to_string(static_cast<int>(b.y() * 1000.0)) + "} 50}";
   play.replace(play.find("{C {0 0} 0}"), 11, spot);
-  loop.add_team({.color = TeamColor::kBlue,
-                 .ids = {0, 1},
-                 .defends_positive_x = false,
-                 .playbook = playbook_from_text({play})});
+  loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0, 1}, .defends_positive_x = false},
+                playbook_from_text({play}));
   loop.sim().place_ball(ball);
   const bool verbose = std::getenv("PLAYMAKER_SCENARIO_VERBOSE") != nullptr;
   for (int i = 0; i < 6 * 60; ++i) {

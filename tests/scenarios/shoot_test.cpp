@@ -1,13 +1,15 @@
-// Issue 7 acceptance, through the real stack (support/controller_loop.h: a Controller per team,
-// world model, strategy, tactics, ERRT and motion control): shoot at an empty goal from 1 m in
-// front scores in >= 95 % of 100 seeds; against a blocking goalie, aiming beats not aiming.
+// Issue 7 acceptance, through the real stack (app/harness.h: a Controller per team, world
+// model, strategy, tactics, ERRT and motion control, as `playmaker sim` plays): shoot at an empty
+// goal from 1 m in front scores in >= 95 % of 100 seeds; against a blocking goalie, aiming beats
+// not aiming.
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
+#include "harness.h"
 #include "playmaker/core/random.h"
-#include "support/controller_loop.h"
+#include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
 namespace {
@@ -23,23 +25,19 @@ const char* kGoalieOnly = "PLAY Test Goalie Only\nROLE 1\n\tstop\n\tnone\n";
 // One shot from around `ball` (blue attacks +x), the shooter starting behind or beside it.
 bool shoot_once(const app::AppConfig& config, std::uint64_t seed, const std::string& mode,
                 bool goalie, Vec2 ball) {
-  ControllerLoop loop(config, seed, /*referee=*/false);
+  app::Harness loop(config, {.seed = seed, .referee = false});
   Rng rng(seed);
   const double around = rng.uniform(-2.0, 2.0);  // rad from straight behind
   const double dist = rng.uniform(0.25, 0.6);
   const Vec2 start = ball + unit_vector(kPi + around) * dist;
   loop.sim().add_robot(TeamColor::kBlue, 0, {start, rng.uniform(-kPi, kPi)});
-  loop.add_team({.color = TeamColor::kBlue,
-                 .ids = {0},
-                 .defends_positive_x = false,
-                 .playbook = playbook_from_text({shoot_play(mode)})});
+  loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0}, .defends_positive_x = false},
+                playbook_from_text({shoot_play(mode)}));
   if (goalie) {
     loop.sim().add_robot(TeamColor::kYellow, 0, {{config.field.half_length_m() - 0.1, 0.0}, kPi});
-    loop.add_team({.color = TeamColor::kYellow,
-                   .ids = {0},
-                   .goalie_id = 0,
-                   .defends_positive_x = true,
-                   .playbook = playbook_from_text({kGoalieOnly})});
+    loop.add_team(
+        {.color = TeamColor::kYellow, .robot_ids = {0}, .goalie_id = 0, .defends_positive_x = true},
+        playbook_from_text({kGoalieOnly}));
   }
   loop.sim().place_ball(ball);
   for (int i = 0; i < 8 * 60 && goals(loop.sim(), TeamColor::kBlue, true) == 0; ++i) loop.step();

@@ -14,7 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include "support/controller_loop.h"
+#include "support/checked_match.h"
+#include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
 namespace {

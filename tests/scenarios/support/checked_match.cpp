@@ -1,0 +1,76 @@
+#include "support/checked_match.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "harness.h"
+#include "support/scenario_setup.h"
+
+namespace playmaker::scenarios {
+
+CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& blue_playbook,
+                               const std::string& yellow_playbook, std::uint64_t seed,
+                               double duration_s) {
+  constexpr int kRobots = 5;
+  app::Harness h(config, {.seed = seed, .referee = true});
+  app::place_match_formation(h, kRobots);
+  const app::SimTeam blue = app::match_team(h, TeamColor::kBlue, kRobots);
+  const app::SimTeam yellow = app::match_team(h, TeamColor::kYellow, kRobots);
+  h.add_team(blue, playbook_from_file(blue_playbook));
+  h.add_team(yellow, playbook_from_file(yellow_playbook));
+  const sim::Simulator& sim = h.sim();
+  const int goalie = blue.goalie_id;
+
+  const FieldGeometry& f = config.field;
+  const Rect negative_area = f.our_defense_area();
+  const Rect positive_area = f.their_defense_area();
+  CheckedMatch m;
+  auto tactic_of = [&](TeamColor team, int id) -> std::string {
+    for (const auto& rt : h.controller(team).trace().robots)
+      if (rt.id == id)
+        return fmt::format("{} target ({:.2f}, {:.2f}) waypoint ({:.2f}, {:.2f}) plan {}",
+                           rt.tactic, rt.intent.target.pos_m.x(), rt.intent.target.pos_m.y(),
+                           rt.waypoint_m.x(), rt.waypoint_m.y(), static_cast<int>(rt.plan));
+    return "?";
+  };
+  auto note = [&](const std::string& what) {
+    if (m.first_violation.empty()) m.first_violation = what;
+    if (std::getenv("PLAYMAKER_SCENARIO_VERBOSE")) std::fprintf(stderr, "%s\n", what.c_str());
+  };
+  while (!sim.match_over() && (duration_s <= 0.0 || sim.time_s() < duration_s)) {
+    h.step();
+    // The ends change at half time (the simulator carries the robots over).
+    const bool blue_positive_now =
+        sim.referee().blue_on_positive_half.value_or(blue.defends_positive_x);
+    const sim::TruthState truth = sim.truth();
+    for (const auto& r : truth.robots) {
+      const bool is_blue = r.team == TeamColor::kBlue;
+      const bool positive = is_blue ? blue_positive_now : !blue_positive_now;
+      const Rect& own = positive ? positive_area : negative_area;
+      const bool inside = own.contains(r.pose.pos_m);
+      if (r.id == goalie && !inside) {
+        ++(is_blue ? m.goalie_outside_frames_blue : m.goalie_outside_frames_yellow);
+        note(fmt::format("{:.2f} s: {} goalie ({}) outside at ({:.3f}, {:.3f}), referee {}",
+                         truth.t_s, to_string(r.team), tactic_of(r.team, r.id), r.pose.pos_m.x(),
+                         r.pose.pos_m.y(), to_string(sim.referee().command)));
+      } else if (r.id != goalie && inside) {
+        ++(is_blue ? m.field_in_own_area_frames_blue : m.field_in_own_area_frames_yellow);
+        note(
+            fmt::format("{:.2f} s: {} robot {} ({}) inside its defense area at ({:.3f}, {:.3f}), "
+                        "referee {}",
+                        truth.t_s, to_string(r.team), r.id, tactic_of(r.team, r.id),
+                        r.pose.pos_m.x(), r.pose.pos_m.y(), to_string(sim.referee().command)));
+      }
+    }
+  }
+  m.score_blue = sim.referee().score_blue;
+  m.score_yellow = sim.referee().score_yellow;
+  m.sim_seconds = sim.time_s();
+  m.safety = h.safety();
+  m.lost_commands = sim.lost_commands();
+  return m;
+}
+
+}  // namespace playmaker::scenarios

@@ -1,0 +1,35 @@
+#pragma once
+// A whole match as `playmaker sim` plays it (app/harness.h: kickoff formation, the auto-referee,
+// two halves), with the truth checked every frame against the defense-area rules, and the
+// commands and motion against the robot model's limits.
+
+#include <cstdint>
+#include <string>
+
+#include "app_config.h"
+#include "playmaker/sim/safety_monitor.h"
+
+namespace playmaker::scenarios {
+
+struct CheckedMatch {
+  int score_blue = 0;
+  int score_yellow = 0;
+  double sim_seconds = 0.0;
+  // Frames in which a field robot's centre was inside its own defense area, per team.
+  int field_in_own_area_frames_blue = 0;
+  int field_in_own_area_frames_yellow = 0;
+  // Frames in which a goalie's centre was outside its own defense area, per team.
+  int goalie_outside_frames_blue = 0;
+  int goalie_outside_frames_yellow = 0;
+  std::string first_violation;  // when and who, for the test's message
+  sim::SafetyReport safety;     // both teams' commands and every robot's motion
+  std::uint64_t lost_commands = 0;
+};
+
+// Playbooks relative to the source tree; duration 0: until the referee ends the match.
+[[nodiscard]] CheckedMatch run_checked_match(const app::AppConfig& config,
+                                             const std::string& blue_playbook,
+                                             const std::string& yellow_playbook, std::uint64_t seed,
+                                             double duration_s = 0.0);
+
+}  // namespace playmaker::scenarios

@@ -1,0 +1,31 @@
+#pragma once
+// What the scenario tests set up a game from: the configuration `playmaker sim` reads, playbooks
+// written in a test or read from the source tree, and the goals a simulator saw. The game itself
+// is the match runner's own (app/harness.h).
+
+#include <string>
+#include <vector>
+
+#include "app_config.h"
+#include "playmaker/core/team.h"
+#include "playmaker/play/ast.h"
+#include "playmaker/sim/simulator.h"
+
+namespace playmaker::scenarios {
+
+// config/playmaker.yaml of the source tree, loaded once per call.
+[[nodiscard]] app::AppConfig default_app_config();
+// config/playmaker.yaml with the realistic simulation preset (config/sim_realistic.yaml) read over
+// its sim section, as `playmaker sim --realism` plays.
+[[nodiscard]] app::AppConfig realistic_app_config();
+
+// A playbook from play texts written in the test (one entry per text, weight 1). Fails the
+// calling test (ADD_FAILURE) on a parse error.
+[[nodiscard]] play::Playbook playbook_from_text(const std::vector<std::string>& play_texts);
+// A .plb file of the source tree, e.g. "plays/main.plb".
+[[nodiscard]] play::Playbook playbook_from_file(const std::string& relative_path);
+
+// Goals of `team` into the goal at +x (`positive_x_goal`) or -x so far.
+[[nodiscard]] int goals(const sim::Simulator& sim, TeamColor team, bool positive_x_goal);
+
+}  // namespace playmaker::scenarios
