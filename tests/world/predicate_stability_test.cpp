@@ -4,14 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "playmaker/world/predicates.h"
-#include "truth_sim.h"
+#include "sim_world.h"
 
 namespace playmaker::world {
 namespace {
 
-using testing::Harness;
-using testing::kFrameS;
-using testing::kStepS;
+using testing::quiet_sim;
+using testing::SimWorld;
 
 struct Case {
   const char* name;
@@ -25,20 +24,20 @@ const Case kCases[] = {
     {"centre, y = 0", {0.0, 0.0}},   {"their corner", {1.185, 0.6}}, {"our corner", {-1.185, -0.6}},
 };
 
-void add_pair(Harness& h, Vec2 ball, double their_distance_m) {
+void add_pair(SimWorld& h, Vec2 ball, double their_distance_m) {
   // One of ours exactly at the possession radius (180 mm), one of theirs, facing away.
-  h.sim.add_robot(0, TeamColor::kBlue, {ball + Vec2(0.0, 0.18), kPi / 2});
-  h.sim.add_robot(0, TeamColor::kYellow, {ball + Vec2(0.0, -their_distance_m), -kPi / 2});
+  h.sim.add_robot(TeamColor::kBlue, 0, {ball + Vec2(0.0, 0.18), kPi / 2});
+  h.sim.add_robot(TeamColor::kYellow, 0, {ball + Vec2(0.0, -their_distance_m), -kPi / 2});
 }
 
 TEST(PredicateStability, NoFlickerOnABoundaryUnderNoise) {
   // Both teams at 180 mm, and ours alone at 180 mm (theirs 0.8 m away).
   for (const double their_distance_m : {0.18, 0.8})
     for (const Case& c : kCases) {
-      Harness h(2 * kFrameS, 4 * kStepS, 50);
-      h.sim.ball.pos_m = c.ball;
+      SimWorld h(quiet_sim(2), 50);
+      h.sim.place_ball(c.ball);
       add_pair(h, c.ball, their_distance_m);
-      h.sim.add_robot(1, TeamColor::kYellow, {{-0.9, 0.9}, 0.0});  // far from any boundary
+      h.sim.add_robot(TeamColor::kYellow, 1, {{-0.9, 0.9}, 0.0});  // far from any boundary
       RefereeMessage start;
       start.command = RefereeCommand::kForceStart;
       start.command_counter = 1;
@@ -70,9 +69,8 @@ TEST(PredicateStability, NoFlickerOnABoundaryUnderNoise) {
 
 // And the dead band does follow a real crossing, once.
 TEST(PredicateStability, ARealCrossingChangesThePredicateOnce) {
-  Harness h(2 * kFrameS, 4 * kStepS, 51);
-  h.sim.ball.pos_m = {0.0, 0.0};
-  h.sim.ball.vel_mps = {1.0, 0.0};  // rolls to x = 1.25 m and stops
+  SimWorld h(quiet_sim(2), 51);
+  h.sim.place_ball({0.0, 0.0}, {1.0, 0.0});  // rolls to x = 1.25 m and stops
   int changes = 0;
   bool last = false;
   for (int k = 0; k < 300; ++k) {

@@ -1,5 +1,6 @@
-// WorldModel behaviours on the ground-truth generator: occlusion, expiry, the held ball, kicks and
-// bounces, outliers, camera overlap, the attack frame, and bad input.
+// WorldModel behaviours on the simulator's camera against its truth (sim_world.h): occlusion,
+// expiry, the held ball, kicks and bounces, outliers, camera overlap, the attack frame, and bad
+// input.
 
 #include "playmaker/world/world_model.h"
 
@@ -7,17 +8,17 @@
 
 #include <cmath>
 
-#include "truth_sim.h"
+#include "sim_world.h"
 
 namespace playmaker::world {
 namespace {
 
-using testing::Harness;
 using testing::kFrameS;
-using testing::kStepS;
+using testing::quiet_sim;
+using testing::SimWorld;
 
-constexpr double kVisionLatencyS = 2 * kFrameS;
-constexpr double kActuationLatencyS = 4 * kStepS;
+constexpr int kVisionLatencyFrames = 2;
+constexpr double kVisionLatencyS = kVisionLatencyFrames * kFrameS;
 
 const RobotState* find(const std::vector<RobotState>& team, int id) {
   for (const auto& r : team)
@@ -26,28 +27,33 @@ const RobotState* find(const std::vector<RobotState>& team, int id) {
 }
 
 // The estimate at the latest capture, against the truth then.
-double robot_error_m(Harness& h, int id, TeamColor color) {
+double robot_error_m(SimWorld& h, int id, TeamColor color) {
   const World est = h.model().predict(h.model().latest_capture_s());
-  const auto& truth = h.sim.at(h.model().latest_capture_s());
-  const auto& tr = truth.robots[static_cast<std::size_t>(h.sim.find(id, color))];
+  const sim::RobotTruth& tr = h.robot_at(h.model().latest_capture_s(), color, id);
   const RobotState* r = find(color == TeamColor::kBlue ? est.us : est.them, id);
   return r ? (r->pose.pos_m - tr.pose.pos_m).norm() : 1e9;
 }
 
-// One opponent driving a gentle curve.
-int add_curving_opponent(Harness& h) {
-  const int k = h.sim.add_robot(3, TeamColor::kYellow, {{-0.8, 0.0}, 0.0});
-  h.sim.robots[static_cast<std::size_t>(k)].script = [](double) {
-    return MotionTarget{{0.8, 0.0}, 0.6};
+// One opponent driving a gentle curve (0.8 m/s at 0.6 rad/s: a circle of 1.33 m about
+// (-0.8, 0.33), which stays clear of the walls for the 3.5 s the tests drive it).
+void add_curving_opponent(SimWorld& h) {
+  h.sim.add_robot(TeamColor::kYellow, 3, {{-0.8, -1.0}, 0.0});
+  h.opponents = [](double) {
+    TeamCommands c;
+    RobotCommand rc;
+    rc.id = 3;
+    rc.vel_robot_mps = {0.8, 0.0};
+    rc.angular_radps = 0.6;
+    c.robots.push_back(rc);
+    return c;
   };
-  return k;
 }
 
 TEST(WorldModel, RobotHiddenHalfSecondIsTrackedThrough) {
-  Harness h(kVisionLatencyS, kActuationLatencyS, 21);
-  const int k = add_curving_opponent(h);
+  SimWorld h(quiet_sim(kVisionLatencyFrames), 21);
+  add_curving_opponent(h);
   for (int i = 0; i < 60; ++i) h.step();
-  h.sim.robots[static_cast<std::size_t>(k)].hidden = true;
+  h.hidden_robots = {{TeamColor::kYellow, 3}};
   double worst_m = 0.0;
   for (int i = 0; i < 30; ++i) {  // 0.5 s
     const World w = h.step();
@@ -61,7 +67,7 @@ TEST(WorldModel, RobotHiddenHalfSecondIsTrackedThrough) {
   // Coasting with constant velocity along what is really an arc of 0.8 m/s at 0.6 rad/s: the
   // chord error is about v·w·t²/2 = 6 cm after 0.5 s.
   EXPECT_LT(worst_m, 0.1);
-  h.sim.robots[static_cast<std::size_t>(k)].hidden = false;
+  h.hidden_robots.clear();
   for (int i = 0; i < 6; ++i) h.step();
   const World w = h.step();
   ASSERT_NE(find(w.them, 3), nullptr);
@@ -70,10 +76,10 @@ TEST(WorldModel, RobotHiddenHalfSecondIsTrackedThrough) {
 }
 
 TEST(WorldModel, RobotHiddenLongerExpiresAndReturnsCleanly) {
-  Harness h(kVisionLatencyS, kActuationLatencyS, 22);
-  const int k = add_curving_opponent(h);
+  SimWorld h(quiet_sim(kVisionLatencyFrames), 22);
+  add_curving_opponent(h);
   for (int i = 0; i < 60; ++i) h.step();
-  h.sim.robots[static_cast<std::size_t>(k)].hidden = true;
+  h.hidden_robots = {{TeamColor::kYellow, 3}};
   bool expired = false;
   for (int i = 0; i < 120; ++i) {  // 2 s; expiry is 1 s
     const World w = h.step();
@@ -83,34 +89,41 @@ TEST(WorldModel, RobotHiddenLongerExpiresAndReturnsCleanly) {
     }
   }
   EXPECT_TRUE(expired);
-  h.sim.robots[static_cast<std::size_t>(k)].hidden = false;
+  h.hidden_robots.clear();
   World w;
   for (int i = 0; i < 3; ++i) w = h.step();  // the first frame arrives after the vision latency
   ASSERT_NE(find(w.them, 3), nullptr);
   EXPECT_LT(robot_error_m(h, 3, TeamColor::kYellow), 0.01);
   for (int i = 0; i < 30; ++i) w = h.step();
-  const auto& truth = h.sim.at(h.model().latest_capture_s());
+  const sim::RobotTruth& truth = h.robot_at(h.model().latest_capture_s(), TeamColor::kYellow, 3);
   const World est = h.model().predict(h.model().latest_capture_s());
-  EXPECT_LT((find(est.them, 3)->vel_mps - truth.robots[static_cast<std::size_t>(k)].vel_mps).norm(),
-            0.1);
+  EXPECT_LT((find(est.them, 3)->vel_mps - truth.vel_mps).norm(), 0.1);
 }
 
 TEST(WorldModel, BallHeldOnDribblerStaysAtTheRobotsFrontWhenOccluded) {
-  Harness h(kVisionLatencyS, kActuationLatencyS, 23);
-  const int k = h.sim.add_robot(2, TeamColor::kBlue, {{0.0, 0.0}, 0.0});
-  h.sim.ball.held_by = k;
-  h.controller = [](const World&, double) {
+  SimWorld h(quiet_sim(kVisionLatencyFrames), 23);
+  // The ball at the dribbler of a robot that drives a circle of 0.4 m (0.6 m/s, 1.5 rad/s).
+  const RobotModel model;
+  h.sim.add_robot(TeamColor::kBlue, 2, {{0.0, -0.4}, 0.0});
+  h.sim.place_ball({model.front_distance_m + 0.0215, -0.4});
+  bool release = false;
+  h.controller = [&](const World&, double) {
     TeamCommands c;
     RobotCommand rc;
     rc.id = 2;
-    rc.vel_robot_mps = {0.6, 0.0};
-    rc.angular_radps = 1.5;
-    rc.dribbler = 1.0;
+    if (release) {
+      rc.kick_speed_mps = 1.5;  // let go: stand and kick it away
+    } else {
+      rc.vel_robot_mps = {0.6, 0.0};
+      rc.angular_radps = 1.5;
+      rc.dribbler = 1.0;
+    }
     c.robots.push_back(rc);
     return c;
   };
   for (int i = 0; i < 60; ++i) h.step();
-  h.sim.ball.hidden = true;                        // the robot's top hides the ball from the camera
+  ASSERT_TRUE(h.sim.robot(TeamColor::kBlue, 2)->has_ball) << "the dribbler did not take the ball";
+  h.ball_hidden = true;                            // the robot's top hides the ball from the camera
   std::vector<std::pair<double, Vec2>> predicted;  // World::t_s, the ball then
   for (int i = 0; i < 60; ++i) {
     const World w = h.step();
@@ -125,43 +138,59 @@ TEST(WorldModel, BallHeldOnDribblerStaysAtTheRobotsFrontWhenOccluded) {
   }
   // Against the truth at each World::t_s (the ball turns with the robot, 1.5 rad/s).
   for (const auto& [t_s, pos] : predicted)
-    if (t_s <= h.sim.t_s()) {
-      EXPECT_LT((pos - h.sim.at(t_s).ball.pos_m).norm(), 0.01);
+    if (t_s <= h.now_s()) {
+      EXPECT_LT((pos - h.truth_at(t_s).ball.pos_m).norm(), 0.01);
     }
   // Released: the camera sees it again, it is no longer held.
-  h.sim.ball.hidden = false;
-  h.sim.ball.held_by = -1;
+  h.ball_hidden = false;
+  release = true;
   World w2;
-  for (int i = 0; i < 5; ++i) w2 = h.step();
+  for (int i = 0; i < 15; ++i) w2 = h.step();
   EXPECT_TRUE(w2.ball.visible);
   EXPECT_FALSE(w2.ball.held_by_our_id.has_value());
 }
 
 // Three frames after a kick the velocity is known to what three noisy positions allow: with
 // 2 mm noise 1/60 s apart that is about 0.1 m/s per axis. Measured over five seeds per speed.
+// The robot's kicker fires in the physics substep the ball touches it, between two camera frames.
 TEST(WorldModel, KickedBallVelocityWithinThreeFrames) {
+  const RobotModel model;
   for (const double speed : {2.0, 4.0, 6.0}) {
     double sum2 = 0.0;
     int n = 0;
     for (std::uint64_t seed = 40; seed < 45; ++seed) {
-      Harness h(kVisionLatencyS, kActuationLatencyS, seed);
-      h.sim.half_length_m = 10.0;  // no wall in the way
-      h.noise.miss_probability = 0.0;
-      h.sim.ball.pos_m = {-1.0, 0.2};
+      SimWorld h(quiet_sim(kVisionLatencyFrames), seed);
+      // The kicker faces +x at 0.3 rad with the ball a few millimetres off its front.
+      const double dir = 0.3;
+      const Vec2 kicker{-1.1, 0.15};
+      h.sim.add_robot(TeamColor::kBlue, 0, {kicker, dir});
+      h.sim.place_ball(kicker + unit_vector(dir) * (model.front_distance_m + 0.0215 + 0.004));
+      bool kick = false;
+      h.controller = [&](const World&, double) {
+        TeamCommands c;
+        RobotCommand rc;
+        rc.id = 0;
+        rc.vel_robot_mps = {kick ? 0.3 : 0.0, 0.0};  // creeps onto the ball, kicker armed
+        rc.kick_speed_mps = kick ? speed : 0.0;
+        c.robots.push_back(rc);
+        return c;
+      };
       for (int i = 0; i < 60; ++i) h.step();
-      // Kick between two camera frames.
-      h.sim.step_to(h.now_s() + 0.4 * kFrameS);
-      const double t_kick = h.sim.t_s();
-      h.sim.ball.vel_mps = speed * unit_vector(0.3);
+      double t_kick = -1.0;  // the substep the ball left the kicker
+      h.sim.set_substep_observer([&](const sim::Simulator& s) {
+        if (t_kick < 0.0 && s.ball().vel_mps.norm() > 0.5 * speed) t_kick = s.time_s();
+      });
+      kick = true;
       int frames_after = 0;
-      while (frames_after < 3) {
+      for (int i = 0; i < 120 && frames_after < 3; ++i) {
         h.step();
         for (const auto& f : h.last_delivered)
-          if (f.t_capture_s > t_kick) ++frames_after;
+          if (t_kick >= 0.0 && f.t_capture_s > t_kick) ++frames_after;
       }
+      ASSERT_EQ(frames_after, 3) << "no kick, " << speed << " m/s, seed " << seed;
       const double tc = h.model().latest_capture_s();
       const Vec2 est = h.model().predict(tc).ball.vel_mps;
-      const Vec2 truth = h.sim.at(tc).ball.vel_mps;
+      const Vec2 truth = h.truth_at(tc).ball.vel_mps;
       const double err = (est - truth).norm();
       EXPECT_LT(err, std::max(0.4, 0.1 * speed)) << speed << " m/s, seed " << seed;
       EXPECT_LT(std::abs(angle_diff(angle_of(est), angle_of(truth))), 0.15);
@@ -173,9 +202,9 @@ TEST(WorldModel, KickedBallVelocityWithinThreeFrames) {
 }
 
 TEST(WorldModel, BallBouncingOffAWallHasNoVelocitySpike) {
-  Harness h(kVisionLatencyS, kActuationLatencyS, 25);
-  h.sim.ball.pos_m = {0.6, 0.0};
-  h.sim.ball.vel_mps = {2.5, 0.4};
+  SimWorld h(quiet_sim(kVisionLatencyFrames), 25);
+  // At the end wall beside the goal (y = 0.63 there; the mouth is |y| < 0.3).
+  h.sim.place_ball({0.6, 0.5}, {2.5, 0.4});
   double max_speed = 0.0;
   bool bounced = false;
   double after_bounce_err = 0.0;
@@ -183,8 +212,11 @@ TEST(WorldModel, BallBouncingOffAWallHasNoVelocitySpike) {
     h.step();
     const double tc = h.model().latest_capture_s();
     const World est = h.model().predict(tc);
-    max_speed = std::max(max_speed, est.ball.vel_mps.norm());
-    const auto& truth = h.sim.at(tc).ball;
+    // From the track's third capture on: the ball is already moving when the camera first sees it,
+    // so the first velocity is a difference of two noisy positions (seed 25: 2.66 m/s for 2.52 m/s,
+    // 0.3 s before the bounce).
+    if (tc >= 3 * kFrameS - 1e-9) max_speed = std::max(max_speed, est.ball.vel_mps.norm());
+    const sim::BallTruth& truth = h.truth_at(tc).ball;
     if (truth.vel_mps.x() < 0 && !bounced) bounced = true;
     if (bounced && truth.pos_m.x() < 1.2)  // ~0.15 s after the bounce
       after_bounce_err = std::max(after_bounce_err, (est.ball.vel_mps - truth.vel_mps).norm());
@@ -195,10 +227,9 @@ TEST(WorldModel, BallBouncingOffAWallHasNoVelocitySpike) {
 }
 
 TEST(WorldModel, OutliersRejectedUnlessTheyPersist) {
-  Harness h(kVisionLatencyS, kActuationLatencyS, 26);
-  h.noise.miss_probability = 0.0;
-  h.sim.add_robot(1, TeamColor::kYellow, {{0.5, 0.5}, 0.0});
-  h.sim.ball.pos_m = {0.0, 0.0};
+  SimWorld h(quiet_sim(kVisionLatencyFrames), 26);
+  h.sim.add_robot(TeamColor::kYellow, 1, {{0.5, 0.5}, 0.0});
+  h.sim.place_ball({0.0, 0.0});
   for (int i = 0; i < 30; ++i) h.step();
   // One frame: the robot's pattern read 1 m away, the ball seen as a reflection 1 m away.
   int tampered = 0;
@@ -213,21 +244,25 @@ TEST(WorldModel, OutliersRejectedUnlessTheyPersist) {
     EXPECT_LT((find(w.them, 1)->pose.pos_m - Vec2(0.5, 0.5)).norm(), 0.01);
     EXPECT_LT(w.ball.pos_m.norm(), 0.01);
   }
-  // Moved by hand: persists, so it is taken after a few frames.
+  // Moved by hand: persists, so it is taken after a few frames (seven camera frames, as many as
+  // eight steps of a loop that updates after its step delivered; this one updates before it).
   h.tamper = nullptr;
-  h.sim.robots[0].pose.pos_m = {-0.5, -0.5};
-  h.sim.ball.pos_m = {0.0, 1.0};
+  h.sim.place_robot(TeamColor::kYellow, 1, {{-0.5, -0.5}, 0.0});
+  h.sim.place_ball({0.0, 1.0});
   World w;
-  for (int i = 0; i < 8; ++i) w = h.step();
+  for (int i = 0; i < 9; ++i) w = h.step();
   EXPECT_LT((find(w.them, 1)->pose.pos_m - Vec2(-0.5, -0.5)).norm(), 0.01);
   EXPECT_LT((w.ball.pos_m - Vec2(0.0, 1.0)).norm(), 0.01);
 }
 
 TEST(WorldModel, DuplicateDetectionsFromOverlappingCamerasAreMerged) {
-  Harness h(kVisionLatencyS, kActuationLatencyS, 27);
-  h.cameras = 2;
-  for (int i = 0; i < 4; ++i) h.sim.add_robot(i, TeamColor::kYellow, {{0.3 * i, 0.2}, 0.0});
-  h.sim.ball.pos_m = {0.1, -0.3};
+  // Two cameras that both see the whole field (each its half and an overlap of the other).
+  sim::SimConfig sc = quiet_sim(kVisionLatencyFrames);
+  sc.camera.count = 2;
+  sc.camera.overlap_m = 2.0;
+  SimWorld h(sc, 27);
+  for (int i = 0; i < 4; ++i) h.sim.add_robot(TeamColor::kYellow, i, {{0.3 * i, 0.2}, 0.0});
+  h.sim.place_ball({0.1, -0.3});
   double err2 = 0.0;
   int n = 0;
   for (int i = 0; i < 120; ++i) {
@@ -245,10 +280,15 @@ TEST(WorldModel, DuplicateDetectionsFromOverlappingCamerasAreMerged) {
 }
 
 TEST(WorldModel, CamerasWithSkewedCapturesAreMergedInOrder) {
-  Harness h(kVisionLatencyS, kActuationLatencyS, 28);
-  h.cameras = 2;
-  h.camera_skew_s = 0.003;
-  h.sim.add_robot(0, TeamColor::kYellow, {{0.0, 0.0}, 0.0});
+  sim::SimConfig sc = quiet_sim(kVisionLatencyFrames);
+  sc.camera.count = 2;
+  sc.camera.overlap_m = 2.0;
+  SimWorld h(sc, 28);
+  // The second camera's captures 3 ms after the first's.
+  h.tamper = [](DetectionFrame& f) {
+    if (f.camera_id == 1) f.t_capture_s += 0.003;
+  };
+  h.sim.add_robot(TeamColor::kYellow, 0, {{0.0, 0.0}, 0.0});
   World w;
   for (int i = 0; i < 60; ++i) w = h.step();
   ASSERT_EQ(w.them.size(), 1u);
@@ -258,11 +298,13 @@ TEST(WorldModel, CamerasWithSkewedCapturesAreMergedInOrder) {
 TEST(WorldModel, FlipsIntoOurAttackFrameWhenWeDefendPositiveX) {
   TeamConfig team;
   team.defends_positive_x = true;
-  Harness h(kVisionLatencyS, kActuationLatencyS, 29, {}, team);
-  h.noise = {0.0, 0.0, 0.0};
-  h.sim.add_robot(0, TeamColor::kBlue, {{1.0, 0.5}, 0.3});
-  h.sim.add_robot(0, TeamColor::kYellow, {{-0.2, 0.1}, -2.0});
-  h.sim.ball.pos_m = {0.4, -0.3};
+  sim::SimConfig sc = quiet_sim(kVisionLatencyFrames);
+  sc.camera.ball_pos_sigma_m = sc.camera.robot_pos_sigma_m = 0.0;
+  sc.camera.robot_heading_sigma_rad = 0.0;
+  SimWorld h(sc, 29, {}, team);
+  h.sim.add_robot(TeamColor::kBlue, 0, {{1.0, 0.5}, 0.3});
+  h.sim.add_robot(TeamColor::kYellow, 0, {{-0.2, 0.1}, -2.0});
+  h.sim.place_ball({0.4, -0.3});
   World w;
   for (int i = 0; i < 10; ++i) w = h.step();
   ASSERT_EQ(w.us.size(), 1u);
@@ -297,9 +339,9 @@ TEST(WorldModel, FlipsIntoOurAttackFrameWhenWeDefendPositiveX) {
 
 TEST(WorldModel, BadInputIsReportedAndIgnored) {
   std::vector<LogRecord> records;
-  Harness h(kVisionLatencyS, kActuationLatencyS, 30, {}, {}, {}, Logger::capture(&records));
-  h.sim.add_robot(0, TeamColor::kYellow, {{0.0, 0.0}, 0.0});
-  h.sim.ball.pos_m = {0.3, 0.0};
+  SimWorld h(quiet_sim(kVisionLatencyFrames), 30, {}, {}, 0, {}, Logger::capture(&records));
+  h.sim.add_robot(TeamColor::kYellow, 0, {{0.0, 0.0}, 0.0});
+  h.sim.place_ball({0.3, 0.0});
   for (int i = 0; i < 10; ++i) h.step();
   h.tamper = [](DetectionFrame& f) {
     f.robots_yellow.push_back({7, {NAN, 0.0}, 0.0});
@@ -348,9 +390,9 @@ TEST(WorldModel, BadInputIsReportedAndIgnored) {
 }
 
 TEST(WorldModel, TracksAgeAndExpireWhenTheCameraStops) {
-  Harness h(kVisionLatencyS, kActuationLatencyS, 31);
-  h.sim.add_robot(0, TeamColor::kYellow, {{0.0, 0.0}, 0.0});
-  h.sim.ball.pos_m = {0.3, 0.0};
+  SimWorld h(quiet_sim(kVisionLatencyFrames), 31);
+  h.sim.add_robot(TeamColor::kYellow, 0, {{0.0, 0.0}, 0.0});
+  h.sim.place_ball({0.3, 0.0});
   World w;
   for (int i = 0; i < 30; ++i) w = h.step();
   const double t0 = w.t_s;
@@ -358,8 +400,10 @@ TEST(WorldModel, TracksAgeAndExpireWhenTheCameraStops) {
   for (int i = 0; i < 30; ++i) w = h.step();
   EXPECT_NEAR(w.t_s - t0, 0.5, 1e-6);  // the world's time goes on
   ASSERT_EQ(w.them.size(), 1u);
-  // The last two frames were still in the pipe (vision latency) when the camera stopped.
-  EXPECT_NEAR(w.them[0].age_s, 0.5 - kVisionLatencyS, 0.002);
+  // The last two frames were still in the pipe (vision latency) when the camera stopped; the 30th
+  // update is at the start of the 30th frame (the simulator steps after it), 29 frames after the
+  // last capture.
+  EXPECT_NEAR(w.them[0].age_s, 0.5 - kFrameS - kVisionLatencyS, 0.002);
   for (int i = 0; i < 60; ++i) w = h.step();
   EXPECT_TRUE(w.them.empty());
   EXPECT_FALSE(w.ball.valid);
@@ -369,8 +413,8 @@ TEST(WorldModel, OurRobotsOutsideTheTeamConfigAreNotInUs) {
   TeamConfig team;
   team.robot_ids = {0, 1};
   team.goalie_id = 1;
-  Harness h(kVisionLatencyS, kActuationLatencyS, 32, {}, team);
-  for (int id = 0; id < 3; ++id) h.sim.add_robot(id, TeamColor::kBlue, {{0.3 * id, 0.0}, 0.0});
+  SimWorld h(quiet_sim(kVisionLatencyFrames), 32, {}, team);
+  for (int id = 0; id < 3; ++id) h.sim.add_robot(TeamColor::kBlue, id, {{0.3 * id, 0.0}, 0.0});
   World w;
   for (int i = 0; i < 10; ++i) w = h.step();
   ASSERT_EQ(w.us.size(), 2u);
