@@ -1,8 +1,7 @@
-# Simulator-level scenarios. support/: what a scenario is set up from (scenario_setup.h), a whole
-# match of the match runner's harness (src/app/harness.h) checked every frame (checked_match.h),
-# and the tactics' own minimal closed loop (tactic_loop.h, for tactic-level checks).
-add_library(playmaker_scenario_support STATIC support/scenario_setup.cpp support/checked_match.cpp
-                                              support/tactic_loop.cpp)
+# Simulator-level scenarios, all on the match runner's own harness (src/app/harness.h). support/:
+# what a scenario is set up from (scenario_setup.h) and a whole match checked every frame
+# (checked_match.h).
+add_library(playmaker_scenario_support STATIC support/scenario_setup.cpp support/checked_match.cpp)
 target_include_directories(playmaker_scenario_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(playmaker_scenario_support PUBLIC playmaker_tactics playmaker_sim
                       playmaker_app GTest::gtest)

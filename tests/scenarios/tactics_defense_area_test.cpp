@@ -1,17 +1,18 @@
 // Issue 7 acceptance, tactics: no field robot enters its own defense area; the goalie stays in
 // it. A blocker that wants to stand inside the area (block 0 500 1) and the goalie, against a
-// ball rolled at our goal from random places, in the tactics' minimal loop. The loop has no
-// navigation: it only never drives toward a defense area faster than it can brake, and never into
-// another robot, which is why the scenario has one field robot (two robots in contact push each
-// other in; keeping them apart is navigation's job, for the controller-level test).
+// ball rolled at our goal from random places. Each robot runs its tactic through the match's own
+// controller (app/harness.h: world model, ERRT, motion control and its regions), not through the
+// strategy: the tactics are what is checked, with the navigation they run with in a match.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 
+#include "harness.h"
+#include "playmaker/core/random.h"
 #include "playmaker/play/ast.h"
-#include "support/tactic_loop.h"
+#include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
 namespace {
@@ -31,24 +32,23 @@ std::unique_ptr<tactics::Tactic> make(const std::string& name, std::vector<play:
 }
 
 TEST(DefenseAreaScenario, FieldRobotsStayOutAndTheGoalieStaysIn) {
-  const FieldGeometry field;
-  const RobotModel robot;
+  const app::AppConfig config = default_app_config();
+  const FieldGeometry& field = config.field;
+  const RobotModel& robot = config.robot;
   const Rect area = field.our_defense_area();
   int field_violations = 0, goalie_violations = 0;
   double worst_m = 1.0, goalie_worst_m = 0.0;
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {
-    sim::SimConfig sc;
-    sc.referee.enabled = false;
-    sc.referee.start_with_kickoff = false;
-    TacticLoop loop(sc, field, robot, seed,
-                    tactics::load_tactics_config(tactics::default_tactics_folder(), robot));
+    app::Harness loop(config, {.seed = seed, .referee = false});
     Rng rng(seed);
     play::Param side;
     side.kind = play::Param::Kind::kInteger;
     side.integer = 1;
-    loop.add(TeamColor::kBlue, 0, {{-0.6, 0.5}, 0.0},
-             make("block", {length(0.0), length(0.5), side}));
-    loop.add(TeamColor::kBlue, 4, {{-1.3, 0.0}, 0.0}, make("goalie"));
+    loop.sim().add_robot(TeamColor::kBlue, 0, {{-0.6, 0.5}, 0.0});
+    loop.sim().add_robot(TeamColor::kBlue, 4, {{-1.3, 0.0}, 0.0});
+    loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0, 4}, .goalie_id = 4}, {});
+    loop.run_tactic(TeamColor::kBlue, 0, make("block", {length(0.0), length(0.5), side}));
+    loop.run_tactic(TeamColor::kBlue, 4, make("goalie"), /*role_index=*/-1);
     const Vec2 from{rng.uniform(-0.6, 0.6), rng.uniform(-1.0, 1.0)};
     const Vec2 at{-field.half_length_m(), rng.uniform(-0.5, 0.5)};
     loop.sim().place_ball(from, (at - from).normalized() * rng.uniform(1.0, 3.0));

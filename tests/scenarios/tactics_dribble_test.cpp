@@ -1,49 +1,45 @@
 // The capture and dribble skills in the simulator: steal takes a still ball onto the dribbler;
 // dribble_to_position carries it to a point (Completed within 20 mm); dribble_to_shoot carries it
-// to where the goal is open (o_dribble_shoot's first step), in the tactics' minimal loop.
+// to where the goal is open (o_dribble_shoot's first step). Each tactic runs through the match's
+// own controller (app/harness.h: world model, ERRT, motion control) instead of the strategy.
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
+#include "harness.h"
+#include "playmaker/core/random.h"
 #include "playmaker/exec/play_executor.h"
 #include "playmaker/play/ast.h"
 #include "playmaker/tactics/evaluation.h"
-#include "support/tactic_loop.h"
+#include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
 namespace {
 
-sim::SimConfig quiet_sim() {
-  sim::SimConfig c;
-  c.referee.enabled = false;
-  c.referee.start_with_kickoff = false;
-  return c;
-}
-
 // Steps until blue robot `id`'s tactic reports Completed, for at most `seconds`; whether it did.
-bool run_until_completed(TacticLoop& loop, int id, double seconds) {
+bool run_until_completed(app::Harness& loop, int id, double seconds) {
   for (int i = 0; i < static_cast<int>(seconds * 60); ++i) {
     loop.step();
-    const auto* r = loop.result(TeamColor::kBlue, id);
+    const auto* r = loop.tactic_result(TeamColor::kBlue, id);
     if (r && r->status == tactics::Status::kCompleted) return true;
   }
   return false;
 }
 
 TEST(DribbleScenario, StealThenDribbleToAPositionCompletes) {
-  const FieldGeometry field;
-  const RobotModel robot;
+  const app::AppConfig config = default_app_config();
   int captured = 0, arrived = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    TacticLoop loop(quiet_sim(), field, robot, seed,
-                    tactics::load_tactics_config(tactics::default_tactics_folder(), robot));
+    app::Harness loop(config, {.seed = seed, .referee = false});
     Rng rng(seed);
     const Vec2 ball{rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
     const Vec2 start = ball + unit_vector(rng.uniform(-kPi, kPi)) * rng.uniform(0.3, 0.6);
     play::TacticCall steal;
     steal.name = "steal";
-    loop.add(TeamColor::kBlue, 0, {start, rng.uniform(-kPi, kPi)}, tactics::make_tactic(steal));
+    loop.sim().add_robot(TeamColor::kBlue, 0, {start, rng.uniform(-kPi, kPi)});
+    loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0}}, {});
+    loop.run_tactic(TeamColor::kBlue, 0, tactics::make_tactic(steal));
     loop.sim().place_ball(ball);
     if (!run_until_completed(loop, 0, 6.0)) continue;
     ++captured;
@@ -54,7 +50,7 @@ TEST(DribbleScenario, StealThenDribbleToAPositionCompletes) {
     const Vec2 target = ball + unit_vector(rng.uniform(-kPi, kPi)) * 0.5;
     p.coordinate.vec_m = target;
     drib.params.push_back(p);
-    loop.set_tactic(TeamColor::kBlue, 0, tactics::make_tactic(drib));
+    loop.run_tactic(TeamColor::kBlue, 0, tactics::make_tactic(drib));
     if (run_until_completed(loop, 0, 8.0) && (loop.sim().ball().pos_m - target).norm() < 0.05)
       ++arrived;
   }
@@ -67,10 +63,10 @@ TEST(DribbleScenario, StealThenDribbleToAPositionCompletes) {
 // once from there rarely scores. dribble_to_shoot over o_dribble_shoot's region, then shoot A,
 // carries the ball to a flank spot with the goal open and scores from it.
 TEST(DribbleScenario, DribbleToShootCarriesTheBallToWhereTheGoalIsOpen) {
-  const FieldGeometry field;
-  const RobotModel robot;
-  const tactics::TacticsConfig tcfg =
-      tactics::load_tactics_config(tactics::default_tactics_folder(), robot);
+  const app::AppConfig config = default_app_config();
+  const FieldGeometry& field = config.field;
+  const RobotModel& robot = config.robot;
+  const tactics::TacticsConfig& tcfg = config.tactics;
   auto call = [](const std::string& text) {
     std::string error;
     auto c = exec::parse_tactic_text(text, "test", &error);
@@ -86,11 +82,14 @@ TEST(DribbleScenario, DribbleToShootCarriesTheBallToWhereTheGoalIsOpen) {
     const Vec2 ball{rng.uniform(0.3, 0.5), rng.uniform(-0.1, 0.1)};
     const Vec2 start = ball - Vec2(0.3, rng.uniform(-0.1, 0.1));
     for (const bool patient : {true, false}) {
-      TacticLoop loop(quiet_sim(), field, robot, seed, tcfg);
-      loop.add(TeamColor::kBlue, 0, {start, 0.0}, tactics::make_tactic(patient ? dribble : shoot));
-      loop.add(TeamColor::kYellow, 4, {{1.3, 0.0}, kPi}, nullptr);
-      loop.add(TeamColor::kYellow, 1, {{1.0, 0.15}, kPi}, nullptr);
-      loop.add(TeamColor::kYellow, 2, {{1.0, -0.15}, kPi}, nullptr);
+      app::Harness loop(config, {.seed = seed, .referee = false});
+      loop.sim().add_robot(TeamColor::kBlue, 0, {start, 0.0});
+      loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0}}, {});
+      loop.run_tactic(TeamColor::kBlue, 0, tactics::make_tactic(patient ? dribble : shoot));
+      // Theirs stand: no controller commands them.
+      loop.sim().add_robot(TeamColor::kYellow, 4, {{1.3, 0.0}, kPi});
+      loop.sim().add_robot(TeamColor::kYellow, 1, {{1.0, 0.15}, kPi});
+      loop.sim().add_robot(TeamColor::kYellow, 2, {{1.0, -0.15}, kPi});
       loop.sim().place_ball(ball);
       // How open their goal is from `p`, past every robot but ours, as the shot sees it.
       auto open_from = [&](const Vec2& p) {
@@ -98,12 +97,14 @@ TEST(DribbleScenario, DribbleToShootCarriesTheBallToWhereTheGoalIsOpen) {
             loop.world(TeamColor::kBlue), robot.radius_m + tcfg.shoot.aim_obstacle_margin_m, 0);
         return tactics::open_angle_rad(p, goal, obs.view());
       };
-      loop.step();
+      // Until our world model tracks the three of theirs (the first camera frame comes with the
+      // first step).
+      for (int i = 0; i < 10 && loop.world(TeamColor::kBlue).them.size() < 3; ++i) loop.step();
       if (!patient && open_from(ball) < 0.02) ++closed_at_start;
       if (patient) {
         if (!run_until_completed(loop, 0, 10.0)) continue;
         if (open_from(loop.sim().ball().pos_m) >= 0.05) ++open_spot;
-        loop.set_tactic(TeamColor::kBlue, 0, tactics::make_tactic(shoot));
+        loop.run_tactic(TeamColor::kBlue, 0, tactics::make_tactic(shoot));
       }
       for (int i = 0; i < 6 * 60 && loop.sim().goals().empty(); ++i) loop.step();
       if (!loop.sim().goals().empty()) ++(patient ? patient_goals : at_once_goals);

@@ -1,11 +1,16 @@
 // Issue 7 acceptance, tactics: shoot at an empty goal from 1 m in front scores in >= 95 % of 100
-// seeds; against a blocking goalie, aiming beats not aiming. Run in the tactics' minimal loop
-// (support/tactic_loop.h: truth + noise -> World -> tactic -> straight-line drive).
+// seeds; against a blocking goalie, aiming beats not aiming. Each tactic runs through the match's
+// own controller (app/harness.h: camera -> world model -> tactic -> ERRT -> motion control)
+// instead of the strategy.
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include "harness.h"
+#include "playmaker/core/random.h"
 #include "playmaker/play/ast.h"
-#include "support/tactic_loop.h"
+#include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
 namespace {
@@ -22,13 +27,6 @@ std::unique_ptr<tactics::Tactic> make(const std::string& name, const std::string
   return tactics::make_tactic(call);
 }
 
-sim::SimConfig quiet_sim() {
-  sim::SimConfig c;
-  c.referee.enabled = false;
-  c.referee.start_with_kickoff = false;
-  return c;
-}
-
 bool blue_scored(const sim::Simulator& s) {
   for (const auto& g : s.goals())
     if (g.scored_by == TeamColor::kBlue && g.in_positive_x_goal) return true;
@@ -36,19 +34,23 @@ bool blue_scored(const sim::Simulator& s) {
 }
 
 // One shot from around `ball`, the shooter starting somewhere behind or beside it.
-bool shoot_once(std::uint64_t seed, const std::string& mode, bool goalie, Vec2 ball) {
-  const FieldGeometry field;
-  const RobotModel robot;
-  TacticLoop loop(quiet_sim(), field, robot, seed,
-                  tactics::load_tactics_config(tactics::default_tactics_folder(), robot));
+bool shoot_once(const app::AppConfig& config, std::uint64_t seed, const std::string& mode,
+                bool goalie, Vec2 ball) {
+  app::Harness loop(config, {.seed = seed, .referee = false});
   Rng rng(seed);
   const double around = rng.uniform(-2.0, 2.0);  // rad from straight behind
   const double dist = rng.uniform(0.25, 0.6);
   const Vec2 start = ball + unit_vector(kPi + around) * dist;
-  loop.add(TeamColor::kBlue, 0, {start, rng.uniform(-kPi, kPi)}, make("shoot", mode));
+  loop.sim().add_robot(TeamColor::kBlue, 0, {start, rng.uniform(-kPi, kPi)});
+  loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0}}, {});
+  loop.run_tactic(TeamColor::kBlue, 0, make("shoot", mode));
   if (goalie) {
     // Their goalie (yellow defends +x), running our goalie tactic in its own attack frame.
-    loop.add(TeamColor::kYellow, 0, {{field.half_length_m() - 0.1, 0.0}, kPi}, make("goalie"));
+    loop.sim().add_robot(TeamColor::kYellow, 0, {{config.field.half_length_m() - 0.1, 0.0}, kPi});
+    loop.add_team(
+        {.color = TeamColor::kYellow, .robot_ids = {0}, .goalie_id = 0, .defends_positive_x = true},
+        {});
+    loop.run_tactic(TeamColor::kYellow, 0, make("goalie"), /*role_index=*/-1);
   }
   loop.sim().place_ball(ball);
   for (int i = 0; i < 8 * 60 && !blue_scored(loop.sim()); ++i) loop.step();
@@ -56,23 +58,26 @@ bool shoot_once(std::uint64_t seed, const std::string& mode, bool goalie, Vec2 b
 }
 
 TEST(ShootScenario, EmptyGoalFromOneMetreScoresInAtLeast95Of100Seeds) {
+  const app::AppConfig config = default_app_config();
   int goals = 0;
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {
     Rng rng(seed * 7919);
-    const Vec2 ball{FieldGeometry{}.half_length_m() - 1.0, rng.uniform(-0.05, 0.05)};
-    goals += shoot_once(seed, "A", false, ball) ? 1 : 0;
+    const Vec2 ball{config.field.half_length_m() - 1.0, rng.uniform(-0.05, 0.05)};
+    goals += shoot_once(config, seed, "A", false, ball) ? 1 : 0;
   }
+  std::printf("empty goal from 1 m: %d / 100\n", goals);
   RecordProperty("goals_of_100", goals);
   EXPECT_GE(goals, 95);
 }
 
 TEST(ShootScenario, AgainstABlockingGoalieAimingBeatsNotAiming) {
+  const app::AppConfig config = default_app_config();
   int aimed = 0, straight = 0;
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {
     Rng rng(seed * 104729);
-    const Vec2 ball{FieldGeometry{}.half_length_m() - 1.0, rng.uniform(-0.3, 0.3)};
-    aimed += shoot_once(seed, "A", true, ball) ? 1 : 0;
-    straight += shoot_once(seed, "N", true, ball) ? 1 : 0;
+    const Vec2 ball{config.field.half_length_m() - 1.0, rng.uniform(-0.3, 0.3)};
+    aimed += shoot_once(config, seed, "A", true, ball) ? 1 : 0;
+    straight += shoot_once(config, seed, "N", true, ball) ? 1 : 0;
   }
   RecordProperty("aimed_goals_of_100", aimed);
   RecordProperty("not_aimed_goals_of_100", straight);
