@@ -1,6 +1,7 @@
 // BM_Tick/5v5: one whole controller frame — world model, strategy (selection, executor,
 // tactics), ERRT for every robot and motion control — for five robots, on the input of a real
-// simulated game (main.plb against itself, recorded from the simulator, noise and all).
+// simulated game (main.plb against itself, recorded from the match runner's harness, noise and
+// all).
 // The target (issue 7): median under 200 µs, 99th percentile under 1 ms; the camera period is
 // 16.7 ms. The percentiles of single ticks are reported as counters p50_us and p99_us.
 
@@ -12,9 +13,8 @@
 
 #include "app_config.h"
 #include "controller.h"
+#include "harness.h"
 #include "playmaker/play/parser.h"
-#include "playmaker/sim/formation.h"
-#include "playmaker/sim/simulator.h"
 
 namespace playmaker {
 namespace {
@@ -25,46 +25,35 @@ struct RecordedFrame {
   std::vector<RefereeMessage> referee;
 };
 
-app::AppConfig team_config(TeamColor color, bool defends_positive_x) {
-  app::AppConfig c = app::load_app_config(app::default_config_path());
-  c.team.color = color;
-  c.team.defends_positive_x = defends_positive_x;
-  c.strategy.weights_path.clear();
-  c.world.latency_s = c.sim.camera.latency_s + c.sim.physics.frame_dt_s;
-  return c;
-}
-
 play::Playbook main_playbook(const app::AppConfig& c) {
   auto r = play::load_playbook(c.playbook);
   return r.value ? *r.value : play::Playbook{};
 }
 
-// 20 s of a game between two Playmaker teams, as the blue controller receives it.
+// 20 s of a game between two Playmaker teams in the match runner's harness (seed 7), as the blue
+// controller receives it.
 std::vector<RecordedFrame> record_game() {
-  const app::AppConfig blue_cfg = team_config(TeamColor::kBlue, false);
-  const app::AppConfig yellow_cfg = team_config(TeamColor::kYellow, true);
-  sim::Simulator sim(blue_cfg.sim, blue_cfg.field, blue_cfg.robot, 7);
-  sim::place_kickoff_formation(sim, TeamColor::kBlue, {0, 1, 2, 3, 4}, 4, false, true);
-  sim::place_kickoff_formation(sim, TeamColor::kYellow, {0, 1, 2, 3, 4}, 4, true, false);
-  sim.place_ball({0.0, 0.0});
-  app::Controller blue(blue_cfg, main_playbook(blue_cfg), Logger::null(), 1);
-  app::Controller yellow(yellow_cfg, main_playbook(yellow_cfg), Logger::null(), 2);
+  const app::AppConfig config = app::load_app_config(app::default_config_path());
+  app::Harness h(config, {.seed = 7});
+  app::place_match_formation(h, 5);
+  h.add_team(app::match_team(h, TeamColor::kBlue, 5), main_playbook(config));
+  h.add_team(app::match_team(h, TeamColor::kYellow, 5), main_playbook(config));
   std::vector<RecordedFrame> out;
-  while (sim.time_s() < 20.0) {
-    RecordedFrame f{sim.time_s(), sim.take_detections(), sim.take_referee_messages()};
-    const app::TickInput in{
-        .now_s = f.now_s, .frames = f.frames, .referee = f.referee, .legacy_referee = {}};
-    sim.set_commands(blue.tick(in));
-    sim.set_commands(yellow.tick(in));
-    sim.step();
-    out.push_back(std::move(f));
+  while (h.sim().time_s() < 20.0) {
+    h.step();
+    const app::TickInput in = h.last_input();
+    out.push_back(
+        {in.now_s, {in.frames.begin(), in.frames.end()}, {in.referee.begin(), in.referee.end()}});
   }
   return out;
 }
 
 void BM_Tick(benchmark::State& state) {
   static const std::vector<RecordedFrame> game = record_game();
-  const app::AppConfig cfg = team_config(TeamColor::kBlue, false);
+  const app::AppConfig config = app::load_app_config(app::default_config_path());
+  // Blue's configuration in that game: the harness's own (app::sim_team_config).
+  const app::AppConfig cfg = app::sim_team_config(
+      config, {.color = TeamColor::kBlue, .robot_ids = {0, 1, 2, 3, 4}, .goalie_id = 4});
   app::Controller controller(cfg, main_playbook(cfg), Logger::null(), 3);
   // Time the running game, not the kickoff (the recording starts with 6 s of restart): the
   // first third is played untimed, so that the controller has the referee's commands (a
