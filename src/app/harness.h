@@ -43,8 +43,8 @@ namespace playmaker::app {
 // One team of a simulated game.
 struct SimTeam {
   TeamColor color = TeamColor::kBlue;
-  std::vector<int> robot_ids;  // the robots (in the simulator) this team's controller commands
-  int goalie_id = -1;          // -1: no goalie
+  std::vector<int> robot_ids{};  // the robots (in the simulator) this team's controller commands
+  int goalie_id = -1;            // -1: no goalie
   bool defends_positive_x = false;
 
   bool operator==(const SimTeam&) const = default;
@@ -64,7 +64,7 @@ struct HarnessSettings {
   // overhead camera image and run through the colour-blob pipeline, instead of the simulator's
   // detection model (`playmaker sim --vision camera`).
   bool camera_vision = false;
-  std::filesystem::path vision_config;  // empty: config/vision/vision.yaml
+  std::filesystem::path vision_config{};  // empty: config/vision/vision.yaml
 };
 
 class Harness {
