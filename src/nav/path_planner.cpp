@@ -11,6 +11,12 @@
 namespace playmaker::nav {
 namespace {
 
+// Tree nodes, grid cells and drawn indexes are ints (the tree links use -1 for none); as an
+// index, unsigned. Each use is after the check that makes it >= 0.
+inline std::size_t ix(int i) {
+  return static_cast<std::size_t>(i);
+}
+
 // Obstacles are inflated by this much so that a path the planner calls free passes a check with
 // `distance >= radius` exactly, despite rounding.
 constexpr double kInflate_m = 1e-6;
@@ -66,13 +72,13 @@ double path_length(const std::vector<Vec2>& w) {
 PathPlanner::PathPlanner(const ErrtConfig& cfg, std::uint64_t seed) : cfg_(cfg), rng_(seed) {
   cfg_.max_nodes = std::max(2, cfg_.max_nodes);
   cfg_.waypoint_cache_size = std::max(0, cfg_.waypoint_cache_size);
-  cache_.reserve(cfg_.waypoint_cache_size);
-  nx_.reserve(cfg_.max_nodes + 1);
-  ny_.reserve(cfg_.max_nodes + 1);
-  cost_.reserve(cfg_.max_nodes + 1);
-  grid_next_.reserve(cfg_.max_nodes + 1);
+  cache_.reserve(ix(cfg_.waypoint_cache_size));
+  nx_.reserve(ix(cfg_.max_nodes + 1));
+  ny_.reserve(ix(cfg_.max_nodes + 1));
+  cost_.reserve(ix(cfg_.max_nodes + 1));
+  grid_next_.reserve(ix(cfg_.max_nodes + 1));
   grid_head_.reserve(4096);
-  parent_.reserve(cfg_.max_nodes + 1);
+  parent_.reserve(ix(cfg_.max_nodes + 1));
   // A tree path has at most max_nodes + 1 points and one smoothing pass at most doubles a
   // path's corners: reserved for that, the path buffers never grow (they swap storage with each
   // other, so a smaller reserve moved around and grew again after warm-up).
@@ -394,7 +400,7 @@ void PathPlanner::grid_add(std::size_t i) {
     grid_cell_m_ = std::max({2.0 * cfg_.step_m, std::sqrt(w * h / 4096.0), 1e-3});
     grid_w_ = std::max(1, static_cast<int>(w / grid_cell_m_) + 1);
     grid_h_ = std::max(1, static_cast<int>(h / grid_cell_m_) + 1);
-    grid_head_.assign(static_cast<std::size_t>(grid_w_) * grid_h_, -1);
+    grid_head_.assign(ix(grid_w_) * ix(grid_h_), -1);
     grid_next_.resize(nx_.size());
     grid_tx0_ = grid_ty0_ = 0;
     grid_tx1_ = grid_ty1_ = -1;  // no cell yet
@@ -405,7 +411,7 @@ void PathPlanner::grid_add(std::size_t i) {
   if (grid_next_.size() <= i) grid_next_.resize(i + 1);
   const int cx = std::clamp(static_cast<int>((nx_[i] - bx0_) / grid_cell_m_), 0, grid_w_ - 1);
   const int cy = std::clamp(static_cast<int>((ny_[i] - by0_) / grid_cell_m_), 0, grid_h_ - 1);
-  const std::size_t c = static_cast<std::size_t>(cy) * grid_w_ + cx;
+  const std::size_t c = ix(cy) * ix(grid_w_) + ix(cx);
   if (grid_tx0_ > grid_tx1_) {
     grid_tx0_ = grid_tx1_ = cx;
     grid_ty0_ = grid_ty1_ = cy;
@@ -443,8 +449,8 @@ std::size_t PathPlanner::nearest(const Vec2& p, double& d2_out) const {
   const double lx = px - (bx0_ + cx * grid_cell_m_), ly = py - (by0_ + cy * grid_cell_m_);
   const double inner = std::max(0.0, std::min({lx, ly, grid_cell_m_ - lx, grid_cell_m_ - ly}));
   const auto visit = [&](int x, int y) {
-    for (int i = grid_head_[static_cast<std::size_t>(y) * grid_w_ + x]; i >= 0; i = grid_next_[i]) {
-      const double dx = nx_[i] - px, dy = ny_[i] - py;
+    for (int i = grid_head_[ix(y) * ix(grid_w_) + ix(x)]; i >= 0; i = grid_next_[ix(i)]) {
+      const double dx = nx_[ix(i)] - px, dy = ny_[ix(i)] - py;
       const double d2 = dx * dx + dy * dy;
       if (d2 < best_d2) {
         best_d2 = d2;
@@ -551,10 +557,10 @@ Vec2 PathPlanner::sample_target(const TreeSampling& s, const Vec2& goal, bool& c
   connect = false;
   if (r < cfg_.p_goal) return goal;
   if (s.cache && r < cfg_.p_goal + cfg_.p_waypoint)
-    return cache_[rng_.uniform_int(0, static_cast<int>(cache_.size()) - 1)];
+    return cache_[ix(rng_.uniform_int(0, static_cast<int>(cache_.size()) - 1))];
   if (s.sampler == Sampler::kBoundary && !gaps_.empty() && rng_.bernoulli(cfg_.p_gap)) {
     connect = true;  // a gap is worth reaching in one go when the nearest node sees it
-    return gaps_[rng_.uniform_int(0, static_cast<int>(gaps_.size()) - 1)];
+    return gaps_[ix(rng_.uniform_int(0, static_cast<int>(gaps_.size()) - 1))];
   }
   if (s.sampler == Sampler::kBoundary && s.n_obstacles > 0 && rng_.bernoulli(cfg_.p_boundary))
     return sample_near_obstacle(s.n_obstacles);
@@ -571,9 +577,9 @@ Vec2 PathPlanner::sample_target(const TreeSampling& s, const Vec2& goal, bool& c
 Vec2 PathPlanner::sample_near_obstacle(int n_obstacles) {
   // Just outside a random obstacle: shortest paths run along obstacle boundaries and through the
   // gaps between them, which uniform samples rarely hit.
-  const int k = rng_.uniform_int(0, n_obstacles - 1);
+  const std::size_t k = ix(rng_.uniform_int(0, n_obstacles - 1));
   const double out = rng_.uniform(0.0, cfg_.boundary_offset_steps * cfg_.step_m);
-  if (k < static_cast<int>(cx_.size())) {
+  if (k < cx_.size()) {
     return Vec2(cx_[k], cy_[k]) + (std::sqrt(cr2_[k]) + out) * unit_vector(rng_.uniform(-kPi, kPi));
   }
   // A rectangle: a point of its perimeter grown by `out` (square corners), by arc length.
@@ -647,7 +653,7 @@ bool PathPlanner::run_errt(const Vec2& start, const Vec2& goal, Sampler sampler,
   }
   nodes += static_cast<int>(nx_.size());
   raw_.clear();
-  for (int i = end.index; i >= 0; i = parent_[i]) raw_.emplace_back(nx_[i], ny_[i]);
+  for (int i = end.index; i >= 0; i = parent_[ix(i)]) raw_.emplace_back(nx_[ix(i)], ny_[ix(i)]);
   std::reverse(raw_.begin(), raw_.end());
   return found;
 }
@@ -730,7 +736,7 @@ void PathPlanner::add_to_cache(const std::vector<Vec2>& path) {
     if (cache_.size() < cap) {
       cache_.push_back(path[i]);
     } else {
-      cache_[rng_.uniform_int(0, static_cast<int>(cap) - 1)] = path[i];
+      cache_[ix(rng_.uniform_int(0, static_cast<int>(cap) - 1))] = path[i];
     }
   }
 }

@@ -9,7 +9,7 @@
 #include "playmaker/core/config.h"
 #include "playmaker/core/random.h"
 #include "playmaker/nav/path_planner.h"
-#include "playmaker/nav/random_scene.h"
+#include "playmaker/nav/testing/random_scene.h"
 #include "playmaker/source_tree.h"
 
 namespace playmaker::nav {

@@ -7,7 +7,7 @@
 
 #include "playmaker/nav/obstacles.h"
 #include "playmaker/nav/path_check.h"
-#include "playmaker/nav/random_scene.h"
+#include "playmaker/nav/testing/random_scene.h"
 #include "playmaker/source_tree.h"
 #include "visibility_graph.h"
 

@@ -4,7 +4,7 @@
 
 #include "playmaker/core/random.h"
 #include "playmaker/nav/path_planner.h"
-#include "playmaker/nav/random_scene.h"
+#include "playmaker/nav/testing/random_scene.h"
 
 namespace playmaker {
 namespace {

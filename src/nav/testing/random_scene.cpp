@@ -1,4 +1,4 @@
-#include "playmaker/nav/random_scene.h"
+#include "playmaker/nav/testing/random_scene.h"
 
 #include "playmaker/nav/path_check.h"
 
