@@ -150,7 +150,7 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
     }
     for (SetTactic& t : set_tactics_) {
       if (t.robot_id != robot->id) continue;
-      const tactics::Context ctx{world_, tactics_, set_tactic_roles_, {}, t.role_index};
+      const tactics::Context ctx{world_, config_.tactics, set_tactic_roles_, {}, t.role_index};
       t.last = t.tactic->run(ctx, *robot);
       intent = t.last->intent;
       rt.tactic = std::string(t.tactic->name());
