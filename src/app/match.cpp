@@ -76,7 +76,8 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.lost_commands = sim.lost_commands();
   const std::span<double> tick_s = h.tick_times_s();
   if (!tick_s.empty()) {
-    const auto p99 = tick_s.begin() + static_cast<std::ptrdiff_t>(0.99 * (tick_s.size() - 1));
+    const auto p99 =
+        tick_s.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(tick_s.size() - 1));
     std::nth_element(tick_s.begin(), p99, tick_s.end());
     r.tick_p99_s = *p99;
     r.tick_max_s = *std::max_element(tick_s.begin(), tick_s.end());

@@ -180,8 +180,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCamera{"camera through the roof", "pose: {position_m: [0, 0, 300]}\n",
                   "cam.yaml:1:7: error: pose: the camera is at height 300.000 m, not above the "
                   "floor and below 30 m"}),
-    [](const ::testing::TestParamInfo<BadCamera>& info) {
-      std::string name = info.param.what;
+    [](const ::testing::TestParamInfo<BadCamera>& p) {
+      std::string name = p.param.what;
       for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return name;
     });

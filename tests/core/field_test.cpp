@@ -47,8 +47,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"narrowed under the default defense area", "width_m: 1\ngoal_width_m: 0.5\n",
                  "field.yaml:1:1: error: defense_width_m: the defense area is wider than the "
                  "field"}),
-    [](const ::testing::TestParamInfo<BadField>& info) {
-      std::string name = info.param.what;
+    [](const ::testing::TestParamInfo<BadField>& p) {
+      std::string name = p.param.what;
       for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return name;
     });

@@ -24,7 +24,7 @@ TEST(Selection, DrawsOnlyApplicablePlaysInProportionToTheirWeights) {
   for (int i : {0, 1, 3}) {
     const double p = expected[i];
     const double sigma = std::sqrt(p * (1 - p) / n);
-    EXPECT_NEAR(count[i] / static_cast<double>(n), p, 5 * sigma) << i;
+    EXPECT_NEAR(count[static_cast<std::size_t>(i)] / static_cast<double>(n), p, 5 * sigma) << i;
   }
 }
 

@@ -145,7 +145,7 @@ KickResult run_kick(std::uint64_t seed) {
 TEST(RandomKicks, BallStaysInsideTheWallsNeverTunnelsAndEveryGoalCountsOnce) {
   constexpr int kKicks = 10000;
   int goals = 0;
-  for (int k = 0; k < kKicks; ++k) {
+  for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(kKicks); ++k) {
     const KickResult r = run_kick(1000 + k);
     ASSERT_EQ(r.outside_enclosure, 0) << "kick " << k;
     ASSERT_EQ(r.inside_robot, 0) << "kick " << k;

@@ -93,7 +93,7 @@ TEST(RenderedVision, EveryIdAnyOrientationAcrossTheFieldWithNoise) {
       scene.balls.push_back({p, 0.0});
       break;
     }
-    const auto frames = cam.detect(scene, frame, frame / 60.0);
+    const auto frames = cam.detect(scene, static_cast<std::uint64_t>(frame), frame / 60.0);
     ASSERT_EQ(frames.size(), 1u);
     compare(scene, frames.front(), e);
     EXPECT_EQ(frames.front().robots_blue.size() + frames.front().robots_yellow.size(),
@@ -124,7 +124,7 @@ TEST(RenderedVision, AllSixteenIdsInOneFrameAtEveryQuarterTurn) {
       r.pose = {{-1.2 + 0.8 * (id % 4), -0.9 + 0.6 * (id / 4)}, wrap_angle(turn * kPi / 4 + 0.1)};
       scene.robots.push_back(r);
     }
-    const auto frames = cam.detect(scene, turn, 0.0);
+    const auto frames = cam.detect(scene, static_cast<std::uint64_t>(turn), 0.0);
     Errors e;
     compare(scene, frames.front(), e);
     EXPECT_EQ(e.wrong_id, 0) << "turn " << turn;

@@ -31,7 +31,7 @@ cv::Scalar bgr_of(ColorClass c) {
 
 TEST(ColorTable, TemplateColoursFallInTheirClassesAndTheFieldInNone) {
   const ColorTable t;
-  for (int c = 1; c < kColorClassCount; ++c) {
+  for (std::size_t c = 1; c < kColorClassNames.size(); ++c) {
     const cv::Scalar s = bgr_of(static_cast<ColorClass>(c));
     EXPECT_EQ(t.classify_bgr(int(s[0]), int(s[1]), int(s[2])), static_cast<ColorClass>(c))
         << kColorClassNames[c];
