@@ -98,8 +98,8 @@ TEST(ControllerAllocation, TickAllocatesNoMoreThanToday) {
   std::printf(
       "Controller::tick after warm-up: %.1f allocations per frame (worst %ld) over %.0f "
       "frames\n",
-      total / frames, worst, frames);
-  EXPECT_LE(total / frames, kTodaysPerFrame);
+      static_cast<double>(total) / frames, worst, frames);
+  EXPECT_LE(static_cast<double>(total) / frames, kTodaysPerFrame);
 }
 
 }  // namespace

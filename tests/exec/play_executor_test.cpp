@@ -253,7 +253,9 @@ none
 TEST(PlayExecutor, OptimalAssignmentBeatsGreedyWithinATier) {
   // The costs of RoleAssignment.HungarianWithinATierBeatsGreedyWhereGreedyIsShortSighted, by robot.
   const auto by_id = [](std::vector<double> c) {
-    return [c](const world::World&, const world::RobotState& r) { return c.at(r.id); };
+    return [c](const world::World&, const world::RobotState& r) {
+      return c.at(static_cast<std::size_t>(r.id));
+    };
   };
   std::map<std::string, Script> scripts;
   scripts["stop"] = Script{.cost = by_id({0.0, 3.0, 3.0, 3.0})};
@@ -609,9 +611,10 @@ TEST(PlayExecutor, NoOpportunityWhenNobodyCanShootSoon) {
 TEST(PlayExecutor, TheCurrentOpportunistKeepsItWithinTheHysteresis) {
   std::vector<double> shoot_s{0.4, 0.45, 9.0, 9.0};
   std::map<std::string, Script> scripts;
-  scripts["shoot"] = Script{
-      .active = true,
-      .cost = [&](const world::World&, const world::RobotState& r) { return shoot_s.at(r.id); }};
+  scripts["shoot"] =
+      Script{.active = true, .cost = [&](const world::World&, const world::RobotState& r) {
+               return shoot_s.at(static_cast<std::size_t>(r.id));
+             }};
   tactics::TacticsConfig tcfg;
   PlayExecutor ex(ExecutorConfig{}, tcfg, Logger::null(), testing::scripted_factory(&scripts));
   world::World w = running_world();

@@ -14,7 +14,8 @@ namespace {
 CostMatrix matrix(std::vector<std::vector<double>> rows) {
   CostMatrix m(static_cast<int>(rows.size()), static_cast<int>(rows.at(0).size()));
   for (int r = 0; r < m.roles; ++r)
-    for (int k = 0; k < m.robots; ++k) m.at(r, k) = rows[r][k];
+    for (int k = 0; k < m.robots; ++k)
+      m.at(r, k) = rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(k)];
   return m;
 }
 
@@ -25,7 +26,7 @@ double brute_force_min(const CostMatrix& m) {
   double best = std::numeric_limits<double>::infinity();
   do {
     double sum = 0;
-    for (int r = 0; r < m.roles; ++r) sum += m.at(r, robots[r]);
+    for (int r = 0; r < m.roles; ++r) sum += m.at(r, robots[static_cast<std::size_t>(r)]);
     best = std::min(best, sum);
   } while (std::next_permutation(robots.begin(), robots.end()));
   return best;
@@ -111,8 +112,9 @@ TEST(RoleAssignment, InfiniteCostsDoNotBreakTheSolvers) {
 // assign_default_variants with the times of a table (variant-major).
 std::vector<std::size_t> variants_for(std::vector<std::vector<double>> time_s,
                                       std::vector<int> previous, double bias_s = 0.0) {
-  return assign_default_variants(time_s.size(), previous, bias_s,
-                                 [&](int v, int k) { return time_s.at(v).at(k); });
+  return assign_default_variants(time_s.size(), previous, bias_s, [&](int v, int k) {
+    return time_s.at(static_cast<std::size_t>(v)).at(static_cast<std::size_t>(k));
+  });
 }
 
 TEST(DefaultVariants, EachVariantInOrderTakesTheCheapestRobotLeft) {

@@ -422,7 +422,7 @@ TEST_F(FrameLogTest, AFullQueueDropsAndCountsWithoutBlocking) {
   const SteadyClock::time_point t0 = SteadyClock::now();
   for (FrameRecord& r : records) {
     const SteadyClock::time_point t = SteadyClock::now();
-    accepted += log.push(std::move(r)) ? 1 : 0;
+    accepted += log.push(std::move(r)) ? 1u : 0u;
     worst_s = std::max(worst_s, seconds_since(t));
   }
   const double total_s = seconds_since(t0);

@@ -39,9 +39,9 @@ std::optional<VisibilityPath> shortest_path(const PlanRequest& req) {
     std::vector<Vec2> poly;
     for (int k = 0; k < kCircleSides; ++k)
       poly.push_back(center + r * unit_vector(2.0 * kPi * k / kCircleSides));
-    for (int k = 0; k < kCircleSides; ++k)
-      verts.push_back({poly[k], poly[(k + kCircleSides - 1) % kCircleSides],
-                       poly[(k + 1) % kCircleSides], true});
+    const auto sides = static_cast<std::size_t>(kCircleSides);
+    for (std::size_t k = 0; k < sides; ++k)
+      verts.push_back({poly[k], poly[(k + sides - 1) % sides], poly[(k + 1) % sides], true});
   };
   for (const Rect& rect : req.rects) {
     for (const Vec2& corner :
@@ -60,9 +60,9 @@ std::optional<VisibilityPath> shortest_path(const PlanRequest& req) {
   std::vector<bool> done(n, false);
   dist[0] = 0.0;
   // Dijkstra with lazily evaluated edges (the graph is dense; most edges are never needed).
-  using Item = std::pair<double, int>;
+  using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  open.push({0.0, 0});
+  open.push({0.0, std::size_t{0}});
   while (!open.empty()) {
     const auto [d, u] = open.top();
     open.pop();
@@ -77,12 +77,13 @@ std::optional<VisibilityPath> shortest_path(const PlanRequest& req) {
       if (!segment_clear(req, {usable[u].p, usable[v].p})) continue;
       dist[v] = d + len;
       from[v] = static_cast<int>(u);
-      open.push({dist[v], static_cast<int>(v)});
+      open.push({dist[v], v});
     }
   }
   if (!done[1]) return std::nullopt;
   VisibilityPath path;
-  for (int i = 1; i >= 0; i = from[i]) path.waypoints.insert(path.waypoints.begin(), usable[i].p);
+  for (int i = 1; i >= 0; i = from[static_cast<std::size_t>(i)])
+    path.waypoints.insert(path.waypoints.begin(), usable[static_cast<std::size_t>(i)].p);
   path.length_m = dist[1];
   return path;
 }

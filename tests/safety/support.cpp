@@ -105,15 +105,15 @@ void RadioPeer::read_loop() {
     pending_.insert(pending_.end(), buf, buf + n);
     std::size_t i = 0;
     while (pending_.size() - i >= io::kPacketSize) {
-      const auto p = io::decode_packet(std::span(pending_).subspan(i, io::kPacketSize));
-      if (!p) {
+      const auto packet = io::decode_packet(std::span(pending_).subspan(i, io::kPacketSize));
+      if (!packet) {
         ++garbage_;
         ++i;
         continue;
       }
-      packets_.push_back({t, p->command.id, p->halt, p->command.vel_robot_mps.x(),
-                          p->command.vel_robot_mps.y(), p->command.angular_radps,
-                          p->command.kick_speed_mps, p->command.dribbler});
+      packets_.push_back({t, packet->command.id, packet->halt, packet->command.vel_robot_mps.x(),
+                          packet->command.vel_robot_mps.y(), packet->command.angular_radps,
+                          packet->command.kick_speed_mps, packet->command.dribbler});
       i += io::kPacketSize;
     }
     pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(i));

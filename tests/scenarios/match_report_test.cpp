@@ -21,7 +21,8 @@ TEST(MatchReport, SafetySectionCountsEveryCommandLossesAndTickTimes) {
   const auto frames =
       static_cast<std::uint64_t>(std::llround(10.0 / s.config.sim.physics.frame_dt_s));
   // Two teams of five, every frame (the controllers command every robot they track).
-  EXPECT_NEAR(static_cast<double>(r.safety.commands), 10.0 * frames, 0.01 * 10.0 * frames);
+  EXPECT_NEAR(static_cast<double>(r.safety.commands), 10.0 * static_cast<double>(frames),
+              0.01 * 10.0 * static_cast<double>(frames));
   EXPECT_EQ(r.safety.robot_frames, 10 * frames);
   EXPECT_EQ(r.safety.violations(), 0u) << r.safety.first_violation;
   EXPECT_GT(r.safety.max_command_speed_mps, 0.0);

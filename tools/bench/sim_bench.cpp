@@ -30,7 +30,7 @@ void BM_SimFrame(benchmark::State& state, int robots_per_team) {
   std::vector<TeamCommands> blue(kFrames), yellow(kFrames);
   for (int f = 0; f < kFrames; ++f) {
     for (const TeamColor team : {TeamColor::kBlue, TeamColor::kYellow}) {
-      TeamCommands& t = (team == TeamColor::kBlue ? blue : yellow)[f];
+      TeamCommands& t = (team == TeamColor::kBlue ? blue : yellow)[static_cast<std::size_t>(f)];
       t.team = team;
       for (const int id : ids) {
         const double phase = 2.0 * kPi * f / kFrames + id + (team == TeamColor::kBlue ? 0 : 0.5);
@@ -48,8 +48,8 @@ void BM_SimFrame(benchmark::State& state, int robots_per_team) {
   int f = 0;
   std::size_t detections = 0;
   for (auto _ : state) {
-    sim.set_commands(blue[f]);
-    sim.set_commands(yellow[f]);
+    sim.set_commands(blue[static_cast<std::size_t>(f)]);
+    sim.set_commands(yellow[static_cast<std::size_t>(f)]);
     f = (f + 1) % kFrames;
     sim.step();
     detections += sim.take_detections().size();

@@ -85,7 +85,7 @@ void BM_VisionOpenCvBaseline(benchmark::State& state) {
     cv::cvtColor(bgr, ycrcb, cv::COLOR_BGR2YCrCb);
     int regions = 0;
     for (int c = 1; c < vision::kColorClassCount; ++c) {
-      const auto& t = classes[c];
+      const auto& t = classes[static_cast<std::size_t>(c)];
       cv::inRange(ycrcb, cv::Scalar(t.y[0], t.v[0], t.u[0]), cv::Scalar(t.y[1], t.v[1], t.u[1]),
                   mask);
       regions += cv::connectedComponentsWithStats(mask, labels, stats, centroids, 4, CV_32S);

@@ -25,14 +25,14 @@ TEST(RealismSafety, InvariantsHoldInSeededMatchesUnderTheRealisticPreset) {
   ASSERT_EQ(config.sim.camera.count, 2);
   ASSERT_GT(config.sim.radio.command_loss_probability, 0.0);
   constexpr int kMatches = 4;
-  std::vector<CheckedMatch> results(kMatches);
+  std::vector<CheckedMatch> results(static_cast<std::size_t>(kMatches));
   std::atomic<int> next{0};
   auto worker = [&] {
     for (int i = next++; i < kMatches; i = next++) {
       const bool main_blue = i % 2 == 0;
-      results[i] = run_checked_match(config, main_blue ? "plays/main.plb" : "plays/naive.plb",
-                                     main_blue ? "plays/naive.plb" : "plays/main.plb",
-                                     static_cast<std::uint64_t>(101 + i));
+      results[static_cast<std::size_t>(i)] = run_checked_match(
+          config, main_blue ? "plays/main.plb" : "plays/naive.plb",
+          main_blue ? "plays/naive.plb" : "plays/main.plb", static_cast<std::uint64_t>(101 + i));
     }
   };
   std::thread second(worker);
@@ -40,7 +40,7 @@ TEST(RealismSafety, InvariantsHoldInSeededMatchesUnderTheRealisticPreset) {
   second.join();
 
   for (int i = 0; i < kMatches; ++i) {
-    const CheckedMatch& m = results[i];
+    const CheckedMatch& m = results[static_cast<std::size_t>(i)];
     const sim::SafetyReport& s = m.safety;
     std::printf(
         "seed %d: blue %d - %d yellow [%.0f s]; %llu commands, %llu lost; fastest command "
