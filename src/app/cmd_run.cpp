@@ -19,6 +19,7 @@
 #include "commands.h"
 #include "competition_loop.h"
 #include "playmaker/core/async_log.h"
+#include "playmaker/core/invariant.h"
 #include "playmaker/core/log.h"
 #include "playmaker/source_tree.h"
 
@@ -124,6 +125,13 @@ int run_command(const RunOptions& o) {
         c.console_referee ? "; console referee on stdin" : "");
     loop.run(g_stop, &g_reload, o.duration_s);
     fmt::print("{}", to_text(loop.stats()));
+    // Our own broken invariants, which the release build survived by its fallbacks: rare, and
+    // each one a bug to report with its place.
+    if (const std::uint64_t broken = invariant_failures(); broken > 0) {
+      const InvariantSite first = first_invariant_failure();
+      fmt::print("invariants: {} broken; the first at {}:{}: {}\n", broken, first.file,
+                 first.line, first.condition);
+    }
     if (sink.dropped() > 0) fmt::print("log: {} lines dropped (stderr too slow)\n", sink.dropped());
     return 0;
   });
