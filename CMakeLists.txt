@@ -17,13 +17,17 @@ option(PLAYMAKER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PLAYMAKER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(PLAYMAKER_TESTS "Build the tests" ON)
 option(PLAYMAKER_BENCH "Build playmaker_bench" ON)
+option(PLAYMAKER_STRICT "-Wconversion -Wsign-conversion -Wshadow -Werror on our sources" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# -Wno-missing-field-initializers: a C++20 designated initialiser that leaves out members with
+# defaults ({.name = "x"}) is how our aggregates are meant to be built (STYLE.md habit 4); GCC
+# warns about it all the same.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 if(PLAYMAKER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

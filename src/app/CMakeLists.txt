@@ -7,6 +7,9 @@ add_library(playmaker_app STATIC ${app_sources})
 target_include_directories(playmaker_app PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(playmaker_app PUBLIC ${module_libs} CLI11::CLI11 Threads::Threads)
 
+playmaker_strict(playmaker_app)
+
 add_executable(playmaker main.cpp)
+playmaker_strict(playmaker)
 target_link_libraries(playmaker PRIVATE playmaker_app)
 set_target_properties(playmaker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PLAYMAKER_BIN_DIR})
