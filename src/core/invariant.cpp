@@ -36,14 +36,13 @@ void invariant_abort(const char* condition, const char* file, int line) {
   std::abort();
 }
 
-bool invariant_count(const char* condition, const char* file, int line) {
+void invariant_count(const char* condition, const char* file, int line) {
   g_failures.fetch_add(1, std::memory_order_relaxed);
   if (!g_first_taken.exchange(true, std::memory_order_relaxed)) {
     g_file.store(file, std::memory_order_relaxed);
     g_line.store(line, std::memory_order_relaxed);
     g_condition.store(condition, std::memory_order_release);
   }
-  return false;
 }
 
 }  // namespace detail

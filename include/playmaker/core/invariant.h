@@ -32,16 +32,18 @@ struct InvariantSite {
 namespace detail {
 // Prints the site and aborts.
 [[noreturn]] void invariant_abort(const char* condition, const char* file, int line);
-// Counts the failure, keeps the first site, and returns false.
-bool invariant_count(const char* condition, const char* file, int line);
+// Counts the failure and keeps the first site.
+void invariant_count(const char* condition, const char* file, int line);
 }  // namespace detail
 
 }  // namespace playmaker
 
 #ifdef NDEBUG
+// `, false` in sight of the compiler: the fallback is known taken, and the optimiser does not
+// warn about the code after it as if a broken invariant could reach it.
 #define PLAYMAKER_INVARIANT(condition) \
   (static_cast<bool>(condition) ||     \
-   ::playmaker::detail::invariant_count(#condition, __FILE__, __LINE__))
+   (::playmaker::detail::invariant_count(#condition, __FILE__, __LINE__), false))
 #else
 #define PLAYMAKER_INVARIANT(condition) \
   (static_cast<bool>(condition) ||     \
