@@ -129,8 +129,8 @@ int run_command(const RunOptions& o) {
     // each one a bug to report with its place.
     if (const std::uint64_t broken = invariant_failures(); broken > 0) {
       const InvariantSite first = first_invariant_failure();
-      fmt::print("invariants: {} broken; the first at {}:{}: {}\n", broken, first.file,
-                 first.line, first.condition);
+      fmt::print("invariants: {} broken; the first at {}:{}: {}\n", broken, first.file, first.line,
+                 first.condition);
     }
     if (sink.dropped() > 0) fmt::print("log: {} lines dropped (stderr too slow)\n", sink.dropped());
     return 0;

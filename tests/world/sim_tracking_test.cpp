@@ -126,4 +126,3 @@ TEST(SimTracking, TracksTheSimulatorsCameraAgainstItsTruth) {
 
 }  // namespace
 }  // namespace playmaker::world
-
