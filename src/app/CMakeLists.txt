@@ -1,6 +1,7 @@
 # The app: command line and the wiring of the seams. `playmaker_app` holds everything but main()
 # so that tests and benchmarks can run the same controller and match code.
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 get_property(module_libs GLOBAL PROPERTY PLAYMAKER_LIBRARIES)
 add_library(playmaker_app STATIC ${app_sources})

@@ -16,15 +16,6 @@
 namespace playmaker::app {
 namespace {
 
-play::Playbook load_playbook_or_throw(const std::filesystem::path& path, const Logger& log) {
-  auto result = play::load_playbook(path);
-  for (const auto& d : result.diagnostics) log.error("match", "{}", d.to_string());
-  if (!result.value || result.value->entries.empty()) {
-    throw std::runtime_error(path.string() + ": no play could be loaded");
-  }
-  return std::move(*result.value);
-}
-
 TeamReport report_for(const Controller& c, const std::filesystem::path& playbook, int goals) {
   TeamReport r;
   r.color = c.color();
@@ -83,6 +74,15 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
     r.tick_max_s = *std::max_element(tick_s.begin(), tick_s.end());
   }
   return r;
+}
+
+play::Playbook load_playbook_or_throw(const std::filesystem::path& path, const Logger& log) {
+  auto result = play::load_playbook(path);
+  for (const auto& d : result.diagnostics) log.error("match", "{}", d.to_string());
+  if (!result.value || result.value->entries.empty()) {
+    throw std::runtime_error(path.string() + ": no play could be loaded");
+  }
+  return std::move(*result.value);
 }
 
 std::filesystem::path realistic_sim_config_path() {

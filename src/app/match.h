@@ -12,6 +12,7 @@
 #include "app_config.h"
 #include "playmaker/core/log.h"
 #include "playmaker/exec/strategy.h"
+#include "playmaker/play/ast.h"
 #include "playmaker/sim/safety_monitor.h"
 #include "playmaker/sim/truth.h"
 
@@ -61,6 +62,10 @@ struct MatchReport {
 // Plays the match. Throws config::ConfigError or std::runtime_error when a playbook cannot be
 // loaded (a load-time error, before the first frame).
 [[nodiscard]] MatchReport run_match(const MatchSettings& settings, const Logger& log);
+
+// A playbook file, its diagnostics logged; throws std::runtime_error when no play of it loads.
+[[nodiscard]] play::Playbook load_playbook_or_throw(const std::filesystem::path& path,
+                                                    const Logger& log);
 
 // config/sim_realistic.yaml of the source tree: the realistic simulation preset (`playmaker sim
 // --realism`), read over a configuration's sim section with sim::load_sim_config(path, base).

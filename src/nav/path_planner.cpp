@@ -1,6 +1,7 @@
 #include "playmaker/nav/path_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -309,14 +310,19 @@ Vec2 PathPlanner::nearest_free_point(const Vec2& p) const {
     }
   }
   if (best_d2 < std::numeric_limits<double>::infinity()) return best;
-  // Crowded: rings of growing radius, the first free point found.
+  // Crowded: rings of growing radius, the first free point found. The directions are computed
+  // once: the rings can reach across the field, and a sin and cos per candidate were most of a
+  // two-against-one experiment trial's planning time.
   constexpr int kDirections = 32;
+  static const std::array<Vec2, kDirections> directions = [] {
+    std::array<Vec2, kDirections> d;
+    for (int k = 0; k < kDirections; ++k)
+      d[static_cast<std::size_t>(k)] = unit_vector(2.0 * kPi * k / kDirections);
+    return d;
+  }();
   const double reach = std::max(bx1_ - bx0_, by1_ - by0_);
   for (double r = 0.01; r <= reach; r += 0.01) {
-    for (int k = 0; k < kDirections; ++k) {
-      const Vec2 q = p + r * unit_vector(2.0 * kPi * k / kDirections);
-      consider(q);
-    }
+    for (const Vec2& direction : directions) consider(p + r * direction);
     if (best_d2 < std::numeric_limits<double>::infinity()) return best;
   }
   return p;

@@ -1,1 +1,8 @@
 playmaker_test(app LIBS playmaker_app)
+
+# `playmaker experiment` run from outside: its files, their formats and its exit codes.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME experiment.cli COMMAND Python3::Interpreter
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/experiment_cli_test.py
+                                     $<TARGET_FILE:playmaker>)
+set_tests_properties(experiment.cli PROPERTIES TIMEOUT 600)
