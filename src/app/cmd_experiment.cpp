@@ -7,6 +7,8 @@
 //                            [--trials T] [--seed S] [--json] [--out DIR] [--online [--jobs J]]
 //   the paper's adaptation experiment (Figure 1) on a success table, or --online on real
 //   simulated trials; figure1*.csv, .json and .png (online*.* for --online) in DIR.
+// playmaker experiment trial --play P --defender D [--seed S] [--every N]
+//   one trial of the play comparison, the ball, the robots and the offense's play every N frames.
 // playmaker experiment compare [--table paper|FILE] [--runs N] [--trials T] [--seed S] [--out DIR]
 //   the paper's two rules beside Exp3 and Thompson sampling: compare.md, .csv, .json and .png.
 //
@@ -55,6 +57,10 @@ struct ExperimentOptions {
   int runs = 0;    // 0: the default (50000; 8 online)
   int trials = 0;  // 0: the default (100)
   bool online = false;
+  // trial
+  std::string play = "shoot_aim_rebound";
+  std::string defender = "block";
+  int every = 30;
 };
 
 std::filesystem::path out_file(const ExperimentOptions& o, const std::string& file) {
@@ -171,7 +177,7 @@ int run_adapt(const ExperimentOptions& o) {
     const int trials = o.trials > 0 ? o.trials : 100;
     if (o.online) {
       const TrialRunner runner = make_runner(o);
-      const int runs = o.runs > 0 ? o.runs : 8;
+      const int runs = o.runs > 0 ? o.runs : 32;
       std::string json_all = "";
       for (Defender d : chosen_defenders(o, {Defender::kBlock})) {
         ProgressBar bar(fmt::format("online {}", name(d)));
@@ -231,6 +237,30 @@ int run_adapt(const ExperimentOptions& o) {
   });
 }
 
+int run_trial(const ExperimentOptions& o) {
+  return guarded("experiment trial", [&] {
+    const TrialRunner runner = make_runner(o);
+    int frame = 0;
+    const TrialResult r = runner.run(
+        *offense_play_named(o.play), *defender_named(o.defender), o.seed,  // CLI-checked
+        [&](const sim::TruthState& truth, const Controller& offense) {
+          if (frame++ % o.every != 0) return;
+          std::string robots;
+          for (const sim::RobotTruth& robot : truth.robots) {
+            robots += fmt::format("  {}{} ({:+.2f}, {:+.2f}){}", to_string(robot.team).substr(0, 1),
+                                  robot.id, robot.pose.pos_m.x(), robot.pose.pos_m.y(),
+                                  robot.has_ball ? " ball" : "");
+          }
+          fmt::print("{:6.2f} s  ball ({:+.2f}, {:+.2f}) {:.2f} m/s{}  play {}\n", truth.t_s,
+                     truth.ball.pos_m.x(), truth.ball.pos_m.y(), truth.ball.vel_mps.norm(), robots,
+                     offense.strategy().current_play());
+        });
+    fmt::print("{} against {}, seed {}: {} after {:.2f} s\n", o.play, o.defender, o.seed,
+               r.scored ? "scored" : "no goal", r.time_s);
+    return 0;
+  });
+}
+
 int run_compare(const ExperimentOptions& o) {
   return guarded("experiment compare", [&] {
     const SuccessTable table = load_success_table(o.table);
@@ -277,7 +307,7 @@ void add_table_options(CLI::App* cmd, ExperimentOptions& o) {
   cmd->add_option("--table", o.table,
                   "the success table: paper (the paper's Table 2, default) or a .json/.csv "
                   "that `experiment plays` wrote");
-  cmd->add_option("--runs", o.runs, "independent runs averaged (default 50000; 8 with --online)")
+  cmd->add_option("--runs", o.runs, "independent runs averaged (default 50000; 32 with --online)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--trials", o.trials, "trials per run (default 100)")->check(CLI::PositiveNumber);
 }
@@ -330,6 +360,19 @@ void add_experiment_command(CLI::App& app, int* exit_code) {
   adapt->add_option("--config", o->config_path,
                     "the configuration (default config/playmaker.yaml)");
   adapt->callback([o, exit_code] { *exit_code = run_adapt(*o); });
+
+  auto* trial = cmd->add_subcommand("trial", "One trial of the play comparison, frame by frame");
+  trial->add_option("--play", o->play, "the offensive play (default shoot_aim_rebound)")
+      ->check(CLI::IsMember(
+          {"shoot_aim_rebound", "shoot_noaim_rebound", "shoot_aim_screen", "shoot_noaim_screen"}));
+  trial->add_option("--defender", o->defender, "block (default), active_def or brick")
+      ->check(CLI::IsMember({"block", "active_def", "brick"}));
+  trial->add_option("--seed", o->seed, "the simulator's seed (default 1)");
+  trial->add_option("--every", o->every, "print every N frames (default 30: 0.5 s)")
+      ->check(CLI::PositiveNumber);
+  trial->add_option("--config", o->config_path,
+                    "the configuration (default config/playmaker.yaml)");
+  trial->callback([o, exit_code] { *exit_code = run_trial(*o); });
 
   auto* compare = cmd->add_subcommand(
       "compare", "The paper's two rules against Exp3 and Thompson sampling, on a table");

@@ -81,7 +81,7 @@ struct AdaptCurve {
 struct OnlineSettings {
   Defender defender = Defender::kBlock;
   Rule rule = Rule::kNormalized;
-  int runs = 8;
+  int runs = 32;
   int trials = 100;
   std::uint64_t seed = 1;
   int jobs = 0;

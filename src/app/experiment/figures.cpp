@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 
 namespace playmaker::app::experiment {
@@ -117,7 +118,8 @@ std::vector<LineChart> online_panels(const AdaptReport& online, const AdaptRepor
   c.series.push_back({.label = "online (10-trial mean)",
                       .y = moving_average(online.curve.esr, 10),
                       .colour = palette(0)});
-  c.series.push_back({.label = "table-driven (" + table_driven.table + ")",
+  c.series.push_back({.label = "table-driven (" +
+                               std::filesystem::path(table_driven.table).filename().string() + ")",
                       .y = table_driven.curve.esr,
                       .colour = palette(1),
                       .dashed = true});

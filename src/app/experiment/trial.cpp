@@ -98,7 +98,8 @@ TrialRunner::TrialRunner(AppConfig config, const std::filesystem::path& plays_fo
   }
 }
 
-TrialResult TrialRunner::run(OffensePlay play, Defender defender, std::uint64_t seed) const {
+TrialResult TrialRunner::run(OffensePlay play, Defender defender, std::uint64_t seed,
+                             const FrameObserver& observer) const {
   Harness h(config_, {.seed = seed, .referee = false});
   sim::place_kickoff_formation(h.sim(), TeamColor::kBlue, kAttackers, -1,
                                /*defends_positive_x=*/false, /*kicking=*/true);
@@ -112,6 +113,7 @@ TrialResult TrialRunner::run(OffensePlay play, Defender defender, std::uint64_t 
   const double start_s = h.sim().time_s();
   while (h.sim().time_s() - start_s < kTrialTimeLimitS) {
     h.step();
+    if (observer) observer(h.sim().truth(), h.controller(TeamColor::kBlue));
     // A goal in the defender's goal (+x) is the offense's, whoever touched the ball last.
     for (const sim::GoalEvent& g : h.sim().goals()) {
       if (g.in_positive_x_goal) return {.scored = true, .time_s = g.t_s - start_s};

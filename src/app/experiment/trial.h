@@ -17,11 +17,14 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string_view>
 
 #include "app_config.h"
+#include "controller.h"
 #include "playmaker/play/ast.h"
+#include "playmaker/sim/truth.h"
 
 namespace playmaker::app::experiment {
 
@@ -58,8 +61,13 @@ class TrialRunner {
   // std::runtime_error naming the file when one cannot be loaded.
   explicit TrialRunner(AppConfig config, const std::filesystem::path& plays_folder = {});
 
+  // Called after every frame of a trial with the simulator's state and the offense's current
+  // play (`playmaker experiment trial` prints them).
+  using FrameObserver = std::function<void(const sim::TruthState&, const Controller& offense)>;
+
   // One trial from `seed` (the simulator's; the controllers' are derived from it).
-  [[nodiscard]] TrialResult run(OffensePlay play, Defender defender, std::uint64_t seed) const;
+  [[nodiscard]] TrialResult run(OffensePlay play, Defender defender, std::uint64_t seed,
+                                const FrameObserver& observer = {}) const;
 
  private:
   AppConfig config_;
