@@ -8,6 +8,8 @@ CSV, the JSON fields, and that every PNG is one by its published layout (the 8-b
 then an IHDR chunk of 13 bytes with the width and height). Bad input exits 1 or 2 saying what.
 """
 import json
+import os
+import pty
 import struct
 import subprocess
 import sys
@@ -92,6 +94,26 @@ with tempfile.TemporaryDirectory() as tmp:
     for rule in ("normalized", "multiplicative", "exp3", "thompson"):
         check(f"| block | {rule} |" in compare.stdout, f"compare: no row for {rule}")
     check_png(out / "cmp" / "compare-paper.png")
+
+    # On a terminal (a pty as stderr) a progress bar is drawn in place; on a pipe (above) nothing.
+    master, slave = pty.openpty()
+    p = subprocess.Popen([BIN, "experiment", "plays", "--trials", "1", "--out", str(out / "tty")],
+                         stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    seen = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # the child closed its end
+            break
+        if not chunk:
+            break
+        seen += chunk
+    os.close(master)
+    check(p.wait(timeout=600) == 0, "plays on a terminal failed")
+    check(b"\rtrials  [" in seen and b"12/12" in seen and b"left" in seen,
+          f"no progress bar on a terminal: {seen[-300:]!r}")
+    check(b"trials  [" not in whole.stderr.encode(), "a progress bar on a pipe")
 
     bad_shard = run("plays", "--shard", "3/2", "--out", str(out / "x"), expect=2)
     check("--shard" in bad_shard.stderr, "a bad --shard does not say so")
