@@ -162,109 +162,117 @@ cv::Mat CameraRenderer::render(const RenderScene& scene, Rng& rng) const {
   return out;
 }
 
-void CameraRenderer::render_into(const RenderScene& scene, Rng& rng, cv::Mat& out) const {
-  const int w = camera_.image_width_px, h = camera_.image_height_px;
-  background_.copyTo(out);
-  std::vector<float> depth(pixel_index(0, h, w), std::numeric_limits<float>::infinity());
+// One robot: its top (the pattern) and its round side, where they are nearer than `depth`.
+void CameraRenderer::draw_robot(const SceneRobot& robot, cv::Mat& out,
+                                std::vector<float>& depth) const {
+  const int w = camera_.image_width_px;
   const double ox = origin_m_.x(), oy = origin_m_.y(), oz = origin_m_.z();
   auto put = [&](int x, int y, const Bgr& c) {
     auto* px = out.ptr<std::uint8_t>(y) + 3 * x;
     px[0] = c.b, px[1] = c.g, px[2] = c.r;
   };
-
   const double rr = config_.robot_radius_m, rh = config_.robot_height_m;
-  for (const SceneRobot& robot : scene.robots) {
-    int x0, y0, x1, y1;
-    if (!pixel_box(camera_, robot.pose.pos_m, rr, 0.0, rh, &x0, &y0, &x1, &y1)) continue;
-    const double c = std::cos(robot.pose.theta_rad), s = std::sin(robot.pose.theta_rad);
-    const double px0 = robot.pose.pos_m.x(), py0 = robot.pose.pos_m.y();
-    const auto& pink = kPink[static_cast<std::size_t>(std::clamp(robot.id, 0, 15))];
-    const Bgr team = robot.team == TeamColor::kBlue ? config_.blue : config_.yellow;
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const std::size_t i = pixel_index(x, y, w);
-        const Ray& d = rays_[i];
-        double best_t = depth[i];
-        const Bgr* color = nullptr;
-        Bgr top;
-        // The top plane.
-        if (d.dz < 0.0f) {
-          const double t = (rh - oz) / d.dz;
-          if (t > 0.0 && t < best_t) {
-            const double qx = ox + t * d.dx - px0, qy = oy + t * d.dy - py0;
-            const double lx = c * qx + s * qy, ly = -s * qx + c * qy;  // robot frame
-            if (lx * lx + ly * ly <= rr * rr && lx <= config_.robot_front_m) {
-              top = config_.robot_top;
-              if (lx * lx + ly * ly <= kCenterDotRadiusM * kCenterDotRadiusM) {
-                top = team;
-              } else {
-                for (std::size_t k = 0; k < 4; ++k) {
-                  const double ex = lx - kDotOffsetsM[k][0], ey = ly - kDotOffsetsM[k][1];
-                  if (ex * ex + ey * ey <= kIdDotRadiusM * kIdDotRadiusM) {
-                    top = pink[k] ? config_.pink : config_.green;
-                    break;
-                  }
+  int x0, y0, x1, y1;
+  if (!pixel_box(camera_, robot.pose.pos_m, rr, 0.0, rh, &x0, &y0, &x1, &y1)) return;
+  const double c = std::cos(robot.pose.theta_rad), s = std::sin(robot.pose.theta_rad);
+  const double px0 = robot.pose.pos_m.x(), py0 = robot.pose.pos_m.y();
+  const auto& pink = kPink[static_cast<std::size_t>(std::clamp(robot.id, 0, 15))];
+  const Bgr team = robot.team == TeamColor::kBlue ? config_.blue : config_.yellow;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t i = pixel_index(x, y, w);
+      const Ray& d = rays_[i];
+      double best_t = depth[i];
+      const Bgr* color = nullptr;
+      Bgr top;
+      // The top plane.
+      if (d.dz < 0.0f) {
+        const double t = (rh - oz) / d.dz;
+        if (t > 0.0 && t < best_t) {
+          const double qx = ox + t * d.dx - px0, qy = oy + t * d.dy - py0;
+          const double lx = c * qx + s * qy, ly = -s * qx + c * qy;  // robot frame
+          if (lx * lx + ly * ly <= rr * rr && lx <= config_.robot_front_m) {
+            top = config_.robot_top;
+            if (lx * lx + ly * ly <= kCenterDotRadiusM * kCenterDotRadiusM) {
+              top = team;
+            } else {
+              for (std::size_t k = 0; k < 4; ++k) {
+                const double ex = lx - kDotOffsetsM[k][0], ey = ly - kDotOffsetsM[k][1];
+                if (ex * ex + ey * ey <= kIdDotRadiusM * kIdDotRadiusM) {
+                  top = pink[k] ? config_.pink : config_.green;
+                  break;
                 }
               }
-              best_t = t;
-              color = &top;
             }
+            best_t = t;
+            color = &top;
           }
         }
-        // The round side (the camera sees it away from the image centre).
-        const double ex = ox - px0, ey = oy - py0;
-        const double a = double(d.dx) * d.dx + double(d.dy) * d.dy;
-        const double b = 2.0 * (ex * d.dx + ey * d.dy);
-        const double cc = ex * ex + ey * ey - rr * rr;
-        const double disc = b * b - 4.0 * a * cc;
-        if (a > 1e-12 && disc >= 0.0) {
-          const double t = (-b - std::sqrt(disc)) / (2.0 * a);
-          const double z = oz + t * d.dz;
-          if (t > 0.0 && t < best_t && z >= 0.0 && z <= rh) {
-            const double qx = ex + t * d.dx, qy = ey + t * d.dy;
-            if (c * qx + s * qy <= config_.robot_front_m) {
-              best_t = t;
-              color = &config_.robot_side;
-            }
+      }
+      // The round side (the camera sees it away from the image centre).
+      const double ex = ox - px0, ey = oy - py0;
+      const double a = double(d.dx) * d.dx + double(d.dy) * d.dy;
+      const double b = 2.0 * (ex * d.dx + ey * d.dy);
+      const double cc = ex * ex + ey * ey - rr * rr;
+      const double disc = b * b - 4.0 * a * cc;
+      if (a > 1e-12 && disc >= 0.0) {
+        const double t = (-b - std::sqrt(disc)) / (2.0 * a);
+        const double z = oz + t * d.dz;
+        if (t > 0.0 && t < best_t && z >= 0.0 && z <= rh) {
+          const double qx = ex + t * d.dx, qy = ey + t * d.dy;
+          if (c * qx + s * qy <= config_.robot_front_m) {
+            best_t = t;
+            color = &config_.robot_side;
           }
         }
-        if (color != nullptr) {
-          depth[i] = static_cast<float>(best_t);
-          put(x, y, *color);
-        }
+      }
+      if (color != nullptr) {
+        depth[i] = static_cast<float>(best_t);
+        put(x, y, *color);
       }
     }
   }
+}
 
+// One ball, lightly shaded, where it is nearer than `depth`.
+void CameraRenderer::draw_ball(const SceneBall& ball, cv::Mat& out,
+                               std::vector<float>& depth) const {
+  const int w = camera_.image_width_px;
+  const double ox = origin_m_.x(), oy = origin_m_.y(), oz = origin_m_.z();
+  auto put = [&](int x, int y, const Bgr& c) {
+    auto* px = out.ptr<std::uint8_t>(y) + 3 * x;
+    px[0] = c.b, px[1] = c.g, px[2] = c.r;
+  };
   const double br = config_.ball_radius_m;
-  for (const SceneBall& ball : scene.balls) {
-    const double bz = ball.height_m + br;
-    int x0, y0, x1, y1;
-    if (!pixel_box(camera_, ball.pos_m, br, bz - br, bz + br, &x0, &y0, &x1, &y1)) continue;
-    const double ex = ox - ball.pos_m.x(), ey = oy - ball.pos_m.y(), ez = oz - bz;
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const std::size_t i = pixel_index(x, y, w);
-        const Ray& d = rays_[i];
-        const double b = ex * d.dx + ey * d.dy + ez * d.dz;  // rays are unit
-        const double cc = ex * ex + ey * ey + ez * ez - br * br;
-        const double disc = b * b - cc;
-        if (disc < 0.0) continue;
-        const double t = -b - std::sqrt(disc);
-        if (t <= 0.0 || t >= depth[i]) continue;
-        // A little shading: the top faces the hall lights.
-        const double nz = (ez + t * d.dz) / br;
-        const double shade = 0.85 + 0.15 * std::clamp(nz, 0.0, 1.0);
-        const Bgr c{static_cast<std::uint8_t>(config_.ball.b * shade),
-                    static_cast<std::uint8_t>(config_.ball.g * shade),
-                    static_cast<std::uint8_t>(config_.ball.r * shade)};
-        depth[i] = static_cast<float>(t);
-        put(x, y, c);
-      }
+  const double bz = ball.height_m + br;
+  int x0, y0, x1, y1;
+  if (!pixel_box(camera_, ball.pos_m, br, bz - br, bz + br, &x0, &y0, &x1, &y1)) return;
+  const double ex = ox - ball.pos_m.x(), ey = oy - ball.pos_m.y(), ez = oz - bz;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t i = pixel_index(x, y, w);
+      const Ray& d = rays_[i];
+      const double b = ex * d.dx + ey * d.dy + ez * d.dz;  // rays are unit
+      const double cc = ex * ex + ey * ey + ez * ez - br * br;
+      const double disc = b * b - cc;
+      if (disc < 0.0) continue;
+      const double t = -b - std::sqrt(disc);
+      if (t <= 0.0 || t >= depth[i]) continue;
+      // A little shading: the top faces the hall lights.
+      const double nz = (ez + t * d.dz) / br;
+      const double shade = 0.85 + 0.15 * std::clamp(nz, 0.0, 1.0);
+      const Bgr c{static_cast<std::uint8_t>(config_.ball.b * shade),
+                  static_cast<std::uint8_t>(config_.ball.g * shade),
+                  static_cast<std::uint8_t>(config_.ball.r * shade)};
+      depth[i] = static_cast<float>(t);
+      put(x, y, c);
     }
   }
+}
 
-  // Lighting and noise over everything.
+// Lighting (the gain per pixel) and sensor noise over the whole image.
+void CameraRenderer::light_and_noise(cv::Mat& out, Rng& rng) const {
+  const int w = camera_.image_width_px, h = camera_.image_height_px;
   const int row_values = 3 * w;
   for (int y = 0; y < h; ++y) {
     std::uint8_t* p = out.ptr<std::uint8_t>(y);
@@ -281,6 +289,15 @@ void CameraRenderer::render_into(const RenderScene& scene, Rng& rng, cv::Mat& ou
       }
     }
   }
+}
+
+void CameraRenderer::render_into(const RenderScene& scene, Rng& rng, cv::Mat& out) const {
+  const int w = camera_.image_width_px, h = camera_.image_height_px;
+  background_.copyTo(out);
+  std::vector<float> depth(pixel_index(0, h, w), std::numeric_limits<float>::infinity());
+  for (const SceneRobot& robot : scene.robots) draw_robot(robot, out, depth);
+  for (const SceneBall& ball : scene.balls) draw_ball(ball, out, depth);
+  light_and_noise(out, rng);
 }
 
 }  // namespace playmaker::sim

@@ -246,11 +246,11 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
   const std::span<const Rect> keep_out = goalie ? std::span<const Rect>() : keep_out_;
   const std::optional<Rect> keep_in = goalie ? std::optional<Rect>(keep_in_) : std::nullopt;
   motion::MotionInput in;
-  in.pose_field = robot.pose;
-  in.vel_field_mps = robot.vel_mps;
+  in.pose_attack = robot.pose;
+  in.vel_attack_mps = robot.vel_mps;
   in.angular_radps = robot.angular_radps;
   in.dt_s = config_.loop.frame_period_s;
-  in.target_field = robot.pose;  // kStop: brake where it is
+  in.target_attack = robot.pose;  // kStop: brake where it is
   RobotCommand cmd;
   switch (intent.mode) {
     case tactics::Intent::Mode::kStop:
@@ -262,9 +262,9 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
                                    intent.max_speed_mps > 0.0 ? intent.max_speed_mps : 1e9);
       const Vec2 v = motion::limit_to_regions(
           robot.pose.pos_m, intent.vel_mps,
-          {.keep_out_field = keep_out,
-           .keep_in_field = keep_in,
-           .keep_off_field = keep_off_,
+          {.keep_out_attack = keep_out,
+           .keep_in_attack = keep_in,
+           .keep_off_attack = keep_off_,
            .max_speed_mps = vmax,
            .brake_accel_mps2 = config_.robot.max_accel_mps2 * config_.motion.region_brake_fraction,
            .dt_s = in.dt_s});
@@ -279,15 +279,15 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
       it->second.plan(request_, plan_);
       trace.plan = plan_.status;
       trace.waypoint_m = plan_.waypoints.size() >= 2 ? plan_.waypoints[1] : robot.pose.pos_m;
-      in.target_field = {plan_.found ? plan_.goal_m : plan_.waypoints.back(),
-                         intent.target.theta_rad};
+      in.target_attack = {plan_.found ? plan_.goal_m : plan_.waypoints.back(),
+                          intent.target.theta_rad};
       // The arrival velocity only where the path reaches the tactic's own target.
-      in.target_vel_field_mps =
+      in.target_vel_attack_mps =
           plan_.found && !plan_.goal_moved ? intent.target_vel_mps : Vec2(0.0, 0.0);
       in.waypoints = plan_.waypoints;
-      in.keep_out_field = keep_out;
-      in.keep_in_field = keep_in;
-      in.keep_off_field = keep_off_;
+      in.keep_out_attack = keep_out;
+      in.keep_in_attack = keep_in;
+      in.keep_off_attack = keep_off_;
       // STOP's 1.5 m/s or a tactic's own limit (none when 0).
       in.max_speed_mps = intent.max_speed_mps;
       motion_.update(in, motion_out_);

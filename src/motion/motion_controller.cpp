@@ -38,13 +38,13 @@ Vec2 limit_to_regions(const Vec2& pos, Vec2 v, const RegionLimits& limits) {
   const auto brake_speed = [&](double d) {
     return discrete_profile_speed(d, 0.0, vmax, limits.brake_accel_mps2, limits.dt_s);
   };
-  for (const Circle& c : limits.keep_off_field) {
+  for (const Circle& c : limits.keep_off_attack) {
     const Vec2 e = pos - c.center;
     const double d = e.norm();
     if (d < 1e-9) continue;
     v = with_at_least(v, e / d, -brake_speed(std::max(0.0, d - c.radius_m)));
   }
-  for (const Rect& r : limits.keep_out_field) {
+  for (const Rect& r : limits.keep_out_attack) {
     const Vec2 q = r.clamp(pos);
     const Vec2 e = pos - q;
     const double d = e.norm();
@@ -62,8 +62,8 @@ Vec2 limit_to_regions(const Vec2& pos, Vec2 v, const RegionLimits& limits) {
       if (dist[i] < dist[k]) k = i;
     v = with_at_least(v, normal[k], brake_speed(dist[k] + kRegionReturn_m));
   }
-  if (limits.keep_in_field) {
-    const Rect& r = *limits.keep_in_field;
+  if (limits.keep_in_attack) {
+    const Rect& r = *limits.keep_in_attack;
     // Each side on its own: inside, toward it at most what stops there; beyond it, back.
     const double dist[4] = {pos.x() - r.min.x(), r.max.x() - pos.x(), pos.y() - r.min.y(),
                             r.max.y() - pos.y()};
@@ -102,12 +102,12 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   const double amax = model_.max_accel_mps2 * cfg_.accel_fraction;
   const double wmax = model_.max_angular_speed_radps * cfg_.speed_fraction;
   const double alpha = model_.max_angular_accel_radps2 * cfg_.accel_fraction;
-  const Vec2 pos = in.pose_field.pos_m;
+  const Vec2 pos = in.pose_attack.pos_m;
 
   // The path ahead: the first waypoint not yet reached, then the rest to the end.
   const std::span<const Vec2> wps = in.waypoints;
   const bool has_path = wps.size() >= 2;
-  const Vec2 end = has_path ? wps.back() : in.target_field.pos_m;
+  const Vec2 end = has_path ? wps.back() : in.target_attack.pos_m;
   std::size_t k = 1;
   if (has_path) {
     // Passed: close to it, or already beyond the line through it across the next segment (a
@@ -121,13 +121,13 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   if (has_path) {
     for (std::size_t i = k + 1; i < wps.size(); ++i) rest_m += (wps[i] - wps[i - 1]).norm();
   }
-  const double end_speed = std::min(vmax, in.target_vel_field_mps.norm());
+  const double end_speed = std::min(vmax, in.target_vel_attack_mps.norm());
 
   Vec2 v_des(0.0, 0.0);
   const double to_aim = (aim - pos).norm();
   const bool at_end = rest_m <= cfg_.position_tolerance_m;
   if (at_end) {
-    v_des = in.target_vel_field_mps;
+    v_des = in.target_vel_attack_mps;
   } else if (to_aim > 1e-9) {
     const Vec2 dir = (aim - pos) / to_aim;
     double speed = discrete_profile_speed(rest_m, end_speed, vmax, amax, dt);
@@ -141,23 +141,23 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
     v_des = speed * dir;
   }
   // The change of velocity this frame is at most amax·dt, as a vector.
-  Vec2 dv = v_des - in.vel_field_mps;
+  Vec2 dv = v_des - in.vel_attack_mps;
   const double dv_max = amax * dt;
   if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
-  Vec2 v_cmd = in.vel_field_mps + dv;
+  Vec2 v_cmd = in.vel_attack_mps + dv;
   if (v_cmd.norm() > vmax) v_cmd *= vmax / v_cmd.norm();
-  if (!in.keep_out_field.empty() || in.keep_in_field || !in.keep_off_field.empty()) {
+  if (!in.keep_out_attack.empty() || in.keep_in_attack || !in.keep_off_attack.empty()) {
     v_cmd = limit_to_regions(pos, v_cmd,
-                             {.keep_out_field = in.keep_out_field,
-                              .keep_in_field = in.keep_in_field,
-                              .keep_off_field = in.keep_off_field,
+                             {.keep_out_attack = in.keep_out_attack,
+                              .keep_in_attack = in.keep_in_attack,
+                              .keep_off_attack = in.keep_off_attack,
                               .max_speed_mps = vmax,
                               .brake_accel_mps2 = amax * cfg_.region_brake_fraction,
                               .dt_s = dt});
   }
 
   // Rotation: the same profile in one dimension.
-  const double err = angle_diff(in.target_field.theta_rad, in.pose_field.theta_rad);
+  const double err = angle_diff(in.target_attack.theta_rad, in.pose_attack.theta_rad);
   double w_des = 0.0;
   if (std::abs(err) > cfg_.angle_tolerance_rad)
     w_des = std::copysign(discrete_profile_speed(std::abs(err), 0.0, wmax, alpha, dt), err);
@@ -168,10 +168,10 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   // Robot frame at the mid-frame heading; 1/sinc restores the length the turning chord loses.
   const double half_turn = 0.5 * w_cmd * dt;
   const double sinc = std::abs(half_turn) > 1e-9 ? std::sin(half_turn) / half_turn : 1.0;
-  out.command.vel_robot_mps = rotate(v_cmd, -(in.pose_field.theta_rad + half_turn)) / sinc;
+  out.command.vel_robot_mps = rotate(v_cmd, -(in.pose_attack.theta_rad + half_turn)) / sinc;
   out.command.angular_radps = w_cmd;
-  out.vel_field_mps = v_cmd;
-  out.arrived = at_end && in.vel_field_mps.norm() < 0.05 &&
+  out.vel_attack_mps = v_cmd;
+  out.arrived = at_end && in.vel_attack_mps.norm() < 0.05 &&
                 std::abs(err) <= std::max(cfg_.angle_tolerance_rad, 0.01);
   if (cfg_.fill_wheel_speeds) {
     wheel_speeds(model_, out.command.vel_robot_mps, w_cmd, out.command.wheel_speeds_radps);

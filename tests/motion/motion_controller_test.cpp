@@ -51,10 +51,10 @@ DriveLog drive(const MotionController& ctl, KinematicRobot& robot, const Pose2& 
   double prev_w = robot.angular;
   for (log.t_s = 0.0; log.t_s < limit_s; log.t_s += kDt) {
     MotionInput in;
-    in.pose_field = robot.pose;
-    in.vel_field_mps = robot.vel_field;
+    in.pose_attack = robot.pose;
+    in.vel_attack_mps = robot.vel_field;
     in.angular_radps = robot.angular;
-    in.target_field = target;
+    in.target_attack = target;
     in.waypoints = path;
     in.dt_s = kDt;
     const MotionOutput out = ctl.update(in);
@@ -139,17 +139,17 @@ TEST(MotionController, CompensatesTheTurnWithinAFrame) {
   robot.vel_field = {1.0, 0.0};
   robot.angular = 8.0;  // spinning at full rate while driving straight along +x
   MotionInput in;
-  in.pose_field = robot.pose;
-  in.vel_field_mps = robot.vel_field;
+  in.pose_attack = robot.pose;
+  in.vel_attack_mps = robot.vel_field;
   in.angular_radps = robot.angular;
-  in.target_field = {{10.0, 0.0}, kPi};  // far ahead, turn around
-  in.target_vel_field_mps = {1.0, 0.0};
+  in.target_attack = {{10.0, 0.0}, kPi};  // far ahead, turn around
+  in.target_vel_attack_mps = {1.0, 0.0};
   const MotionOutput out = ctl.update(in);
   robot.step(out.command, kDt);
   // The displacement over the frame is the commanded field velocity × dt, although the robot
   // turned by ~0.13 rad meanwhile.
-  EXPECT_NEAR(robot.pose.pos_m.x(), out.vel_field_mps.x() * kDt, 1e-7);
-  EXPECT_NEAR(robot.pose.pos_m.y(), out.vel_field_mps.y() * kDt, 1e-7);
+  EXPECT_NEAR(robot.pose.pos_m.x(), out.vel_attack_mps.x() * kDt, 1e-7);
+  EXPECT_NEAR(robot.pose.pos_m.y(), out.vel_attack_mps.y() * kDt, 1e-7);
   // Without compensation the robot-frame command would be the field velocity itself.
   EXPECT_GT(std::abs(out.command.vel_robot_mps.y()), 0.05);
 }
@@ -157,8 +157,8 @@ TEST(MotionController, CompensatesTheTurnWithinAFrame) {
 TEST(MotionController, CommandsAreInTheRobotFrame) {
   const MotionController ctl;
   MotionInput in;
-  in.pose_field = {{0.0, 0.0}, kPi / 2};     // facing +y
-  in.target_field = {{0.0, -1.0}, kPi / 2};  // behind the robot
+  in.pose_attack = {{0.0, 0.0}, kPi / 2};     // facing +y
+  in.target_attack = {{0.0, -1.0}, kPi / 2};  // behind the robot
   const MotionOutput out = ctl.update(in);
   EXPECT_LT(out.command.vel_robot_mps.x(), 0.0);  // backwards
   EXPECT_NEAR(out.command.vel_robot_mps.y(), 0.0, 1e-12);
@@ -180,17 +180,17 @@ TEST(MotionController, AnInputSpeedLimitIsAModelWithThatTopSpeed) {
     limited.max_speed_mps = std::min(model.max_speed_mps, limit_mps);
     const MotionController limited_ctl(limited);
     MotionInput in;
-    in.pose_field = {{rng.uniform(-1.2, 1.2), rng.uniform(-1.0, 1.0)}, rng.uniform(-kPi, kPi)};
-    in.vel_field_mps = rng.uniform(0.0, 2.0) * unit_vector(rng.uniform(-kPi, kPi));
+    in.pose_attack = {{rng.uniform(-1.2, 1.2), rng.uniform(-1.0, 1.0)}, rng.uniform(-kPi, kPi)};
+    in.vel_attack_mps = rng.uniform(0.0, 2.0) * unit_vector(rng.uniform(-kPi, kPi));
     in.angular_radps = rng.uniform(-4.0, 4.0);
-    in.target_field = {{rng.uniform(-1.2, 1.2), rng.uniform(-1.0, 1.0)}, rng.uniform(-kPi, kPi)};
+    in.target_attack = {{rng.uniform(-1.2, 1.2), rng.uniform(-1.0, 1.0)}, rng.uniform(-kPi, kPi)};
     if (trial % 2 == 0) in.waypoints = path;
-    if (trial % 3 == 0) in.keep_out_field = keep_out;
+    if (trial % 3 == 0) in.keep_out_attack = keep_out;
     const MotionOutput expected = limited_ctl.update(in);
     in.max_speed_mps = limit_mps;
     const MotionOutput out = ctl.update(in);
     ASSERT_EQ(out.command, expected.command) << trial;
-    ASSERT_EQ(out.vel_field_mps, expected.vel_field_mps) << trial;
+    ASSERT_EQ(out.vel_attack_mps, expected.vel_attack_mps) << trial;
     ASSERT_EQ(out.arrived, expected.arrived) << trial;
   }
 }
@@ -246,12 +246,12 @@ TEST(MotionRegions, FullSpeedAtAKeepOutRectangleBrakesBeforeItsEdge) {
     robot.pose.pos_m = Vec2(-1.0, 0.0) - 0.6 * Vec2(std::cos(angle), std::sin(angle));
     robot.vel_field = 2.0 * Vec2(std::cos(angle), std::sin(angle));
     MotionInput in;
-    in.target_field = {{0.5, 0.0}, 0.0};
-    in.keep_out_field = keep_out;
+    in.target_attack = {{0.5, 0.0}, 0.0};
+    in.keep_out_attack = keep_out;
     double closest = 1e9;
     for (int i = 0; i < 240; ++i) {
-      in.pose_field = robot.pose;
-      in.vel_field_mps = robot.vel_field;
+      in.pose_attack = robot.pose;
+      in.vel_attack_mps = robot.vel_field;
       robot.step(mc.update(in).command, kDt);
       closest = std::min(closest, distance(keep_out[0], robot.pose.pos_m));
       ASSERT_FALSE(keep_out[0].contains(robot.pose.pos_m)) << angle << " at frame " << i;
@@ -264,7 +264,7 @@ TEST(MotionRegions, ACentreInsideAKeepOutRectangleLeavesByTheNearestSide) {
   const std::vector<Rect> keep_out{{{0.0, -0.5}, {1.0, 0.5}}};
   const Vec2 v = limit_to_regions(
       {0.5, 0.45}, {0.0, -1.0},
-      {.keep_out_field = keep_out, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt});
+      {.keep_out_attack = keep_out, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt});
   EXPECT_GT(v.y(), 0.2);
 }
 
@@ -275,18 +275,18 @@ TEST(MotionRegions, TheGoalieHeadingOutOfItsAreaStopsInside) {
   robot.pose.pos_m = {-1.3, 0.2};
   robot.vel_field = {0.0, 2.0};
   MotionInput in;
-  in.target_field = {{-1.3, 1.0}, 0.0};
-  in.keep_in_field = keep_in;
+  in.target_attack = {{-1.3, 1.0}, 0.0};
+  in.keep_in_attack = keep_in;
   for (int i = 0; i < 240; ++i) {
-    in.pose_field = robot.pose;
-    in.vel_field_mps = robot.vel_field;
+    in.pose_attack = robot.pose;
+    in.vel_attack_mps = robot.vel_field;
     robot.step(mc.update(in).command, kDt);
     ASSERT_TRUE(keep_in.contains(robot.pose.pos_m)) << "frame " << i;
   }
   // Pushed out, it comes back at once.
   const Vec2 back = limit_to_regions(
       {-1.3, 0.52}, {0.0, 0.0},
-      {.keep_in_field = keep_in, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt});
+      {.keep_in_attack = keep_in, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt});
   EXPECT_LT(back.y(), -0.1);
 }
 
@@ -295,7 +295,7 @@ TEST(MotionRegions, ARobotAheadIsApproachedOnlyAsFastAsItCanBrakeToTouching) {
   // Far away: untouched; at 0.25 m (7 cm gap) at 2 m/s: slowed; touching: no closer, but free to
   // slide past or back off.
   const RegionLimits limits{
-      .keep_off_field = others, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt};
+      .keep_off_attack = others, .max_speed_mps = 2.0, .brake_accel_mps2 = 2.0, .dt_s = kDt};
   EXPECT_EQ(limit_to_regions({-1.0, 0.0}, {2.0, 0.0}, limits), Vec2(2.0, 0.0));
   EXPECT_LT(limit_to_regions({0.25, 0.0}, {2.0, 0.0}, limits).x(), 0.6);
   const Vec2 touching = limit_to_regions({0.32, 0.0}, {1.0, 1.0}, limits);

@@ -6,7 +6,7 @@
 // max_accel × dt as a 2-D vector. Rotation has the same 1-D profile. The command is in the robot
 // frame, with the frame's rotation compensated: over dt the robot turns by ω·dt, so the
 // robot-frame velocity is taken at the mid-frame heading (and scaled by 1/sinc(ω·dt/2)), which
-// makes the field-frame displacement over the frame the one intended. Before that, the velocity
+// makes the attack-frame displacement over the frame the one intended. Before that, the velocity
 // is limited by the input's regions (limit_to_regions): toward a defense area, the edge of the
 // goalie's area or another robot, never faster than the robot can brake to rest at it.
 
@@ -44,34 +44,34 @@ struct MotionConfig {
 void read(config::Node& node, MotionConfig& cfg);
 
 struct MotionInput {
-  Pose2 pose_field;                     // now (latency-compensated)
-  Vec2 vel_field_mps{0.0, 0.0};         // now
-  double angular_radps = 0.0;           // now
-  Pose2 target_field;                   // where to arrive, with the heading to arrive at
-  Vec2 target_vel_field_mps{0.0, 0.0};  // velocity on arrival (0: stop there)
+  Pose2 pose_attack;                     // now (latency-compensated)
+  Vec2 vel_attack_mps{0.0, 0.0};         // now
+  double angular_radps = 0.0;            // now
+  Pose2 target_attack;                   // where to arrive, with the heading to arrive at
+  Vec2 target_vel_attack_mps{0.0, 0.0};  // velocity on arrival (0: stop there)
   // The path from nav (waypoints[0] is where the robot was when it was planned; the last one is
-  // the goal); empty: straight to target_field.pos_m. The viewed points outlive the call.
+  // the goal); empty: straight to target_attack.pos_m. The viewed points outlive the call.
   std::span<const Vec2> waypoints;
   double dt_s = 1.0 / 60.0;  // the control period: the command holds this long
   // A lower speed limit for this robot now (STOP's 1.5 m/s, a tactic's own), scaled by
   // speed_fraction as the model's is; 0 or less (or NaN): the robot model's max_speed_mps. An
   // input, not a second controller, so that one controller serves every robot of a team.
   double max_speed_mps = 0.0;
-  // Regions for the robot's centre, field frame (empty or nullopt: none; the viewed rectangles
-  // outlive the call): keep out of every rectangle of keep_out_field (a field robot: the defense
-  // areas, grown by the body), stay inside keep_in_field (the goalie: its own area). See
+  // Regions for the robot's centre, attack frame (empty or nullopt: none; the viewed rectangles
+  // outlive the call): keep out of every rectangle of keep_out_attack (a field robot: the defense
+  // areas, grown by the body), stay inside keep_in_attack (the goalie: its own area). See
   // limit_to_regions().
-  std::span<const Rect> keep_out_field;
-  std::optional<Rect> keep_in_field;
+  std::span<const Rect> keep_out_attack;
+  std::optional<Rect> keep_in_attack;
   // Discs the centre approaches only as fast as it can brake to rest at their edge (other robots:
   // their centre, radius the two bodies' radii); unlike the rectangles, never pushed out of.
-  std::span<const Circle> keep_off_field;
+  std::span<const Circle> keep_off_attack;
 };
 
 struct MotionOutput {
-  RobotCommand command;          // vel_robot_mps, angular_radps, wheel_speeds_radps
-  Vec2 vel_field_mps{0.0, 0.0};  // the commanded velocity in the field frame
-  bool arrived = false;          // within the tolerances of the target, at rest
+  RobotCommand command;           // vel_robot_mps, angular_radps, wheel_speeds_radps
+  Vec2 vel_attack_mps{0.0, 0.0};  // the commanded velocity in the attack frame
+  bool arrived = false;           // within the tolerances of the target, at rest
 };
 
 // Stateless: everything it needs comes in the input; copyable.
@@ -94,24 +94,24 @@ class MotionController {
 // controller's limits).
 struct RegionLimits {
   // {} so that a designated initialiser may leave any of them out (-Wmissing-field-initializers).
-  std::span<const Rect> keep_out_field{};  // empty: none; the rectangles outlive the call
-  std::optional<Rect> keep_in_field{};
-  std::span<const Circle> keep_off_field{};  // empty: none
-  double max_speed_mps = 0.0;                // the result is at most this fast
-  double brake_accel_mps2 = 0.0;             // the deceleration that stops at a boundary
-  double dt_s = 1.0 / 60.0;                  // the control period
+  std::span<const Rect> keep_out_attack{};  // empty: none; the rectangles outlive the call
+  std::optional<Rect> keep_in_attack{};
+  std::span<const Circle> keep_off_attack{};  // empty: none
+  double max_speed_mps = 0.0;                 // the result is at most this fast
+  double brake_accel_mps2 = 0.0;              // the deceleration that stops at a boundary
+  double dt_s = 1.0 / 60.0;                   // the control period
 };
 
-// `vel_field_mps` limited so that the centre at `pos_m` never crosses into a rectangle of
-// `keep_out_field` or out of `keep_in_field`: the velocity component toward each such boundary
+// `vel_attack_mps` limited so that the centre at `pos_m` never crosses into a rectangle of
+// `keep_out_attack` or out of `keep_in_attack`: the velocity component toward each such boundary
 // is at most the speed that still brakes to rest on it at `brake_accel_mps2` (the discrete
 // profile, one frame of `dt_s` ahead); a centre already on the wrong side is driven back across
 // at once, at the speed that would stop 2 cm beyond the boundary. Whatever the path or a
 // collision did, momentum never carries the robot in (seeded matches: field robots crossed into
 // their own area at up to 1.5 m/s, coming round its corner or pushed off a path along it). The
-// result is at most max_speed_mps. The approach to each disc of `keep_off_field` is limited the
+// result is at most max_speed_mps. The approach to each disc of `keep_off_attack` is limited the
 // same way first, so that the rectangles win.
-[[nodiscard]] Vec2 limit_to_regions(const Vec2& pos_m, Vec2 vel_field_mps,
+[[nodiscard]] Vec2 limit_to_regions(const Vec2& pos_m, Vec2 vel_attack_mps,
                                     const RegionLimits& limits);
 
 // The largest speed v now such that after moving v·dt the robot can still brake from v to

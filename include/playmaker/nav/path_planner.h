@@ -94,9 +94,9 @@ struct ErrtConfig {
 void read(config::Node& node, ErrtConfig& cfg);
 
 struct PlanRequest {
-  Vec2 start_m{0.0, 0.0};        // robot centre now, field frame
+  Vec2 start_m{0.0, 0.0};        // robot centre now, attack frame
   Vec2 goal_m{0.0, 0.0};         // where the centre should go
-  Vec2 start_vel_mps{0.0, 0.0};  // current velocity, field frame (for the speed margin)
+  Vec2 start_vel_mps{0.0, 0.0};  // current velocity, attack frame (for the speed margin)
   std::vector<Circle> circles;   // robots (radius incl. their speed margin), the ball when asked
   std::vector<Rect> rects;       // defense areas, goals
   // The area the body must stay in (the walled area, or the playing area plus a margin). Random

@@ -98,6 +98,10 @@ class CameraRenderer {
     float dx, dy, dz;
   };
   [[nodiscard]] Bgr field_color(double x_m, double y_m) const;
+  // The parts of render_into, in order; `depth` is the nearest hit so far per pixel.
+  void draw_robot(const SceneRobot& robot, cv::Mat& out, std::vector<float>& depth) const;
+  void draw_ball(const SceneBall& ball, cv::Mat& out, std::vector<float>& depth) const;
+  void light_and_noise(cv::Mat& out, Rng& rng) const;
 
   CameraCalibration camera_;
   FieldGeometry field_;
