@@ -54,7 +54,7 @@ const tactics::Result* Controller::tactic_result(int robot_id) const {
   return nullptr;
 }
 
-TeamCommands Controller::tick(const TickInput& input) {
+const TeamCommands& Controller::tick(const TickInput& input) {
   try {
     return tick_unguarded(input);
   } catch (const std::exception& e) {
@@ -66,7 +66,7 @@ TeamCommands Controller::tick(const TickInput& input) {
   return last_commands_;
 }
 
-TeamCommands Controller::tick_unguarded(const TickInput& input) {
+const TeamCommands& Controller::tick_unguarded(const TickInput& input) {
   world::WorldInput in;
   in.now_s = input.now_s;
   in.frames = input.frames;
@@ -98,7 +98,6 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
     seen_frame_ = true;
   }
 
-  trace_.robots.clear();
   trace_.unseen_ids.clear();
   // The team watchdog: with none of our robots seen, the world is a guess, so nobody moves.
   trace_.vision_stale = input.now_s - last_fresh_s_ > config_.loop.vision_timeout_s;
@@ -109,6 +108,7 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
       stale_reported_ = true;
     }
     last_commands_ = stopped_team(config_.team.color, ids, input.now_s);
+    trace_.robots.clear();
     trace_.unseen_ids = ids;
     have_commands_ = true;
     return last_commands_;
@@ -116,15 +116,19 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
   if (stale_reported_) log_.warn("controller", "our robots are seen again");
   stale_reported_ = false;
 
-  const exec::StrategyOutput out = strategy_.update(world_);
+  const exec::StrategyOutput& out = strategy_.update(world_);
   trace_.play = out.play;
   trace_.step = out.step;
 
   // Every configured robot gets a command every frame: one that is tracked and seen within
   // vision_timeout_s runs its tactic, any other is halted (never left on its last command).
-  TeamCommands cmds;
+  // Built in place over last frame's commands (the world model has read them above): one slot per
+  // configured robot, whose storage is reused.
+  TeamCommands& cmds = last_commands_;
   cmds.team = config_.team.color;
   cmds.t_s = input.now_s;
+  cmds.robots.resize(ids.size());
+  std::size_t traced = 0;  // trace_.robots filled so far
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const world::RobotState* robot = world_.find_us(ids[i]);
     const bool seen =
@@ -134,13 +138,20 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
         log_.warn("controller", "robot {} not seen for {:.2f} s: it stops", ids[i],
                   input.now_s - last_seen_s_[i]);
       unseen_reported_[i] = true;
-      cmds.robots.push_back(io::halted_command(ids[i]));
+      cmds.robots[i] = io::halted_command(ids[i]);
       trace_.unseen_ids.push_back(ids[i]);
       continue;
     }
     if (unseen_reported_[i]) log_.info("controller", "robot {} seen again", ids[i]);
     unseen_reported_[i] = false;
-    RobotTrace rt;
+    // This robot's trace, in a slot kept from the last frame (its string's storage reused).
+    if (traced == trace_.robots.size()) trace_.robots.emplace_back();
+    RobotTrace& rt = trace_.robots[traced++];
+    std::string tactic_name = std::move(rt.tactic);
+    tactic_name.clear();
+    tactic_name.reserve(exec::kTacticNameReserve);
+    rt = RobotTrace{};
+    rt.tactic = std::move(tactic_name);
     rt.id = robot->id;
     tactics::Intent intent;  // kStop unless the strategy says otherwise
     if (const exec::RobotOutput* o = out.find(robot->id)) {
@@ -153,14 +164,13 @@ TeamCommands Controller::tick_unguarded(const TickInput& input) {
       const tactics::Context ctx{world_, config_.tactics, set_tactic_roles_, {}, t.role_index};
       t.last = t.tactic->run(ctx, *robot);
       intent = t.last->intent;
-      rt.tactic = std::string(t.tactic->name());
+      rt.tactic = t.tactic->name();
       rt.role_index = t.role_index;
     }
     rt.intent = intent;
-    cmds.robots.push_back(drive(*robot, intent, rt));
-    trace_.robots.push_back(std::move(rt));
+    drive(*robot, intent, rt, cmds.robots[i]);
   }
-  last_commands_ = cmds;
+  trace_.robots.resize(traced);
   have_commands_ = true;
   return cmds;
 }
@@ -238,8 +248,8 @@ void Controller::build_regions(const world::RobotState& robot, const tactics::In
   keep_out_.push_back(nav::their_defense_keep_out(f, config_.robot.radius_m));
 }
 
-RobotCommand Controller::drive(const world::RobotState& robot, const tactics::Intent& intent,
-                               RobotTrace& trace) {
+void Controller::drive(const world::RobotState& robot, const tactics::Intent& intent,
+                       RobotTrace& trace, RobotCommand& cmd) {
   build_regions(robot, intent);
   const bool goalie = intent.may_enter_our_defense_area;
   // The regions of build_regions, for the modes that move (kStop only brakes).
@@ -251,7 +261,11 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
   in.angular_radps = robot.angular_radps;
   in.dt_s = config_.loop.frame_period_s;
   in.target_attack = robot.pose;  // kStop: brake where it is
-  RobotCommand cmd;
+  // A fresh command, keeping the slot's wheel-speed storage.
+  std::vector<double> wheels = std::move(cmd.wheel_speeds_radps);
+  wheels.clear();
+  cmd = RobotCommand{};
+  cmd.wheel_speeds_radps = std::move(wheels);
   switch (intent.mode) {
     case tactics::Intent::Mode::kStop:
       motion_.update(in, motion_out_);
@@ -300,10 +314,9 @@ RobotCommand Controller::drive(const world::RobotState& robot, const tactics::In
   cmd.chip = intent.chip;
   cmd.dribbler = intent.mode == tactics::Intent::Mode::kStop ? 0.0 : intent.dribbler;
   if (cmd.wheel_speeds_radps.empty()) {
-    cmd.wheel_speeds_radps =
-        motion::wheel_speeds(config_.robot, cmd.vel_robot_mps, cmd.angular_radps);
+    motion::wheel_speeds(config_.robot, cmd.vel_robot_mps, cmd.angular_radps,
+                         cmd.wheel_speeds_radps);
   }
-  return cmd;
 }
 
 }  // namespace playmaker::app

@@ -67,8 +67,9 @@ class Controller {
   Controller& operator=(const Controller&) = delete;
 
   // One frame. Never throws: on an internal error every robot is stopped for the frame and the
-  // error is logged.
-  [[nodiscard]] TeamCommands tick(const TickInput& input);
+  // error is logged. The commands stay valid until the next tick (they are the controller's own,
+  // rebuilt in place each frame so that a warmed-up frame allocates nothing).
+  [[nodiscard]] const TeamCommands& tick(const TickInput& input);
 
   [[nodiscard]] const world::World& world() const { return world_; }
   [[nodiscard]] const TickTrace& trace() const { return trace_; }
@@ -98,9 +99,10 @@ class Controller {
     std::optional<tactics::Result> last;
   };
 
-  TeamCommands tick_unguarded(const TickInput& input);
-  [[nodiscard]] RobotCommand drive(const world::RobotState& robot, const tactics::Intent& intent,
-                                   RobotTrace& trace);
+  const TeamCommands& tick_unguarded(const TickInput& input);
+  // The command for `robot` into `cmd` (last frame's command of that slot: its storage is reused).
+  void drive(const world::RobotState& robot, const tactics::Intent& intent, RobotTrace& trace,
+             RobotCommand& cmd);
   // The motion layer's regions for this intent into keep_out_ / keep_in_.
   void build_regions(const world::RobotState& robot, const tactics::Intent& intent);
   void build_plan_request(const world::RobotState& robot, const tactics::Intent& intent,

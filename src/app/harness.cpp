@@ -118,7 +118,7 @@ void Harness::step() {
   const TickInput input = last_input();
   for (auto& c : controllers_) {
     const auto start = std::chrono::steady_clock::now();
-    const TeamCommands commands = c->tick(input);
+    const TeamCommands& commands = c->tick(input);
     tick_s_.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     safety_.observe(commands);

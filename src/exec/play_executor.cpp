@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "playmaker/exec/role_assignment.h"
 #include "playmaker/play/parser.h"
@@ -119,6 +121,7 @@ void PlayExecutor::set_tactics_config(const tactics::TacticsConfig& tactics_conf
 
 std::unique_ptr<tactics::Tactic> PlayExecutor::make(const play::TacticCall& call) const {
   if (!factory_) return nullptr;
+  ++tactics_made_;
   auto t = factory_(call);
   if (!t) log_.warn(kLog, "no tactic '{}' (line {}): its robot stops", call.name, call.span.line);
   return t;
@@ -136,6 +139,7 @@ void PlayExecutor::start(const play::Play& play, double t_s) {
   step_ = 0;
   completed_ = false;
   pending_end_.reset();
+  end_reported_ = false;
   start_t_s_ = t_s;
   last_t_s_ = t_s;
   running_time_s_ = 0.0;
@@ -157,6 +161,7 @@ void PlayExecutor::clear() {
   n_steps_ = 0;
   completed_ = false;
   pending_end_.reset();
+  end_reported_ = false;
 }
 
 void PlayExecutor::make_step_tactics(bool first) {
@@ -180,14 +185,23 @@ std::optional<PlayEnd> PlayExecutor::advance_and_check_end(const world::World& w
   elapsed_s_ += dt;
   if (world.game.running()) running_time_s_ += dt;
 
-  if (pending_end_) {
-    auto end = std::move(pending_end_);
+  // An ended play runs on until start() or clear(), but its end is reported once: the owner has
+  // had it, and a DONE that still holds would otherwise format its reason every frame.
+  if (end_reported_) {
     pending_end_.reset();
-    return end;
+    return std::nullopt;
   }
-  return end_by_rules(*play_, world, running_time_s_,
-                      play_timeout_s(*play_, cfg_.default_timeout_s), completed_,
-                      cfg_.map_done_outcomes);
+  std::optional<PlayEnd> end;
+  if (pending_end_) {
+    end = std::move(pending_end_);
+    pending_end_.reset();
+  } else {
+    end =
+        end_by_rules(*play_, world, running_time_s_, play_timeout_s(*play_, cfg_.default_timeout_s),
+                     completed_, cfg_.map_done_outcomes);
+  }
+  end_reported_ = end.has_value();
+  return end;
 }
 
 tactics::Context PlayExecutor::context(const world::World& world, int role_index) const {
@@ -205,11 +219,13 @@ void PlayExecutor::assign_roles(const world::World& world,
     return -1;
   };
 
-  std::vector<int> assignment(static_cast<std::size_t>(n), -1);
+  std::vector<int>& assignment = assignment_.assignment;
   if (cfg_.fixed_roles) {
     // Static: role r -> slot FIXEDROLES[r] (or r); the first `fill` roles are filled, from the
     // robots left over where a slot is missing or taken.
-    std::vector<char> used(static_cast<std::size_t>(k_count), 0);
+    assignment.assign(static_cast<std::size_t>(n), -1);
+    std::vector<char>& used = slot_used_;
+    used.assign(static_cast<std::size_t>(k_count), 0);
     for (int r = 0; r < fill; ++r) {
       const int slot = r < static_cast<int>(play_->fixed_roles.size())
                            ? play_->fixed_roles[static_cast<std::size_t>(r)]
@@ -230,7 +246,8 @@ void PlayExecutor::assign_roles(const world::World& world,
     }
   } else {
     // Is the current assignment still whole? (Needed when role switching is off.)
-    std::vector<int> current(static_cast<std::size_t>(n), -1);
+    std::vector<int>& current = current_;
+    current.assign(static_cast<std::size_t>(n), -1);
     bool whole = true;
     for (int r = 0; r < n; ++r) {
       const int id = role_robot_ids_[static_cast<std::size_t>(r)];
@@ -265,11 +282,12 @@ void PlayExecutor::assign_roles(const world::World& world,
       }
       assignment = assign_optimal(costs, pinned_, cfg_.optimal_tier_ends);
     } else {
-      assignment = assign_greedy(n, k_count, pinned_, cost);
+      assign_greedy(n, k_count, pinned_, std::ref(cost), assignment_);
     }
   }
 
-  std::vector<int> ids(static_cast<std::size_t>(n), -1);
+  std::vector<int>& ids = next_role_ids_;
+  ids.assign(static_cast<std::size_t>(n), -1);
   for (int r = 0; r < n; ++r) {
     const int k = assignment[static_cast<std::size_t>(r)];
     if (k >= 0) ids[static_cast<std::size_t>(r)] = field[static_cast<std::size_t>(k)]->id;
@@ -287,7 +305,7 @@ void PlayExecutor::assign_roles(const world::World& world,
     }
     log_.info(kLog, "{}: {}", play_->name, changes);
   }
-  role_robot_ids_ = std::move(ids);
+  std::swap(role_robot_ids_, ids);  // ids keeps the old storage for the next frame
 }
 
 bool PlayExecutor::shot_is_open(const world::World& world) const {
@@ -376,9 +394,12 @@ void PlayExecutor::choose_opportunist(const world::World& world,
     return;
   }
   if (best_id != opportunist_id_ || !opportunist_tactic_) {
-    log_.info(kLog, "opportunist: robot {} runs {} (can within {:.2f} s; was {})", best_id,
-              proto->name(), best_s,
-              opportunist_id_ >= 0 ? fmt::format("robot {}", opportunist_id_) : "nobody");
+    if (log_.enabled(LogLevel::kInfo)) {
+      log_.info(kLog, "opportunist: robot {} runs {} (can within {:.2f} s; was {})", best_id,
+                proto->name(), best_s,
+                opportunist_id_ >= 0 ? fmt::format("robot {}", opportunist_id_) : "nobody");
+    }
+    ++tactics_made_;
     opportunist_tactic_ = proto->clone();
     opportunist_busy_ = false;
   }
@@ -547,14 +568,19 @@ void PlayExecutor::run_role(const world::World& world, const world::RobotState& 
   record_step_result(verdict, role_index, role.tactic_name, role.tactic->active(), o.status);
 }
 
-RobotOutput PlayExecutor::run_robot(const world::World& world, const world::RobotState& robot,
-                                    const MovePermissions& may, int top_role,
-                                    StepVerdict& verdict) {
-  RobotOutput o;
+void PlayExecutor::run_robot(const world::World& world, const world::RobotState& robot,
+                             const MovePermissions& may, int top_role, StepVerdict& verdict,
+                             RobotOutput& o) {
+  // A fresh output, keeping the slot's string storage.
+  std::string tactic = std::move(o.tactic);
+  tactic.clear();
+  tactic.reserve(kTacticNameReserve);
+  o = RobotOutput{};
+  o.tactic = std::move(tactic);
   o.robot_id = robot.id;
   if (robot.id == goalie_id_) {
     run_goalie(world, robot, may, o);
-    return o;
+    return;
   }
   const int r = role_of(role_robot_ids_, robot.id);
   if (r < 0) {
@@ -562,20 +588,18 @@ RobotOutput PlayExecutor::run_robot(const world::World& world, const world::Robo
   } else {
     run_role(world, robot, r, role_held(may, r == top_role), verdict, o);
   }
-  return o;
 }
 
-std::vector<RobotOutput> PlayExecutor::run_frame(const world::World& world) {
+void PlayExecutor::run_frame(const world::World& world, std::vector<RobotOutput>& out) {
   const MovePermissions may = move_permissions(world.game);
   prepare_robots(world, may);
   choose_default_variants(world);
   const int top = top_role(role_robot_ids_);
 
   StepVerdict verdict;
-  std::vector<RobotOutput> out;
-  out.reserve(world.us.size());
-  for (const world::RobotState& robot : world.us)
-    out.push_back(run_robot(world, robot, may, top, verdict));
+  out.resize(world.us.size());
+  for (std::size_t i = 0; i < world.us.size(); ++i)
+    run_robot(world, world.us[i], may, top, verdict, out[i]);
 
   // Forget default tactics of robots that no longer run one.
   std::erase_if(extras_, [&](const ExtraState& e) {
@@ -590,7 +614,6 @@ std::vector<RobotOutput> PlayExecutor::run_frame(const world::World& world) {
       advance_sequence(*verdict.advance_why);
     }
   }
-  return out;
 }
 
 }  // namespace playmaker::exec

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace playmaker::exec {
 namespace {
@@ -14,16 +15,12 @@ constexpr double kHugeCost = 1e9;
   return std::isfinite(c) ? c : kHugeCost;
 }
 
-struct Prepared {
-  std::vector<int> assignment;    // per role
-  std::vector<char> robot_taken;  // per robot
-  std::vector<int> to_fill;       // unpinned roles that get a robot, in priority order
-};
+using Prepared = AssignmentScratch;
 
-[[nodiscard]] Prepared prepare(int roles, int robots, std::span<const int> pinned) {
-  Prepared p;
+void prepare(int roles, int robots, std::span<const int> pinned, Prepared& p) {
   p.assignment.assign(static_cast<std::size_t>(roles), -1);
   p.robot_taken.assign(static_cast<std::size_t>(robots), 0);
+  p.to_fill.clear();
   for (int r = 0; r < roles && r < static_cast<int>(pinned.size()); ++r) {
     const int k = pinned[static_cast<std::size_t>(r)];
     if (k >= 0 && k < robots && !p.robot_taken[static_cast<std::size_t>(k)]) {
@@ -38,7 +35,6 @@ struct Prepared {
     p.to_fill.push_back(r);
     --free_robots;
   }
-  return p;
 }
 
 }  // namespace
@@ -49,7 +45,14 @@ std::vector<int> assign_greedy(const CostMatrix& m, std::span<const int> pinned)
 
 std::vector<int> assign_greedy(int roles, int robots, std::span<const int> pinned,
                                const std::function<double(int, int)>& cost) {
-  Prepared p = prepare(roles, robots, pinned);
+  AssignmentScratch scratch;
+  assign_greedy(roles, robots, pinned, cost, scratch);
+  return std::move(scratch.assignment);
+}
+
+void assign_greedy(int roles, int robots, std::span<const int> pinned,
+                   const std::function<double(int, int)>& cost, AssignmentScratch& p) {
+  prepare(roles, robots, pinned, p);
   for (int r : p.to_fill) {
     int best = -1;
     double best_cost = std::numeric_limits<double>::infinity();
@@ -65,12 +68,12 @@ std::vector<int> assign_greedy(int roles, int robots, std::span<const int> pinne
     p.assignment[static_cast<std::size_t>(r)] = best;
     p.robot_taken[static_cast<std::size_t>(best)] = 1;
   }
-  return p.assignment;
 }
 
 std::vector<int> assign_optimal(const CostMatrix& m, std::span<const int> pinned,
                                 std::span<const int> tier_ends) {
-  Prepared p = prepare(m.roles, m.robots, pinned);
+  Prepared p;
+  prepare(m.roles, m.robots, pinned, p);
   std::size_t next = 0;
   std::size_t tier = 0;
   while (next < p.to_fill.size()) {

@@ -283,7 +283,7 @@ void Strategy::select(const world::World& world) {
     return;
   }
   logged_nothing_ = false;
-  log_.info(kLog, "select: {}", play::describe(sel, playbook_));
+  if (log_.enabled(LogLevel::kInfo)) log_.info(kLog, "select: {}", play::describe(sel, playbook_));
   const std::size_t i = *sel.chosen;
   ++stats_[i].selections;
   current_ = Run{};
@@ -294,7 +294,7 @@ void Strategy::select(const world::World& world) {
   executor_.start(playbook_.entries[i].play, world.t_s);
 }
 
-StrategyOutput Strategy::update_unguarded(const world::World& world) {
+const StrategyOutput& Strategy::update_unguarded(const world::World& world) {
   const world::GameState& g = world.game;
   if (g.running()) {
     last_running_t_s_ = world.t_s;
@@ -313,20 +313,28 @@ StrategyOutput Strategy::update_unguarded(const world::World& world) {
   // Between the executor's end check and its robots: credit the end, then select when the play
   // ended while the game runs, a referee event asks for it, or nothing runs. An ended play with
   // nothing selected (in Stop) keeps running, its clocks too.
-  ExecutorFrame frame = executor_.update(world, [&](const std::optional<PlayEnd>& end) {
+  const ExecutorFrame& frame = executor_.update(world, [&](const std::optional<PlayEnd>& end) {
     if (end && current_) end_current(end->outcome, end->reason, world.t_s);
     if (reselect || !executor_.has_play() || (!current_ && !g.stopped())) select(world);
   });
 
-  StrategyOutput out;
-  out.robots = std::move(frame.robots);
-  out.play = current_play();
-  out.step = executor_.step();
+  // Copied into storage kept from the last frame: no allocation once warmed up.
+  out_.robots.resize(frame.robots.size());
+  for (std::size_t i = 0; i < frame.robots.size(); ++i) {
+    RobotOutput& o = out_.robots[i];
+    o.tactic.reserve(kTacticNameReserve);  // then the copy below keeps this storage
+    o = frame.robots[i];
+  }
+  if (executing_ && *executing_ < playbook_.entries.size())
+    out_.play = playbook_.entries[*executing_].name;
+  else
+    out_.play.clear();
+  out_.step = executor_.step();
   prev_game_ = g;
-  return out;
+  return out_;
 }
 
-StrategyOutput Strategy::update(const world::World& world) {
+const StrategyOutput& Strategy::update(const world::World& world) {
   try {
     return update_unguarded(world);
   } catch (const std::exception& e) {
@@ -340,17 +348,20 @@ StrategyOutput Strategy::update(const world::World& world) {
     current_.reset();
     executing_.reset();
     prev_game_ = world.game;
-    StrategyOutput out;
+    out_.robots.clear();
+    out_.play.clear();
+    out_.step = 0;
     for (const auto& r : world.us) {
       RobotOutput o;
       o.robot_id = r.id;
       o.held = true;
-      out.robots.push_back(std::move(o));
+      out_.robots.push_back(std::move(o));
     }
-    return out;
   } catch (...) {
-    return {};
+    out_.robots.clear();  // nothing allocates here: the team stops
+    out_.play.clear();
   }
+  return out_;
 }
 
 }  // namespace playmaker::exec

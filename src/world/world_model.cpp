@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "playmaker/core/invariant.h"
 #include "playmaker/world/high_level.h"
@@ -57,7 +58,7 @@ bool WorldModel::flipped() const {
   return team_.defends_positive_x;
 }
 
-World WorldModel::update(const WorldInput& input) {
+const World& WorldModel::update(const WorldInput& input) {
   try {
     return update_impl(input);
   } catch (const std::exception& e) {
@@ -68,7 +69,7 @@ World WorldModel::update(const WorldInput& input) {
   return last_world_;
 }
 
-World WorldModel::update_impl(const WorldInput& in) {
+const World& WorldModel::update_impl(const WorldInput& in) {
   if (!std::isfinite(in.now_s)) {
     logger_.warn(kComponent, "ignoring an update with a non-finite time");
     return last_world_;
@@ -92,10 +93,15 @@ World WorldModel::update_impl(const WorldInput& in) {
     }
     sorted_frames_.push_back(&f);
   }
-  std::stable_sort(sorted_frames_.begin(), sorted_frames_.end(),
-                   [](const DetectionFrame* a, const DetectionFrame* b) {
-                     return a->t_capture_s < b->t_capture_s;
-                   });
+  // Insertion sort: stable, as std::stable_sort, without its temporary buffer (an update
+  // allocates nothing), and quick for the few frames an update gets.
+  for (std::size_t i = 1; i < sorted_frames_.size(); ++i) {
+    const DetectionFrame* f = sorted_frames_[i];
+    std::size_t j = i;
+    for (; j > 0 && f->t_capture_s < sorted_frames_[j - 1]->t_capture_s; --j)
+      sorted_frames_[j] = sorted_frames_[j - 1];
+    sorted_frames_[j] = f;
+  }
   for (auto& team_tracks : robots_)
     for (auto& t : team_tracks) t.seen_this_update = false;
   ball_.seen_this_update = false;
@@ -122,7 +128,8 @@ World WorldModel::update_impl(const WorldInput& in) {
     t_ref_s_ = in.now_s;
   expire(t_ref_s_);
 
-  World w = predict(t_ref_s_ + config_.latency_s);
+  World& w = next_;
+  predict_into(t_ref_s_ + config_.latency_s, w);
 
   std::optional<Vec2> ball_vision;
   if (ball_.live) ball_vision = ball_.filter.pos_m();
@@ -133,9 +140,9 @@ World WorldModel::update_impl(const WorldInput& in) {
 
   const double dt_s = have_world_ ? w.t_s - last_world_.t_s : 0.0;
   w.high_level = update_high_level(last_world_.high_level, w, dt_s, config_.predicates);
-  last_world_ = w;
+  std::swap(last_world_, next_);  // next_ keeps the old world's storage for the next update
   have_world_ = true;
-  return w;
+  return last_world_;
 }
 
 void WorldModel::record_commands(const TeamCommands& commands) {
@@ -478,6 +485,18 @@ void WorldModel::expire(double t_ref_s) {
 
 World WorldModel::predict(double t_s) const {
   World w;
+  predict_into(t_s, w);
+  return w;
+}
+
+void WorldModel::predict_into(double t_s, World& w) const {
+  // A fresh World, keeping the storage of its robot lists.
+  std::vector<RobotState> us = std::move(w.us), them = std::move(w.them);
+  us.clear();
+  them.clear();
+  w = World{};
+  w.us = std::move(us);
+  w.them = std::move(them);
   w.t_s = t_s;
   w.field = field_;
   w.our_color = our_color_;
@@ -530,7 +549,6 @@ World WorldModel::predict(double t_s) const {
     for (auto* team : {&w.us, &w.them})
       for (RobotState& r : *team) r.has_ball = in_dribbler_zone(w.ball.pos_m, r.pose);
   }
-  return w;
 }
 
 }  // namespace playmaker::world

@@ -1,16 +1,16 @@
-// How much Controller::tick allocates once warmed up, on a recorded game (as BM_Tick replays
-// it). Not yet zero: the test reports the count and holds it at today's ceiling, so that a change
-// that allocates more per frame is seen; lower the ceiling as allocations are removed.
-// PLAYMAKER_ALLOC_BACKTRACE=1 prints where each one happens. Today (26.5 a frame, 5 robots),
-// roughly: the World copied out of WorldModel::update and into Controller::world_ (~12: its
-// robot vectors), the TeamCommands built and copied into last_commands_ (~5), one RobotCommand
-// per robot whose wheel-speed vector is copied from MotionOutput (5), the executor's per-robot
-// tactic name strings and outputs (~3), role assignment's std::function (1).
+// Controller::tick allocates nothing once warmed up, on a recorded game (as BM_Tick replays it):
+// the world model, the strategy, the executor and the controller rebuild their outputs in
+// storage kept from the last frame. The frames that may allocate are the play events: a play
+// selected or ended, or a tactic made (a play's roles, a default, the goalie, an opportunist).
+// PLAYMAKER_ALLOC_BACKTRACE=1 prints where each allocation happens, and after each counted frame
+// whether it had an event.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "app_config.h"
@@ -24,9 +24,6 @@ namespace playmaker::app {
 namespace {
 
 using playmaker::testing::CountAllocations;
-
-// Allocations per frame of the recorded game's second half today (see the top of this file).
-constexpr double kTodaysPerFrame = 28.0;
 
 struct RecordedFrame {
   double now_s = 0.0;
@@ -71,11 +68,21 @@ std::vector<RecordedFrame> record_game() {
   return out;
 }
 
-TEST(ControllerAllocation, TickAllocatesNoMoreThanToday) {
+// Plays selected and ended and tactics made so far: a change is an event of the game, and only
+// those frames may allocate.
+std::uint64_t play_events(const Controller& c) {
+  std::uint64_t n = c.strategy().executor().tactics_made();
+  for (const exec::PlayStats& s : c.strategy().stats())
+    n += static_cast<std::uint64_t>(s.selections + s.succeeded + s.completed + s.aborted +
+                                    s.failed + s.uncredited);
+  return n;
+}
+
+TEST(ControllerAllocation, TickAllocatesNothingOnceWarmedUpButForPlayEvents) {
   const std::vector<RecordedFrame> game = record_game();
   const AppConfig cfg = team_config(TeamColor::kBlue, false);
   Controller controller(cfg, main_playbook(cfg), Logger::null(), 3);
-  const auto tick = [&](const RecordedFrame& f) {
+  const auto tick = [&](const RecordedFrame& f) -> const TeamCommands& {
     const TickInput in{
         .now_s = f.now_s, .frames = f.frames, .referee = f.referee, .legacy_referee = {}};
     return controller.tick(in);
@@ -83,23 +90,35 @@ TEST(ControllerAllocation, TickAllocatesNoMoreThanToday) {
   // The first half warms up (the kickoff restart, then the running game); the second is counted.
   const std::size_t start = game.size() / 2;
   for (std::size_t k = 0; k < start; ++k) (void)tick(game[k]);
-  long total = 0, worst = 0;
+  long quiet_allocations = 0, event_allocations = 0, worst_quiet = 0;
+  int event_frames = 0;
   for (std::size_t k = start; k < game.size(); ++k) {
+    const std::uint64_t events_before = play_events(controller);
     long n = 0;
     {
       const CountAllocations count;
-      const TeamCommands cmds = tick(game[k]);
+      (void)tick(game[k]);
       n = count.count();
     }
-    total += n;
-    worst = std::max(worst, n);
+    if (std::getenv("PLAYMAKER_ALLOC_BACKTRACE") != nullptr)  // which frame the traces were in
+      std::fprintf(stderr, "=== frame %zu, event %d\n", k,
+                   play_events(controller) != events_before);
+    if (play_events(controller) != events_before) {
+      ++event_frames;
+      event_allocations += n;
+    } else {
+      quiet_allocations += n;
+      worst_quiet = std::max(worst_quiet, n);
+    }
   }
-  const double frames = static_cast<double>(game.size() - start);
+  const auto frames = static_cast<int>(game.size() - start);
   std::printf(
-      "Controller::tick after warm-up: %.1f allocations per frame (worst %ld) over %.0f "
-      "frames\n",
-      static_cast<double>(total) / frames, worst, frames);
-  EXPECT_LE(static_cast<double>(total) / frames, kTodaysPerFrame);
+      "Controller::tick after warm-up, %d frames: %ld allocations in the %d without a play event "
+      "(worst %ld), %ld in the %d with one\n",
+      frames, quiet_allocations, frames - event_frames, worst_quiet, event_allocations,
+      event_frames);
+  EXPECT_EQ(quiet_allocations, 0);
+  EXPECT_GT(frames - event_frames, frames * 9 / 10);  // events are rare: the test sees the loop
 }
 
 }  // namespace

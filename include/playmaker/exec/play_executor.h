@@ -31,6 +31,7 @@
 #include "playmaker/core/log.h"
 #include "playmaker/exec/move_permissions.h"
 #include "playmaker/exec/play_progress.h"
+#include "playmaker/exec/role_assignment.h"
 #include "playmaker/exec/strategy_config.h"
 #include "playmaker/play/ast.h"
 #include "playmaker/tactics/tactic.h"
@@ -68,6 +69,10 @@ struct RobotOutput {
   tactics::Status status = tactics::Status::kInProgress;
 };
 
+// The storage an output slot keeps for its tactic's name, so that a warmed-up frame does not
+// allocate when a robot switches to a tactic with a longer name.
+inline constexpr std::size_t kTacticNameReserve = 48;
+
 // One frame of the executor.
 struct ExecutorFrame {
   // How the play that was running ended by itself this frame; nullopt: it goes on (or none ran).
@@ -97,16 +102,18 @@ class PlayExecutor {
   // end_on_sequence_completion); calls `between(end)`; then assigns roles, runs every robot's
   // tactic and sequences. In `between` the owner may start() another play or clear(), and the
   // robots run that play this same frame (the Strategy selects there); nothing of the executor
-  // is held across the call. An ended play is not stopped: it runs until start() or clear().
+  // is held across the call. An ended play is not stopped: it runs until start() or clear(), and
+  // its end is reported only in the frame it ends.
+  // The frame is the executor's own, valid until the next update (copy it to keep it); its
+  // storage is reused, so that a warmed-up frame allocates nothing.
   template <std::invocable<const std::optional<PlayEnd>&> Between>
-  [[nodiscard]] ExecutorFrame update(const world::World& world, Between&& between) {
-    ExecutorFrame frame;
-    frame.end = advance_and_check_end(world);
-    between(std::as_const(frame.end));
-    frame.robots = run_frame(world);
-    return frame;
+  [[nodiscard]] const ExecutorFrame& update(const world::World& world, Between&& between) {
+    frame_.end = advance_and_check_end(world);
+    between(std::as_const(frame_.end));
+    run_frame(world, frame_.robots);
+    return frame_;
   }
-  [[nodiscard]] ExecutorFrame update(const world::World& world) {
+  [[nodiscard]] const ExecutorFrame& update(const world::World& world) {
     return update(world, [](const std::optional<PlayEnd>&) {});
   }
 
@@ -123,6 +130,9 @@ class PlayExecutor {
   // The robot id holding each role (-1: unfilled), as of the last update().
   [[nodiscard]] const std::vector<int>& role_robot_ids() const { return role_robot_ids_; }
   [[nodiscard]] int opportunist_id() const { return opportunist_id_; }
+  // Tactics made so far (for a play's roles, defaults, the goalie, opportunists): the frames
+  // that make one are the ones that may allocate (tests/alloc).
+  [[nodiscard]] std::uint64_t tactics_made() const { return tactics_made_; }
 
  private:
   struct RoleState {
@@ -139,14 +149,14 @@ class PlayExecutor {
 
   [[nodiscard]] std::unique_ptr<tactics::Tactic> make(const play::TacticCall& call) const;
   [[nodiscard]] std::optional<PlayEnd> advance_and_check_end(const world::World& world);
-  [[nodiscard]] std::vector<RobotOutput> run_frame(const world::World& world);
+  // Every robot's output into `out` (one slot per robot of world.us, storage reused).
+  void run_frame(const world::World& world, std::vector<RobotOutput>& out);
   // The goalie and field_, roles, opponent roles and the opportunist for this frame.
   void prepare_robots(const world::World& world, const MovePermissions& may);
   void choose_default_variants(const world::World& world);
   [[nodiscard]] tactics::Tactic* default_tactic(int robot_id);
-  [[nodiscard]] RobotOutput run_robot(const world::World& world, const world::RobotState& robot,
-                                      const MovePermissions& may, int top_role,
-                                      StepVerdict& verdict);
+  void run_robot(const world::World& world, const world::RobotState& robot,
+                 const MovePermissions& may, int top_role, StepVerdict& verdict, RobotOutput& o);
   void run_goalie(const world::World& world, const world::RobotState& robot,
                   const MovePermissions& may, RobotOutput& o);
   void run_extra(const world::World& world, const world::RobotState& robot,
@@ -184,7 +194,9 @@ class PlayExecutor {
   int step_ = 0;
   int n_steps_ = 0;
   bool completed_ = false;
-  std::optional<PlayEnd> pending_end_;  // found while running the tactics, reported next frame
+  std::optional<PlayEnd> pending_end_;      // found while running the tactics, reported next frame
+  bool end_reported_ = false;               // this play's end was reported (once per start())
+  mutable std::uint64_t tactics_made_ = 0;  // a statistic, counted in the const make()
   double start_t_s_ = 0.0;
   double last_t_s_ = 0.0;
   double running_time_s_ = 0.0;
@@ -208,8 +220,13 @@ class PlayExecutor {
   bool opportunist_busy_ = false;
 
   // Scratch, kept to avoid allocating every frame.
+  ExecutorFrame frame_;
   std::vector<const world::RobotState*> field_;
   std::vector<int> pinned_;
+  AssignmentScratch assignment_;    // role assignment's result and work space
+  std::vector<int> current_;        // assign_roles: each role's robot (index into field_) now
+  std::vector<int> next_role_ids_;  // assign_roles: each role's robot id after it
+  std::vector<char> slot_used_;     // assign_roles with FIXEDROLES
   // This frame's role-assignment estimates (role-major, over field_; NaN: not asked), reused by
   // opportunism when a role's tactic is the opportunity tactic's call (see choose_opportunist).
   std::vector<double> memo_s_;

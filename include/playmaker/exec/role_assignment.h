@@ -39,6 +39,18 @@ struct CostMatrix {
 [[nodiscard]] std::vector<int> assign_greedy(int roles, int robots, std::span<const int> pinned,
                                              const std::function<double(int, int)>& cost);
 
+// What assign_greedy works in. A caller that assigns every frame keeps one, so that once warmed
+// up an assignment allocates nothing (pass the cost as std::ref(lambda): a std::function holding
+// a reference_wrapper does not allocate either).
+struct AssignmentScratch {
+  std::vector<int> assignment;    // the result, per role (-1: no robot)
+  std::vector<char> robot_taken;  // per robot
+  std::vector<int> to_fill;       // unpinned roles that get a robot, in priority order
+};
+// assign_greedy into scratch.assignment.
+void assign_greedy(int roles, int robots, std::span<const int> pinned,
+                   const std::function<double(int, int)>& cost, AssignmentScratch& scratch);
+
 // Within priority tiers, the assignment of least total cost (Hungarian method). `tier_ends` are
 // role counts closing each tier (e.g. {1}: role 1 alone first, then the rest together), in
 // increasing order; a tier takes its robots before the next tier is solved, so a higher tier's

@@ -83,7 +83,9 @@ class Strategy {
   // Saves the weights when weights_path is set.
   ~Strategy();
 
-  [[nodiscard]] StrategyOutput update(const world::World& world);
+  // One frame. The output is the strategy's own, valid until the next update (copy it to keep
+  // it), rebuilt in place so that a warmed-up frame allocates nothing.
+  [[nodiscard]] const StrategyOutput& update(const world::World& world);
 
   // A new playbook (reload between games): plays with the same name keep their learned weight and
   // statistics, new plays start from their playbook weight. The current play is dropped without
@@ -119,7 +121,7 @@ class Strategy {
     bool credited = false;
   };
 
-  StrategyOutput update_unguarded(const world::World& world);
+  const StrategyOutput& update_unguarded(const world::World& world);
   void handle_referee(const world::World& world, bool* reselect);
   void credit(Run& run, play::Outcome outcome, const std::string& reason, double until_t_s);
   void credit_stoppage(play::Outcome outcome, const std::string& reason, double stoppage_t_s);
@@ -132,6 +134,7 @@ class Strategy {
   Rng rng_;
   PlayExecutor executor_;
   std::vector<double> weights_;   // per playbook entry
+  StrategyOutput out_;            // update()'s, rebuilt in place every frame
   std::vector<PlayStats> stats_;  // per playbook entry
   std::vector<std::uint8_t> applicable_;
 

@@ -5,7 +5,7 @@
 // the referee state machine and the high-level predicates' hysteresis.
 //
 // Copyable: it owns its tracks by value, and a copy continues independently (a test can branch a
-// run). Not thread-safe. update() allocates only the World it returns.
+// run). Not thread-safe. A warmed-up update() allocates nothing.
 
 #include <array>
 #include <optional>
@@ -42,8 +42,10 @@ class WorldModel {
   WorldModel(const WorldConfig& config, const FieldGeometry& field, const TeamConfig& team,
              const RobotModel& robot, Logger logger);
 
-  // One control frame. Never throws: bad input is reported through the Logger and ignored.
-  [[nodiscard]] World update(const WorldInput& input);
+  // One control frame. Never throws: bad input is reported through the Logger and ignored. The
+  // World is the model's own, valid until the next update (copy it to keep it); once warmed up,
+  // an update allocates nothing.
+  [[nodiscard]] const World& update(const WorldInput& input);
 
   // SSL-Vision geometry updates.
   void set_field(const FieldGeometry& field) { field_ = field; }
@@ -52,6 +54,8 @@ class WorldModel {
   // high-level update or referee timers: tracks predicted to t_s, in the attack frame. Tests use
   // it at latest_capture_s() to compare the filters with the truth.
   [[nodiscard]] World predict(double t_s) const;
+  // The same into `w`, reusing its storage.
+  void predict_into(double t_s, World& w) const;
   // The capture time of the newest frame processed (-inf before any).
   [[nodiscard]] double latest_capture_s() const { return latest_capture_s_; }
   [[nodiscard]] const WorldConfig& config() const { return config_; }
@@ -106,7 +110,7 @@ class WorldModel {
     int n = 0;
   };
 
-  World update_impl(const WorldInput& input);
+  const World& update_impl(const WorldInput& input);
   void record_commands(const TeamCommands& commands);
   void process_group(std::span<const DetectionFrame* const> group, double t_s);
   void predict_robot(int team, int id, RobotTrack& track, double t_s, bool with_covariance) const;
@@ -139,6 +143,7 @@ class WorldModel {
   double capture_lag_s_ = 0.0;  // now_s - capture time of the newest frame, when it arrived
   bool have_world_ = false;
   World last_world_;
+  World next_;  // the world being built in update(), swapped with last_world_ at its end
 
   // Scratch buffers, kept to avoid allocating every frame.
   std::vector<const DetectionFrame*> sorted_frames_;
