@@ -76,27 +76,8 @@ const TeamCommands& Controller::tick_unguarded(const TickInput& input) {
   world_ = world_model_.update(in);
   trace_.referee_halt = world_.game.phase == world::GamePhase::kHalt;
 
-  // Fresh vision is an accepted detection of our robots in this frame's camera frames, not just
-  // any frame: a camera that sends empty frames keeps nobody moving.
-  // A robot's time is its latest detection's capture time (on the loop's clock), so that the
-  // watchdog trips vision_timeout_s after the camera last saw it, not a frame later; never later
-  // than now, so that a camera whose clock runs ahead cannot keep a robot fresh.
+  note_fresh_vision(input);
   const std::vector<int>& ids = config_.team.robot_ids;
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    const world::RobotState* r = world_.find_us(ids[i]);
-    if (r == nullptr || !r->visible) continue;
-    double seen_s = -1e9;
-    for (const DetectionFrame& f : input.frames) {
-      if (!std::isfinite(f.t_capture_s)) continue;
-      const auto& dets = config_.team.color == TeamColor::kBlue ? f.robots_blue : f.robots_yellow;
-      for (const RobotDetection& d : dets)
-        if (d.id == ids[i]) seen_s = std::max(seen_s, std::min(f.t_capture_s, input.now_s));
-    }
-    if (seen_s <= last_seen_s_[i]) continue;
-    last_seen_s_[i] = seen_s;
-    last_fresh_s_ = std::max(last_fresh_s_, seen_s);
-    seen_frame_ = true;
-  }
 
   trace_.unseen_ids.clear();
   // The team watchdog: with none of our robots seen, the world is a guess, so nobody moves.
@@ -144,35 +125,70 @@ const TeamCommands& Controller::tick_unguarded(const TickInput& input) {
     }
     if (unseen_reported_[i]) log_.info("controller", "robot {} seen again", ids[i]);
     unseen_reported_[i] = false;
-    // This robot's trace, in a slot kept from the last frame (its string's storage reused).
-    if (traced == trace_.robots.size()) trace_.robots.emplace_back();
-    RobotTrace& rt = trace_.robots[traced++];
-    std::string tactic_name = std::move(rt.tactic);
-    tactic_name.clear();
-    tactic_name.reserve(exec::kTacticNameReserve);
-    rt = RobotTrace{};
-    rt.tactic = std::move(tactic_name);
-    rt.id = robot->id;
-    tactics::Intent intent;  // kStop unless the strategy says otherwise
-    if (const exec::RobotOutput* o = out.find(robot->id)) {
-      intent = o->intent;
-      rt.tactic = o->tactic;
-      rt.role_index = o->role_index;
-    }
-    for (SetTactic& t : set_tactics_) {
-      if (t.robot_id != robot->id) continue;
-      const tactics::Context ctx{world_, config_.tactics, set_tactic_roles_, {}, t.role_index};
-      t.last = t.tactic->run(ctx, *robot);
-      intent = t.last->intent;
-      rt.tactic = t.tactic->name();
-      rt.role_index = t.role_index;
-    }
-    rt.intent = intent;
+    RobotTrace& rt = next_trace_slot(traced++);
+    const tactics::Intent intent = robot_intent(*robot, out, rt);
     drive(*robot, intent, rt, cmds.robots[i]);
   }
   trace_.robots.resize(traced);
   have_commands_ = true;
   return cmds;
+}
+
+void Controller::note_fresh_vision(const TickInput& input) {
+  const std::vector<int>& ids = config_.team.robot_ids;
+  // Fresh vision is an accepted detection of our robots in this frame's camera frames, not just
+  // any frame: a camera that sends empty frames keeps nobody moving.
+  // A robot's time is its latest detection's capture time (on the loop's clock), so that the
+  // watchdog trips vision_timeout_s after the camera last saw it, not a frame later; never later
+  // than now, so that a camera whose clock runs ahead cannot keep a robot fresh.
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const world::RobotState* r = world_.find_us(ids[i]);
+    if (r == nullptr || !r->visible) continue;
+    double seen_s = -1e9;
+    for (const DetectionFrame& f : input.frames) {
+      if (!std::isfinite(f.t_capture_s)) continue;
+      const auto& dets = config_.team.color == TeamColor::kBlue ? f.robots_blue : f.robots_yellow;
+      for (const RobotDetection& d : dets)
+        if (d.id == ids[i]) seen_s = std::max(seen_s, std::min(f.t_capture_s, input.now_s));
+    }
+    if (seen_s <= last_seen_s_[i]) continue;
+    last_seen_s_[i] = seen_s;
+    last_fresh_s_ = std::max(last_fresh_s_, seen_s);
+    seen_frame_ = true;
+  }
+}
+
+RobotTrace& Controller::next_trace_slot(std::size_t index) {
+  // A slot kept from the last frame, its string's storage reused.
+  if (index == trace_.robots.size()) trace_.robots.emplace_back();
+  RobotTrace& rt = trace_.robots[index];
+  std::string tactic_name = std::move(rt.tactic);
+  tactic_name.clear();
+  tactic_name.reserve(exec::kTacticNameReserve);
+  rt = RobotTrace{};
+  rt.tactic = std::move(tactic_name);
+  return rt;
+}
+
+tactics::Intent Controller::robot_intent(const world::RobotState& robot,
+                                         const exec::StrategyOutput& out, RobotTrace& rt) {
+  rt.id = robot.id;
+  tactics::Intent intent;  // kStop unless the strategy says otherwise
+  if (const exec::RobotOutput* o = out.find(robot.id)) {
+    intent = o->intent;
+    rt.tactic = o->tactic;
+    rt.role_index = o->role_index;
+  }
+  for (SetTactic& t : set_tactics_) {
+    if (t.robot_id != robot.id) continue;
+    const tactics::Context ctx{world_, config_.tactics, set_tactic_roles_, {}, t.role_index};
+    t.last = t.tactic->run(ctx, robot);
+    intent = t.last->intent;
+    rt.tactic = t.tactic->name();
+    rt.role_index = t.role_index;
+  }
+  rt.intent = intent;
+  return intent;
 }
 
 void Controller::build_plan_request(const world::RobotState& robot, const tactics::Intent& intent,

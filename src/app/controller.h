@@ -100,6 +100,14 @@ class Controller {
   };
 
   const TeamCommands& tick_unguarded(const TickInput& input);
+  // The watchdog's clocks from this frame's detections of our robots: last_seen_s_, last_fresh_s_.
+  void note_fresh_vision(const TickInput& input);
+  // trace_.robots[index], cleared for this frame (its storage kept).
+  [[nodiscard]] RobotTrace& next_trace_slot(std::size_t index);
+  // What `robot` is to do this frame: the strategy's output for it, or a test's tactic
+  // (run_tactic); recorded in `rt`.
+  [[nodiscard]] tactics::Intent robot_intent(const world::RobotState& robot,
+                                             const exec::StrategyOutput& out, RobotTrace& rt);
   // The command for `robot` into `cmd` (last frame's command of that slot: its storage is reused).
   void drive(const world::RobotState& robot, const tactics::Intent& intent, RobotTrace& trace,
              RobotCommand& cmd);
