@@ -22,7 +22,7 @@ class Stop final : public TacticWith<Stop, std::string> {
   }
 };
 
-// velocity vx vy va: a fixed field-frame velocity (m/s, rad/s).
+// velocity vx vy va: a fixed attack-frame velocity (m/s, rad/s).
 struct VelocityParams {
   Vec2 vel_mps{0.0, 0.0};
   double angular_radps = 0.0;

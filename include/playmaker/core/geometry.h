@@ -45,7 +45,8 @@ struct Pose2 {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-// Frame changes between the field frame and a robot's frame (+x forward, +y left).
+// Frame changes between a robot's frame (+x forward, +y left) and the frame its pose is given in
+// ("field" here is either the vision or the attack frame: the result is in the pose's frame).
 [[nodiscard]] inline Vec2 field_to_robot_vector(const Pose2& robot_field, const Vec2& v_field) {
   return rotate(v_field, -robot_field.theta_rad);
 }

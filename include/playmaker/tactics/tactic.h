@@ -35,7 +35,7 @@ struct Intent {
   Mode mode = Mode::kStop;
   Pose2 target;                   // kPosition: the pose to reach
   Vec2 target_vel_mps{0.0, 0.0};  // kPosition: the velocity wanted on arrival
-  Vec2 vel_mps{0.0, 0.0};         // kVelocity: field-frame velocity
+  Vec2 vel_mps{0.0, 0.0};         // kVelocity: attack-frame velocity
   double angular_radps = 0.0;     // kVelocity
   double kick_speed_mps = 0.0;    // > 0 arms the kicker
   bool chip = false;
