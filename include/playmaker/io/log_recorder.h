@@ -1,0 +1,71 @@
+#pragma once
+// Records a game into an SSL log file off the frame (DESIGN.md §6: the frame never waits for the
+// disk): record() moves the record into a queue, a thread of the recorder's own writes it and
+// hands the file to the OS at least every flush period, so that a crash loses at most that much.
+// When the queue holds more than its limit (the disk has stalled) new records are dropped and
+// counted; a write error (a full disk) stops the recording, and error() says why. Not copyable or
+// movable (owns the thread).
+
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "playmaker/io/ssl_log.h"
+
+namespace playmaker::io {
+
+struct LogRecorderConfig {
+  double flush_period_s = 0.5;
+  std::size_t max_queued_bytes = 64u * 1024u * 1024u;
+};
+
+class LogRecorder {
+ public:
+  // Opens the file at once (LogWriter: throws std::runtime_error naming it when it cannot).
+  explicit LogRecorder(const std::filesystem::path& path, LogRecorderConfig config = {});
+  // Writes what is queued, flushes and closes.
+  ~LogRecorder();
+  LogRecorder(const LogRecorder&) = delete;
+  LogRecorder& operator=(const LogRecorder&) = delete;
+
+  // Never blocks on the disk. False when the record was dropped (queue full, or stopped by an
+  // error).
+  bool record(LogRecord record);
+  // Waits until everything recorded so far is written and flushed.
+  void sync();
+
+  [[nodiscard]] std::uint64_t written() const;
+  [[nodiscard]] std::uint64_t dropped() const;
+  // Empty while all is well; else why the recording stopped.
+  [[nodiscard]] std::string error() const;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  void run();
+
+  std::filesystem::path path_;
+  LogRecorderConfig config_;
+  std::unique_ptr<LogWriter> writer_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable synced_;
+  std::deque<LogRecord> queue_;
+  std::size_t queued_bytes_ = 0;
+  std::uint64_t written_ = 0;
+  std::uint64_t dropped_ = 0;
+  std::uint64_t taken_ = 0;     // records the thread has taken from the queue
+  std::uint64_t recorded_ = 0;  // records accepted
+  bool flushed_ = true;         // everything taken has been written and flushed
+  bool stop_ = false;
+  bool sync_requested_ = false;
+  std::string error_;
+  std::thread thread_;  // last: started when everything above exists
+};
+
+}  // namespace playmaker::io

@@ -1,0 +1,115 @@
+#include "playmaker/io/log_recorder.h"
+
+#include <chrono>
+#include <exception>
+#include <utility>
+#include <vector>
+
+namespace playmaker::io {
+
+LogRecorder::LogRecorder(const std::filesystem::path& path, LogRecorderConfig config)
+    : path_(path), config_(config), writer_(std::make_unique<LogWriter>(path)) {
+  thread_ = std::thread([this] { run(); });
+}
+
+LogRecorder::~LogRecorder() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+bool LogRecorder::record(LogRecord r) {
+  {
+    const std::lock_guard lock(mutex_);
+    const std::size_t bytes = r.payload.size() + kRecordHeaderBytes;
+    if (!error_.empty() || stop_ || queued_bytes_ + bytes > config_.max_queued_bytes) {
+      ++dropped_;
+      return false;
+    }
+    queued_bytes_ += bytes;
+    queue_.push_back(std::move(r));
+    ++recorded_;
+    flushed_ = false;
+  }
+  wake_.notify_one();
+  return true;
+}
+
+void LogRecorder::sync() {
+  std::unique_lock lock(mutex_);
+  const std::uint64_t target = recorded_;
+  sync_requested_ = true;
+  wake_.notify_one();
+  synced_.wait(lock, [&] { return !error_.empty() || (taken_ >= target && flushed_); });
+}
+
+std::uint64_t LogRecorder::written() const {
+  const std::lock_guard lock(mutex_);
+  return written_;
+}
+
+std::uint64_t LogRecorder::dropped() const {
+  const std::lock_guard lock(mutex_);
+  return dropped_;
+}
+
+std::string LogRecorder::error() const {
+  const std::lock_guard lock(mutex_);
+  return error_;
+}
+
+void LogRecorder::run() {
+  using Clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(config_.flush_period_s));
+  auto last_flush = Clock::now();
+  std::vector<LogRecord> batch;
+  for (;;) {
+    bool stopping = false;
+    bool sync_now = false;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait_until(lock, last_flush + period,
+                       [&] { return stop_ || sync_requested_ || !queue_.empty(); });
+      stopping = stop_;
+      sync_now = sync_requested_;
+      sync_requested_ = false;
+      batch.clear();
+      while (!queue_.empty()) {
+        queued_bytes_ -= queue_.front().payload.size() + kRecordHeaderBytes;
+        batch.push_back(std::move(queue_.front()));
+        queue_.pop_front();
+      }
+      taken_ += batch.size();
+    }
+    std::string failure;
+    std::uint64_t n = 0;
+    const bool flush_now =
+        stopping || sync_now || batch.empty() || Clock::now() - last_flush >= period;
+    try {
+      for (const LogRecord& r : batch) {
+        writer_->write(r);
+        ++n;
+      }
+      if (flush_now) {
+        writer_->flush();
+        last_flush = Clock::now();
+      }
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    {
+      const std::lock_guard lock(mutex_);
+      written_ += n;
+      if (!failure.empty() && error_.empty()) error_ = failure;
+      if (flush_now && queue_.empty()) flushed_ = true;
+    }
+    synced_.notify_all();
+    if (stopping) return;
+  }
+}
+
+}  // namespace playmaker::io
