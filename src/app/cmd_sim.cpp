@@ -1,5 +1,5 @@
 // playmaker sim [--config FILE] [--seed N] [--duration S] [--blue PLAYBOOK] [--yellow PLAYBOOK]
-//               [--realism] [--json] [--log-level LEVEL]
+//               [--realism] [--json] [--log-level LEVEL] [--log FILE]
 //   plays a headless match in the simulator, a Playmaker controller on each side, and prints the
 //   score, the plays chosen, their outcomes, the adapted weights and the safety report (commands
 //   and motion against the robot model, the worst tick). --realism reads config/sim_realistic.yaml
@@ -41,6 +41,7 @@ struct SimOptions {
   std::string log_level = "warn";
   std::string vision = "model";
   std::string vision_config;
+  std::string log_path;
 };
 
 // The match half of `playmaker sim`; returns the exit code.
@@ -59,6 +60,7 @@ int run_match_command(const SimOptions& o) {
     s.yellow_playbook = o.yellow_playbook;
     s.camera_vision = o.vision == "camera";
     s.vision_config = o.vision_config;
+    s.log_path = o.log_path;
     const MatchReport report = run_match(s, log);
     fmt::print("{}\n", o.json ? to_json(report) : to_text(report));
     return 0;
@@ -104,6 +106,9 @@ void add_sim_command(CLI::App& app, int* exit_code) {
   cmd->add_option(
       "--vision-config", o->vision_config,
       "the vision configuration for --vision camera (default config/vision/vision.yaml)");
+  cmd->add_option("--log", o->log_path,
+                  "record the match into this SSL log file (.log, or .log.gz compressed): "
+                  "vision, referee and our frame records; `playmaker log info` reads it");
   cmd->callback([o, exit_code] {
     *exit_code = o->scenario.empty() ? run_match_command(*o) : run_scenario_command(*o);
   });

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "frame_record.h"
+#include "playmaker/io/referee_codec.h"
 #include "playmaker/sim/formation.h"
 #include "playmaker/source_tree.h"
+#include "playmaker/vision/ssl_vision_codec.h"
 #include "playmaker/vision/vision_config.h"
 
 namespace playmaker::app {
@@ -116,16 +119,43 @@ void Harness::step() {
   take_frames();
   last_now_s_ = sim_.time_s();
   const TickInput input = last_input();
+  if (recorder_ != nullptr) record_input();
   for (auto& c : controllers_) {
     const auto start = std::chrono::steady_clock::now();
     const TeamCommands& commands = c->tick(input);
-    tick_s_.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    const double tick_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    tick_s_.push_back(tick_s);
     safety_.observe(commands);
     sim_.set_commands(commands);
+    if (recorder_ != nullptr) {
+      (void)recorder_->record(
+          {.timestamp_ns = log_time_ns(),
+           .type = static_cast<std::int32_t>(io::LogMessageType::kPlaymakerFrame),
+           .payload = encode_frame_record(*c, commands, tick_s)});
+    }
   }
   sim_.step();
   safety_.observe(sim_.truth());
+}
+
+std::int64_t Harness::log_time_ns() const {
+  return static_cast<std::int64_t>(std::llround(last_now_s_ * 1e9));
+}
+
+void Harness::record_input() {
+  // As they arrived at the controllers, in the standard encodings (ssl-protocols.md §1, §2).
+  for (const DetectionFrame& f : frames_) {
+    (void)recorder_->record({.timestamp_ns = log_time_ns(),
+                             .type = static_cast<std::int32_t>(io::LogMessageType::kVision2014),
+                             .payload = vision::encode_ssl_detection(f)});
+  }
+  for (const RefereeMessage& m : referee_) {
+    const std::vector<std::uint8_t> bytes = io::encode_referee(m);
+    (void)recorder_->record({.timestamp_ns = log_time_ns(),
+                             .type = static_cast<std::int32_t>(io::LogMessageType::kRefbox2013),
+                             .payload = std::string(bytes.begin(), bytes.end())});
+  }
 }
 
 void Harness::run(double seconds) {

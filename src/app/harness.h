@@ -32,6 +32,7 @@
 #include "app_config.h"
 #include "controller.h"
 #include "playmaker/core/log.h"
+#include "playmaker/io/log_recorder.h"
 #include "playmaker/play/ast.h"
 #include "playmaker/sim/safety_monitor.h"
 #include "playmaker/sim/simulator.h"
@@ -113,6 +114,11 @@ class Harness {
   [[nodiscard]] TickInput last_input() const {
     return {.now_s = last_now_s_, .frames = frames_, .referee = referee_, .legacy_referee = {}};
   }
+  // Records every step into `recorder` (nullptr: stop): the camera frames and referee messages as
+  // the controllers got them (standard vision and referee records) and each controller's frame
+  // record (io/ssl_log.h), stamped with the simulated time. The recorder outlives the recording.
+  void record_to(io::LogRecorder* recorder) { recorder_ = recorder; }
+
   [[nodiscard]] const AppConfig& config() const { return config_; }
   [[nodiscard]] std::uint64_t seed() const { return settings_.seed; }
   [[nodiscard]] const sim::SafetyReport& safety() const { return safety_.report(); }
@@ -123,6 +129,8 @@ class Harness {
 
  private:
   void take_frames();
+  void record_input();
+  [[nodiscard]] std::int64_t log_time_ns() const;
 
   AppConfig config_;
   HarnessSettings settings_;
@@ -139,6 +147,7 @@ class Harness {
   std::vector<RefereeMessage> referee_;
   double last_now_s_ = 0.0;
   std::vector<double> tick_s_;
+  io::LogRecorder* recorder_ = nullptr;
 };
 
 // A match's team as `playmaker sim` plays it: ids 0..robots_per_team-1, the last one the goalie,

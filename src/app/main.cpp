@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   playmaker::app::add_sim_command(app, &exit_code);
   playmaker::app::add_run_command(app, &exit_code);
   playmaker::app::add_experiment_command(app, &exit_code);
+  playmaker::app::add_log_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <stdexcept>
 
 #include "controller.h"
 #include "harness.h"
+#include "playmaker/io/log_recorder.h"
 #include "playmaker/play/parser.h"
 #include "playmaker/source_tree.h"
 
@@ -49,8 +51,18 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
       2 * static_cast<std::size_t>(
               (s.duration_s > 0.0 ? s.duration_s : 2.0 * sim_config.referee.half_length_s + 60.0) /
               sim_config.physics.frame_dt_s));
+  std::uint64_t r_log_records = 0;
+  std::optional<io::LogRecorder> recorder;
+  if (!s.log_path.empty()) {
+    recorder.emplace(s.log_path);  // throws, naming the file, when it cannot be written
+    h.record_to(&*recorder);
+  }
   const sim::Simulator& sim = h.sim();
   while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) h.step();
+  if (recorder) {
+    recorder->sync();
+    r_log_records = recorder->written();
+  }
 
   MatchReport r;
   r.sim_seconds = sim.time_s();
@@ -65,6 +77,12 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.safety = h.safety();
   r.robot = s.config.robot;
   r.lost_commands = sim.lost_commands();
+  if (recorder) {
+    r.log_path = s.log_path.string();
+    r.log_records = r_log_records;
+    r.log_dropped = recorder->dropped();
+    r.log_error = recorder->error();
+  }
   const std::span<double> tick_s = h.tick_times_s();
   if (!tick_s.empty()) {
     const auto p99 =
@@ -141,7 +159,7 @@ std::string to_json(const MatchReport& r) {
   for (const auto& g : r.goals) {
     goals.push_back({{"team", std::string(to_string(g.scored_by))}, {"t_s", g.t_s}});
   }
-  const nlohmann::json j = {
+  nlohmann::json j = {
       {"score", {{"blue", r.score_blue}, {"yellow", r.score_yellow}}},
       {"sim_seconds", r.sim_seconds},
       {"wall_seconds", r.wall_seconds},
@@ -150,6 +168,12 @@ std::string to_json(const MatchReport& r) {
       {"plays", {{"blue", team_json(r.blue)}, {"yellow", team_json(r.yellow)}}},
       {"safety", safety_json(r)},
   };
+  if (!r.log_path.empty()) {
+    j["log"] = {{"path", r.log_path},
+                {"records", r.log_records},
+                {"dropped", r.log_dropped},
+                {"error", r.log_error}};
+  }
   return j.dump(2);
 }
 
@@ -168,6 +192,11 @@ std::string to_text(const MatchReport& r) {
       sr.violations(), sr.commands, sr.max_command_speed_mps, r.robot.max_speed_mps,
       sr.max_robot_speed_mps, r.lost_commands, 1e3 * r.tick_max_s, 1e3 * r.tick_p99_s);
   if (!sr.first_violation.empty()) out += fmt::format("  first: {}\n", sr.first_violation);
+  if (!r.log_path.empty()) {
+    out += fmt::format("Log: {} records in {}{}{}\n", r.log_records, r.log_path,
+                       r.log_dropped > 0 ? fmt::format(", {} dropped", r.log_dropped) : "",
+                       r.log_error.empty() ? "" : "; stopped: " + r.log_error);
+  }
   for (const TeamReport* t : {&r.blue, &r.yellow}) {
     out += fmt::format("\n{} ({}): {} goals\n", to_string(t->color), t->playbook, t->goals);
     out += fmt::format("  {:<34} {:>5} {:>5} {:>5} {:>5} {:>5} {:>9}\n", "play", "sel", "succ",

@@ -32,6 +32,9 @@ struct MatchSettings {
   // pipeline, instead of the simulator's detection model (`playmaker sim --vision camera`).
   bool camera_vision = false;
   std::filesystem::path vision_config;  // empty: config/vision/vision.yaml
+  // Records the match into this SSL log file (`playmaker sim --log`; ".gz": compressed); empty:
+  // none.
+  std::filesystem::path log_path;
 };
 
 struct TeamReport {
@@ -54,6 +57,12 @@ struct MatchReport {
   sim::SafetyReport safety;
   RobotModel robot;                 // the limits the safety report is judged against
   std::uint64_t lost_commands = 0;  // robot commands the simulated radio lost
+  // The recording (--log): where, how many records were written and dropped, and why it
+  // stopped if it did.
+  std::string log_path;
+  std::uint64_t log_records = 0;
+  std::uint64_t log_dropped = 0;
+  std::string log_error;
   // Wall-clock time of one controller's tick (either team), over the match.
   double tick_max_s = 0.0;
   double tick_p99_s = 0.0;

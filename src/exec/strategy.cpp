@@ -14,28 +14,6 @@ namespace {
 
 constexpr std::string_view kLog = "strategy";
 
-[[nodiscard]] std::string_view phase_name(world::GamePhase p) {
-  switch (p) {
-    case world::GamePhase::kHalt:
-      return "halt";
-    case world::GamePhase::kStop:
-      return "stop";
-    case world::GamePhase::kRunning:
-      return "running";
-    case world::GamePhase::kKickoff:
-      return "kickoff";
-    case world::GamePhase::kFreeKick:
-      return "free kick";
-    case world::GamePhase::kPenalty:
-      return "penalty";
-    case world::GamePhase::kBallPlacement:
-      return "ball placement";
-    case world::GamePhase::kTimeout:
-      return "timeout";
-  }
-  return "?";
-}
-
 [[nodiscard]] TacticFactory default_factory(TacticFactory factory) {
   if (factory) return factory;
   return [](const play::TacticCall& call) { return tactics::make_tactic(call); };
@@ -251,11 +229,14 @@ void Strategy::handle_referee(const world::World& world, bool* reselect) {
       const play::Outcome o = penalty
                                   ? (ours ? play::Outcome::kSucceeded : play::Outcome::kFailed)
                                   : (ours ? play::Outcome::kCompleted : play::Outcome::kAborted);
-      credit_stoppage(o, fmt::format("{} for {}", phase_name(g.phase), ours ? "us" : "them"),
+      credit_stoppage(o, fmt::format("{} for {}", world::to_string(g.phase), ours ? "us" : "them"),
                       stoppage_t_s);
     }
     if (why.empty())
-      why = fmt::format("{} for {}", phase_name(g.phase), ours ? "us" : theirs ? "them" : "nobody");
+      why = fmt::format("{} for {}", world::to_string(g.phase),
+                        ours     ? "us"
+                        : theirs ? "them"
+                                 : "nobody");
   }
   if (!why.empty()) {
     end_current(std::nullopt, why, world.t_s);

@@ -68,7 +68,7 @@ void append_record(std::string& out, const LogRecord& r) {
 LogWriter::LogWriter(const std::filesystem::path& path) : path_(path) {
   // "T": zlib writes a plain file through the same calls.
   errno = 0;
-  file_ = gzopen(path.c_str(), ends_with_gz(path) ? "wb6" : "wbT");
+  file_ = gzopen(path.c_str(), ends_with_gz(path) ? "wb9" : "wbT");
   if (file_ == nullptr) {
     throw std::runtime_error(fmt::format("{}: cannot be written: {}", path.string(),
                                          errno != 0 ? std::strerror(errno) : "zlib refused it"));

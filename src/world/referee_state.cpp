@@ -271,4 +271,26 @@ void RefereeState::update(double now_s, const std::optional<Vec2>& ball_m) {
   }
 }
 
+std::string_view to_string(GamePhase p) {
+  switch (p) {
+    case GamePhase::kHalt:
+      return "halt";
+    case GamePhase::kStop:
+      return "stop";
+    case GamePhase::kRunning:
+      return "running";
+    case GamePhase::kKickoff:
+      return "kickoff";
+    case GamePhase::kFreeKick:
+      return "free kick";
+    case GamePhase::kPenalty:
+      return "penalty";
+    case GamePhase::kBallPlacement:
+      return "ball placement";
+    case GamePhase::kTimeout:
+      return "timeout";
+  }
+  return "?";
+}
+
 }  // namespace playmaker::world

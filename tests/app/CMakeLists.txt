@@ -6,3 +6,8 @@ add_test(NAME experiment.cli COMMAND Python3::Interpreter
                                      ${CMAKE_CURRENT_SOURCE_DIR}/experiment_cli_test.py
                                      $<TARGET_FILE:playmaker>)
 set_tests_properties(experiment.cli PROPERTIES TIMEOUT 600)
+
+# `playmaker sim --log` and `playmaker log info` from outside: the container by its layout.
+add_test(NAME log.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/log_cli_test.py
+                              $<TARGET_FILE:playmaker>)
+set_tests_properties(log.cli PROPERTIES TIMEOUT 600)

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "playmaker/core/field.h"
@@ -50,6 +51,9 @@ enum class GamePhase {
   kBallPlacement,  // BALL_PLACEMENT given
   kTimeout,
 };
+
+// "halt", "stop", "running", "kickoff", "free kick", "penalty", "ball placement", "timeout".
+[[nodiscard]] std::string_view to_string(GamePhase phase);
 
 enum class Side { kNone, kUs, kThem };
 
