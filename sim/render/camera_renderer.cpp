@@ -73,6 +73,11 @@ bool pixel_box(const CameraCalibration& cam, const Vec2& c, double radius_m, dou
   return *x0 <= *x1 && *y0 <= *y1;
 }
 
+void put(cv::Mat& out, int x, int y, const Bgr& c) {
+  auto* px = out.ptr<std::uint8_t>(y) + 3 * x;
+  px[0] = c.b, px[1] = c.g, px[2] = c.r;
+}
+
 }  // namespace
 
 void read(config::Node& n, RenderConfig& c) {
@@ -167,10 +172,6 @@ void CameraRenderer::draw_robot(const SceneRobot& robot, cv::Mat& out,
                                 std::vector<float>& depth) const {
   const int w = camera_.image_width_px;
   const double ox = origin_m_.x(), oy = origin_m_.y(), oz = origin_m_.z();
-  auto put = [&](int x, int y, const Bgr& c) {
-    auto* px = out.ptr<std::uint8_t>(y) + 3 * x;
-    px[0] = c.b, px[1] = c.g, px[2] = c.r;
-  };
   const double rr = config_.robot_radius_m, rh = config_.robot_height_m;
   int x0, y0, x1, y1;
   if (!pixel_box(camera_, robot.pose.pos_m, rr, 0.0, rh, &x0, &y0, &x1, &y1)) return;
@@ -228,7 +229,7 @@ void CameraRenderer::draw_robot(const SceneRobot& robot, cv::Mat& out,
       }
       if (color != nullptr) {
         depth[i] = static_cast<float>(best_t);
-        put(x, y, *color);
+        put(out, x, y, *color);
       }
     }
   }
@@ -239,10 +240,6 @@ void CameraRenderer::draw_ball(const SceneBall& ball, cv::Mat& out,
                                std::vector<float>& depth) const {
   const int w = camera_.image_width_px;
   const double ox = origin_m_.x(), oy = origin_m_.y(), oz = origin_m_.z();
-  auto put = [&](int x, int y, const Bgr& c) {
-    auto* px = out.ptr<std::uint8_t>(y) + 3 * x;
-    px[0] = c.b, px[1] = c.g, px[2] = c.r;
-  };
   const double br = config_.ball_radius_m;
   const double bz = ball.height_m + br;
   int x0, y0, x1, y1;
@@ -265,7 +262,7 @@ void CameraRenderer::draw_ball(const SceneBall& ball, cv::Mat& out,
                   static_cast<std::uint8_t>(config_.ball.g * shade),
                   static_cast<std::uint8_t>(config_.ball.r * shade)};
       depth[i] = static_cast<float>(t);
-      put(x, y, c);
+      put(out, x, y, c);
     }
   }
 }

@@ -3,17 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
 #include <fstream>
+#include <functional>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "playmaker/core/random.h"
 #include "playmaker/play/adaptation.h"
@@ -333,46 +331,24 @@ AdaptCurve run_online_adaptation(const TrialRunner& runner, const OnlineSettings
   const auto runs = static_cast<std::size_t>(s.runs);
   // Per run: its selection probabilities and outcomes, each written by the run's one thread.
   std::vector<Sums> per_run(runs, Sums(plays, trials));
-  std::atomic<std::size_t> next{0}, done{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
   const Rng master(s.seed);
-  auto work = [&] {
-    for (std::size_t run = next++; run < runs && !stop; run = next++) {
-      try {
+  run_in_parallel(
+      runs, s.jobs, runs * trials,
+      [&](std::size_t run, const std::function<bool()>& unit_done) {
         Rng rng = master.fork(run);
         const auto learner = make_learner(s.rule, plays, s.trials);
         std::vector<double> p(plays, 0.0);
-        for (std::size_t t = 0; t < trials && !stop; ++t) {
+        for (std::size_t t = 0; t < trials; ++t) {
           const std::size_t chosen = learner->choose(rng, p);
           for (std::size_t i = 0; i < plays; ++i) per_run[run].selection[i][t] = p[i];
           const TrialResult r =
               runner.run(kOffensePlays[chosen], s.defender, trial_seed(s.seed, run * trials + t));
           per_run[run].esr[t] = r.scored ? 1.0 : 0.0;
           learner->learn(chosen, r.scored);
-          ++done;
+          if (!unit_done()) return;
         }
-      } catch (...) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t jobs =
-      std::min<std::size_t>(s.jobs > 0 ? static_cast<std::size_t>(s.jobs) : cores, runs);
-  {
-    std::vector<std::jthread> workers;
-    for (std::size_t j = 0; j < jobs; ++j) workers.emplace_back(work);
-    while (done < runs * trials && !stop) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      if (progress) progress(done, runs * trials);
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
-  if (progress) progress(runs * trials, runs * trials);
+      },
+      progress);
   Sums sums(plays, trials);
   for (const Sums& r : per_run) {
     for (std::size_t t = 0; t < trials; ++t) {

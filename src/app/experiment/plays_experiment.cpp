@@ -3,14 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <mutex>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-#include <thread>
 
 #include "playmaker/core/random.h"
 
@@ -90,37 +88,16 @@ PlaysResult run_plays_experiment(const TrialRunner& runner, const PlaysSettings&
       mine.push_back(g);
   }
   std::vector<TrialResult> results(mine.size());
-  std::atomic<std::size_t> next{0}, done{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto work = [&] {
-    for (std::size_t i = next++; i < mine.size() && !stop; i = next++) {
-      const std::size_t g = mine[i];
-      const std::size_t pair = g / per_pair;
-      try {
+  run_in_parallel(
+      mine.size(), s.jobs, mine.size(),
+      [&](std::size_t i, const std::function<bool()>& unit_done) {
+        const std::size_t g = mine[i];
+        const std::size_t pair = g / per_pair;
         results[i] = runner.run(kOffensePlays[pair % kOffensePlays.size()],
                                 kDefenders[pair / kOffensePlays.size()], trial_seed(s.seed, g));
-      } catch (...) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-      ++done;
-    }
-  };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t jobs =
-      std::min<std::size_t>(s.jobs > 0 ? static_cast<std::size_t>(s.jobs) : cores, mine.size());
-  std::vector<std::jthread> workers;
-  for (std::size_t j = 0; j < jobs; ++j) workers.emplace_back(work);
-  while (done < mine.size() && !stop) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    if (progress) progress(done, mine.size());
-  }
-  workers.clear();  // joins
-  if (failure) std::rethrow_exception(failure);
-  if (progress) progress(mine.size(), mine.size());
+        (void)unit_done();
+      },
+      progress);
 
   PlaysResult r;
   r.seed = s.seed;

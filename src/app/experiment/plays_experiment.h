@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "experiment/parallel.h"
 #include "experiment/trial.h"
 
 namespace playmaker::app::experiment {
@@ -63,9 +64,7 @@ struct PlaysResult {
 // The seed of trial `g` of an experiment seeded `seed`.
 [[nodiscard]] std::uint64_t trial_seed(std::uint64_t seed, std::uint64_t g);
 
-// Called from the thread that runs the experiment, with the trials done so far and the shard's
-// total, about every 0.2 s and once at the end.
-using Progress = std::function<void(std::size_t done, std::size_t total)>;
+// `progress` (experiment/parallel.h) counts the shard's trials.
 
 // Runs this shard's trials on settings.jobs threads. Throws std::invalid_argument on bad settings.
 [[nodiscard]] PlaysResult run_plays_experiment(const TrialRunner& runner,
