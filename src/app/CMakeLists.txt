@@ -1,12 +1,16 @@
 # The app: command line and the wiring of the seams. `playmaker_app` holds everything but main()
 # so that tests and benchmarks can run the same controller and match code.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 get_property(module_libs GLOBAL PROPERTY PLAYMAKER_LIBRARIES)
 add_library(playmaker_app STATIC ${app_sources})
 target_include_directories(playmaker_app PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(playmaker_app PUBLIC ${module_libs} CLI11::CLI11 Threads::Threads)
+# `playmaker render` draws with cairo (PNG and SVG surfaces; Debian's libcairo2-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg)
+target_link_libraries(playmaker_app PUBLIC PkgConfig::CAIRO)
 
 playmaker_strict(playmaker_app)
 

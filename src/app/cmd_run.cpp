@@ -1,6 +1,7 @@
 // playmaker run [--config FILE] [--dry-run] [--grsim] [--link radio|grsim|none]
 //               [--vision ssl_vision|camera] [--vision-port N] [--duration S]
-//               [--frame-log FILE] [--weights FILE] [--no-console] [--log-level LEVEL]
+//               [--frame-log FILE] [--log FILE] [--weights FILE] [--no-console]
+//               [--log-level LEVEL]
 //   the competition loop (DESIGN.md §7): vision and referee in, commands out over the radio (or
 //   grSim, or nowhere with --dry-run), at the configured rate, until SIGINT/SIGTERM. SIGHUP
 //   reloads the playbook and the tactics (so does the referee's HALT). At exit the robots are
@@ -53,6 +54,7 @@ struct RunOptions {
   int vision_port = 0;
   double duration_s = 0.0;
   std::string frame_log;
+  std::string ssl_log;
   std::string weights;
   bool no_console = false;
   std::string log_level = "info";
@@ -109,6 +111,7 @@ int run_command(const RunOptions& o) {
     LoopParts parts = make_loop_parts(c, app, clock, log);
     LoopSettings settings{.weights_path = c.weights_path,
                           .frame_log = c.frame_log,
+                          .ssl_log = o.ssl_log,
                           .reload_on_halt = c.reload_on_halt,
                           .seed = c.seed,
                           .halt_sent = &g_halt_sent};
@@ -158,6 +161,9 @@ void add_run_command(CLI::App& app, int* exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--frame-log", opts->frame_log,
                   "Frame log (JSON lines; the run's UTC start is added to the name)");
+  cmd->add_option("--log", opts->ssl_log,
+                  "Record the run into this SSL log file (.log, or .log.gz compressed): "
+                  "vision, referee and our frame records; `playmaker log` reads it");
   cmd->add_option("--weights", opts->weights, "Learned weights file (.plb)");
   cmd->add_flag("--no-console", opts->no_console, "Do not read referee commands from stdin");
   add_log_level_option(cmd, &opts->log_level);

@@ -23,6 +23,8 @@ void add_sim_command(CLI::App& app, int* exit_code);
 void add_run_command(CLI::App& app, int* exit_code);
 void add_experiment_command(CLI::App& app, int* exit_code);
 void add_log_command(CLI::App& app, int* exit_code);
+void add_render_command(CLI::App& app, int* exit_code);
+void add_report_command(CLI::App& app, int* exit_code);
 
 // Runs `body`, which returns the exit code, so that nothing it throws reaches main: a
 // config::ConfigError prints as it is (it says "file:line:col: error: ..."), anything else as

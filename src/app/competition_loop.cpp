@@ -15,6 +15,9 @@
 #include <thread>
 
 #include "playmaker/io/console_referee.h"
+#include "playmaker/io/referee_codec.h"
+#include "playmaker/io/ssl_log.h"
+#include "playmaker/vision/ssl_vision_codec.h"
 #include "playmaker/io/null_link.h"
 #include "playmaker/io/serial_radio.h"
 #include "playmaker/tactics/tactics_config.h"
@@ -141,7 +144,13 @@ LoopParts make_loop_parts(const CompetitionConfig& c, const AppConfig& app, cons
 }
 
 std::string to_text(const LoopStats& s) {
-  return fmt::format(
+  std::string ssl_log;
+  if (!s.ssl_log_path.empty()) {
+    ssl_log = fmt::format("SSL log {}: {} records written, {} dropped{}\n", s.ssl_log_path,
+                          s.ssl_log_written, s.ssl_log_dropped,
+                          s.ssl_log_error.empty() ? "" : "; stopped: " + s.ssl_log_error);
+  }
+  return ssl_log + fmt::format(
       "frames {}  overruns {}  failed {}  vision frames {} (malformed {}, refused {})  referee "
       "messages {} (malformed {}, ignored {})  multicast re-joins {}\n"
       "halted frames {}; the team watchdog stopped the robots for {} frames, the per-robot one "
@@ -193,6 +202,10 @@ CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts
     fl.path = settings_.frame_log;
     frame_log_.emplace(fl, log_);
     if (frame_log_->is_open()) log_.info("run", "frame log {}", frame_log_->path().string());
+  }
+  if (!settings_.ssl_log.empty()) {
+    ssl_log_.emplace(settings_.ssl_log);
+    log_.info("run", "SSL log {}", settings_.ssl_log.string());
   }
   last_commands_.team = app_.team.color;
   field_ = app_.field;
@@ -303,6 +316,7 @@ void CompetitionLoop::step() {
     if (std::optional<FieldGeometry> f = parts_.vision->take_field_update(); f && *f != field_) {
       field_ = *f;
       controller_->set_field(*f);
+      ssl_log_field_due_ = true;
       ++stats_.field_updates;
       log_.info("run", "field geometry from SSL-Vision: {:.2f} x {:.2f} m", f->length_m,
                 f->width_m);
@@ -335,6 +349,7 @@ void CompetitionLoop::step() {
     if (!trace.referee_halt) game_has_run_ = true;
     prev_referee_halt_ = trace.referee_halt;
     background_work();
+    if (ssl_log_) record_ssl_log(in, in.now_s, send_s);
     write_log(std::move(frames), referee_, corrections, send_s);
   } catch (const std::exception& e) {
     // Nothing outside input does may stop the loop; the robots stop for this frame.
@@ -377,6 +392,30 @@ void CompetitionLoop::write_log(std::vector<DetectionFrame> frames, const io::Re
   (void)frame_log_->push(std::move(r));
 }
 
+void CompetitionLoop::record_ssl_log(const TickInput& in, double now_s, double tick_s) {
+  // Stamped with the wall clock's Unix time, as the SSL's recorder stamps what it receives; our
+  // frame record keeps the loop's own clock (the frames are on it), which a replay ticks on.
+  const auto t_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::system_clock::now().time_since_epoch())
+                        .count();
+  const auto record = [&](io::LogMessageType type, std::string payload) {
+    (void)ssl_log_->record(
+        {.timestamp_ns = t_ns, .type = static_cast<std::int32_t>(type), .payload = std::move(payload)});
+  };
+  if (ssl_log_field_due_) {
+    record(io::LogMessageType::kVision2014, vision::encode_ssl_geometry(field_));
+    ssl_log_field_due_ = false;
+  }
+  for (const DetectionFrame& f : in.frames)
+    record(io::LogMessageType::kVision2014, vision::encode_ssl_detection(f));
+  for (const RefereeMessage& m : in.referee) {
+    const std::vector<std::uint8_t> bytes = io::encode_referee(m);
+    record(io::LogMessageType::kRefbox2013, std::string(bytes.begin(), bytes.end()));
+  }
+  record(io::LogMessageType::kPlaymakerFrame,
+         ssl_log_frames_.encode(*controller_, last_commands_, now_s, tick_s, in.referee));
+}
+
 void CompetitionLoop::run(const std::atomic<bool>& stop, std::atomic<bool>* reload,
                           double max_duration_s) {
   const double period_s = app_.loop.frame_period_s;
@@ -417,12 +456,19 @@ void CompetitionLoop::shutdown() {
     log_.error("run", "the writer did not finish in {:.1f} s (a stalled disk?)",
                settings_.shutdown_save_budget_s);
   if (frame_log_) frame_log_->close(1.0);
+  if (ssl_log_) ssl_log_->sync();
 }
 
 LoopStats CompetitionLoop::stats() const {
   LoopStats s = stats_;
   s.gate = gate_.stats();
   if (frame_log_) s.frame_log = frame_log_->stats();
+  if (ssl_log_) {
+    s.ssl_log_path = ssl_log_->path().string();
+    s.ssl_log_written = ssl_log_->written();
+    s.ssl_log_dropped = ssl_log_->dropped();
+    s.ssl_log_error = ssl_log_->error();
+  }
   s.vision_malformed = parts_.vision->malformed();
   s.vision_refused = parts_.vision->refused();
   s.rejoins = parts_.vision->rejoins();

@@ -40,7 +40,9 @@
 #include "playmaker/core/field.h"
 #include "playmaker/core/log.h"
 #include "playmaker/io/command_gate.h"
+#include "frame_record.h"
 #include "playmaker/io/frame_log.h"
+#include "playmaker/io/log_recorder.h"
 #include "playmaker/io/grsim_link.h"
 #include "playmaker/io/referee_source.h"
 #include "playmaker/io/robot_link.h"
@@ -102,6 +104,10 @@ struct CompetitionConfig {
 struct LoopSettings {
   std::filesystem::path weights_path;  // where the weights are saved at exit; empty: not saved
   std::filesystem::path frame_log;     // empty: no frame log
+  // An SSL log of the run (io/ssl_log.h, `playmaker log`): every frame's detections and referee
+  // messages as the controller got them, its frame record and the field when it changes, written
+  // off the frame. Empty: none. Throws std::runtime_error at construction when it cannot be made.
+  std::filesystem::path ssl_log;
   bool reload_on_halt = true;
   std::uint64_t seed = 1;
   // The frame log's writer calls the loop's Logger from its thread: give it a thread-safe one
@@ -144,6 +150,11 @@ struct LoopStats {
   std::uint64_t failed_frames = 0;  // an exception in the frame: every robot halted
   io::GateStats gate;               // what the command gate corrected
   io::FrameLogStats frame_log;      // records written, dropped, write errors
+  // The SSL log (LoopSettings::ssl_log): records written and dropped, why it stopped if it did.
+  std::string ssl_log_path;
+  std::uint64_t ssl_log_written = 0;
+  std::uint64_t ssl_log_dropped = 0;
+  std::string ssl_log_error;
   // Per-frame processing time (poll, tick, send, log), seconds.
   double tick_mean_s = 0.0, tick_p50_s = 0.0, tick_p99_s = 0.0, tick_max_s = 0.0;
   double late_max_s = 0.0;  // how far behind its deadline a frame started, at worst
@@ -205,6 +216,7 @@ class CompetitionLoop {
   void save_weights_async(std::vector<play::WeightEntry> weights, std::string header);
   void write_log(std::vector<DetectionFrame> frames, const io::RefereeInput& referee,
                  int gate_corrections, double frame_time_s);
+  void record_ssl_log(const TickInput& in, double now_s, double tick_s);
 
   AppConfig app_;
   LoopSettings settings_;
@@ -221,6 +233,9 @@ class CompetitionLoop {
   bool reload_in_flight_ = false;
   std::unique_ptr<Controller> controller_;
   std::optional<io::FrameLog> frame_log_;
+  std::optional<io::LogRecorder> ssl_log_;
+  FrameRecordEncoder ssl_log_frames_;
+  bool ssl_log_field_due_ = true;  // the field goes into the log first and at every change
   FieldGeometry field_;  // the field in use (from the config, then from SSL-Vision)
   io::RefereeInput referee_;
   bool prev_referee_halt_ = true;  // the game state starts halted, before any referee message

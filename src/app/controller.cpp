@@ -165,8 +165,12 @@ RobotTrace& Controller::next_trace_slot(std::size_t index) {
   std::string tactic_name = std::move(rt.tactic);
   tactic_name.clear();
   tactic_name.reserve(exec::kTacticNameReserve);
+  std::vector<Vec2> path = std::move(rt.path_m);
+  path.clear();
+  path.reserve(kTracePathPoints);
   rt = RobotTrace{};
   rt.tactic = std::move(tactic_name);
+  rt.path_m = std::move(path);
   return rt;
 }
 
@@ -309,6 +313,11 @@ void Controller::drive(const world::RobotState& robot, const tactics::Intent& in
       it->second.plan(request_, plan_);
       trace.plan = plan_.status;
       trace.waypoint_m = plan_.waypoints.size() >= 2 ? plan_.waypoints[1] : robot.pose.pos_m;
+      if (plan_.waypoints.size() >= 2) {
+        const auto n = static_cast<std::ptrdiff_t>(
+            std::min(plan_.waypoints.size() - 1, kTracePathPoints));
+        trace.path_m.assign(plan_.waypoints.begin() + 1, plan_.waypoints.begin() + 1 + n);
+      }
       in.target_attack = {plan_.found ? plan_.goal_m : plan_.waypoints.back(),
                           intent.target.theta_rad};
       // The arrival velocity only where the path reaches the tactic's own target.

@@ -9,6 +9,8 @@
 // The same object runs in a simulated match, in tests and at a competition; only the sources and
 // the link around it change (the seams of DESIGN.md §3). Owns every stage: not copyable.
 
+#include <cstddef>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -44,7 +46,11 @@ struct RobotTrace {
   tactics::Intent intent;
   nav::PlanStatus plan = nav::PlanStatus::kStopped;
   Vec2 waypoint_m{0.0, 0.0};  // the next point of the path (attack frame)
+  // The planned path after the robot's own position (attack frame), its first kTracePathPoints
+  // points; empty when no path was planned (velocity commands, stopped).
+  std::vector<Vec2> path_m;
 };
+inline constexpr std::size_t kTracePathPoints = 32;
 
 struct TickTrace {
   std::string play;
@@ -76,6 +82,11 @@ class Controller {
   [[nodiscard]] exec::Strategy& strategy() { return strategy_; }
   [[nodiscard]] const exec::Strategy& strategy() const { return strategy_; }
   [[nodiscard]] TeamColor color() const { return config_.team.color; }
+  // The world is in our attack frame turned half a circle from the vision frame (we defend its
+  // +x goal) right now.
+  [[nodiscard]] bool flipped() const { return world_model_.flipped(); }
+  [[nodiscard]] std::uint64_t seed() const { return seed_; }
+  [[nodiscard]] const AppConfig& config() const { return config_; }
   // Between games: a new playbook (weights of plays with the same name are kept) and tactics.
   void replace_playbook(play::Playbook playbook) {
     strategy_.replace_playbook(std::move(playbook));

@@ -1,8 +1,11 @@
 #include "frame_record.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
+#include "playmaker/core/geometry.h"
 #include "playmaker/world/predicates.h"
 #include "playmaker_frame.pb.h"
 
@@ -19,62 +22,257 @@ std::int32_t scaled(double v, double scale) {
   return static_cast<std::int32_t>(x);
 }
 
-std::int32_t milli(double v) {
-  return scaled(v, 1000.0);
-}
-
-// A position in mm.
-void set(pb::Point* p, const Vec2& v) {
-  if (const std::int32_t x = milli(v.x()); x != 0) p->set_x(x);
-  if (const std::int32_t y = milli(v.y()); y != 0) p->set_y(y);
+std::int32_t centi(double v) {
+  return scaled(v, 100.0);
 }
 
 // A velocity in cm/s (or a position in cm).
 void set_cm(pb::Point* p, const Vec2& v) {
-  if (const std::int32_t x = scaled(v.x(), 100.0); x != 0) p->set_x(x);
-  if (const std::int32_t y = scaled(v.y(), 100.0); y != 0) p->set_y(y);
+  if (const std::int32_t x = centi(v.x()); x != 0) p->set_x(x);
+  if (const std::int32_t y = centi(v.y()); y != 0) p->set_y(y);
+}
+
+Vec2 from_cm(const pb::Point& p) {
+  return {1e-2 * p.x(), 1e-2 * p.y()};
+}
+
+RecordPoint to_units(const Vec2& v, double scale) {
+  return {scaled(v.x(), scale), scaled(v.y(), scale)};
+}
+
+void set_units(pb::Point* p, std::int32_t x, std::int32_t y) {
+  if (x != 0) p->set_x(x);
+  if (y != 0) p->set_y(y);
+}
+
+// `now` into message `m`: into its absolute field the first time, else as the change since
+// `last` into its delta field, nothing when unchanged. `last` follows.
+template <typename Message>
+void put_point(Message& m, pb::Point* (Message::*absolute)(), pb::Point* (Message::*delta)(),
+               const RecordPoint& now, std::optional<RecordPoint>& last) {
+  if (!last) {
+    set_units((m.*absolute)(), now.x, now.y);
+  } else if (now != *last) {
+    set_units((m.*delta)(), now.x - last->x, now.y - last->y);
+  }
+  last = now;
+}
+
+// The inverse: the point a record's absolute or delta field (or neither: unchanged) gives.
+RecordPoint get_point(bool has_absolute, const pb::Point& absolute, bool has_delta,
+                      const pb::Point& delta, std::optional<RecordPoint>& last) {
+  if (has_absolute || !last) {
+    last = RecordPoint{absolute.x(), absolute.y()};
+  } else if (has_delta) {
+    last = RecordPoint{last->x + delta.x(), last->y + delta.y()};
+  }
+  return *last;
+}
+
+// A record's mm position in its whole cm (where a path starts), the same on both sides.
+RecordPoint cm_of(const RecordPoint& mm) {
+  return {static_cast<std::int32_t>(std::lround(mm.x / 10.0)),
+          static_cast<std::int32_t>(std::lround(mm.y / 10.0))};
+}
+
+// The planned path as a drawing needs it: the planner's dense, smoothed path (up to 32 points,
+// most of them a few cm apart) cut to the points a polyline through which stays within
+// kPathToleranceM of it (Ramer-Douglas-Peucker), which keeps a 10-minute log under 15 MB gzipped.
+constexpr double kPathToleranceM = 0.02;
+
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+// Marks in `keep` the points of path[first..last] that the simplified polyline goes through.
+void simplify(const std::vector<Vec2>& path, std::size_t first, std::size_t last,
+              std::vector<bool>& keep) {
+  if (last <= first + 1) return;
+  double worst = 0.0;
+  std::size_t at = first;
+  for (std::size_t i = first + 1; i < last; ++i) {
+    const double d = distance_to_segment(path[i], path[first], path[last]);
+    if (d > worst) {
+      worst = d;
+      at = i;
+    }
+  }
+  if (worst <= kPathToleranceM) return;
+  keep[at] = true;
+  simplify(path, first, at, keep);
+  simplify(path, at, last, keep);
+}
+
+// The path in cm, each point relative to the one before (the first to the robot), so that the
+// numbers stay small. Deltas of the rounded points: no error accumulates along the path.
+void set_path(pb::RobotFrame* rf, const Vec2& from, const RecordPoint& from_mm,
+              const std::vector<Vec2>& path) {
+  if (path.empty()) return;
+  std::vector<Vec2> points;
+  points.reserve(path.size() + 1);
+  points.push_back(from);
+  points.insert(points.end(), path.begin(), path.end());
+  std::vector<bool> keep(points.size(), false);
+  keep.back() = true;
+  simplify(points, 0, points.size() - 1, keep);
+  auto [px, py] = cm_of(from_mm);
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (!keep[i]) continue;
+    const std::int32_t x = centi(points[i].x()), y = centi(points[i].y());
+    rf->add_path_cm(x - px);
+    rf->add_path_cm(y - py);
+    px = x;
+    py = y;
+  }
 }
 
 void record_robot(pb::RobotFrame* rf, const world::RobotState& r, const TickTrace& trace,
-                  const TeamCommands& commands) {
+                  const TeamCommands& commands, std::map<int, RecordedRobotState>& robots,
+                  bool first) {
   rf->set_id(r.id);
-  set(rf->mutable_pos(), r.pose.pos_m);
-  rf->set_theta_crad(scaled(r.pose.theta_rad, 100.0));
+  auto [it, inserted] = robots.try_emplace(r.id);
+  RecordedRobotState& last = it->second;
+  if (first) last = {};
+  const bool fresh = first || inserted;
+  const bool had_pose = last.pos_mm.has_value();
+  const RecordPoint pos_mm = to_units(r.pose.pos_m, 1000.0);
+  put_point(*rf, &pb::RobotFrame::mutable_pos, &pb::RobotFrame::mutable_pos_delta, pos_mm,
+            last.pos_mm);
+  const std::int32_t theta = centi(r.pose.theta_rad);
+  if (!had_pose) {
+    rf->set_theta_crad(theta);
+  } else if (theta != last.theta_crad) {
+    rf->set_theta_delta_crad(theta - last.theta_crad);
+  }
+  last.theta_crad = theta;
   set_cm(rf->mutable_vel_cmps(), r.vel_mps);
   if (!r.visible) rf->set_unseen(true);
+  std::string_view tactic;
+  Vec2 target{0.0, 0.0};
   for (const RobotTrace& t : trace.robots) {
     if (t.id != r.id) continue;
     if (t.role_index >= 0) rf->set_role_index(t.role_index);
-    if (!t.tactic.empty()) rf->set_tactic(t.tactic);
-    set_cm(rf->mutable_target_cm(), t.intent.target.pos_m);
-    // Left out when it is the target itself (a straight path).
-    if (scaled(t.waypoint_m.x(), 100.0) != scaled(t.intent.target.pos_m.x(), 100.0) ||
-        scaled(t.waypoint_m.y(), 100.0) != scaled(t.intent.target.pos_m.y(), 100.0))
-      set_cm(rf->mutable_next_waypoint_cm(), t.waypoint_m);
+    tactic = t.tactic;
+    target = t.intent.target.pos_m;
+    set_path(rf, r.pose.pos_m, pos_mm, t.path_m);
+  }
+  if (fresh || last.tactic != tactic) {
+    last.tactic = tactic;
+    rf->set_tactic(last.tactic);
+  }
+  const RecordPoint t = to_units(target, 100.0);
+  if (fresh || last.target_cm != t) {
+    set_units(rf->mutable_target_cm(), t.x, t.y);
+    last.target_cm = t;
   }
   for (const RobotCommand& c : commands.robots) {
     if (c.id != r.id) continue;
-    if (const auto v = scaled(c.vel_robot_mps.x(), 100.0); v != 0) rf->set_cmd_vx_cmps(v);
-    if (const auto v = scaled(c.vel_robot_mps.y(), 100.0); v != 0) rf->set_cmd_vy_cmps(v);
-    if (const auto v = scaled(c.angular_radps, 100.0); v != 0) rf->set_cmd_w_cradps(v);
-    if (const auto v = scaled(c.kick_speed_mps, 100.0); v != 0) rf->set_kick_cmps(v);
+    if (const auto v = centi(c.vel_robot_mps.x()); v != 0) rf->set_cmd_vx_cmps(v);
+    if (const auto v = centi(c.vel_robot_mps.y()); v != 0) rf->set_cmd_vy_cmps(v);
+    if (const auto v = centi(c.angular_radps); v != 0) rf->set_cmd_w_cradps(v);
+    if (const auto v = centi(c.kick_speed_mps); v != 0) rf->set_kick_cmps(v);
     if (const auto v = static_cast<std::int32_t>(std::lround(100.0 * c.dribbler)); v != 0)
       rf->set_dribbler_percent(v);
     if (c.halt) rf->set_halt(true);
   }
 }
 
+void set_stats(pb::PlayStats* out, const exec::PlayStats& s) {
+  out->set_play(s.name);
+  if (s.selections != 0) out->set_selections(s.selections);
+  if (s.succeeded != 0) out->set_succeeded(s.succeeded);
+  if (s.completed != 0) out->set_completed(s.completed);
+  if (s.aborted != 0) out->set_aborted(s.aborted);
+  if (s.failed != 0) out->set_failed(s.failed);
+  if (s.uncredited != 0) out->set_uncredited(s.uncredited);
+  out->set_weight(s.weight);
+}
+
+exec::PlayStats stats_from(const pb::PlayStats& s) {
+  return {.name = s.play(),
+          .selections = s.selections(),
+          .succeeded = s.succeeded(),
+          .completed = s.completed(),
+          .aborted = s.aborted(),
+          .failed = s.failed(),
+          .uncredited = s.uncredited(),
+          .weight = s.weight()};
+}
+
+// A string field written only when it changed: `state` follows it.
+void set_on_change(bool first, std::string& state, std::string_view now,
+                   std::string* (pb::TeamFrame::*mutable_field)(), pb::TeamFrame& f) {
+  if (!first && state == now) return;
+  state = now;
+  *(f.*mutable_field)() = state;
+}
+
+void robot_from(const pb::RobotFrame& rf, std::map<int, RecordedRobotState>& robots,
+                RecordedRobot& r) {
+  r.id = rf.id();
+  RecordedRobotState& last = robots[r.id];
+  const bool had_pose = last.pos_mm.has_value();
+  const RecordPoint pos =
+      get_point(rf.has_pos(), rf.pos(), rf.has_pos_delta(), rf.pos_delta(), last.pos_mm);
+  r.pos_m = {1e-3 * pos.x, 1e-3 * pos.y};
+  if (rf.has_theta_crad() || !had_pose) {
+    last.theta_crad = rf.theta_crad();
+  } else {
+    last.theta_crad += rf.theta_delta_crad();
+  }
+  r.theta_rad = 1e-2 * last.theta_crad;
+  r.vel_mps = from_cm(rf.vel_cmps());
+  r.seen = !rf.unseen();
+  r.role_index = rf.has_role_index() ? rf.role_index() : -1;
+  if (rf.has_tactic()) last.tactic = rf.tactic();
+  r.tactic = last.tactic;
+  if (rf.has_target_cm()) last.target_cm = RecordPoint{rf.target_cm().x(), rf.target_cm().y()};
+  r.target_m = last.target_cm ? Vec2(1e-2 * last.target_cm->x, 1e-2 * last.target_cm->y)
+                              : Vec2(0.0, 0.0);
+  auto [x, y] = cm_of(pos);
+  r.path_m.clear();
+  for (int i = 0; i + 1 < rf.path_cm_size(); i += 2) {
+    x += rf.path_cm(i);
+    y += rf.path_cm(i + 1);
+    r.path_m.emplace_back(1e-2 * x, 1e-2 * y);
+  }
+  r.cmd_vel_mps = {1e-2 * rf.cmd_vx_cmps(), 1e-2 * rf.cmd_vy_cmps()};
+  r.cmd_angular_radps = 1e-2 * rf.cmd_w_cradps();
+  r.kick_mps = 1e-2 * rf.kick_cmps();
+  r.dribbler = 1e-2 * rf.dribbler_percent();
+  r.halt = rf.halt();
+}
+
 }  // namespace
 
-std::string encode_frame_record(const Controller& controller, const TeamCommands& commands,
-                                double tick_s) {
+double RecordedFrame::angle_to_vision(double a) const {
+  return defends_positive_x ? wrap_angle(a + kPi) : a;
+}
+
+std::string FrameRecordEncoder::encode(const Controller& controller, const TeamCommands& commands,
+                                       double now_s, double tick_s,
+                                       std::span<const RefereeMessage> referee) {
   const world::World& w = controller.world();
   const TickTrace& trace = controller.trace();
   pb::TeamFrame f;
   f.set_team(std::string(to_string(w.our_color)));
-  f.set_t_us(static_cast<std::int64_t>(std::llround(w.t_s * 1e6)));
+  const auto now_bits = std::bit_cast<std::uint64_t>(now_s);
+  if (first_) {
+    f.set_now_s(now_s);
+  } else {
+    f.set_now_bits_delta(static_cast<std::int64_t>(now_bits - now_bits_));
+  }
+  now_bits_ = now_bits;
+  if (const auto lag = static_cast<std::int32_t>(std::llround(std::clamp(now_s - w.t_s, -1e3, 1e3) * 1e6));
+      lag != 0)
+    f.set_world_lag_us(lag);
   f.set_tick_10us(static_cast<std::int32_t>(std::lround(std::min(tick_s, 1000.0) * 1e5)));
-  f.set_game_phase(std::string(world::to_string(w.game.phase)));
+  for (const RefereeMessage& m : referee) f.add_referee_t_s(m.t_s);
+  set_on_change(first_, phase_, world::to_string(w.game.phase),
+                &pb::TeamFrame::mutable_game_phase, f);
   if (w.game.our_score != 0) f.set_our_score(w.game.our_score);
   if (w.game.their_score != 0) f.set_their_score(w.game.their_score);
   std::uint32_t holds = 0;
@@ -83,20 +281,118 @@ std::string encode_frame_record(const Controller& controller, const TeamCommands
     if (p.arg == world::PredicateArg::kNone && world::evaluate(p.predicate, w)) holds |= 1u << i;
   }
   f.set_predicates(holds);
-  if (!trace.play.empty()) f.set_play(trace.play);
+  set_on_change(first_, play_, trace.play, &pb::TeamFrame::mutable_play, f);
   if (trace.step != 0) f.set_step(trace.step);
   if (trace.vision_stale) f.set_vision_stale(true);
-  if (w.ball.valid) {
-    set(f.mutable_ball(), w.ball.pos_m);
-    set_cm(f.mutable_ball_vel_cmps(), w.ball.vel_mps);
+  if (controller.flipped()) f.set_defends_positive_x(true);
+  if (first_) {
+    ball_mm_.reset();
+    them_cm_.clear();
   }
-  for (const world::RobotState& r : w.us) record_robot(f.add_us(), r, trace, commands);
+  if (w.ball.valid) {
+    put_point(f, &pb::TeamFrame::mutable_ball, &pb::TeamFrame::mutable_ball_delta,
+              to_units(w.ball.pos_m, 1000.0), ball_mm_);
+    set_cm(f.mutable_ball_vel_cmps(), w.ball.vel_mps);
+  } else {
+    f.set_ball_untracked(true);
+    ball_mm_.reset();
+  }
+  for (const world::RobotState& r : w.us)
+    record_robot(f.add_us(), r, trace, commands, robots_, first_);
   for (const world::RobotState& r : w.them) {
     pb::OpponentFrame* of = f.add_them();
     of->set_id(r.id);
-    set_cm(of->mutable_pos_cm(), r.pose.pos_m);  // hundredths: cm
+    put_point(*of, &pb::OpponentFrame::mutable_pos_cm, &pb::OpponentFrame::mutable_pos_delta_cm,
+              to_units(r.pose.pos_m, 100.0), them_cm_[r.id]);
   }
+  const exec::Strategy& strategy = controller.strategy();
+  if (first_) {
+    f.set_seed(controller.seed());
+    for (const int id : controller.config().team.robot_ids) f.add_robot_ids(id);
+    f.set_goalie_id(controller.config().team.goalie_id);
+    if (controller.config().team.defends_positive_x) f.set_team_defends_positive_x(true);
+    f.set_world_latency_s(controller.config().world.latency_s);
+  }
+  if (first_ || strategy.stats_version() != stats_version_) {
+    stats_version_ = strategy.stats_version();
+    std::vector<exec::PlayStats> now = strategy.stats();
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      if (first_ || i >= stats_.size() || !(stats_[i] == now[i])) set_stats(f.add_plays(), now[i]);
+    }
+    stats_ = std::move(now);
+  }
+  first_ = false;
   return f.SerializeAsString();
+}
+
+FrameRecordDecoder::FrameRecordDecoder() : message_(std::make_unique<pb::TeamFrame>()) {}
+FrameRecordDecoder::~FrameRecordDecoder() = default;
+FrameRecordDecoder::FrameRecordDecoder(FrameRecordDecoder&&) noexcept = default;
+FrameRecordDecoder& FrameRecordDecoder::operator=(FrameRecordDecoder&&) noexcept = default;
+
+std::optional<RecordedFrame> FrameRecordDecoder::decode(std::string_view payload) {
+  RecordedFrame out;
+  if (!decode(payload, out)) return std::nullopt;
+  return out;
+}
+
+bool FrameRecordDecoder::decode(std::string_view payload, RecordedFrame& out) {
+  pb::TeamFrame& f = *message_;
+  if (!f.ParseFromArray(payload.data(), static_cast<int>(payload.size()))) return false;
+  if (f.team() == "blue") {
+    out.team = TeamColor::kBlue;
+  } else if (f.team() == "yellow") {
+    out.team = TeamColor::kYellow;
+  } else {
+    return false;
+  }
+  TeamState& state = teams_[out.team];
+  if (f.has_play()) state.play = f.play();
+  if (f.has_game_phase()) state.phase = f.game_phase();
+  if (f.has_now_s()) {
+    state.now_bits = std::bit_cast<std::uint64_t>(f.now_s());
+  } else {
+    state.now_bits += static_cast<std::uint64_t>(f.now_bits_delta());
+  }
+  out.now_s = std::bit_cast<double>(state.now_bits);
+  out.world_t_s = out.now_s - 1e-6 * f.world_lag_us();
+  out.tick_s = 1e-5 * f.tick_10us();
+  out.game_phase = state.phase;
+  out.our_score = f.our_score();
+  out.their_score = f.their_score();
+  out.predicates = f.predicates();
+  out.play = state.play;
+  out.step = f.step();
+  out.ball_m.reset();
+  if (f.ball_untracked() || (!f.has_ball() && !state.ball_mm)) {
+    state.ball_mm.reset();
+  } else {
+    const RecordPoint b =
+        get_point(f.has_ball(), f.ball(), f.has_ball_delta(), f.ball_delta(), state.ball_mm);
+    out.ball_m = Vec2(1e-3 * b.x, 1e-3 * b.y);
+  }
+  out.ball_vel_mps = from_cm(f.ball_vel_cmps());
+  out.us.resize(static_cast<std::size_t>(f.us_size()));  // its robots' storage kept
+  for (int i = 0; i < f.us_size(); ++i)
+    robot_from(f.us(i), state.robots, out.us[static_cast<std::size_t>(i)]);
+  out.them.clear();
+  for (const pb::OpponentFrame& of : f.them()) {
+    const RecordPoint p = get_point(of.has_pos_cm(), of.pos_cm(), of.has_pos_delta_cm(),
+                                    of.pos_delta_cm(), state.them_cm[of.id()]);
+    out.them.push_back({.id = of.id(), .pos_m = {1e-2 * p.x, 1e-2 * p.y}});
+  }
+  out.vision_stale = f.vision_stale();
+  out.defends_positive_x = f.defends_positive_x();
+  out.seed = f.has_seed() ? std::optional<std::uint64_t>(f.seed()) : std::nullopt;
+  out.robot_ids.assign(f.robot_ids().begin(), f.robot_ids().end());
+  out.goalie_id = f.has_goalie_id() ? f.goalie_id() : -1;
+  out.team_defends_positive_x = f.team_defends_positive_x();
+  out.world_latency_s =
+      f.has_world_latency_s() ? std::optional<double>(f.world_latency_s()) : std::nullopt;
+  out.referee_t_s.assign(f.referee_t_s().begin(), f.referee_t_s().end());
+  out.plays.clear();
+  for (const pb::PlayStats& s : f.plays()) out.plays.push_back(stats_from(s));
+  return true;
 }
 
 }  // namespace playmaker::app

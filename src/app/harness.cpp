@@ -102,6 +102,9 @@ void Harness::take_frames() {
       in_flight_.pop_front();
     }
   }
+  // What the frames read back as from their packets (a real team only ever has those), so that a
+  // replay of the log gives the controllers exactly what they had.
+  for (DetectionFrame& f : frames_) vision::round_as_sent(f);
   referee_ = sim_.take_referee_messages();
   if (!settings_.referee && !started_) {
     RefereeMessage m;
@@ -113,6 +116,24 @@ void Harness::take_frames() {
     referee_.push_back(m);
     started_ = true;
   }
+  for (RefereeMessage& m : referee_) referee_as_sent(m);
+}
+
+void Harness::referee_as_sent(RefereeMessage& m) const {
+  // The game controller names each team's goalkeeper in every message; the simulator's referee
+  // leaves that to us. A team without a goalie stays unnamed (-1; the packet would say 0).
+  int goalie[2] = {-1, -1};
+  for (const auto& c : controllers_)
+    goalie[c->color() == TeamColor::kBlue ? 0 : 1] = c->config().team.goalie_id;
+  if (m.goalie_blue < 0) m.goalie_blue = goalie[0];
+  if (m.goalie_yellow < 0) m.goalie_yellow = goalie[1];
+  // Then as it reads back from its packet, arrived at this step (log_replay.h reads it so).
+  std::string error;
+  if (auto sent = io::decode_referee(io::encode_referee(m), sim_.time_s(), &error)) {
+    if (m.goalie_blue < 0) sent->goalie_blue = -1;
+    if (m.goalie_yellow < 0) sent->goalie_yellow = -1;
+    m = std::move(*sent);
+  }
 }
 
 void Harness::step() {
@@ -120,7 +141,8 @@ void Harness::step() {
   last_now_s_ = sim_.time_s();
   const TickInput input = last_input();
   if (recorder_ != nullptr) record_input();
-  for (auto& c : controllers_) {
+  for (std::size_t i = 0; i < controllers_.size(); ++i) {
+    Controller* c = controllers_[i].get();
     const auto start = std::chrono::steady_clock::now();
     const TeamCommands& commands = c->tick(input);
     const double tick_s =
@@ -132,7 +154,7 @@ void Harness::step() {
       (void)recorder_->record(
           {.timestamp_ns = log_time_ns(),
            .type = static_cast<std::int32_t>(io::LogMessageType::kPlaymakerFrame),
-           .payload = encode_frame_record(*c, commands, tick_s)});
+           .payload = encoders_[i].encode(*c, commands, last_now_s_, tick_s, referee_)});
     }
   }
   sim_.step();
@@ -143,7 +165,20 @@ std::int64_t Harness::log_time_ns() const {
   return static_cast<std::int64_t>(std::llround(last_now_s_ * 1e9));
 }
 
+void Harness::record_to(io::LogRecorder* recorder) {
+  recorder_ = recorder;
+  encoders_.assign(controllers_.size(), FrameRecordEncoder{});
+  next_geometry_s_ = -1e9;
+}
+
 void Harness::record_input() {
+  // The field, as SSL-Vision sends it now and then, so that a log says what it was played on.
+  if (last_now_s_ >= next_geometry_s_) {
+    (void)recorder_->record({.timestamp_ns = log_time_ns(),
+                             .type = static_cast<std::int32_t>(io::LogMessageType::kVision2014),
+                             .payload = vision::encode_ssl_geometry(config_.field)});
+    next_geometry_s_ = last_now_s_ + kGeometryPeriodS;
+  }
   // As they arrived at the controllers, in the standard encodings (ssl-protocols.md §1, §2).
   for (const DetectionFrame& f : frames_) {
     (void)recorder_->record({.timestamp_ns = log_time_ns(),

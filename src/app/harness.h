@@ -31,6 +31,7 @@
 
 #include "app_config.h"
 #include "controller.h"
+#include "frame_record.h"
 #include "playmaker/core/log.h"
 #include "playmaker/io/log_recorder.h"
 #include "playmaker/play/ast.h"
@@ -116,8 +117,10 @@ class Harness {
   }
   // Records every step into `recorder` (nullptr: stop): the camera frames and referee messages as
   // the controllers got them (standard vision and referee records) and each controller's frame
-  // record (io/ssl_log.h), stamped with the simulated time. The recorder outlives the recording.
-  void record_to(io::LogRecorder* recorder) { recorder_ = recorder; }
+  // record (io/ssl_log.h), stamped with the simulated time, and the field's geometry packet every
+  // kGeometryPeriodS. Call it after add_team. The recorder outlives the recording.
+  void record_to(io::LogRecorder* recorder);
+  static constexpr double kGeometryPeriodS = 5.0;
 
   [[nodiscard]] const AppConfig& config() const { return config_; }
   [[nodiscard]] std::uint64_t seed() const { return settings_.seed; }
@@ -129,6 +132,8 @@ class Harness {
 
  private:
   void take_frames();
+  // `m` with the teams' goalies named, as it reads back from its packet.
+  void referee_as_sent(RefereeMessage& m) const;
   void record_input();
   [[nodiscard]] std::int64_t log_time_ns() const;
 
@@ -148,6 +153,8 @@ class Harness {
   double last_now_s_ = 0.0;
   std::vector<double> tick_s_;
   io::LogRecorder* recorder_ = nullptr;
+  std::vector<FrameRecordEncoder> encoders_;  // per controller, while recording
+  double next_geometry_s_ = 0.0;
 };
 
 // A match's team as `playmaker sim` plays it: ids 0..robots_per_team-1, the last one the goalie,

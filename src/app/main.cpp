@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   playmaker::app::add_run_command(app, &exit_code);
   playmaker::app::add_experiment_command(app, &exit_code);
   playmaker::app::add_log_command(app, &exit_code);
+  playmaker::app::add_render_command(app, &exit_code);
+  playmaker::app::add_report_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

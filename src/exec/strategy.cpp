@@ -102,8 +102,14 @@ bool Strategy::load_weights(const std::filesystem::path& path) {
     return false;
   }
   for (const auto& e : parsed->errors) log_.warn(kLog, "{}", e);
+  const int taken = set_weights(parsed->entries);
+  log_.info(kLog, "{}: {} play weights loaded", path.string(), taken);
+  return true;
+}
+
+int Strategy::set_weights(const std::vector<play::WeightEntry>& weights) {
   int taken = 0;
-  for (const auto& w : parsed->entries) {
+  for (const auto& w : weights) {
     for (std::size_t i = 0; i < playbook_.entries.size(); ++i) {
       if (playbook_.entries[i].name != w.name) continue;
       weights_[i] = w.weight;
@@ -111,8 +117,8 @@ bool Strategy::load_weights(const std::filesystem::path& path) {
     }
   }
   play::keep_in_range(cfg_.adaptation, weights_);
-  log_.info(kLog, "{}: {} play weights loaded", path.string(), taken);
-  return true;
+  ++stats_version_;
+  return taken;
 }
 
 void Strategy::replace_playbook(play::Playbook playbook) {
@@ -133,6 +139,7 @@ void Strategy::replace_playbook(play::Playbook playbook) {
   playbook_ = std::move(playbook);
   weights_ = std::move(weights);
   stats_ = std::move(stats);
+  ++stats_version_;
   play::keep_in_range(cfg_.adaptation, weights_);
   executor_.clear();
   current_.reset();
@@ -148,6 +155,7 @@ void Strategy::credit(Run& run, play::Outcome outcome, const std::string& reason
   const std::string& name = playbook_.entries[run.entry].name;
   const double ran_s = until_t_s - run.start_t_s;
   PlayStats& s = stats_[run.entry];
+  ++stats_version_;
   if (!(ran_s > cfg_.credit.credit_min_runtime_s)) {
     log_.info(kLog, "{}: {} ({}) after {:.2f} s: no credit (under {:g} s)", name,
               play::to_string(outcome), reason, ran_s, cfg_.credit.credit_min_runtime_s);
@@ -197,7 +205,10 @@ void Strategy::end_current(std::optional<play::Outcome> outcome, const std::stri
     log_.info(kLog, "{}: ended ({}) after {:.2f} s", playbook_.entries[current_->entry].name,
               reason, t_s - current_->start_t_s);
   }
-  if (!current_->credited) ++stats_[current_->entry].uncredited;
+  if (!current_->credited) {
+    ++stats_[current_->entry].uncredited;
+    ++stats_version_;
+  }
   last_ = current_;
   last_->end_t_s = t_s;
   current_.reset();
@@ -267,6 +278,7 @@ void Strategy::select(const world::World& world) {
   if (log_.enabled(LogLevel::kInfo)) log_.info(kLog, "select: {}", play::describe(sel, playbook_));
   const std::size_t i = *sel.chosen;
   ++stats_[i].selections;
+  ++stats_version_;
   current_ = Run{};
   current_->entry = i;
   current_->start_t_s = world.t_s;

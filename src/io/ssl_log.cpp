@@ -116,6 +116,8 @@ LogReader::LogReader(const std::filesystem::path& path) : path_(path) {
     throw LogFormatError(fmt::format("{}: cannot be read: {}", path.string(),
                                      errno != 0 ? std::strerror(errno) : "zlib refused it"));
   }
+  // Reads of a few hundred bytes a record: a larger buffer than zlib's 8 KB halves the calls.
+  (void)gzbuffer(gz(file_), 256 * 1024);
   std::array<unsigned char, kLogHeaderBytes> h{};
   const std::size_t got = read(h.data(), h.size());
   if (got < kLogMagic.size() ||
@@ -154,16 +156,21 @@ std::size_t LogReader::read(void* data, std::size_t size) {
 }
 
 std::optional<LogRecord> LogReader::next() {
-  if (truncated_) return std::nullopt;
+  LogRecord r;
+  if (!next(r)) return std::nullopt;
+  return r;
+}
+
+bool LogReader::next(LogRecord& r) {
+  if (truncated_) return false;
   std::array<unsigned char, kRecordHeaderBytes> h{};
   const std::uint64_t at = offset_;
   const std::size_t got = read(h.data(), h.size());
-  if (got == 0) return std::nullopt;
+  if (got == 0) return false;
   if (got < h.size()) {
     truncated_ = true;
-    return std::nullopt;
+    return false;
   }
-  LogRecord r;
   r.timestamp_ns = static_cast<std::int64_t>(get_be(h.data(), 8));
   r.type = static_cast<std::int32_t>(get_be(h.data() + 8, 4));
   const auto size = static_cast<std::int32_t>(get_be(h.data() + 12, 4));
@@ -174,9 +181,9 @@ std::optional<LogRecord> LogReader::next() {
   r.payload.resize(static_cast<std::size_t>(size));
   if (read(r.payload.data(), r.payload.size()) < r.payload.size()) {
     truncated_ = true;
-    return std::nullopt;
+    return false;
   }
-  return r;
+  return true;
 }
 
 }  // namespace playmaker::io

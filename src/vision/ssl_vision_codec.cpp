@@ -185,6 +185,42 @@ std::optional<SslVisionPacket> SslVisionDecoder::decode(std::span<const std::uin
 
 namespace {
 
+// A double through a float, and metres through a float of millimetres, as the wire has them.
+// Through memory: GCC 12 at -O2 vectorised `static_cast<float>(x) * k` on a Vec2's two
+// coordinates without the float (seen in this function's code), which is not what the packet
+// holds.
+double as_sent(double v) {
+  const volatile float f = static_cast<float>(v);
+  return f;
+}
+double as_sent_m(double m) {
+  return as_sent(m * kMToMm) * kMmToM;
+}
+
+}  // namespace
+
+void round_as_sent(DetectionFrame& frame) {
+  frame.frame_number = static_cast<std::uint32_t>(frame.frame_number);
+  frame.camera_id = static_cast<int>(
+      std::min<std::uint32_t>(static_cast<std::uint32_t>(frame.camera_id), 1u << 20));
+  for (BallDetection& b : frame.balls) {
+    b.pos_m = {as_sent_m(b.pos_m.x()), as_sent_m(b.pos_m.y())};
+    b.confidence = std::clamp(as_sent(b.confidence), 0.0, 1.0);
+    b.pixel = {as_sent(b.pixel.x()), as_sent(b.pixel.y())};
+  }
+  for (auto* robots : {&frame.robots_blue, &frame.robots_yellow}) {
+    for (RobotDetection& r : *robots) {
+      r.pos_m = {as_sent_m(r.pos_m.x()), as_sent_m(r.pos_m.y())};
+      r.orientation_rad = wrap_angle(as_sent(r.orientation_rad));
+      r.confidence = std::clamp(as_sent(r.confidence), 0.0, 1.0);
+      r.pixel = {as_sent(r.pixel.x()), as_sent(r.pixel.y())};
+      if (r.id < 0) r.id = -1;  // sent without an id
+    }
+  }
+}
+
+namespace {
+
 template <typename Add>
 void write_robot(const RobotDetection& r, double height_m, Add* robot) {
   robot->set_confidence(static_cast<float>(r.confidence));

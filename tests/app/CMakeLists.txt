@@ -11,3 +11,8 @@ set_tests_properties(experiment.cli PROPERTIES TIMEOUT 600)
 add_test(NAME log.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/log_cli_test.py
                               $<TARGET_FILE:playmaker>)
 set_tests_properties(log.cli PROPERTIES TIMEOUT 600)
+
+# `playmaker render` from outside: the PNG, SVG and video it writes, its messages, exit codes.
+add_test(NAME render.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.py
+                                 $<TARGET_FILE:playmaker>)
+set_tests_properties(render.cli PROPERTIES TIMEOUT 600)

@@ -13,10 +13,14 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <set>
 #include <thread>
 
+#include "log_replay.h"
 #include "playmaker/io/null_link.h"
+#include "playmaker/io/ssl_log.h"
+#include "playmaker/play/parser.h"
 #include "playmaker/io/referee_codec.h"
 #include "playmaker/io/udp_multicast.h"
 #include "playmaker/source_tree.h"
@@ -81,6 +85,7 @@ class CompetitionLoopTest : public ::testing::Test {
     LoopSettings settings;
     settings.weights_path = dir_ / "running.plb";
     settings.frame_log = dir_ / "logs" / "frames.jsonl";
+    settings.ssl_log = ssl_log_;
     loop_ = std::make_unique<CompetitionLoop>(app_, settings, std::move(parts), loop_clock,
                                               Logger::null());
   }
@@ -142,6 +147,7 @@ class CompetitionLoopTest : public ::testing::Test {
 
   SimClock clock_;
   fs::path dir_;
+  fs::path ssl_log_;  // LoopSettings::ssl_log for the next start()
   AppConfig app_;
   io::NullRobotLink* link_ = nullptr;
   std::optional<io::UdpMulticastSender> vision_out_;
@@ -229,6 +235,59 @@ TEST_F(CompetitionLoopTest, GeometryPacketsUpdateTheField) {
   play_for(0.2, true, RefereeCommand::kStop, 1);
   EXPECT_EQ(loop_->stats().field_updates, 1U);
   EXPECT_EQ(frames_missing_robots_, 0);
+}
+
+// `playmaker run --log`: the run's SSL log has the field, every frame's detections and referee
+// messages and a frame record per tick, and replays to the same frame records (the controller at a
+// competition is as deterministic given its input as in the simulator).
+TEST_F(CompetitionLoopTest, AnSslLogOfTheRunReplaysToTheSameFrameRecords) {
+  ssl_log_ = fs::temp_directory_path() / fmt::format("playmaker_run_{}.log.gz", ::getpid());
+  start("ssl_log");
+  play_for(1.0, true, RefereeCommand::kForceStart, 1);
+  const LoopStats s = loop_->stats();
+  const std::uint64_t ticks = s.ticks;
+  loop_->shutdown();
+  EXPECT_EQ(loop_->stats().ssl_log_dropped, 0U);
+  EXPECT_TRUE(loop_->stats().ssl_log_error.empty());
+  EXPECT_NE(to_text(loop_->stats()).find("SSL log"), std::string::npos);
+  loop_.reset();
+
+  std::map<std::int32_t, std::uint64_t> by_type;
+  {
+    io::LogReader reader(ssl_log_);
+    vision::SslVisionDecoder decoder;
+    bool first = true;
+    while (auto r = reader.next()) {
+      ++by_type[r->type];
+      if (first) {  // the field comes first
+        const auto p = decoder.decode(r->payload);
+        EXPECT_TRUE(p && p->field && !p->detection);
+        first = false;
+      }
+    }
+    EXPECT_FALSE(reader.truncated());
+  }
+  EXPECT_EQ(by_type[static_cast<std::int32_t>(io::LogMessageType::kPlaymakerFrame)], ticks);
+  EXPECT_GE(by_type[static_cast<std::int32_t>(io::LogMessageType::kVision2014)], s.vision_frames);
+  EXPECT_EQ(by_type[static_cast<std::int32_t>(io::LogMessageType::kRefbox2013)],
+            s.referee_messages);
+
+  std::uint64_t replayed = 0, same = 0, moving = 0;
+  (void)replay_log(ssl_log_,
+                   {.config = app_,
+                    .playbook = *play::load_playbook(app_.playbook).value,
+                    .teams = {app_.team.color}},
+                   [&](const ReplayTick& t) {
+                     ++replayed;
+                     RecordedFrame f = *t.frame;
+                     f.tick_s = t.original->tick_s;
+                     if (f == *t.original) ++same;
+                     for (const RecordedRobot& r : f.us) moving += r.cmd_vel_mps.norm() > 0.0;
+                   });
+  EXPECT_EQ(replayed, ticks);
+  EXPECT_EQ(same, ticks);
+  EXPECT_GT(moving, 0U);
+  fs::remove(ssl_log_);
 }
 
 // The clock run() paces itself by, simulated: its waits jump to the next frame, and once it reaches

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""`playmaker sim --log` and `playmaker log info` from outside (issue 15): the real binary.
+"""`playmaker sim --log`, `log info`, `log replay` and `report` from outside (issue 15).
 
 Usage: log_cli_test.py PLAYMAKER_BINARY
 Records 5 s of a simulated match (plain and gzipped), reads the container back here by its
 published layout (ssl-protocols.md §4: "SSL_LOG_FILE", int32 BE version 1, records of int64 BE
 time, int32 BE type, int32 BE size, payload), and checks what `log info` says of it, of a copy cut
-mid-record and of a file that is not a log.
+mid-record and of a file that is not a log; replays the log (our controller again, tick for
+tick: the same frame records) and writes its report.
 """
 import gzip
 import json
@@ -83,6 +84,34 @@ with tempfile.TemporaryDirectory() as tmp:
     check("not an SSL log file" in bad.stderr and "notes.txt" in bad.stderr, f"not a log: {bad.stderr}")
     nowhere = run("sim", "--duration", "1", "--log", str(Path(tmp) / "no" / "dir" / "x.log"), expect=1)
     check("x.log: cannot be written" in nowhere.stderr, f"unwritable log: {nowhere.stderr}")
+
+    # The replay: the same controller on the same input makes the same records, tick for tick.
+    replay = run("log", "replay", str(plain)).stdout
+    check("Against the log's own frame records: 600 of 600 ticks the same" in replay,
+          f"log replay: {replay[-400:]}")
+    check(" blue " in replay and " yellow " in replay and "play " in replay, "log replay lines")
+    again = Path(tmp) / "again.log.gz"
+    run("log", "replay", "--out", str(again), str(plain))
+    again_info = json.loads(run("log", "info", "--json", str(again)).stdout)
+    check(again_info["records"] == len(recs) and again_info["by_type"] == info["by_type"],
+          f"replay --out: {again_info}")
+    lines = [json.loads(l) for l in
+             run("log", "replay", "--team", "yellow", "--json", str(plain)).stdout.splitlines()]
+    check(lines and all(l["team"] == "yellow" and "predicates" in l for l in lines),
+          "replay --json: one object a line, for the team asked")
+    bad_replay = run("log", "replay", str(notes), expect=1)
+    check("notes.txt" in bad_replay.stderr, f"replay of a non-log: {bad_replay.stderr}")
+
+    # The report: the summary on stdout, Markdown and PNG plots in the folder.
+    out = Path(tmp) / "report"
+    summary = run("report", str(packed), "--out", str(out)).stdout
+    check("Score:" in summary and "sel" in summary and "weight" in summary, f"report: {summary}")
+    md = (out / "report.md").read_text()
+    check("| play | selected |" in md and "blue-weights.png" in md, "report.md")
+    for png in ("blue-weights.png", "blue-outcomes.png", "yellow-weights.png"):
+        check((out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", f"{png} is not a PNG")
+    default = run("report", str(plain)).stdout
+    check((Path(tmp) / "m-report" / "report.md").exists(), f"report's default folder: {default}")
 
 print("log CLI:", "FAILED" if failures else "ok")
 sys.exit(1 if failures else 0)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "ssl_vision_wrapper.pb.h"
 
@@ -192,6 +193,45 @@ TEST(SslVisionCodec, LineNameThatIsNotUtf8IsReadSilently) {
   const auto packet = d.decode(w.SerializeAsString());
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
   EXPECT_TRUE(packet && packet->field);
+}
+
+}  // namespace
+}  // namespace playmaker::vision
+
+namespace playmaker::vision {
+namespace {
+
+// The simulated match gives its controllers round_as_sent frames so that a replay of its log
+// reproduces them: it must be exactly what the packet reads back as.
+TEST(SslVisionCodec, RoundAsSentIsWhatThePacketReadsBackAs) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(-6.5, 6.5), angle(-4.0, 4.0), unit(0.0, 1.0),
+      px(0.0, 780.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    DetectionFrame f;
+    f.camera_id = trial % 4;
+    f.frame_number = (std::uint64_t{1} << 33) + static_cast<std::uint64_t>(trial);
+    f.t_capture_s = 1000.0 + unit(rng);
+    f.t_sent_s = f.t_capture_s + 0.004 * unit(rng);
+    f.balls.push_back({.pos_m = {pos(rng), pos(rng)}, .confidence = unit(rng),
+                       .pixel = {px(rng), px(rng)}});
+    for (int i = 0; i < 6; ++i) {
+      const RobotDetection r{.id = i == 5 ? -1 : i,
+                             .pos_m = {pos(rng), pos(rng)},
+                             .orientation_rad = angle(rng),
+                             .confidence = unit(rng),
+                             .pixel = {px(rng), px(rng)}};
+      (i % 2 == 0 ? f.robots_blue : f.robots_yellow).push_back(r);
+    }
+    const auto packet = SslVisionDecoder().decode(encode_ssl_detection(f));
+    ASSERT_TRUE(packet && packet->detection);
+    round_as_sent(f);
+    EXPECT_EQ(f.frame_number, packet->detection->frame_number);
+    EXPECT_EQ(f.balls, packet->detection->balls) << trial;
+    EXPECT_EQ(f.robots_blue, packet->detection->robots_blue) << trial;
+    EXPECT_EQ(f.robots_yellow, packet->detection->robots_yellow) << trial;
+    EXPECT_EQ(f, *packet->detection) << trial;
+  }
 }
 
 }  // namespace

@@ -33,10 +33,11 @@ void BM_LogFrame(benchmark::State& state) {
   {
     io::LogRecorder recorder(path);
     std::int64_t t = 0;
+    app::FrameRecordEncoder encoder;
     for (auto _ : state) {
       (void)recorder.record({.timestamp_ns = t++,
                              .type = static_cast<std::int32_t>(io::LogMessageType::kPlaymakerFrame),
-                             .payload = app::encode_frame_record(blue, commands, 1e-4)});
+                             .payload = encoder.encode(blue, commands, 10.0, 1e-4)});
     }
     state.counters["dropped"] = static_cast<double>(recorder.dropped());
   }

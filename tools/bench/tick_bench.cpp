@@ -4,17 +4,31 @@
 // all).
 // The target (issue 7): median under 200 µs, 99th percentile under 1 ms; the camera period is
 // 16.7 ms. The percentiles of single ticks are reported as counters p50_us and p99_us.
+//
+// BM_Tick/5v5/recording: the same frame with recording on, as `playmaker sim --log` does it (the
+// frame's vision and referee records and the controller's frame record serialised and handed to
+// the recorder's writer thread). Target (issue 15): within 5 % of BM_Tick/5v5.
 
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "app_config.h"
 #include "controller.h"
+#include "frame_record.h"
 #include "harness.h"
+#include "playmaker/io/log_recorder.h"
+#include "playmaker/io/referee_codec.h"
+#include "playmaker/io/ssl_log.h"
 #include "playmaker/play/parser.h"
+#include "playmaker/vision/ssl_vision_codec.h"
 
 namespace playmaker {
 namespace {
@@ -48,7 +62,28 @@ std::vector<RecordedFrame> record_game() {
   return out;
 }
 
-void BM_Tick(benchmark::State& state) {
+// What the harness records of one tick: the input, then the controller's frame record.
+void record_tick(io::LogRecorder& recorder, app::FrameRecordEncoder& encoder,
+                 const app::Controller& controller, const app::TickInput& in,
+                 const TeamCommands& commands) {
+  const auto t_ns = static_cast<std::int64_t>(in.now_s * 1e9);
+  for (const DetectionFrame& f : in.frames) {
+    (void)recorder.record({.timestamp_ns = t_ns,
+                           .type = static_cast<std::int32_t>(io::LogMessageType::kVision2014),
+                           .payload = vision::encode_ssl_detection(f)});
+  }
+  for (const RefereeMessage& m : in.referee) {
+    const std::vector<std::uint8_t> bytes = io::encode_referee(m);
+    (void)recorder.record({.timestamp_ns = t_ns,
+                           .type = static_cast<std::int32_t>(io::LogMessageType::kRefbox2013),
+                           .payload = std::string(bytes.begin(), bytes.end())});
+  }
+  (void)recorder.record({.timestamp_ns = t_ns,
+                         .type = static_cast<std::int32_t>(io::LogMessageType::kPlaymakerFrame),
+                         .payload = encoder.encode(controller, commands, in.now_s, 1e-4)});
+}
+
+void run_ticks(benchmark::State& state, bool recording) {
   static const std::vector<RecordedFrame> game = record_game();
   const app::AppConfig config = app::load_app_config(app::default_config_path());
   // Blue's configuration in that game: the harness's own (app::sim_team_config).
@@ -72,6 +107,11 @@ void BM_Tick(benchmark::State& state) {
   std::vector<double> ticks_us;
   ticks_us.reserve(1 << 16);
   std::vector<DetectionFrame> frames;
+  const auto log_path = std::filesystem::temp_directory_path() /
+                        ("playmaker-tick-bench-" + std::to_string(::getpid()) + ".log");
+  std::optional<io::LogRecorder> recorder;
+  app::FrameRecordEncoder encoder;
+  if (recording) recorder.emplace(log_path);
   for (auto _ : state) {
     state.PauseTiming();
     if (i >= game.size()) {
@@ -90,7 +130,9 @@ void BM_Tick(benchmark::State& state) {
     ++i;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(controller.tick(in));
+    const TeamCommands& commands = controller.tick(in);
+    if (recorder) record_tick(*recorder, encoder, controller, in, commands);
+    benchmark::DoNotOptimize(commands);
     const auto t1 = std::chrono::steady_clock::now();
     ticks_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
@@ -99,8 +141,21 @@ void BM_Tick(benchmark::State& state) {
     state.counters["p50_us"] = ticks_us[ticks_us.size() / 2];
     state.counters["p99_us"] = ticks_us[std::min(ticks_us.size() - 1, ticks_us.size() * 99 / 100)];
   }
+  if (recorder) {
+    state.counters["dropped"] = static_cast<double>(recorder->dropped());
+    recorder.reset();
+    std::filesystem::remove(log_path);
+  }
+}
+
+void BM_Tick(benchmark::State& state) {
+  run_ticks(state, false);
+}
+void BM_TickRecording(benchmark::State& state) {
+  run_ticks(state, true);
 }
 BENCHMARK(BM_Tick)->Name("BM_Tick/5v5")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TickRecording)->Name("BM_Tick/5v5/recording")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace playmaker

@@ -105,9 +105,14 @@ class Strategy {
   // Takes the weights of the plays that `path` names (others keep theirs). False when the file
   // cannot be read; bad lines are logged and skipped.
   bool load_weights(const std::filesystem::path& path);
+  // Takes the weights of the plays named (others keep theirs); returns how many it took.
+  int set_weights(const std::vector<play::WeightEntry>& weights);
 
   [[nodiscard]] std::string current_play() const;
   [[nodiscard]] std::vector<PlayStats> stats() const;
+  // Changes whenever stats() may have (a selection, a credit, an uncredited end, weights loaded or
+  // a new playbook): a recorder compares it instead of the statistics every frame.
+  [[nodiscard]] std::uint64_t stats_version() const { return stats_version_; }
   [[nodiscard]] const std::vector<double>& weights() const { return weights_; }
   [[nodiscard]] const play::Playbook& playbook() const { return playbook_; }
   [[nodiscard]] const PlayExecutor& executor() const { return executor_; }
@@ -146,6 +151,7 @@ class Strategy {
   std::optional<std::size_t> executing_;  // the entry the executor runs (maybe ended, in Stop)
   bool logged_nothing_ = false;           // "nothing applicable" was logged and still holds
   WeightsSink weights_sink_;
+  std::uint64_t stats_version_ = 0;
 };
 
 }  // namespace playmaker::exec

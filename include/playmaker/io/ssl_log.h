@@ -95,6 +95,9 @@ class LogReader {
   // it is read. Throws LogFormatError on a size field no writer makes (negative, or more than
   // kMaxRecordBytes).
   [[nodiscard]] std::optional<LogRecord> next();
+  // The same into `record`, reusing its storage (a reader of a whole log allocates little).
+  // False at the end.
+  [[nodiscard]] bool next(LogRecord& record);
   [[nodiscard]] bool truncated() const { return truncated_; }
   // Bytes of the (uncompressed) log read so far.
   [[nodiscard]] std::uint64_t offset() const { return offset_; }

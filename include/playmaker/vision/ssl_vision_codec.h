@@ -71,6 +71,13 @@ class SslVisionDecoder {
   SslVisionDecoderStats stats_;
 };
 
+// `frame` as it reads back from its SSL-Vision packet: encode_ssl_detection then decode, without
+// the bytes (floats for millimetres, angles, confidences and pixels; a 32-bit frame number). The
+// simulated match gives its controllers this, so that what they saw is what its log holds and a
+// replay of the log reproduces them exactly. Allocates nothing. Values must be finite (a packet
+// with others is dropped by the decoder).
+void round_as_sent(DetectionFrame& frame);
+
 // Encoders (for tests, the fuzzer's seeds, and anything that publishes SSL-Vision packets).
 // `robot_height_m` is written into each robot's height. A robot with id -1 is sent without id.
 [[nodiscard]] std::string encode_ssl_detection(const DetectionFrame& frame,

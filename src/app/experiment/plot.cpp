@@ -125,12 +125,27 @@ void save(const std::filesystem::path& path, const cv::Mat& m) {
   if (!ok) throw std::runtime_error(path.string() + ": cannot be written");
 }
 
-void draw_series(cv::Mat& m, const Frame& f, const Series& s) {
+void draw_series(cv::Mat& m, const Frame& f, const Series& s, double x_start, double x_step) {
   for (std::size_t i = 1; i < s.y.size(); ++i) {
     if (s.dashed && i % 4 >= 2) continue;
-    const cv::Point2d a = f.at(double(i), std::clamp(s.y[i - 1], f.y0, f.y1));
-    const cv::Point2d b = f.at(double(i + 1), std::clamp(s.y[i], f.y0, f.y1));
+    const cv::Point2d a =
+        f.at(x_start + x_step * double(i - 1), std::clamp(s.y[i - 1], f.y0, f.y1));
+    const cv::Point2d b = f.at(x_start + x_step * double(i), std::clamp(s.y[i], f.y0, f.y1));
     draw_line(m, a, b, bgr(s.colour), 2);
+  }
+}
+
+// One bar of a stacked chart at [x0, x1]: its values bottom up, in the palette's order.
+void draw_stack(cv::Mat& m, const Frame& f, double x0, double x1, const std::vector<double>& v,
+                double y_max) {
+  double below = 0.0;
+  for (std::size_t b = 0; b < v.size(); ++b) {
+    if (!(v[b] > 0.0)) continue;
+    const cv::Point2d top = f.at(x0, std::min(below + v[b], y_max));
+    const cv::Point2d base = f.at(x1, std::min(below, y_max));
+    cv::rectangle(m, cv::Point(int(top.x), int(top.y)), cv::Point(int(base.x), int(base.y)),
+                  bgr(palette(b)), cv::FILLED);
+    below += v[b];
   }
 }
 
@@ -149,14 +164,15 @@ void write_line_charts(const std::filesystem::path& path, const std::vector<Line
     const LineChart& c = panels[k];
     std::size_t n = 1;
     for (const Series& s : c.series) n = std::max(n, s.y.size());
-    const Frame f = axes(m, {kPanelW * static_cast<int>(k), 0}, c.title, c.x_label, c.y_label, 1.0,
-                         std::max(2.0, double(n)), c.y_min, c.y_max, true);
+    const double x_end = c.x_start + c.x_step * std::max(1.0, double(n) - 1.0);
+    const Frame f = axes(m, {kPanelW * static_cast<int>(k), 0}, c.title, c.x_label, c.y_label,
+                         c.x_start, x_end, c.y_min, c.y_max, true);
     for (const auto& [y, label] : c.reference_lines) {
-      const cv::Point2d p = f.at(1.0, y);
+      const cv::Point2d p = f.at(c.x_start, y);
       draw_line(m, p, cv::Point2d(double(f.area.x + f.area.width), p.y), kGrey, 1);
       text(m, label, {f.area.x + 4, int(p.y) - 4}, 0.38, {110, 110, 110});
     }
-    for (const Series& s : c.series) draw_series(m, f, s);
+    for (const Series& s : c.series) draw_series(m, f, s, c.x_start, c.x_step);
     std::vector<std::pair<std::string, Rgb>> entries;
     for (const Series& s : c.series)
       if (!s.label.empty()) entries.emplace_back(s.label, s.colour);
@@ -183,6 +199,10 @@ void write_bar_chart(const std::filesystem::path& path, const BarChart& c) {
   for (std::size_t g = 0; g < c.groups.size(); ++g) {
     text(m, c.groups[g], {int(f.at(double(g) + 0.5, 0.0).x), f.area.y + f.area.height + 18},
          kTextScale, kBlack, true);
+    if (c.stacked) {
+      if (g < c.values.size()) draw_stack(m, f, double(g) + 0.2, double(g) + 0.8, c.values[g], c.y_max);
+      continue;
+    }
     for (std::size_t b = 0; b < bars && b < c.values[g].size(); ++b) {
       const double x0 = double(g) + group_w * (double(b) + 0.5);
       const cv::Point2d top = f.at(x0, std::min(c.values[g][b], c.y_max));

@@ -19,7 +19,7 @@ struct Rgb {
 
 struct Series {
   std::string label;
-  std::vector<double> y;  // at x = 1, 2, ... (trials)
+  std::vector<double> y;  // at x = x_start, x_start + x_step, ... of its chart (trials: 1, 2, ...)
   Rgb colour{};
   bool dashed = false;
 };
@@ -32,6 +32,8 @@ struct LineChart {
   double y_max = 1.0;
   std::vector<Series> series;
   std::vector<std::pair<double, std::string>> reference_lines;  // horizontal, grey, labelled
+  double x_start = 1.0;
+  double x_step = 1.0;
 };
 
 struct BarChart {
@@ -44,6 +46,8 @@ struct BarChart {
   std::vector<std::vector<double>> values, lo, hi;
   std::vector<std::vector<double>> markers;  // optional: a black tick per bar (the paper's value)
   std::string marker_label;
+  // One bar per group, its values stacked in the order of bar_labels (no error bars, markers).
+  bool stacked = false;
 };
 
 // Writes the panels side by side into one PNG (each 520 x 380 pixels). Throws std::runtime_error

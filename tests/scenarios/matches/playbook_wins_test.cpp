@@ -21,9 +21,13 @@
 namespace playmaker::scenarios {
 namespace {
 
-// main.plb against naive.plb, the teams changing ends at half time: these 20 matches 109-35,
-// 17 won, none lost, 0 defense-area frames; 40 seeds (PLAYMAKER_MATCHES=40) 205-72, 32 won,
-// 5 lost. The edge is main.plb's patient attack (o_dribble_shoot): without it these 20 went
+// main.plb against naive.plb, the teams changing ends at half time: these 20 matches 74-41,
+// 15 won, 4 lost, 0 defense-area frames; 40 seeds (PLAYMAKER_MATCHES=40) 166-80, 33 won, 6 lost.
+// Since issue 15 the controllers get the detections as they read back from their SSL-Vision
+// packets (float millimetres, vision::round_as_sent), as at a competition, so that a match's log
+// replays exactly: that change of a ten-thousandth of a millimetre alone took these 20 from
+// 109-35 (17 won, none lost; 40 seeds 205-72, 32 won, 5 lost), seeds 21-40 hardly moving (96-37
+// to 92-39). The edge is main.plb's patient attack (o_dribble_shoot): without it these 20 went
 // 48-39 with 7 lost (98-87 and 16 lost over 40), and naive.plb against itself went 75-76 over
 // 40. The matches are chaotic: the same build gives the same scores, but any change reshuffles
 // them, and a 20-match goal difference is noisy by about +-10. 1-2 minutes on two threads;
