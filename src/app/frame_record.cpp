@@ -111,11 +111,13 @@ void simplify(const std::vector<Vec2>& path, std::size_t first, std::size_t last
 void set_path(pb::RobotFrame* rf, const Vec2& from, const RecordPoint& from_mm,
               const std::vector<Vec2>& path) {
   if (path.empty()) return;
-  std::vector<Vec2> points;
-  points.reserve(path.size() + 1);
+  // Scratch kept from record to record (encoding allocates nothing it does not hand over).
+  thread_local std::vector<Vec2> points;
+  thread_local std::vector<bool> keep;
+  points.clear();
   points.push_back(from);
   points.insert(points.end(), path.begin(), path.end());
-  std::vector<bool> keep(points.size(), false);
+  keep.assign(points.size(), false);
   keep.back() = true;
   simplify(points, 0, points.size() - 1, keep);
   auto [px, py] = cm_of(from_mm);
@@ -252,12 +254,18 @@ double RecordedFrame::angle_to_vision(double a) const {
   return defends_positive_x ? wrap_angle(a + kPi) : a;
 }
 
+FrameRecordEncoder::FrameRecordEncoder() : message_(std::make_unique<pb::TeamFrame>()) {}
+FrameRecordEncoder::~FrameRecordEncoder() = default;
+FrameRecordEncoder::FrameRecordEncoder(FrameRecordEncoder&&) noexcept = default;
+FrameRecordEncoder& FrameRecordEncoder::operator=(FrameRecordEncoder&&) noexcept = default;
+
 std::string FrameRecordEncoder::encode(const Controller& controller, const TeamCommands& commands,
                                        double now_s, double tick_s,
                                        std::span<const RefereeMessage> referee) {
   const world::World& w = controller.world();
   const TickTrace& trace = controller.trace();
-  pb::TeamFrame f;
+  pb::TeamFrame& f = *message_;  // cleared and refilled: its sub-messages are kept
+  f.Clear();
   f.set_team(std::string(to_string(w.our_color)));
   const auto now_bits = std::bit_cast<std::uint64_t>(now_s);
   if (first_) {

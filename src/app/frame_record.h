@@ -111,6 +111,11 @@ struct RecordedRobotState {
 
 class FrameRecordEncoder {
  public:
+  FrameRecordEncoder();
+  ~FrameRecordEncoder();
+  FrameRecordEncoder(FrameRecordEncoder&&) noexcept;
+  FrameRecordEncoder& operator=(FrameRecordEncoder&&) noexcept;
+
   // The serialised playmaker.log.TeamFrame for `controller`'s last tick at loop time `now_s`,
   // which was given `referee`, sent `commands` and took `tick_s`.
   [[nodiscard]] std::string encode(const Controller& controller, const TeamCommands& commands,
@@ -125,6 +130,7 @@ class FrameRecordEncoder {
   std::map<int, std::optional<RecordPoint>> them_cm_;
   std::optional<RecordPoint> ball_mm_;
   std::uint64_t now_bits_ = 0;
+  std::unique_ptr<playmaker::log::TeamFrame> message_;  // refilled every record
   std::uint64_t stats_version_ = 0;
   std::vector<exec::PlayStats> stats_;
 };

@@ -167,7 +167,8 @@ std::int64_t Harness::log_time_ns() const {
 
 void Harness::record_to(io::LogRecorder* recorder) {
   recorder_ = recorder;
-  encoders_.assign(controllers_.size(), FrameRecordEncoder{});
+  encoders_.clear();
+  encoders_.resize(controllers_.size());
   next_geometry_s_ = -1e9;
 }
 

@@ -1,5 +1,6 @@
 #include "playmaker/io/log_recorder.h"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <utility>
@@ -22,6 +23,7 @@ LogRecorder::~LogRecorder() {
 }
 
 bool LogRecorder::record(LogRecord r) {
+  bool wake = false;
   {
     const std::lock_guard lock(mutex_);
     const std::size_t bytes = r.payload.size() + kRecordHeaderBytes;
@@ -29,12 +31,14 @@ bool LogRecorder::record(LogRecord r) {
       ++dropped_;
       return false;
     }
+    // Only the record that fills the batch wakes the writer early.
+    wake = queued_bytes_ < config_.wake_bytes && queued_bytes_ + bytes >= config_.wake_bytes;
     queued_bytes_ += bytes;
     queue_.push_back(std::move(r));
     ++recorded_;
     flushed_ = false;
   }
-  wake_.notify_one();
+  if (wake) wake_.notify_one();
   return true;
 }
 
@@ -65,6 +69,8 @@ void LogRecorder::run() {
   using Clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(config_.flush_period_s));
+  const auto batch_period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(config_.batch_period_s));
   auto last_flush = Clock::now();
   std::vector<LogRecord> batch;
   for (;;) {
@@ -72,8 +78,10 @@ void LogRecorder::run() {
     bool sync_now = false;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait_until(lock, last_flush + period,
-                       [&] { return stop_ || sync_requested_ || !queue_.empty(); });
+      const auto batch_due = Clock::now() + batch_period;
+      wake_.wait_until(lock, std::min(last_flush + period, batch_due), [&] {
+        return stop_ || sync_requested_ || queued_bytes_ >= config_.wake_bytes;
+      });
       stopping = stop_;
       sync_now = sync_requested_;
       sync_requested_ = false;
@@ -88,7 +96,7 @@ void LogRecorder::run() {
     std::string failure;
     std::uint64_t n = 0;
     const bool flush_now =
-        stopping || sync_now || batch.empty() || Clock::now() - last_flush >= period;
+        stopping || sync_now || Clock::now() - last_flush >= period;
     try {
       for (const LogRecord& r : batch) {
         writer_->write(r);

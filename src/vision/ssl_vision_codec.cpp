@@ -236,7 +236,10 @@ void write_robot(const RobotDetection& r, double height_m, Add* robot) {
 }  // namespace
 
 std::string encode_ssl_detection(const DetectionFrame& frame, double robot_height_m) {
-  ssl::SSL_WrapperPacket w;
+  // One message per thread, cleared and refilled: Clear() keeps the robots' and balls'
+  // sub-messages for the next frame, which a recorded match encodes 60 times a second.
+  thread_local ssl::SSL_WrapperPacket w;
+  w.Clear();
   auto* d = w.mutable_detection();
   d->set_frame_number(static_cast<std::uint32_t>(frame.frame_number));
   d->set_t_capture(frame.t_capture_s);

@@ -2,6 +2,7 @@
 // Records a game into an SSL log file off the frame (DESIGN.md §6: the frame never waits for the
 // disk): record() moves the record into a queue, a thread of the recorder's own writes it and
 // hands the file to the OS at least every flush period, so that a crash loses at most that much.
+// The writer takes the queue in batches (batch_period_s), so recording a frame costs it a lock.
 // When the queue holds more than its limit (the disk has stalled) new records are dropped and
 // counted; a write error (a full disk) stops the recording, and error() says why. Not copyable or
 // movable (owns the thread).
@@ -23,6 +24,11 @@ namespace playmaker::io {
 struct LogRecorderConfig {
   double flush_period_s = 0.5;
   std::size_t max_queued_bytes = 64u * 1024u * 1024u;
+  // The writer takes what is queued this often (or once wake_bytes are waiting), not at every
+  // record: record() then only locks and queues, and the frame pays no thread wake-up (a futex
+  // call and a context switch, several µs, per record).
+  double batch_period_s = 0.05;
+  std::size_t wake_bytes = 1024u * 1024u;
 };
 
 class LogRecorder {
