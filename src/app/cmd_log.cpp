@@ -52,10 +52,8 @@ struct LogSummary {
 
 LogSummary summarise(const std::string& path) {
   io::LogReader reader(path);
-  FrameRecordDecoder frames;
   LogSummary s;
   io::LogRecord record;
-  RecordedFrame frame;
   while (reader.next(record)) {
     const io::LogRecord* r = &record;
     ++s.records;
@@ -73,19 +71,21 @@ LogSummary summarise(const std::string& path) {
       else
         ++s.undecodable;
     } else if (r->type == static_cast<std::int32_t>(io::LogMessageType::kPlaymakerFrame)) {
-      if (!frames.decode(r->payload, frame)) {
+      // Only what the summary needs: a 10-minute log has 74400 of these.
+      const auto f = summarise_frame_record(r->payload);
+      if (!f) {
         ++s.undecodable;
         continue;
       }
-      const RecordedFrame* f = &frame;
       TeamSummary& t = s.teams[std::string(to_string(f->team))];
       ++t.frames;
       t.max_tick_s = std::max(t.max_tick_s, f->tick_s);
       // The strategy's own count (a play selected again right after it ended is a new run).
       for (const exec::PlayStats& p : f->plays) t.selections[p.name] = p.selections;
-      if (f->play != t.last_play && !f->play.empty() && t.order.size() < 20)
-        t.order.push_back(f->play);
-      t.last_play = f->play;
+      if (f->play) {  // written when it changed
+        if (!f->play->empty() && t.order.size() < 20) t.order.push_back(*f->play);
+        t.last_play = *f->play;
+      }
     }
   }
   s.truncated = reader.truncated();

@@ -9,6 +9,9 @@
 #include "playmaker/world/predicates.h"
 #include "playmaker_frame.pb.h"
 
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/wire_format_lite.h>
+
 namespace playmaker::app {
 namespace {
 
@@ -331,6 +334,49 @@ std::string FrameRecordEncoder::encode(const Controller& controller, const TeamC
   }
   first_ = false;
   return f.SerializeAsString();
+}
+
+std::optional<FrameRecordSummary> summarise_frame_record(std::string_view payload) {
+  namespace wire = google::protobuf::internal;
+  google::protobuf::io::CodedInputStream in(reinterpret_cast<const std::uint8_t*>(payload.data()),
+                                            static_cast<int>(payload.size()));
+  FrameRecordSummary out;
+  std::optional<std::string> team;
+  std::string bytes;
+  // Field numbers of playmaker.log.TeamFrame (proto/playmaker_frame.proto).
+  constexpr int kTeam = 1, kTick = 3, kPlay = 8, kPlays = 18;
+  while (const std::uint32_t tag = in.ReadTag()) {
+    const int field = static_cast<int>(wire::WireFormatLite::GetTagFieldNumber(tag));
+    const auto type = wire::WireFormatLite::GetTagWireType(tag);
+    const bool len = type == wire::WireFormatLite::WIRETYPE_LENGTH_DELIMITED;
+    if ((field == kTeam || field == kPlay || field == kPlays) && len) {
+      std::uint32_t size = 0;
+      if (!in.ReadVarint32(&size) || !in.ReadString(&bytes, static_cast<int>(size)))
+        return std::nullopt;
+      if (field == kTeam) team = bytes;
+      if (field == kPlay) out.play = bytes;
+      if (field == kPlays) {
+        pb::PlayStats stats;
+        if (!stats.ParseFromString(bytes)) return std::nullopt;
+        out.plays.push_back(stats_from(stats));
+      }
+    } else if (field == kTick && type == wire::WireFormatLite::WIRETYPE_VARINT) {
+      std::uint64_t v = 0;
+      if (!in.ReadVarint64(&v)) return std::nullopt;
+      out.tick_s = 1e-5 * static_cast<double>(static_cast<std::int32_t>(v));
+    } else if (!wire::WireFormatLite::SkipField(&in, tag)) {
+      return std::nullopt;
+    }
+  }
+  if (!in.ConsumedEntireMessage() || !team) return std::nullopt;
+  if (*team == "blue") {
+    out.team = TeamColor::kBlue;
+  } else if (*team == "yellow") {
+    out.team = TeamColor::kYellow;
+  } else {
+    return std::nullopt;
+  }
+  return out;
 }
 
 FrameRecordDecoder::FrameRecordDecoder() : message_(std::make_unique<pb::TeamFrame>()) {}

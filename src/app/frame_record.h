@@ -109,6 +109,17 @@ struct RecordedRobotState {
   std::int32_t theta_crad = 0;
 };
 
+// What `playmaker log info` needs of a frame record, read without the rest (the robots, the
+// opponents): its team, the tick's time, the play when the record names it (it changed), and the
+// plays' statistics it carries. nullopt when it is not a TeamFrame. Stateless.
+struct FrameRecordSummary {
+  TeamColor team = TeamColor::kBlue;
+  double tick_s = 0.0;
+  std::optional<std::string> play;
+  std::vector<exec::PlayStats> plays;
+};
+[[nodiscard]] std::optional<FrameRecordSummary> summarise_frame_record(std::string_view payload);
+
 class FrameRecordEncoder {
  public:
   FrameRecordEncoder();
