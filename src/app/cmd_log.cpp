@@ -23,11 +23,11 @@
 #include "frame_record.h"
 #include "log_replay.h"
 #include "match.h"
+#include "playmaker/io/referee_codec.h"
+#include "playmaker/io/ssl_log.h"
 #include "playmaker/play/parser.h"
 #include "playmaker/sim/sim_config.h"
 #include "playmaker/world/predicates.h"
-#include "playmaker/io/referee_codec.h"
-#include "playmaker/io/ssl_log.h"
 
 namespace playmaker::app {
 namespace {
@@ -187,8 +187,8 @@ std::string tick_text(std::int64_t t_ns, const RecordedFrame& f) {
                                 : fmt::format("{} {}", r.id, r.tactic.empty() ? "-" : r.tactic);
   }
   return fmt::format("{:9.3f} s {:<6} {} {}-{}, play {} step {}; robots {}; predicates {}",
-                     1e-9 * static_cast<double>(t_ns), to_string(f.team), f.game_phase,
-                     f.our_score, f.their_score, f.play.empty() ? "-" : f.play, f.step,
+                     1e-9 * static_cast<double>(t_ns), to_string(f.team), f.game_phase, f.our_score,
+                     f.their_score, f.play.empty() ? "-" : f.play, f.step,
                      robots.empty() ? "-" : robots, fmt::join(predicate_names(f.predicates), " "));
 }
 
@@ -257,7 +257,8 @@ int run_replay(const ReplayCliOptions& o) {
     std::string key = choice_key(*t.frame);
     if (!o.every && last[t.team] == key) return;
     last[t.team] = std::move(key);
-    fmt::print("{}\n", o.json ? tick_json(t.timestamp_ns, *t.frame) : tick_text(t.timestamp_ns, *t.frame));
+    fmt::print("{}\n",
+               o.json ? tick_json(t.timestamp_ns, *t.frame) : tick_text(t.timestamp_ns, *t.frame));
   });
   if (o.json) return 0;
   fmt::print("{}: {} records, {} ticks replayed{}{}\n", o.file, s.records, s.ticks,
@@ -315,9 +316,8 @@ void add_log_command(CLI::App& app, int* exit_code) {
                      "frame records");
   replay->add_flag("--every", r->every, "print every tick, not only changes");
   replay->add_flag("--json", r->json, "one JSON object a line");
-  replay->callback([r, exit_code] {
-    *exit_code = guarded("log replay", [&] { return run_replay(*r); });
-  });
+  replay->callback(
+      [r, exit_code] { *exit_code = guarded("log replay", [&] { return run_replay(*r); }); });
 }
 
 }  // namespace playmaker::app

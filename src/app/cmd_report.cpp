@@ -56,8 +56,9 @@ void add_report_command(CLI::App& app, int* exit_code) {
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
-      "report", "A recorded match's report: plays, outcomes, time run, goals, weights (Markdown, "
-                "PNG plots)");
+      "report",
+      "A recorded match's report: plays, outcomes, time run, goals, weights (Markdown, "
+      "PNG plots)");
   cmd->add_option("file", o->file, "the log (.log or .log.gz)")->required();
   cmd->add_option("--out", o->out, "the directory to write into (default: LOG-report/)");
   cmd->callback([o, exit_code] {

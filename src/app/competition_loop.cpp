@@ -15,13 +15,13 @@
 #include <thread>
 
 #include "playmaker/io/console_referee.h"
-#include "playmaker/io/referee_codec.h"
-#include "playmaker/io/ssl_log.h"
-#include "playmaker/vision/ssl_vision_codec.h"
 #include "playmaker/io/null_link.h"
+#include "playmaker/io/referee_codec.h"
 #include "playmaker/io/serial_radio.h"
+#include "playmaker/io/ssl_log.h"
 #include "playmaker/tactics/tactics_config.h"
 #include "playmaker/vision/camera_source.h"
+#include "playmaker/vision/ssl_vision_codec.h"
 
 namespace playmaker::app {
 namespace {
@@ -144,13 +144,7 @@ LoopParts make_loop_parts(const CompetitionConfig& c, const AppConfig& app, cons
 }
 
 std::string to_text(const LoopStats& s) {
-  std::string ssl_log;
-  if (!s.ssl_log_path.empty()) {
-    ssl_log = fmt::format("SSL log {}: {} records written, {} dropped{}\n", s.ssl_log_path,
-                          s.ssl_log_written, s.ssl_log_dropped,
-                          s.ssl_log_error.empty() ? "" : "; stopped: " + s.ssl_log_error);
-  }
-  return ssl_log + fmt::format(
+  std::string out = fmt::format(
       "frames {}  overruns {}  failed {}  vision frames {} (malformed {}, refused {})  referee "
       "messages {} (malformed {}, ignored {})  multicast re-joins {}\n"
       "halted frames {}; the team watchdog stopped the robots for {} frames, the per-robot one "
@@ -172,6 +166,13 @@ std::string to_text(const LoopStats& s) {
       s.frame_log.dropped_full, s.frame_log.dropped_cap, s.frame_log.dropped_error,
       s.frame_log.write_errors, s.tick_mean_s * 1e3, s.tick_p50_s * 1e3, s.tick_p99_s * 1e3,
       s.tick_max_s * 1e3, s.late_max_s * 1e3, s.send_max_s * 1e3);
+  if (!s.ssl_log_path.empty()) {
+    out = fmt::format("SSL log {}: {} records written, {} dropped{}\n", s.ssl_log_path,
+                      s.ssl_log_written, s.ssl_log_dropped,
+                      s.ssl_log_error.empty() ? "" : "; stopped: " + s.ssl_log_error) +
+          out;
+  }
+  return out;
 }
 
 CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts parts,
@@ -399,8 +400,9 @@ void CompetitionLoop::record_ssl_log(const TickInput& in, double now_s, double t
                         std::chrono::system_clock::now().time_since_epoch())
                         .count();
   const auto record = [&](io::LogMessageType type, std::string payload) {
-    (void)ssl_log_->record(
-        {.timestamp_ns = t_ns, .type = static_cast<std::int32_t>(type), .payload = std::move(payload)});
+    (void)ssl_log_->record({.timestamp_ns = t_ns,
+                            .type = static_cast<std::int32_t>(type),
+                            .payload = std::move(payload)});
   };
   if (ssl_log_field_due_) {
     record(io::LogMessageType::kVision2014, vision::encode_ssl_geometry(field_));

@@ -34,16 +34,16 @@
 
 #include "app_config.h"
 #include "controller.h"
+#include "frame_record.h"
 #include "playmaker/core/background_worker.h"
 #include "playmaker/core/clock.h"
 #include "playmaker/core/detection.h"
 #include "playmaker/core/field.h"
 #include "playmaker/core/log.h"
 #include "playmaker/io/command_gate.h"
-#include "frame_record.h"
 #include "playmaker/io/frame_log.h"
-#include "playmaker/io/log_recorder.h"
 #include "playmaker/io/grsim_link.h"
+#include "playmaker/io/log_recorder.h"
 #include "playmaker/io/referee_source.h"
 #include "playmaker/io/robot_link.h"
 #include "playmaker/io/ssl_vision_source.h"
@@ -236,7 +236,7 @@ class CompetitionLoop {
   std::optional<io::LogRecorder> ssl_log_;
   FrameRecordEncoder ssl_log_frames_;
   bool ssl_log_field_due_ = true;  // the field goes into the log first and at every change
-  FieldGeometry field_;  // the field in use (from the config, then from SSL-Vision)
+  FieldGeometry field_;            // the field in use (from the config, then from SSL-Vision)
   io::RefereeInput referee_;
   bool prev_referee_halt_ = true;  // the game state starts halted, before any referee message
   bool game_has_run_ = false;      // any state but HALT seen: a HALT after it is between games

@@ -314,8 +314,8 @@ void Controller::drive(const world::RobotState& robot, const tactics::Intent& in
       trace.plan = plan_.status;
       trace.waypoint_m = plan_.waypoints.size() >= 2 ? plan_.waypoints[1] : robot.pose.pos_m;
       if (plan_.waypoints.size() >= 2) {
-        const auto n = static_cast<std::ptrdiff_t>(
-            std::min(plan_.waypoints.size() - 1, kTracePathPoints));
+        const auto n =
+            static_cast<std::ptrdiff_t>(std::min(plan_.waypoints.size() - 1, kTracePathPoints));
         trace.path_m.assign(plan_.waypoints.begin() + 1, plan_.waypoints.begin() + 1 + n);
       }
       in.target_attack = {plan_.found ? plan_.goal_m : plan_.waypoints.back(),

@@ -235,8 +235,8 @@ void robot_from(const pb::RobotFrame& rf, std::map<int, RecordedRobotState>& rob
   if (rf.has_tactic()) last.tactic = rf.tactic();
   r.tactic = last.tactic;
   if (rf.has_target_cm()) last.target_cm = RecordPoint{rf.target_cm().x(), rf.target_cm().y()};
-  r.target_m = last.target_cm ? Vec2(1e-2 * last.target_cm->x, 1e-2 * last.target_cm->y)
-                              : Vec2(0.0, 0.0);
+  r.target_m =
+      last.target_cm ? Vec2(1e-2 * last.target_cm->x, 1e-2 * last.target_cm->y) : Vec2(0.0, 0.0);
   auto [x, y] = cm_of(pos);
   r.path_m.clear();
   for (int i = 0; i + 1 < rf.path_cm_size(); i += 2) {
@@ -277,13 +277,14 @@ std::string FrameRecordEncoder::encode(const Controller& controller, const TeamC
     f.set_now_bits_delta(static_cast<std::int64_t>(now_bits - now_bits_));
   }
   now_bits_ = now_bits;
-  if (const auto lag = static_cast<std::int32_t>(std::llround(std::clamp(now_s - w.t_s, -1e3, 1e3) * 1e6));
+  if (const auto lag =
+          static_cast<std::int32_t>(std::llround(std::clamp(now_s - w.t_s, -1e3, 1e3) * 1e6));
       lag != 0)
     f.set_world_lag_us(lag);
   f.set_tick_10us(static_cast<std::int32_t>(std::lround(std::min(tick_s, 1000.0) * 1e5)));
   for (const RefereeMessage& m : referee) f.add_referee_t_s(m.t_s);
-  set_on_change(first_, phase_, world::to_string(w.game.phase),
-                &pb::TeamFrame::mutable_game_phase, f);
+  set_on_change(first_, phase_, world::to_string(w.game.phase), &pb::TeamFrame::mutable_game_phase,
+                f);
   if (w.game.our_score != 0) f.set_our_score(w.game.our_score);
   if (w.game.their_score != 0) f.set_their_score(w.game.their_score);
   std::uint32_t holds = 0;

@@ -64,9 +64,9 @@ struct RecordedOpponent {
 
 struct RecordedFrame {
   TeamColor team = TeamColor::kBlue;
-  double now_s = 0.0;    // the tick's loop time
+  double now_s = 0.0;  // the tick's loop time
   double world_t_s = 0.0;
-  double tick_s = 0.0;   // wall clock the tick took
+  double tick_s = 0.0;  // wall clock the tick took
   std::string game_phase;
   int our_score = 0;
   int their_score = 0;
@@ -83,10 +83,10 @@ struct RecordedFrame {
   std::optional<std::uint64_t> seed;
   std::vector<int> robot_ids;
   int goalie_id = -1;
-  bool team_defends_positive_x = false;  // the configuration's (the referee's side rules)
+  bool team_defends_positive_x = false;   // the configuration's (the referee's side rules)
   std::optional<double> world_latency_s;  // the world model's latency compensation
-  std::vector<double> referee_t_s;  // this tick's referee messages' arrival (loop clock)
-  std::vector<exec::PlayStats> plays;  // those that changed with this frame (the first: all)
+  std::vector<double> referee_t_s;        // this tick's referee messages' arrival (loop clock)
+  std::vector<exec::PlayStats> plays;     // those that changed with this frame (the first: all)
 
   // A point of this record (attack frame) in the vision frame, and an angle.
   [[nodiscard]] Vec2 to_vision(const Vec2& p) const { return defends_positive_x ? Vec2(-p) : p; }

@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
-#include <string_view>
 #include <map>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "frame_record.h"

@@ -72,10 +72,11 @@ AppConfig team_config(const ReplayOptions& o, TeamColor color, const Scan& s) {
     // As the recorded controller was configured: its team, and the latency its world model
     // compensated (the simulator's camera and frame in a simulated match, the configuration's at
     // a competition).
-    AppConfig c = sim_team_config(o.config, {.color = color,
-                                             .robot_ids = t.first->robot_ids,
-                                             .goalie_id = t.first->goalie_id,
-                                             .defends_positive_x = t.first->team_defends_positive_x});
+    AppConfig c =
+        sim_team_config(o.config, {.color = color,
+                                   .robot_ids = t.first->robot_ids,
+                                   .goalie_id = t.first->goalie_id,
+                                   .defends_positive_x = t.first->team_defends_positive_x});
     if (t.first->world_latency_s) c.world.latency_s = *t.first->world_latency_s;
     return c;
   }
@@ -84,7 +85,8 @@ AppConfig team_config(const ReplayOptions& o, TeamColor color, const Scan& s) {
   c.team.robot_ids.assign(t.seen_ids.begin(), t.seen_ids.end());
   c.team.goalie_id = -1;
   if (s.referee) {
-    const int goalie = color == TeamColor::kBlue ? s.referee->goalie_blue : s.referee->goalie_yellow;
+    const int goalie =
+        color == TeamColor::kBlue ? s.referee->goalie_blue : s.referee->goalie_yellow;
     if (goalie >= 0 && t.seen_ids.count(goalie)) c.team.goalie_id = goalie;
     if (s.referee->blue_on_positive_half)
       c.team.defends_positive_x = (color == TeamColor::kBlue) == *s.referee->blue_on_positive_half;
@@ -111,7 +113,8 @@ class Replay {
       : on_tick_(on_tick) {
     const Scan s = scan(log);
     for (const auto& [color, team] : s.teams)
-      if (team.first && team.first->goalie_id < 0) no_goalie_[color == TeamColor::kBlue ? 0 : 1] = true;
+      if (team.first && team.first->goalie_id < 0)
+        no_goalie_[color == TeamColor::kBlue ? 0 : 1] = true;
     for (const TeamColor color : o.teams) {
       Replayed r;
       r.color = color;
@@ -221,10 +224,8 @@ class Replay {
     t.referee.clear();
     ++summary_.ticks;
     if (on_tick_ && frame) {
-      on_tick_({.team = t.color,
-                .timestamp_ns = timestamp_ns,
-                .frame = &*frame,
-                .original = original});
+      on_tick_(
+          {.team = t.color, .timestamp_ns = timestamp_ns, .frame = &*frame, .original = original});
     }
   }
 

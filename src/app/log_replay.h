@@ -29,7 +29,7 @@
 namespace playmaker::app {
 
 struct ReplayOptions {
-  AppConfig config;        // the game's configuration (its team section is replaced per team)
+  AppConfig config;         // the game's configuration (its team section is replaced per team)
   play::Playbook playbook;  // what the replayed teams run
   std::vector<TeamColor> teams{TeamColor::kBlue, TeamColor::kYellow};
   std::optional<std::uint64_t> seed;  // instead of the recorded controller's
@@ -42,16 +42,16 @@ struct ReplayOptions {
 // One tick of a replayed team.
 struct ReplayTick {
   TeamColor team = TeamColor::kBlue;
-  std::int64_t timestamp_ns = 0;  // the log record's
+  std::int64_t timestamp_ns = 0;            // the log record's
   const RecordedFrame* frame = nullptr;     // what the replayed controller made of it
   const RecordedFrame* original = nullptr;  // the log's own record of that tick (ours), or null
 };
 
 struct ReplaySummary {
   std::uint64_t records = 0;
-  std::uint64_t ticks = 0;         // of all replayed teams
-  std::uint64_t undecodable = 0;   // vision or referee records that did not decode
-  bool ours = false;               // the log had our frame records (ticks at their moments)
+  std::uint64_t ticks = 0;        // of all replayed teams
+  std::uint64_t undecodable = 0;  // vision or referee records that did not decode
+  bool ours = false;              // the log had our frame records (ticks at their moments)
   bool truncated = false;
 };
 

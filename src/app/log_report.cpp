@@ -37,7 +37,8 @@ struct TeamTally {
     for (const exec::PlayStats& s : f.plays) {
       PlayReport& p = play(s.name);
       if (p.weights.empty()) p.first_weight = s.weight;
-      if (p.weights.empty() || p.weights.back().second != s.weight) p.weights.emplace_back(t_s, s.weight);
+      if (p.weights.empty() || p.weights.back().second != s.weight)
+        p.weights.emplace_back(t_s, s.weight);
       p.selections = s.selections;
       p.succeeded = s.succeeded;
       p.completed = s.completed;
@@ -152,8 +153,8 @@ std::string to_markdown(const LogReport& r, const std::vector<std::string>& plot
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for (const PlayReport& p : t->plays) {
       out += fmt::format("| {} | {} | {} | {:.1f} | {} | {} | {:.3f} → {:.3f} |\n", p.name,
-                         p.selections, outcome_cells(p), p.time_run_s, p.goals_for,
-                         p.goals_against, p.first_weight, p.weight);
+                         p.selections, outcome_cells(p), p.time_run_s, p.goals_for, p.goals_against,
+                         p.first_weight, p.weight);
     }
     out += "\n";
     for (const std::string& plot : plots)
@@ -186,7 +187,8 @@ std::vector<std::string> write_report_plots(const LogReport& r, const std::files
       std::size_t k = 0;
       double w = p.first_weight;
       for (std::size_t i = 0; i < seconds; ++i) {
-        while (k < p.weights.size() && p.weights[k].first <= static_cast<double>(i)) w = p.weights[k++].second;
+        while (k < p.weights.size() && p.weights[k].first <= static_cast<double>(i))
+          w = p.weights[k++].second;
         s.y.push_back(w);
         weights.y_max = std::max(weights.y_max, w);
       }
@@ -198,26 +200,26 @@ std::vector<std::string> write_report_plots(const LogReport& r, const std::files
       written.push_back(colour + "-weights.png");
     }
     // Outcomes per play, stacked.
-    experiment::BarChart outcomes{.title = t->name + ": outcomes per play",
-                                  .y_label = "runs",
-                                  .y_max = 1.0,
-                                  .groups = {},
-                                  .bar_labels = {"succeeded", "completed", "aborted", "failed",
-                                                 "uncredited"},
-                                  .values = {},
-                                  .lo = {},
-                                  .hi = {},
-                                  .markers = {},
-                                  .marker_label = {},
-                                  .stacked = true};
+    experiment::BarChart outcomes{
+        .title = t->name + ": outcomes per play",
+        .y_label = "runs",
+        .y_max = 1.0,
+        .groups = {},
+        .bar_labels = {"succeeded", "completed", "aborted", "failed", "uncredited"},
+        .values = {},
+        .lo = {},
+        .hi = {},
+        .markers = {},
+        .marker_label = {},
+        .stacked = true};
     for (const PlayReport& p : t->plays) {
       if (p.selections == 0) continue;
       outcomes.groups.push_back(p.name);
       outcomes.values.push_back({double(p.succeeded), double(p.completed), double(p.aborted),
                                  double(p.failed), double(p.uncredited)});
-      outcomes.y_max = std::max(outcomes.y_max,
-                                double(p.succeeded + p.completed + p.aborted + p.failed +
-                                       p.uncredited) * 1.1);
+      outcomes.y_max =
+          std::max(outcomes.y_max,
+                   double(p.succeeded + p.completed + p.aborted + p.failed + p.uncredited) * 1.1);
     }
     if (!outcomes.groups.empty()) {
       experiment::write_bar_chart(dir / (colour + "-outcomes.png"), outcomes);

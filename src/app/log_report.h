@@ -29,8 +29,8 @@ struct PlayReport {
   int goals_for = 0;      // scored while it was the team's play
   int goals_against = 0;  // let in while it was
   double first_weight = 0.0;
-  double weight = 0.0;                              // at the end
-  std::vector<std::pair<double, double>> weights;   // (log time, weight) at every change
+  double weight = 0.0;                             // at the end
+  std::vector<std::pair<double, double>> weights;  // (log time, weight) at every change
 };
 
 struct TeamLogReport {

@@ -95,8 +95,7 @@ void LogRecorder::run() {
     }
     std::string failure;
     std::uint64_t n = 0;
-    const bool flush_now =
-        stopping || sync_now || Clock::now() - last_flush >= period;
+    const bool flush_now = stopping || sync_now || Clock::now() - last_flush >= period;
     try {
       for (const LogRecord& r : batch) {
         writer_->write(r);

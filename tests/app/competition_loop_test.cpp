@@ -19,10 +19,10 @@
 
 #include "log_replay.h"
 #include "playmaker/io/null_link.h"
-#include "playmaker/io/ssl_log.h"
-#include "playmaker/play/parser.h"
 #include "playmaker/io/referee_codec.h"
+#include "playmaker/io/ssl_log.h"
 #include "playmaker/io/udp_multicast.h"
+#include "playmaker/play/parser.h"
 #include "playmaker/source_tree.h"
 #include "playmaker/vision/ssl_vision_codec.h"
 

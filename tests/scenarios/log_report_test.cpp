@@ -18,8 +18,8 @@ namespace playmaker::scenarios {
 namespace {
 
 TEST(LogReport, AgreesWithTheStrategiesThatPlayedTheMatch) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("playmaker-report-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("playmaker-report-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = dir / "match.log.gz";
   const app::AppConfig config = default_app_config();
@@ -85,7 +85,8 @@ TEST(LogReport, AgreesWithTheStrategiesThatPlayedTheMatch) {
   const std::string md = app::to_markdown(r, plots);
   EXPECT_NE(md.find("| play | selected |"), std::string::npos);
   EXPECT_NE(md.find("![blue-weights.png](blue-weights.png)"), std::string::npos);
-  for (const exec::PlayStats& s : blue_stats) EXPECT_NE(md.find("| " + s.name + " |"), std::string::npos);
+  for (const exec::PlayStats& s : blue_stats)
+    EXPECT_NE(md.find("| " + s.name + " |"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

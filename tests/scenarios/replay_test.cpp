@@ -126,18 +126,18 @@ TEST(LogReplay, ALogOfVisionAndRefereeOnlyReplaysForEitherColour) {
   for (const TeamColor color : {TeamColor::kBlue, TeamColor::kYellow}) {
     std::size_t ticks = 0, tracked = 0;
     std::set<std::string> plays;
-    const app::ReplaySummary s = app::replay_log(
-        theirs, {.config = config, .playbook = book, .teams = {color}},
-        [&](const app::ReplayTick& t) {
-          ++ticks;
-          EXPECT_EQ(t.original, nullptr);
-          EXPECT_EQ(t.team, color);
-          if (t.frame->us.size() == 5) ++tracked;
-          if (!t.frame->play.empty()) plays.insert(t.frame->play);
-        });
+    const app::ReplaySummary s =
+        app::replay_log(theirs, {.config = config, .playbook = book, .teams = {color}},
+                        [&](const app::ReplayTick& t) {
+                          ++ticks;
+                          EXPECT_EQ(t.original, nullptr);
+                          EXPECT_EQ(t.team, color);
+                          if (t.frame->us.size() == 5) ++tracked;
+                          if (!t.frame->play.empty()) plays.insert(t.frame->play);
+                        });
     EXPECT_FALSE(s.ours);
     // A tick per detection packet (the geometry packets are vision records too).
-    EXPECT_EQ(ticks, vision - 3) << to_string(color);  // 15 s: 3 geometry packets
+    EXPECT_EQ(ticks, vision - 3) << to_string(color);        // 15 s: 3 geometry packets
     EXPECT_GT(tracked, ticks * 9 / 10) << to_string(color);  // its five robots, from vision
     EXPECT_FALSE(plays.empty()) << to_string(color);
   }

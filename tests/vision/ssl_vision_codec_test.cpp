@@ -213,8 +213,8 @@ TEST(SslVisionCodec, RoundAsSentIsWhatThePacketReadsBackAs) {
     f.frame_number = (std::uint64_t{1} << 33) + static_cast<std::uint64_t>(trial);
     f.t_capture_s = 1000.0 + unit(rng);
     f.t_sent_s = f.t_capture_s + 0.004 * unit(rng);
-    f.balls.push_back({.pos_m = {pos(rng), pos(rng)}, .confidence = unit(rng),
-                       .pixel = {px(rng), px(rng)}});
+    f.balls.push_back(
+        {.pos_m = {pos(rng), pos(rng)}, .confidence = unit(rng), .pixel = {px(rng), px(rng)}});
     for (int i = 0; i < 6; ++i) {
       const RobotDetection r{.id = i == 5 ? -1 : i,
                              .pos_m = {pos(rng), pos(rng)},

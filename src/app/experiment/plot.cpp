@@ -200,7 +200,8 @@ void write_bar_chart(const std::filesystem::path& path, const BarChart& c) {
     text(m, c.groups[g], {int(f.at(double(g) + 0.5, 0.0).x), f.area.y + f.area.height + 18},
          kTextScale, kBlack, true);
     if (c.stacked) {
-      if (g < c.values.size()) draw_stack(m, f, double(g) + 0.2, double(g) + 0.8, c.values[g], c.y_max);
+      if (g < c.values.size())
+        draw_stack(m, f, double(g) + 0.2, double(g) + 0.8, c.values[g], c.y_max);
       continue;
     }
     for (std::size_t b = 0; b < bars && b < c.values[g].size(); ++b) {
