@@ -4,6 +4,7 @@ include(GoogleTest)
 foreach(dir core sim vision world play tactics exec nav motion io app scenarios safety alloc)
   add_subdirectory(${dir})
 endforeach()
+add_subdirectory(view)
 
 # The module order (DESIGN.md section 2), checked on the source: links and includes. The second
 # test checks that the checker catches each kind of mistake.

@@ -1,7 +1,8 @@
 # The app: command line and the wiring of the seams. `playmaker_app` holds everything but main()
 # so that tests and benchmarks can run the same controller and match code.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 get_property(module_libs GLOBAL PROPERTY PLAYMAKER_LIBRARIES)
 add_library(playmaker_app STATIC ${app_sources})
@@ -11,6 +12,13 @@ target_link_libraries(playmaker_app PUBLIC ${module_libs} CLI11::CLI11 Threads::
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg)
 target_link_libraries(playmaker_app PUBLIC PkgConfig::CAIRO)
+# The live view's HTTP and WebSocket server (`playmaker sim --view`; Debian's libcivetweb-dev).
+# Found by hand: the package's CMake config also names the civetweb program, which Debian ships
+# apart, and fails without it.
+find_path(CIVETWEB_INCLUDE_DIR civetweb.h REQUIRED)
+find_library(CIVETWEB_LIBRARY civetweb REQUIRED)
+target_include_directories(playmaker_app SYSTEM PUBLIC ${CIVETWEB_INCLUDE_DIR})
+target_link_libraries(playmaker_app PUBLIC ${CIVETWEB_LIBRARY})
 
 playmaker_strict(playmaker_app)
 

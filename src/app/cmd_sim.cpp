@@ -1,10 +1,14 @@
 // playmaker sim [--config FILE] [--seed N] [--duration S] [--blue PLAYBOOK] [--yellow PLAYBOOK]
 //               [--realism] [--json] [--log-level LEVEL] [--log FILE]
+//               [--view [PORT]] [--view-address ADDR] [--speed X|max]
 //   plays a headless match in the simulator, a Playmaker controller on each side, and prints the
 //   score, the plays chosen, their outcomes, the adapted weights and the safety report (commands
 //   and motion against the robot model, the worst tick). --realism reads config/sim_realistic.yaml
 //   over the configuration's sim section: latency, missed detections, two cameras, lost commands,
-//   kick-speed spread.
+//   kick-speed spread. --view serves the live view (src/app/view/, web/view/) at
+//   http://127.0.0.1:PORT/ (default 8090) and paces the match at real time (--speed X: X times
+//   real time, max: as fast as it runs); the page can drag the ball or a robot to a new place;
+//   once the match is over the page shows the final state until SIGINT or SIGTERM.
 // playmaker sim --scenario FILE [--seed N] [--json] [--tracks]
 //   runs a simulator scenario (sim/scenarios/*.yaml) and prints what happened: goals, referee
 //   commands, final positions, and the ball's and robots' tracks on request. Exit code 1 when the
@@ -12,16 +16,28 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
+#include <thread>
 
 #include "app_config.h"
 #include "commands.h"
+#include "harness.h"
 #include "match.h"
 #include "playmaker/core/log.h"
 #include "playmaker/sim/scenario.h"
 #include "playmaker/sim/sim_config.h"
+#include "view/cmd_view.h"
+#include "view/sim_control.h"
+#include "view/snapshot.h"
+#include "view/stop_signal.h"
+#include "view/view_server.h"
 
 namespace playmaker::app {
 namespace {
@@ -42,6 +58,52 @@ struct SimOptions {
   std::string vision = "model";
   std::string vision_config;
   std::string log_path;
+  // The live view.
+  bool view = false;
+  std::string view_port;  // empty: 8090
+  std::string view_address = "127.0.0.1";
+  std::string speed;  // empty: 1 with --view, else max
+};
+
+// The pace --speed asks for, in simulated seconds per wall-clock second (0: max); nullopt when
+// the text is neither "max" nor a positive number.
+std::optional<double> parse_speed(const std::string& text, bool view) {
+  if (text.empty()) return view ? 1.0 : 0.0;
+  if (text == "max") return 0.0;
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(text, &used);
+    if (used == text.size() && x > 0.0 && x < 1e6) return x;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// What the live view adds to a match: the server, the snapshot the loop fills in place, and the
+// cost of filling and publishing it (measured here, on the loop's side, for the closing line).
+struct LiveView {
+  std::optional<view::ViewServer> server;
+  view::ViewSnapshot snapshot;
+  std::array<TeamColor, 2> ours{TeamColor::kBlue, TeamColor::kYellow};
+  double speed_x = 0.0;
+  double publish_total_s = 0.0;
+  double publish_max_s = 0.0;
+  std::uint64_t publishes = 0;
+
+  void on_step(Harness& h) {
+    // What the page asked since the last frame (usually nothing): before the snapshot, so that it
+    // shows the ball where it was dragged.
+    for (const std::string& m : server->take_messages()) view::apply_sim_message(m, h.sim());
+    const auto start = std::chrono::steady_clock::now();
+    view::fill_snapshot(h, ours, snapshot);
+    snapshot.speed_x = speed_x;
+    server->publish(snapshot);
+    const double cost_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    publish_total_s += cost_s;
+    publish_max_s = std::max(publish_max_s, cost_s);
+    ++publishes;
+  }
 };
 
 // The match half of `playmaker sim`; returns the exit code.
@@ -61,8 +123,44 @@ int run_match_command(const SimOptions& o) {
     s.camera_vision = o.vision == "camera";
     s.vision_config = o.vision_config;
     s.log_path = o.log_path;
+    const std::optional<double> speed_x = parse_speed(o.speed, o.view);
+    if (!speed_x) {
+      fmt::print(stderr, "playmaker sim: --speed: expected a positive number or max, saw '{}'\n",
+                 o.speed);
+      return 2;
+    }
+    s.speed_x = *speed_x;
+    LiveView live;
+    if (o.view) {
+      const std::optional<int> port = view::parse_view_port(o.view_port);
+      if (!port) {
+        fmt::print(stderr, "playmaker sim: --view: expected a port 0..65535, saw '{}'\n",
+                   o.view_port);
+        return 2;
+      }
+      live.server.emplace(view::ViewServerSettings{.address = o.view_address, .port = *port});
+      live.speed_x = s.speed_x;
+      s.on_step = [&live](Harness& h) { live.on_step(h); };
+      // stderr, flushed: stdout stays the report's (--json), and a script waits for this line.
+      fmt::print(stderr, "view: {}\n", live.server->url());
+      std::fflush(stderr);
+    }
     const MatchReport report = run_match(s, log);
     fmt::print("{}\n", o.json ? to_json(report) : to_text(report));
+    std::fflush(stdout);
+    if (!live.server) return 0;
+    live.server->end_match();
+    // Before the line that says so: a script that stops us once it reads it is not ignored.
+    view::install_stop_handlers();
+    fmt::print(stderr,
+               "view: {} snapshots published, {:.1f} us each on average (max {:.1f} us); the "
+               "final state stays at {} until Ctrl-C\n",
+               live.publishes,
+               live.publishes > 0 ? 1e6 * live.publish_total_s / static_cast<double>(live.publishes)
+                                  : 0.0,
+               1e6 * live.publish_max_s, live.server->url());
+    std::fflush(stderr);
+    while (!view::stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     return 0;
   });
 }
@@ -109,7 +207,22 @@ void add_sim_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--log", o->log_path,
                   "record the match into this SSL log file (.log, or .log.gz compressed): "
                   "vision, referee and our frame records; `playmaker log info` reads it");
-  cmd->callback([o, exit_code] {
+  auto* view = cmd->add_option("--view", o->view_port,
+                               "serve the live view at http://127.0.0.1:PORT/ (default 8090; 0: "
+                               "any free port) and play at real time (see --speed)")
+                   ->expected(0, 1);
+  cmd->add_option("--view-address", o->view_address,
+                  "the address the live view listens on (default 127.0.0.1, this machine only)");
+  cmd->add_option("--speed", o->speed,
+                  "simulated seconds per second: a number, or max (default: 1 with --view, "
+                  "else max)");
+  cmd->callback([o, exit_code, view] {
+    o->view = view->count() > 0;
+    if (o->view && !o->scenario.empty()) {
+      fmt::print(stderr, "playmaker sim: --view shows matches, not scenarios\n");
+      *exit_code = 2;
+      return;
+    }
     *exit_code = o->scenario.empty() ? run_match_command(*o) : run_scenario_command(*o);
   });
 }

@@ -25,6 +25,7 @@ void add_experiment_command(CLI::App& app, int* exit_code);
 void add_log_command(CLI::App& app, int* exit_code);
 void add_render_command(CLI::App& app, int* exit_code);
 void add_report_command(CLI::App& app, int* exit_code);
+void add_view_command(CLI::App& app, int* exit_code);  // view/cmd_view.cpp
 
 // Runs `body`, which returns the exit code, so that nothing it throws reaches main: a
 // config::ConfigError prints as it is (it says "file:line:col: error: ..."), anything else as

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   playmaker::app::add_log_command(app, &exit_code);
   playmaker::app::add_render_command(app, &exit_code);
   playmaker::app::add_report_command(app, &exit_code);
+  playmaker::app::add_view_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

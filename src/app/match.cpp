@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <stdexcept>
+#include <thread>
 
 #include "controller.h"
 #include "harness.h"
@@ -58,7 +59,19 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
     h.record_to(&*recorder);
   }
   const sim::Simulator& sim = h.sim();
-  while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) h.step();
+  const auto pace_start = std::chrono::steady_clock::now();
+  const double pace_start_s = sim.time_s();
+  while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) {
+    h.step();
+    if (s.on_step) s.on_step(h);
+    if (s.speed_x > 0.0) {
+      // Against the start, not the last frame: a slow frame is caught up, not carried forward.
+      std::this_thread::sleep_until(
+          pace_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>((sim.time_s() - pace_start_s) /
+                                                         s.speed_x)));
+    }
+  }
   if (recorder) {
     recorder->sync();
     r_log_records = recorder->written();

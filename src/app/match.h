@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "playmaker/sim/truth.h"
 
 namespace playmaker::app {
+
+class Harness;
 
 struct MatchSettings {
   AppConfig config;                       // field, robot, stages, sim; config.team is ignored
@@ -35,6 +38,12 @@ struct MatchSettings {
   // Records the match into this SSL log file (`playmaker sim --log`; ".gz": compressed); empty:
   // none.
   std::filesystem::path log_path;
+  // Simulated seconds per wall-clock second to pace the match at (`playmaker sim --speed`; 1:
+  // real time, for a person watching the live view); 0: as fast as it runs.
+  double speed_x = 0.0;
+  // Called after every step, on the match's thread: the live view publishes its snapshot here,
+  // and moves the ball or a robot where its page asks (Harness::sim()).
+  std::function<void(Harness&)> on_step;
 };
 
 struct TeamReport {
