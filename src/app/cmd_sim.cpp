@@ -152,13 +152,13 @@ int run_match_command(const SimOptions& o) {
     live.server->end_match();
     // Before the line that says so: a script that stops us once it reads it is not ignored.
     view::install_stop_handlers();
-    fmt::print(stderr,
-               "view: {} snapshots published, {:.1f} us each on average (max {:.1f} us); the "
-               "final state stays at {} until Ctrl-C\n",
-               live.publishes,
-               live.publishes > 0 ? 1e6 * live.publish_total_s / static_cast<double>(live.publishes)
-                                  : 0.0,
-               1e6 * live.publish_max_s, live.server->url());
+    fmt::print(
+        stderr,
+        "view: {} snapshots published, {:.1f} us each on average (max {:.1f} us); the "
+        "final state stays at {} until Ctrl-C\n",
+        live.publishes,
+        live.publishes > 0 ? 1e6 * live.publish_total_s / static_cast<double>(live.publishes) : 0.0,
+        1e6 * live.publish_max_s, live.server->url());
     std::fflush(stderr);
     while (!view::stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     return 0;

@@ -67,9 +67,9 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
     if (s.speed_x > 0.0) {
       // Against the start, not the last frame: a slow frame is caught up, not carried forward.
       std::this_thread::sleep_until(
-          pace_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                           std::chrono::duration<double>((sim.time_s() - pace_start_s) /
-                                                         s.speed_x)));
+          pace_start +
+          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+              std::chrono::duration<double>((sim.time_s() - pace_start_s) / s.speed_x)));
     }
   }
   if (recorder) {

@@ -27,8 +27,8 @@ TEST_F(SimControl, PlacesTheBallAndARobot) {
   EXPECT_NEAR(sim.ball().pos_m.x(), -0.5, 1e-6);
   EXPECT_NEAR(sim.ball().pos_m.y(), 0.25, 1e-6);
   const double theta = sim.robot(TeamColor::kYellow, 2)->pose.theta_rad;
-  ASSERT_TRUE(apply_sim_message(R"({"cmd":"place_robot","team":"yellow","id":2,"x":300,"y":-400})",
-                                sim));
+  ASSERT_TRUE(
+      apply_sim_message(R"({"cmd":"place_robot","team":"yellow","id":2,"x":300,"y":-400})", sim));
   const auto r = sim.robot(TeamColor::kYellow, 2);
   ASSERT_TRUE(r.has_value());
   EXPECT_NEAR(r->pose.pos_m.x(), 0.3, 1e-6);
@@ -40,13 +40,12 @@ TEST_F(SimControl, RefusesWhatItShouldNot) {
   sim::Simulator& sim = h_.sim();
   const Vec2 ball = sim.ball().pos_m;
   const auto robot = sim.robot(TeamColor::kBlue, 1);
-  for (const char* m : {"", "nonsense", "[1,2]", R"({"cmd":"place_ball"})",
-                        R"({"cmd":"place_ball","x":"1","y":0})",
-                        R"({"cmd":"place_ball","x":99999,"y":0})",  // outside the walls
-                        R"({"cmd":"place_robot","team":"blue","id":9,"x":0,"y":0})",  // none
-                        R"({"cmd":"place_robot","team":"green","id":1,"x":0,"y":0})",
-                        R"({"cmd":"place_robot","id":1,"x":0,"y":0})",
-                        R"({"cmd":"halt","x":0,"y":0})"}) {
+  for (const char* m :
+       {"", "nonsense", "[1,2]", R"({"cmd":"place_ball"})", R"({"cmd":"place_ball","x":"1","y":0})",
+        R"({"cmd":"place_ball","x":99999,"y":0})",                    // outside the walls
+        R"({"cmd":"place_robot","team":"blue","id":9,"x":0,"y":0})",  // none
+        R"({"cmd":"place_robot","team":"green","id":1,"x":0,"y":0})",
+        R"({"cmd":"place_robot","id":1,"x":0,"y":0})", R"({"cmd":"halt","x":0,"y":0})"}) {
     EXPECT_FALSE(apply_sim_message(m, sim)) << m;
   }
   EXPECT_EQ(sim.ball().pos_m, ball);

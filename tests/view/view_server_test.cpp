@@ -72,7 +72,8 @@ class Socket {
   }
 
   // Exactly `n` bytes, or nullopt when they do not all come within `timeout`.
-  [[nodiscard]] std::optional<std::string> receive_exactly(std::size_t n, milliseconds timeout) const {
+  [[nodiscard]] std::optional<std::string> receive_exactly(std::size_t n,
+                                                           milliseconds timeout) const {
     std::string out;
     const auto until = Clock::now() + timeout;
     while (out.size() < n) {
@@ -147,7 +148,7 @@ class WsClient {
       if (auto m = take_frame()) {
         if (m->first == 0x1) return std::move(m->second);
         if (m->first == 0x8) return std::nullopt;  // closed
-        continue;  // a ping (or anything else): not a snapshot
+        continue;                                  // a ping (or anything else): not a snapshot
       }
       const auto left = std::chrono::duration_cast<milliseconds>(until - Clock::now());
       const std::string part = socket_.receive_some(65536, std::max(left, milliseconds(0)));
@@ -349,7 +350,8 @@ TEST(ViewServer, SurvivesManyConnectsAndDisconnects) {
   const auto m = after.drain(milliseconds(500));
   ASSERT_TRUE(m.has_value());
   EXPECT_EQ(frame_of(*m), 2u);
-  for (int i = 0; i < 100 && server.clients() > 1; ++i) std::this_thread::sleep_for(milliseconds(50));
+  for (int i = 0; i < 100 && server.clients() > 1; ++i)
+    std::this_thread::sleep_for(milliseconds(50));
   EXPECT_EQ(server.clients(), 1u);
 }
 

@@ -104,8 +104,7 @@ void Replay::describe(ViewReplay& r) const {
 std::string Replay::timeline_json() const {
   nlohmann::json marks = nlohmann::json::array();
   for (const TimelineMark& m : timeline_) {
-    nlohmann::json j = {{"t_s", std::round(m.t_s * 1000.0) / 1000.0},
-                        {"team", to_string(m.team)}};
+    nlohmann::json j = {{"t_s", std::round(m.t_s * 1000.0) / 1000.0}, {"team", to_string(m.team)}};
     if (m.play.empty()) {
       j["goal"] = true;
     } else {

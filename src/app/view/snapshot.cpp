@@ -82,8 +82,8 @@ void fill_snapshot(const Harness& h, std::span<const TeamColor> ours, ViewSnapsh
   s.ball_m = truth.ball.pos_m;
   s.robots.resize(truth.robots.size());
   for (std::size_t i = 0; i < truth.robots.size(); ++i) {
-    s.robots[i] = {.team = truth.robots[i].team, .id = truth.robots[i].id,
-                   .pose = truth.robots[i].pose};
+    s.robots[i] = {
+        .team = truth.robots[i].team, .id = truth.robots[i].id, .pose = truth.robots[i].pose};
   }
   s.teams.resize(ours.size());
   for (std::size_t i = 0; i < ours.size(); ++i) fill_team(h.controller(ours[i]), s.teams[i]);

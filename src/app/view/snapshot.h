@@ -58,7 +58,7 @@ struct ViewTeam {
 
 // A log's replay (`playmaker view LOG`): where it is and how it plays.
 struct ViewReplay {
-  bool active = false;  // false: a live match
+  bool active = false;      // false: a live match
   double duration_s = 0.0;  // of the log, from its first record to its last
   bool playing = false;
   double speed_x = 1.0;  // log seconds per wall-clock second

@@ -6,10 +6,10 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <stdexcept>
-#include <iterator>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -101,7 +101,8 @@ struct ViewServer::Impl {
       const std::shared_ptr<const std::string> text = json;
       sent = json_version;
       lock.unlock();
-      const int n = mg_websocket_write(c->conn, MG_WEBSOCKET_OPCODE_TEXT, text->data(), text->size());
+      const int n =
+          mg_websocket_write(c->conn, MG_WEBSOCKET_OPCODE_TEXT, text->data(), text->size());
       lock.lock();
       if (n <= 0) return;
       messages.fetch_add(1, std::memory_order_relaxed);
@@ -169,8 +170,7 @@ struct ViewServer::Impl {
     return 200;
   }
 
-  static int on_ws_data(mg_connection* conn, int bits, char* data, size_t len,
-                        void* /*cbdata*/) {
+  static int on_ws_data(mg_connection* conn, int bits, char* data, size_t len, void* /*cbdata*/) {
     const int opcode = bits & 0x0f;
     // A close frame ends the connection.
     if (opcode == MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE) return 0;
@@ -219,17 +219,13 @@ ViewServer::ViewServer(const ViewServerSettings& settings) : impl_(std::make_uni
   const std::string timeout = std::to_string(settings.write_timeout_ms);
   // A WebSocket client with a live connection holds one worker thread; the rest serve files.
   const std::string threads = std::to_string(settings.max_clients + 8);
-  const char* options[] = {"listening_ports", ports.c_str(),
-                           "document_root", root_text.c_str(),
-                           "num_threads", threads.c_str(),
-                           "request_timeout_ms", timeout.c_str(),
+  const char* options[] = {"listening_ports", ports.c_str(), "document_root", root_text.c_str(),
+                           "num_threads", threads.c_str(), "request_timeout_ms", timeout.c_str(),
                            "websocket_timeout_ms", "5000",
                            // A quiet page is pinged, not dropped, when websocket_timeout_ms passes.
-                           "enable_websocket_ping_pong", "yes",
-                           "enable_directory_listing", "no",
+                           "enable_websocket_ping_pong", "yes", "enable_directory_listing", "no",
                            // The page's files change while a developer works on them.
-                           "static_file_max_age", "0",
-                           nullptr};
+                           "static_file_max_age", "0", nullptr};
   mg_init_library(0);
   mg_callbacks callbacks{};
   // civetweb's own messages (a malformed request, a refused client) are the client's problem,

@@ -16,7 +16,8 @@
 //
 // GET /snapshot.json answers the newest snapshot (tests, scripts); GET /timeline.json what
 // set_timeline() gave; GET / the page; the WebSocket is at /ws, and what the page sends on it
-// (text messages, e.g. a replay's seek) waits in a queue for take_messages(). Owns the server's threads: not copyable, not movable; the destructor stops them.
+// (text messages, e.g. a replay's seek) waits in a queue for take_messages(). Owns the server's
+// threads: not copyable, not movable; the destructor stops them.
 
 #include <cstddef>
 #include <cstdint>
@@ -33,10 +34,10 @@ struct ViewServerSettings {
   // The interface to listen on; loopback unless the user asks (`--view-address`), since the
   // view has no authentication.
   std::string address = "127.0.0.1";
-  int port = 8090;  // 0: any free port (port() says which)
+  int port = 8090;                   // 0: any free port (port() says which)
   std::filesystem::path web_root{};  // the page's files; empty: web/view of the source tree
-  double max_rate_hz = 30.0;          // snapshots sent to one client per second, at most
-  int max_clients = 16;               // WebSocket clients at once; more are refused
+  double max_rate_hz = 30.0;         // snapshots sent to one client per second, at most
+  int max_clients = 16;              // WebSocket clients at once; more are refused
   // How long a write to a client that does not read may block its sender before it gives up on
   // that client.
   int write_timeout_ms = 2000;
