@@ -21,6 +21,25 @@
 namespace playmaker::scenarios {
 namespace {
 
+// The tracked world in a frame record to the record's precision (mm, cm, 0.01 rad): what the
+// deltas of positions from record to record add up to.
+void expect_world(const app::RecordedFrame& f, const world::World& w, std::size_t record) {
+  ASSERT_EQ(f.us.size(), w.us.size());
+  for (std::size_t i = 0; i < w.us.size(); ++i) {
+    EXPECT_EQ(f.us[i].id, w.us[i].id);
+    EXPECT_LE((f.us[i].pos_m - w.us[i].pose.pos_m).norm(), 0.75e-3) << record;
+    EXPECT_LE(std::abs(f.us[i].theta_rad - w.us[i].pose.theta_rad), 0.0051) << record;
+  }
+  ASSERT_EQ(f.them.size(), w.them.size());
+  for (std::size_t i = 0; i < w.them.size(); ++i)
+    EXPECT_LE((f.them[i].pos_m - w.them[i].pose.pos_m).norm(), 7.5e-3) << record;
+  ASSERT_EQ(f.ball_m.has_value(), w.ball.valid) << record;
+  if (f.ball_m) {
+    EXPECT_LE((*f.ball_m - w.ball.pos_m).norm(), 0.75e-3) << record;
+  }
+  EXPECT_NEAR(f.world_t_s, w.t_s, 1e-6);
+}
+
 TEST(Recording, AGameReadsBackAsTheControllersSawIt) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("playmaker-recording-" + std::to_string(::getpid()) + ".log.gz");
@@ -100,25 +119,7 @@ TEST(Recording, AGameReadsBackAsTheControllersSawIt) {
         EXPECT_EQ(f->us.size(), 5u) << "frame record " << ours;
       }
       for (const app::RecordedRobot& robot : f->us) paths += robot.path_m.empty() ? 0u : 1u;
-      // The tracked world to the record's precision (mm, cm, 0.01 rad): what the deltas of
-      // positions from record to record add up to.
-      if (f->team == TeamColor::kBlue) {
-        const world::World& w = blue_worlds[ours / 2];
-        ASSERT_EQ(f->us.size(), w.us.size());
-        for (std::size_t i = 0; i < w.us.size(); ++i) {
-          EXPECT_EQ(f->us[i].id, w.us[i].id);
-          EXPECT_LE((f->us[i].pos_m - w.us[i].pose.pos_m).norm(), 0.75e-3) << ours;
-          EXPECT_LE(std::abs(f->us[i].theta_rad - w.us[i].pose.theta_rad), 0.0051) << ours;
-        }
-        ASSERT_EQ(f->them.size(), w.them.size());
-        for (std::size_t i = 0; i < w.them.size(); ++i)
-          EXPECT_LE((f->them[i].pos_m - w.them[i].pose.pos_m).norm(), 7.5e-3) << ours;
-        ASSERT_EQ(f->ball_m.has_value(), w.ball.valid) << ours;
-        if (f->ball_m) {
-          EXPECT_LE((*f->ball_m - w.ball.pos_m).norm(), 0.75e-3) << ours;
-        }
-        EXPECT_NEAR(f->world_t_s, w.t_s, 1e-6);
-      }
+      if (f->team == TeamColor::kBlue) expect_world(*f, blue_worlds[ours / 2], ours);
       ++ours;
     }
   }
