@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "commands.h"
+#include "playmaker/vision/media.h"
 #include "playmaker/vision/opencv_image.h"
 #include "playmaker/vision/pipeline.h"
 #include "playmaker/vision/vision_config.h"
@@ -187,7 +187,7 @@ bool write_debug_image(const std::string& path, const vision::VisionConfig& conf
   const DetectionFrame f = pipeline.process(view, camera);
   cv::Mat debug = vision::draw_debug_image(view, pipeline.table(), pipeline.segmenter(), f);
   for (const Sample& s : samples) cv::rectangle(debug, s.rect, vision::display_color(s.color), 1);
-  if (!cv::imwrite(path, debug))
+  if (!vision::media::write_image(path, debug))
     return fmt::print(stderr, "{}: error: cannot write the debug image\n", path), false;
   return true;
 }
@@ -208,7 +208,7 @@ int run_calibrate(const CalibrateOptions& o) {
   }
   std::vector<cv::Mat> images;
   for (const auto& path : o.images) {
-    cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);
+    cv::Mat m = vision::media::read_image(path, cv::IMREAD_COLOR);
     if (m.empty()) return fmt::print(stderr, "{}: error: cannot read the image\n", path), 1;
     images.push_back(m);
   }

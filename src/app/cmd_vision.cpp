@@ -5,11 +5,10 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "commands.h"
 #include "playmaker/vision/camera_source.h"
+#include "playmaker/vision/media.h"
 #include "playmaker/vision/opencv_image.h"
 #include "playmaker/vision/pipeline.h"
 #include "playmaker/vision/vision_config.h"
@@ -94,11 +93,11 @@ int run_vision(const VisionOptions& o) {
   const int height = camera->calibration.image_height_px;
   vision::VisionPipeline pipeline(config);
 
-  cv::VideoCapture capture;
+  std::unique_ptr<vision::media::VideoCapture> capture;
   cv::Mat image;
   int limit = o.frames;
   if (!o.image.empty()) {
-    image = cv::imread(o.image, cv::IMREAD_COLOR);
+    image = vision::media::read_image(o.image, cv::IMREAD_COLOR);
     if (image.empty()) {
       fmt::print(stderr, "{}: error: cannot read the image\n", o.image);
       return 1;
@@ -107,7 +106,8 @@ int run_vision(const VisionOptions& o) {
     limit = 1;
   } else {
     const std::string& source = o.video.empty() ? o.device : o.video;
-    if (!vision::open_capture(capture, source,
+    capture = vision::media::make_capture();
+    if (!vision::open_capture(*capture, source,
                               o.video.empty() ? format : vision::PixelFormat::kBgr)) {
       fmt::print(stderr, "{}: error: cannot open\n", source);
       return 1;
@@ -120,7 +120,7 @@ int run_vision(const VisionOptions& o) {
   cv::Mat debug;
   int n = 0;
   for (; limit == 0 || n < limit; ++n) {
-    if (capture.isOpened() && (!capture.read(image) || image.empty())) break;
+    if (capture && capture->is_opened() && (!capture->read(image) || image.empty())) break;
     const vision::ImageView view = vision::view_of_capture(image, format, width, height);
     if (!view.valid()) {
       fmt::print(stderr, "frame {}: error: unsupported image ({}x{}, {} channels)\n", n, image.cols,
@@ -141,7 +141,7 @@ int run_vision(const VisionOptions& o) {
   }
   if (o.json) fmt::print("{}\n", all.dump(2));
   if (!o.debug_image.empty()) {
-    if (debug.empty() || !cv::imwrite(o.debug_image, debug)) {
+    if (debug.empty() || !vision::media::write_image(o.debug_image, debug)) {
       fmt::print(stderr, "{}: error: cannot write the debug image\n", o.debug_image);
       return 1;
     }

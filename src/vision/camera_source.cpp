@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
-#include <opencv2/videoio.hpp>
 
 #include "playmaker/vision/opencv_image.h"
 
@@ -52,7 +51,7 @@ int capture_api(const std::string& source, CaptureBackend backend) {
   return cv::CAP_FFMPEG;
 }
 
-bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFormat format,
+bool open_capture(media::VideoCapture& capture, const std::string& source, PixelFormat format,
                   CaptureBackend backend) {
   const int api = capture_api(source, backend);
   try {
@@ -60,10 +59,10 @@ bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFor
       capture.open(std::stoi(source), api);
     else
       capture.open(source, api);
-    if (!capture.isOpened()) return false;
+    if (!capture.is_opened()) return false;
     if (format != PixelFormat::kBgr) {
-      const int fourcc = format == PixelFormat::kUyvy ? cv::VideoWriter::fourcc('U', 'Y', 'V', 'Y')
-                                                      : cv::VideoWriter::fourcc('Y', 'U', 'Y', 'V');
+      const int fourcc = format == PixelFormat::kUyvy ? media::fourcc('U', 'Y', 'V', 'Y')
+                                                      : media::fourcc('Y', 'U', 'Y', 'V');
       capture.set(cv::CAP_PROP_FOURCC, fourcc);
       capture.set(cv::CAP_PROP_CONVERT_RGB, 0);
     }
@@ -72,7 +71,7 @@ bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFor
   } catch (const std::exception&) {
     return false;
   }
-  return capture.isOpened();
+  return capture.is_opened();
 }
 
 ImageView view_of_capture(const cv::Mat& frame, PixelFormat format, int width_px, int height_px) {
@@ -116,7 +115,16 @@ CameraVisionSource::~CameraVisionSource() {
 }
 
 void CameraVisionSource::capture_loop(Camera& cam) {
-  cv::VideoCapture capture;
+  std::unique_ptr<media::VideoCapture> made;
+  try {
+    made = media::make_capture();
+  } catch (const media::MediaUnavailable& e) {
+    // Nothing to retry: this build cannot capture at all. Said once; the loop goes on without
+    // this camera.
+    log_.error("vision.camera", "camera {}: {}", cam.config.calibration.camera_id, e.what());
+    return;
+  }
+  media::VideoCapture& capture = *made;
   cv::Mat image;
   bool ever_opened = false;
   bool reported = false;  // one message per failure streak
@@ -127,7 +135,7 @@ void CameraVisionSource::capture_loop(Camera& cam) {
                     [&] { return stop_.load(); });
   };
   while (!stop_) {
-    if (!capture.isOpened()) {
+    if (!capture.is_opened()) {
       if (!open_capture(capture, cam.config.source, cam.config.format, cam.config.backend)) {
         {
           std::lock_guard lock(mutex_);

@@ -1,4 +1,5 @@
-playmaker_test(app LIBS playmaker_app)
+# The tests read back PNGs and videos directly (the product goes through vision/media.h).
+playmaker_test(app LIBS playmaker_app opencv_imgcodecs opencv_videoio)
 
 # `playmaker experiment` run from outside: its files, their formats and its exit codes.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -5,8 +5,11 @@ Usage: render_cli_test.py PLAYMAKER_BINARY
 Records 3 s of a simulated match, then draws it as a PNG (read back here by its published layout:
 the signature and the IHDR chunk's size), an SVG and a short video, and checks what the command
 says of a moment past the log's end, of a file that is not there and of a command line without an
-output.
+output. And that image and video I/O come from the media module, loaded only when used: the
+executable does not link OpenCV's imgcodecs or videoio (ldd), the video is written through the
+module, and a module that cannot be found is an error that says where it was looked for.
 """
+import os
 import struct
 import subprocess
 import sys
@@ -23,8 +26,8 @@ def check(ok, what):
         print("FAIL:", what)
 
 
-def run(*args, expect=0):
-    p = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=600)
+def run(*args, expect=0, env=None):
+    p = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=600, env=env)
     check(p.returncode == expect, f"{' '.join(args)}: exit {p.returncode}, expected {expect}\n{p.stderr}")
     return p
 
@@ -71,6 +74,23 @@ with tempfile.TemporaryDirectory() as tmp:
     check(str(missing) in p.stderr, f"a missing log is not named: {p.stderr!r}")
     p = run("render", str(log), "--video", str(Path(tmp) / "no" / "such" / "dir.mp4"), expect=1)
     check("dir.mp4" in p.stderr, f"an unwritable video is not named: {p.stderr!r}")
+
+    # Startup loads no image or video I/O: those ~230 libraries come with the module, on first use.
+    deps = subprocess.run(["ldd", BIN], capture_output=True, text=True).stdout
+    check("libopencv_videoio" not in deps and "libopencv_imgcodecs" not in deps,
+          "the executable links OpenCV's video or image I/O at startup")
+    check(len(deps.splitlines()) < 100, f"the executable loads {len(deps.splitlines())} libraries")
+    # A module that is not there: the render says so, naming the place, and nothing is written.
+    nowhere = Path(tmp) / "nowhere" / "libplaymaker_media.so"
+    lost = Path(tmp) / "lost.mp4"
+    p = run("render", str(log), "--video", str(lost), "--to", "0.5", expect=1,
+            env={**os.environ, "PLAYMAKER_MEDIA_MODULE": str(nowhere)})
+    check(str(nowhere) in p.stderr and "image and video support is unavailable" in p.stderr,
+          f"a missing media module: {p.stderr!r}")
+    check(not lost.exists(), "a video file was made without the module")
+    # Drawing a PNG needs no module (cairo writes it).
+    run("render", str(log), "--png", str(Path(tmp) / "cairo.png"), "--at", "1",
+        env={**os.environ, "PLAYMAKER_MEDIA_MODULE": str(nowhere)})
 
 if failures:
     print(f"{len(failures)} failures")

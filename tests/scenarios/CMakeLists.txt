@@ -6,7 +6,7 @@ playmaker_strict(playmaker_scenario_support)
 target_include_directories(playmaker_scenario_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(playmaker_scenario_support PUBLIC playmaker_tactics playmaker_sim
                       playmaker_app GTest::gtest)
-playmaker_test(scenarios LIBS playmaker_scenario_support)
+playmaker_test(scenarios LIBS playmaker_scenario_support opencv_imgcodecs)
 
 # The 20-match acceptance run: its own executable and CTest label (`ctest -L matches`): about a
 # minute, 11 under the sanitizers (hence the longer timeout).

@@ -10,7 +10,6 @@
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <string>
 #include <thread>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "playmaker/core/clock.h"
 #include "playmaker/core/detection.h"
 #include "playmaker/core/log.h"
+#include "playmaker/vision/media.h"
 #include "playmaker/vision/pipeline.h"
 #include "playmaker/vision/vision_config.h"
 
@@ -66,11 +66,11 @@ class CameraVisionSource {
   std::atomic<bool> stop_{false};
 };
 
-// Opens `source` as VideoCapture does for us: all digits → a device index, otherwise a path (a
-// device, a video file, or a printf pattern such as img_%04d.png for an image sequence), with
-// the back-end chosen as CaptureBackend says. For YUV formats, asks the device for raw 4:2:2.
-// False when it did not open.
-bool open_capture(cv::VideoCapture& capture, const std::string& source, PixelFormat format,
+// Opens `source` as VideoCapture does for us (through vision/media.h): all digits → a device index,
+// otherwise a path (a device, a video file, or a printf pattern such as img_%04d.png for an image
+// sequence), with the back-end chosen as CaptureBackend says. For YUV formats, asks the device for
+// raw 4:2:2. False when it did not open.
+bool open_capture(media::VideoCapture& capture, const std::string& source, PixelFormat format,
                   CaptureBackend backend = CaptureBackend::kAuto);
 // The OpenCV back-end (cv::CAP_*) that `backend` means for `source`.
 [[nodiscard]] int capture_api(const std::string& source, CaptureBackend backend);

@@ -4,9 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "playmaker/vision/media.h"
 
 namespace playmaker::app::experiment {
 namespace {
@@ -118,7 +119,7 @@ void legend(cv::Mat& m, cv::Point at, const std::vector<std::pair<std::string, R
 void save(const std::filesystem::path& path, const cv::Mat& m) {
   bool ok = false;
   try {
-    ok = cv::imwrite(path.string(), m);
+    ok = vision::media::write_image(path.string(), m);
   } catch (const cv::Exception& e) {
     throw std::runtime_error(path.string() + ": cannot be written: " + e.what());
   }

@@ -7,12 +7,12 @@
 #include <deque>
 #include <exception>
 #include <mutex>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
 #include "playmaker/io/ssl_log.h"
+#include "playmaker/vision/media.h"
 
 namespace playmaker::app::render {
 namespace {
@@ -23,7 +23,7 @@ namespace {
 // all are full.
 class EncoderThread {
  public:
-  EncoderThread(cv::VideoWriter& writer, int width_px, int height_px) : writer_(writer) {
+  EncoderThread(vision::media::VideoWriter& writer, int width_px, int height_px) : writer_(writer) {
     for (auto& slot : slots_) {
       slot.create(height_px, width_px, CV_8UC3);
     }
@@ -100,7 +100,7 @@ class EncoderThread {
     if (thread_.joinable()) thread_.join();
   }
 
-  cv::VideoWriter& writer_;
+  vision::media::VideoWriter& writer_;
   cv::Mat slots_[kSlots];
   std::mutex mutex_;
   std::condition_variable changed_;
@@ -146,10 +146,11 @@ VideoSummary render_video(const VideoSettings& s,
   FrameRenderer renderer(s.scene);  // checks the size before a file is made
   // FFmpeg's, named: left to choose, OpenCV tries GStreamer first, which prints its own errors
   // for a file it cannot open.
-  cv::VideoWriter writer(s.out.string(), cv::CAP_FFMPEG,
-                         cv::VideoWriter::fourcc('m', 'p', '4', 'v'), s.fps,
-                         cv::Size(s.scene.width_px, s.scene.height_px));
-  if (!writer.isOpened())
+  const std::unique_ptr<vision::media::VideoWriter> out = vision::media::open_writer(
+      s.out.string(), cv::CAP_FFMPEG, vision::media::fourcc('m', 'p', '4', 'v'), s.fps,
+      cv::Size(s.scene.width_px, s.scene.height_px));
+  vision::media::VideoWriter& writer = *out;
+  if (!writer.is_opened())
     throw std::runtime_error(
         fmt::format("cannot write the video {}: OpenCV's VideoWriter (mp4v) could not open it "
                     "(does its folder exist, and does the name end in .mp4?)",
