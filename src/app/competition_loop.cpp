@@ -16,12 +16,10 @@
 
 #include "playmaker/io/console_referee.h"
 #include "playmaker/io/null_link.h"
-#include "playmaker/io/referee_codec.h"
 #include "playmaker/io/serial_radio.h"
 #include "playmaker/io/ssl_log.h"
 #include "playmaker/tactics/tactics_config.h"
 #include "playmaker/vision/camera_source.h"
-#include "playmaker/vision/ssl_vision_codec.h"
 
 namespace playmaker::app {
 namespace {
@@ -206,6 +204,7 @@ CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts
   }
   if (!settings_.ssl_log.empty()) {
     ssl_log_.emplace(settings_.ssl_log);
+    ssl_log_ticks_.emplace(*ssl_log_);
     log_.info("run", "SSL log {}", settings_.ssl_log.string());
   }
   last_commands_.team = app_.team.color;
@@ -399,23 +398,15 @@ void CompetitionLoop::record_ssl_log(const TickInput& in, double now_s, double t
   const auto t_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                         std::chrono::system_clock::now().time_since_epoch())
                         .count();
-  const auto record = [&](io::LogMessageType type, std::string payload) {
-    (void)ssl_log_->record({.timestamp_ns = t_ns,
-                            .type = static_cast<std::int32_t>(type),
-                            .payload = std::move(payload)});
-  };
+  // Copied here, serialised on the recorder's thread (tick_records.h).
+  TickRecords& tick = ssl_log_ticks_->begin(t_ns);
   if (ssl_log_field_due_) {
-    record(io::LogMessageType::kVision2014, vision::encode_ssl_geometry(field_));
+    tick.set_geometry(field_);
     ssl_log_field_due_ = false;
   }
-  for (const DetectionFrame& f : in.frames)
-    record(io::LogMessageType::kVision2014, vision::encode_ssl_detection(f));
-  for (const RefereeMessage& m : in.referee) {
-    const std::vector<std::uint8_t> bytes = io::encode_referee(m);
-    record(io::LogMessageType::kRefbox2013, std::string(bytes.begin(), bytes.end()));
-  }
-  record(io::LogMessageType::kPlaymakerFrame,
-         ssl_log_frames_.encode(*controller_, last_commands_, now_s, tick_s, in.referee));
+  tick.set_input(in.frames, in.referee);
+  ssl_log_ticks_->add_frame(0, *controller_, last_commands_, now_s, tick_s, in.referee);
+  (void)ssl_log_ticks_->commit();
 }
 
 void CompetitionLoop::run(const std::atomic<bool>& stop, std::atomic<bool>* reload,

@@ -50,6 +50,7 @@
 #include "playmaker/play/playbook_reloader.h"
 #include "playmaker/tactics/tactics_config.h"
 #include "playmaker/vision/vision_config.h"
+#include "tick_records.h"
 
 namespace playmaker::app {
 
@@ -234,7 +235,7 @@ class CompetitionLoop {
   std::unique_ptr<Controller> controller_;
   std::optional<io::FrameLog> frame_log_;
   std::optional<io::LogRecorder> ssl_log_;
-  FrameRecordEncoder ssl_log_frames_;
+  std::optional<TickLogger> ssl_log_ticks_;  // into ssl_log_ (declared after it: goes first)
   bool ssl_log_field_due_ = true;  // the field goes into the log first and at every change
   FieldGeometry field_;            // the field in use (from the config, then from SSL-Vision)
   io::RefereeInput referee_;

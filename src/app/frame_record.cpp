@@ -262,16 +262,53 @@ FrameRecordEncoder::~FrameRecordEncoder() = default;
 FrameRecordEncoder::FrameRecordEncoder(FrameRecordEncoder&&) noexcept = default;
 FrameRecordEncoder& FrameRecordEncoder::operator=(FrameRecordEncoder&&) noexcept = default;
 
+void FrameSnapshot::take(const Controller& controller, const TeamCommands& sent, double now,
+                         double tick, std::span<const RefereeMessage> referee) {
+  world = controller.world();
+  trace = controller.trace();
+  commands = sent;
+  flipped = controller.flipped();
+  now_s = now;
+  tick_s = tick;
+  referee_t_s.clear();
+  for (const RefereeMessage& m : referee) referee_t_s.push_back(m.t_s);
+  const AppConfig& config = controller.config();
+  seed = controller.seed();
+  robot_ids = config.team.robot_ids;
+  goalie_id = config.team.goalie_id;
+  team_defends_positive_x = config.team.defends_positive_x;
+  world_latency_s = config.world.latency_s;
+  const exec::Strategy& strategy = controller.strategy();
+  if (strategy.stats_version() != stats_version || stats.empty()) {
+    stats_version = strategy.stats_version();
+    stats = strategy.stats();
+  }
+}
+
 std::string FrameRecordEncoder::encode(const Controller& controller, const TeamCommands& commands,
                                        double now_s, double tick_s,
                                        std::span<const RefereeMessage> referee) {
-  const world::World& w = controller.world();
-  const TickTrace& trace = controller.trace();
+  if (!snapshot_) snapshot_ = std::make_unique<FrameSnapshot>();
+  snapshot_->take(controller, commands, now_s, tick_s, referee);
+  return encode(*snapshot_);
+}
+
+std::string FrameRecordEncoder::encode(const FrameSnapshot& s) {
+  const world::World& w = s.world;
+  const TickTrace& trace = s.trace;
+  const TeamCommands& commands = s.commands;
+  const double now_s = s.now_s;
+  const double tick_s = s.tick_s;
   pb::TeamFrame& f = *message_;  // cleared and refilled: its sub-messages are kept
   f.Clear();
+  // A key record (the first, then one a kKeyRecordPeriodS) has everything: a reader may start
+  // at any key record, which is how `playmaker render --at` seeks far into a log.
+  // (Also when the loop's clock went back, as in a replay started over.)
+  const bool key = first_ || now_s >= next_key_s_ || now_s < next_key_s_ - 2.0 * kKeyRecordPeriodS;
+  if (key) next_key_s_ = now_s + kKeyRecordPeriodS;
   f.set_team(std::string(to_string(w.our_color)));
   const auto now_bits = std::bit_cast<std::uint64_t>(now_s);
-  if (first_) {
+  if (key) {
     f.set_now_s(now_s);
   } else {
     f.set_now_bits_delta(static_cast<std::int64_t>(now_bits - now_bits_));
@@ -282,9 +319,8 @@ std::string FrameRecordEncoder::encode(const Controller& controller, const TeamC
       lag != 0)
     f.set_world_lag_us(lag);
   f.set_tick_10us(static_cast<std::int32_t>(std::lround(std::min(tick_s, 1000.0) * 1e5)));
-  for (const RefereeMessage& m : referee) f.add_referee_t_s(m.t_s);
-  set_on_change(first_, phase_, world::to_string(w.game.phase), &pb::TeamFrame::mutable_game_phase,
-                f);
+  for (const double t : s.referee_t_s) f.add_referee_t_s(t);
+  set_on_change(key, phase_, world::to_string(w.game.phase), &pb::TeamFrame::mutable_game_phase, f);
   if (w.game.our_score != 0) f.set_our_score(w.game.our_score);
   if (w.game.their_score != 0) f.set_their_score(w.game.their_score);
   std::uint32_t holds = 0;
@@ -293,11 +329,11 @@ std::string FrameRecordEncoder::encode(const Controller& controller, const TeamC
     if (p.arg == world::PredicateArg::kNone && world::evaluate(p.predicate, w)) holds |= 1u << i;
   }
   f.set_predicates(holds);
-  set_on_change(first_, play_, trace.play, &pb::TeamFrame::mutable_play, f);
+  set_on_change(key, play_, trace.play, &pb::TeamFrame::mutable_play, f);
   if (trace.step != 0) f.set_step(trace.step);
   if (trace.vision_stale) f.set_vision_stale(true);
-  if (controller.flipped()) f.set_defends_positive_x(true);
-  if (first_) {
+  if (s.flipped) f.set_defends_positive_x(true);
+  if (key) {
     ball_mm_.reset();
     them_cm_.clear();
   }
@@ -310,31 +346,64 @@ std::string FrameRecordEncoder::encode(const Controller& controller, const TeamC
     ball_mm_.reset();
   }
   for (const world::RobotState& r : w.us)
-    record_robot(f.add_us(), r, trace, commands, robots_, first_);
+    record_robot(f.add_us(), r, trace, commands, robots_, key);
   for (const world::RobotState& r : w.them) {
     pb::OpponentFrame* of = f.add_them();
     of->set_id(r.id);
     put_point(*of, &pb::OpponentFrame::mutable_pos_cm, &pb::OpponentFrame::mutable_pos_delta_cm,
               to_units(r.pose.pos_m, 100.0), them_cm_[r.id]);
   }
-  const exec::Strategy& strategy = controller.strategy();
   if (first_) {
-    f.set_seed(controller.seed());
-    for (const int id : controller.config().team.robot_ids) f.add_robot_ids(id);
-    f.set_goalie_id(controller.config().team.goalie_id);
-    if (controller.config().team.defends_positive_x) f.set_team_defends_positive_x(true);
-    f.set_world_latency_s(controller.config().world.latency_s);
+    f.set_seed(s.seed);
+    for (const int id : s.robot_ids) f.add_robot_ids(id);
+    f.set_goalie_id(s.goalie_id);
+    if (s.team_defends_positive_x) f.set_team_defends_positive_x(true);
+    f.set_world_latency_s(s.world_latency_s);
   }
-  if (first_ || strategy.stats_version() != stats_version_) {
-    stats_version_ = strategy.stats_version();
-    std::vector<exec::PlayStats> now = strategy.stats();
-    for (std::size_t i = 0; i < now.size(); ++i) {
-      if (first_ || i >= stats_.size() || !(stats_[i] == now[i])) set_stats(f.add_plays(), now[i]);
+  if (key || s.stats_version != stats_version_) {
+    stats_version_ = s.stats_version;
+    for (std::size_t i = 0; i < s.stats.size(); ++i) {
+      if (key || i >= stats_.size() || !(stats_[i] == s.stats[i]))
+        set_stats(f.add_plays(), s.stats[i]);
     }
-    stats_ = std::move(now);
+    stats_ = s.stats;
   }
   first_ = false;
   return f.SerializeAsString();
+}
+
+std::optional<FrameRecordKind> frame_record_kind(std::string_view payload) {
+  namespace wire = google::protobuf::internal;
+  google::protobuf::io::CodedInputStream in(reinterpret_cast<const std::uint8_t*>(payload.data()),
+                                            static_cast<int>(payload.size()));
+  // Field numbers of playmaker.log.TeamFrame: the team, and the absolute time only key records
+  // carry (the others have now_bits_delta).
+  constexpr int kTeam = 1, kNow = 16;
+  FrameRecordKind out;
+  std::string team;
+  bool named = false;
+  while (const std::uint32_t tag = in.ReadTag()) {
+    const int field = static_cast<int>(wire::WireFormatLite::GetTagFieldNumber(tag));
+    const auto type = wire::WireFormatLite::GetTagWireType(tag);
+    if (field == kTeam && type == wire::WireFormatLite::WIRETYPE_LENGTH_DELIMITED) {
+      std::uint32_t size = 0;
+      if (!in.ReadVarint32(&size) || !in.ReadString(&team, static_cast<int>(size)))
+        return std::nullopt;
+      named = true;
+      continue;
+    }
+    if (field == kNow && type == wire::WireFormatLite::WIRETYPE_FIXED64) out.key = true;
+    if (!wire::WireFormatLite::SkipField(&in, tag)) return std::nullopt;
+  }
+  if (!in.ConsumedEntireMessage() || !named) return std::nullopt;
+  if (team == "blue") {
+    out.team = TeamColor::kBlue;
+  } else if (team == "yellow") {
+    out.team = TeamColor::kYellow;
+  } else {
+    return std::nullopt;
+  }
+  return out;
 }
 
 std::optional<FrameRecordSummary> summarise_frame_record(std::string_view payload) {

@@ -6,10 +6,13 @@
 //
 // The record leaves out what did not change since the team's previous one (the play, the game
 // phase, a robot's tactic), so both sides keep state: one FrameRecordEncoder per controller, one
-// FrameRecordDecoder per log (it keeps each team's apart).
+// FrameRecordDecoder per log (it keeps each team's apart). Every kKeyRecordPeriodS of loop time
+// (and first) the encoder writes a key record, with everything absolute: a reader may skip the
+// records before a key record of a team and start decoding that team there.
 //
 //   FrameRecordEncoder enc;                        // per controller
 //   recorder.record({t, kPlaymakerFrame, enc.encode(controller, commands, now_s, tick_s)});
+//   // or off the frame: snapshot.take(controller, ...) on it, enc.encode(snapshot) elsewhere
 //   FrameRecordDecoder dec;                        // per log, records in order
 //   if (auto f = dec.decode(record.payload)) use(f->us, f->play, ...);
 
@@ -120,6 +123,42 @@ struct FrameRecordSummary {
 };
 [[nodiscard]] std::optional<FrameRecordSummary> summarise_frame_record(std::string_view payload);
 
+inline constexpr double kKeyRecordPeriodS = 2.0;
+// Whether a frame record is a key record, and of which team, read off the wire without parsing
+// the rest; nullopt when it is not a TeamFrame. Stateless.
+struct FrameRecordKind {
+  TeamColor team = TeamColor::kBlue;
+  bool key = false;
+};
+[[nodiscard]] std::optional<FrameRecordKind> frame_record_kind(std::string_view payload);
+
+// What a frame record is made of, copied out of a controller after its tick so that the record
+// can be serialised elsewhere (on the log's writer thread: app/tick_records.h). Refilled by
+// assignment, a warmed-up snapshot allocates nothing.
+struct FrameSnapshot {
+  world::World world;
+  TickTrace trace;
+  TeamCommands commands;
+  bool flipped = false;
+  double now_s = 0.0;
+  double tick_s = 0.0;
+  std::vector<double> referee_t_s;
+  // The controller's configuration, for the first record.
+  std::uint64_t seed = 0;
+  std::vector<int> robot_ids;
+  int goalie_id = -1;
+  bool team_defends_positive_x = false;
+  double world_latency_s = 0.0;
+  // The strategy's statistics, as of stats_version (copied only when that changed).
+  std::uint64_t stats_version = 0;
+  std::vector<exec::PlayStats> stats;
+
+  // Refills this snapshot from `controller`'s last tick at loop time `now_s`, which was given
+  // `referee`, sent `commands` and took `tick_s`.
+  void take(const Controller& controller, const TeamCommands& commands, double now_s, double tick_s,
+            std::span<const RefereeMessage> referee);
+};
+
 class FrameRecordEncoder {
  public:
   FrameRecordEncoder();
@@ -132,6 +171,8 @@ class FrameRecordEncoder {
   [[nodiscard]] std::string encode(const Controller& controller, const TeamCommands& commands,
                                    double now_s, double tick_s,
                                    std::span<const RefereeMessage> referee = {});
+  // The same from a snapshot of it (the records of one controller in order, on any one thread).
+  [[nodiscard]] std::string encode(const FrameSnapshot& snapshot);
 
  private:
   bool first_ = true;
@@ -141,7 +182,9 @@ class FrameRecordEncoder {
   std::map<int, std::optional<RecordPoint>> them_cm_;
   std::optional<RecordPoint> ball_mm_;
   std::uint64_t now_bits_ = 0;
+  double next_key_s_ = 0.0;
   std::unique_ptr<playmaker::log::TeamFrame> message_;  // refilled every record
+  std::unique_ptr<FrameSnapshot> snapshot_;             // encode(controller, ...)'s
   std::uint64_t stats_version_ = 0;
   std::vector<exec::PlayStats> stats_;
 };

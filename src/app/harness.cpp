@@ -140,7 +140,7 @@ void Harness::step() {
   take_frames();
   last_now_s_ = sim_.time_s();
   const TickInput input = last_input();
-  if (recorder_ != nullptr) record_input();
+  if (recorder_) record_input();
   for (std::size_t i = 0; i < controllers_.size(); ++i) {
     Controller* c = controllers_[i].get();
     const auto start = std::chrono::steady_clock::now();
@@ -150,13 +150,9 @@ void Harness::step() {
     tick_s_.push_back(tick_s);
     safety_.observe(commands);
     sim_.set_commands(commands);
-    if (recorder_ != nullptr) {
-      (void)recorder_->record(
-          {.timestamp_ns = log_time_ns(),
-           .type = static_cast<std::int32_t>(io::LogMessageType::kPlaymakerFrame),
-           .payload = encoders_[i].encode(*c, commands, last_now_s_, tick_s, referee_)});
-    }
+    if (recorder_) recorder_->add_frame(i, *c, commands, last_now_s_, tick_s, referee_);
   }
+  if (recorder_) (void)recorder_->commit();
   sim_.step();
   safety_.observe(sim_.truth());
 }
@@ -166,32 +162,20 @@ std::int64_t Harness::log_time_ns() const {
 }
 
 void Harness::record_to(io::LogRecorder* recorder) {
-  recorder_ = recorder;
-  encoders_.clear();
-  encoders_.resize(controllers_.size());
+  recorder_.reset();
+  if (recorder != nullptr) recorder_.emplace(*recorder);
   next_geometry_s_ = -1e9;
 }
 
 void Harness::record_input() {
+  TickRecords& tick = recorder_->begin(log_time_ns());
   // The field, as SSL-Vision sends it now and then, so that a log says what it was played on.
   if (last_now_s_ >= next_geometry_s_) {
-    (void)recorder_->record({.timestamp_ns = log_time_ns(),
-                             .type = static_cast<std::int32_t>(io::LogMessageType::kVision2014),
-                             .payload = vision::encode_ssl_geometry(config_.field)});
+    tick.set_geometry(config_.field);
     next_geometry_s_ = last_now_s_ + kGeometryPeriodS;
   }
   // As they arrived at the controllers, in the standard encodings (ssl-protocols.md §1, §2).
-  for (const DetectionFrame& f : frames_) {
-    (void)recorder_->record({.timestamp_ns = log_time_ns(),
-                             .type = static_cast<std::int32_t>(io::LogMessageType::kVision2014),
-                             .payload = vision::encode_ssl_detection(f)});
-  }
-  for (const RefereeMessage& m : referee_) {
-    const std::vector<std::uint8_t> bytes = io::encode_referee(m);
-    (void)recorder_->record({.timestamp_ns = log_time_ns(),
-                             .type = static_cast<std::int32_t>(io::LogMessageType::kRefbox2013),
-                             .payload = std::string(bytes.begin(), bytes.end())});
-  }
+  tick.set_input(frames_, referee_);
 }
 
 void Harness::run(double seconds) {

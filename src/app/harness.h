@@ -39,6 +39,7 @@
 #include "playmaker/sim/simulator.h"
 #include "playmaker/sim_vision/rendered_vision.h"
 #include "playmaker/tactics/tactic.h"
+#include "tick_records.h"
 
 namespace playmaker::app {
 
@@ -152,8 +153,7 @@ class Harness {
   std::vector<RefereeMessage> referee_;
   double last_now_s_ = 0.0;
   std::vector<double> tick_s_;
-  io::LogRecorder* recorder_ = nullptr;
-  std::vector<FrameRecordEncoder> encoders_;  // per controller, while recording
+  std::optional<TickLogger> recorder_;  // while recording
   double next_geometry_s_ = 0.0;
 };
 

@@ -16,28 +16,29 @@ LogPlayer::LogPlayer(const std::filesystem::path& path, FieldGeometry field) : r
 
 bool LogPlayer::advance_to(double t_s) {
   for (;;) {
-    if (!pending_) {
+    if (!has_pending_) {
       if (ended_) break;
-      pending_ = reader_.next();
-      if (!pending_) {
+      if (!reader_.next(pending_)) {
         ended_ = true;
         break;
       }
-      if (!t0_ns_ && pending_->type != static_cast<std::int32_t>(io::LogMessageType::kIndex2021))
-        t0_ns_ = pending_->timestamp_ns;
+      has_pending_ = true;
+      if (!t0_ns_ && pending_.type != static_cast<std::int32_t>(io::LogMessageType::kIndex2021))
+        t0_ns_ = pending_.timestamp_ns;
     }
     const double record_t_s =
-        t0_ns_ ? 1e-9 * static_cast<double>(pending_->timestamp_ns - *t0_ns_) : 0.0;
+        t0_ns_ ? 1e-9 * static_cast<double>(pending_.timestamp_ns - *t0_ns_) : 0.0;
     if (record_t_s > t_s + 1e-9) break;
-    take(*pending_);
-    pending_.reset();
+    take(pending_);
+    has_pending_ = false;
   }
+  decode_frames();
   merge_cameras();  // also when nothing came: a camera that stopped times out
   if (!ended_) moment_.t_s = std::max(moment_.t_s, t_s);
-  return !ended_ || pending_.has_value();
+  return !ended_ || has_pending_;
 }
 
-void LogPlayer::take(const io::LogRecord& r) {
+void LogPlayer::take(io::LogRecord& r) {
   ++records_;
   moment_.timestamp_ns = r.timestamp_ns;
   if (t0_ns_) moment_.t_s = 1e-9 * static_cast<double>(r.timestamp_ns - *t0_ns_);
@@ -47,8 +48,16 @@ void LogPlayer::take(const io::LogRecord& r) {
       // Detections are decoded when a moment needs them: seeking far into a log skips the
       // thousands superseded on the way. A geometry packet changes the field: decoded now.
       if (!has_geometry(r.payload)) {
-        unread_.push_back(r);
-        if (unread_.size() > kUnreadPackets) unread_.pop_front();
+        // The oldest's buffer is reused for this one.
+        if (unread_.size() == kUnreadPackets) {
+          unread_.push_back(std::move(unread_.front()));
+          unread_.pop_front();
+        } else {
+          unread_.emplace_back();
+        }
+        unread_.back().timestamp_ns = r.timestamp_ns;
+        unread_.back().type = r.type;
+        std::swap(unread_.back().payload, r.payload);
         return;
       }
       auto packet = vision_.decode(r.payload);
@@ -74,12 +83,16 @@ void LogPlayer::take(const io::LogRecord& r) {
       return;
     }
     case io::LogMessageType::kPlaymakerFrame: {
-      auto f = frames_.decode(r.payload);
-      if (!f) {
+      const std::optional<FrameRecordKind> kind = frame_record_kind(r.payload);
+      if (!kind) {
         ++undecodable_;
         return;
       }
-      (f->team == TeamColor::kBlue ? moment_.blue : moment_.yellow) = std::move(*f);
+      Undecoded& u = undecoded_[kind->team == TeamColor::kBlue ? 0 : 1];
+      if (kind->key) u.count = 0;  // everything before it is superseded
+      if (u.count == kMaxUndecoded) decode_frames();
+      if (u.payloads.size() <= u.count) u.payloads.emplace_back();
+      std::swap(u.payloads[u.count++], r.payload);
       return;
     }
     default:
@@ -89,7 +102,8 @@ void LogPlayer::take(const io::LogRecord& r) {
 
 bool LogPlayer::has_geometry(std::string_view wrapper) {
   // The SSL_WrapperPacket's top-level fields on the wire: detection = 1, geometry = 2, both
-  // length-delimited. Anything else (a broken packet) goes to the decoder, which counts it.
+  // length-delimited, and others skipped by their wire type (source = 3, a varint, which
+  // SSL-Vision and we send). Anything that does not parse goes to the decoder, which counts it.
   std::size_t i = 0;
   const auto varint = [&](std::uint64_t& v) {
     v = 0;
@@ -102,12 +116,44 @@ bool LogPlayer::has_geometry(std::string_view wrapper) {
   };
   while (i < wrapper.size()) {
     std::uint64_t tag = 0, length = 0;
-    if (!varint(tag) || (tag & 7) != 2 || !varint(length)) return true;
-    if ((tag >> 3) == 2) return true;
+    if (!varint(tag)) return true;
+    switch (tag & 7) {
+      case 0:  // varint
+        if (!varint(length)) return true;
+        continue;
+      case 1:  // 64 bits
+        length = 8;
+        break;
+      case 5:  // 32 bits
+        length = 4;
+        break;
+      case 2:
+        if (!varint(length)) return true;
+        if ((tag >> 3) == 2) return true;
+        break;
+      default:
+        return true;
+    }
     if (length > wrapper.size() - i) return true;
     i += static_cast<std::size_t>(length);
   }
   return false;
+}
+
+void LogPlayer::decode_frames() {
+  for (int team = 0; team < 2; ++team) {
+    Undecoded& u = undecoded_[team];
+    std::optional<RecordedFrame>& out = team == 0 ? moment_.blue : moment_.yellow;
+    for (std::size_t i = 0; i < u.count; ++i) {
+      if (!frames_.decode(u.payloads[i], scratch_)) {
+        ++undecodable_;
+        continue;
+      }
+      if (!out) out.emplace();
+      std::swap(*out, scratch_);
+    }
+    u.count = 0;
+  }
 }
 
 void LogPlayer::decode_unread() {

@@ -2,7 +2,9 @@
 // A log read as a game in time (for `playmaker render`, `playmaker report`): at any moment, what
 // vision saw (every camera's latest frame merged), the field of the latest geometry packet, the
 // latest referee message and each team's latest frame record of ours. Reads the file once, in
-// order; only forward.
+// order; only forward. Seeking far is cheap: records are decoded only when a moment is asked
+// for, and only those it needs (the newest detections of each camera; a team's frame records
+// from its latest key record on, frame_record.h).
 //
 //   LogPlayer p("match.log.gz");
 //   for (double t = 0; p.advance_to(t); t += 1.0 / 30) draw(p.moment());
@@ -12,6 +14,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -64,18 +67,29 @@ class LogPlayer {
   static constexpr double kCameraTimeoutS = 0.25;
 
  private:
-  void take(const io::LogRecord& r);
+  // May take `r`'s payload (swapping in a spare buffer).
+  void take(io::LogRecord& r);
   void merge_cameras();
   void decode_unread();
+  void decode_frames();
   // Whether an SSL_WrapperPacket's bytes hold a geometry (or may: when they do not parse).
   [[nodiscard]] static bool has_geometry(std::string_view wrapper);
   // The latest vision records not decoded yet: at most one per camera for as many cameras as
   // SSL-Vision runs (8), the older ones superseded.
   static constexpr std::size_t kUnreadPackets = 8;
   std::deque<io::LogRecord> unread_;
-
+  // Each team's frame records not decoded yet: from its latest key record on (those before are
+  // superseded), or, in a log without key records, at most kMaxUndecoded.
+  struct Undecoded {
+    std::vector<std::string> payloads;  // the first `count` are waiting; the rest are spare
+    std::size_t count = 0;
+  };
+  static constexpr std::size_t kMaxUndecoded = 4096;
+  Undecoded undecoded_[2];  // blue, yellow
+  RecordedFrame scratch_;
   io::LogReader reader_;
-  std::optional<io::LogRecord> pending_;  // read, stamped after the moment asked for
+  io::LogRecord pending_;  // read, stamped after the moment asked for (when has_pending_)
+  bool has_pending_ = false;
   std::optional<std::int64_t> t0_ns_;
   bool ended_ = false;
   LogMoment moment_;

@@ -22,19 +22,44 @@ LogRecorder::~LogRecorder() {
   thread_.join();
 }
 
+namespace {
+// Spent batches kept for reuse: a few batch periods' worth of frames.
+constexpr std::size_t kMaxSpent = 1024;
+}  // namespace
+
 bool LogRecorder::record(LogRecord r) {
+  const std::size_t bytes = r.payload.size() + kRecordHeaderBytes;
+  return enqueue({.record = std::move(r), .batch = nullptr, .bytes = bytes});
+}
+
+bool LogRecorder::record(std::unique_ptr<DeferredRecords> batch) {
+  if (batch == nullptr) return false;
+  const std::size_t bytes = batch->approx_bytes();
+  return enqueue({.record = {}, .batch = std::move(batch), .bytes = bytes});
+}
+
+std::unique_ptr<DeferredRecords> LogRecorder::reuse() {
+  const std::lock_guard lock(mutex_);
+  if (spent_.empty()) return nullptr;
+  std::unique_ptr<DeferredRecords> batch = std::move(spent_.back());
+  spent_.pop_back();
+  return batch;
+}
+
+bool LogRecorder::enqueue(Entry entry) {
   bool wake = false;
   {
     const std::lock_guard lock(mutex_);
-    const std::size_t bytes = r.payload.size() + kRecordHeaderBytes;
+    const std::size_t bytes = entry.bytes;
     if (!error_.empty() || stop_ || queued_bytes_ + bytes > config_.max_queued_bytes) {
       ++dropped_;
+      if (entry.batch && spent_.size() < kMaxSpent) spent_.push_back(std::move(entry.batch));
       return false;
     }
     // Only the record that fills the batch wakes the writer early.
     wake = queued_bytes_ < config_.wake_bytes && queued_bytes_ + bytes >= config_.wake_bytes;
     queued_bytes_ += bytes;
-    queue_.push_back(std::move(r));
+    queue_.push_back(std::move(entry));
     ++recorded_;
     flushed_ = false;
   }
@@ -72,7 +97,8 @@ void LogRecorder::run() {
   const auto batch_period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(config_.batch_period_s));
   auto last_flush = Clock::now();
-  std::vector<LogRecord> batch;
+  std::vector<Entry> batch;
+  std::vector<LogRecord> made;
   for (;;) {
     bool stopping = false;
     bool sync_now = false;
@@ -87,7 +113,7 @@ void LogRecorder::run() {
       sync_requested_ = false;
       batch.clear();
       while (!queue_.empty()) {
-        queued_bytes_ -= queue_.front().payload.size() + kRecordHeaderBytes;
+        queued_bytes_ -= queue_.front().bytes;
         batch.push_back(std::move(queue_.front()));
         queue_.pop_front();
       }
@@ -97,9 +123,18 @@ void LogRecorder::run() {
     std::uint64_t n = 0;
     const bool flush_now = stopping || sync_now || Clock::now() - last_flush >= period;
     try {
-      for (const LogRecord& r : batch) {
-        writer_->write(r);
-        ++n;
+      for (Entry& e : batch) {
+        if (e.batch == nullptr) {
+          writer_->write(e.record);
+          ++n;
+          continue;
+        }
+        made.clear();
+        e.batch->make(made);
+        for (const LogRecord& r : made) {
+          writer_->write(r);
+          ++n;
+        }
       }
       if (flush_now) {
         writer_->flush();
@@ -107,11 +142,20 @@ void LogRecorder::run() {
       }
     } catch (const std::exception& e) {
       failure = e.what();
+      // Keep what was written before it (a batch that could not be made leaves the file sound;
+      // a disk that failed fails again here, and that is all right).
+      try {
+        writer_->flush();
+      } catch (const std::exception&) {
+      }
     }
     {
       const std::lock_guard lock(mutex_);
       written_ += n;
       if (!failure.empty() && error_.empty()) error_ = failure;
+      for (Entry& e : batch) {
+        if (e.batch && spent_.size() < kMaxSpent) spent_.push_back(std::move(e.batch));
+      }
       if (flush_now && queue_.empty()) flushed_ = true;
     }
     synced_.notify_all();

@@ -10,8 +10,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "playmaker/io/log_recorder.h"
@@ -197,6 +200,69 @@ TEST_F(SslLogTest, TheRecorderDropsAndCountsWhatDoesNotFitItsQueue) {
   rec.sync();
   EXPECT_EQ(rec.written() + rec.dropped(), 50u);
   EXPECT_EQ(rec.written(), static_cast<std::uint64_t>(accepted));
+}
+
+// A batch of `count` records made on the writer thread, each saying which thread made it.
+class CountingBatch final : public DeferredRecords {
+ public:
+  CountingBatch(std::int64_t first, int count, bool fail = false)
+      : first_(first), count_(count), fail_(fail) {}
+  void make(std::vector<LogRecord>& out) override {
+    if (fail_) throw std::runtime_error("cannot encode");
+    ++makes;
+    made_on = std::this_thread::get_id();
+    for (int i = 0; i < count_; ++i)
+      out.push_back({.timestamp_ns = first_ + i, .type = 7, .payload = std::to_string(first_ + i)});
+  }
+  [[nodiscard]] std::size_t approx_bytes() const override {
+    return static_cast<std::size_t>(count_) * 20;
+  }
+  int makes = 0;
+  std::thread::id made_on;
+
+ private:
+  std::int64_t first_;
+  int count_;
+  bool fail_;
+};
+
+TEST_F(SslLogTest, DeferredBatchesAreMadeOnTheWriterInQueueOrderAndComeBackForReuse) {
+  const auto path = dir_ / "deferred.log";
+  LogRecorder rec(path, {.flush_period_s = 10.0});
+  EXPECT_EQ(rec.reuse(), nullptr);
+  EXPECT_TRUE(rec.record({.timestamp_ns = 0, .type = 7, .payload = "0"}));
+  EXPECT_TRUE(rec.record(std::make_unique<CountingBatch>(1, 3)));
+  EXPECT_TRUE(rec.record({.timestamp_ns = 4, .type = 7, .payload = "4"}));
+  EXPECT_TRUE(rec.record(std::make_unique<CountingBatch>(5, 2)));
+  rec.sync();
+  EXPECT_EQ(rec.written(), 7u);
+  std::vector<LogRecord> expected;
+  for (int i = 0; i < 7; ++i)
+    expected.push_back({.timestamp_ns = i, .type = 7, .payload = std::to_string(i)});
+  EXPECT_EQ(read_all(path), expected);
+  // Both batches are back, made once each, off this thread.
+  for (int i = 0; i < 2; ++i) {
+    std::unique_ptr<DeferredRecords> spent = rec.reuse();
+    ASSERT_NE(spent, nullptr);
+    const auto* batch = dynamic_cast<CountingBatch*>(spent.get());
+    ASSERT_NE(batch, nullptr);
+    EXPECT_EQ(batch->makes, 1);
+    EXPECT_NE(batch->made_on, std::this_thread::get_id());
+  }
+  EXPECT_EQ(rec.reuse(), nullptr);
+}
+
+TEST_F(SslLogTest, ABatchThatCannotBeMadeStopsTheRecordingWithItsError) {
+  const auto path = dir_ / "failing.log";
+  LogRecorder rec(path, {.flush_period_s = 10.0});
+  EXPECT_TRUE(rec.record(std::make_unique<CountingBatch>(0, 2)));
+  EXPECT_TRUE(rec.record(std::make_unique<CountingBatch>(2, 2, true)));
+  rec.sync();
+  EXPECT_NE(rec.error().find("cannot encode"), std::string::npos) << rec.error();
+  EXPECT_FALSE(rec.record(std::make_unique<CountingBatch>(4, 1)));
+  EXPECT_EQ(rec.dropped(), 1u);
+  // What was made before the failure is in the file.
+  EXPECT_EQ(read_all(path).size(), 2u);
 }
 
 TEST_F(SslLogTest, AFileThatCannotBeCreatedSaysWhy) {

@@ -6,8 +6,9 @@
 // 16.7 ms. The percentiles of single ticks are reported as counters p50_us and p99_us.
 //
 // BM_Tick/5v5/recording: the same frame with recording on, as `playmaker sim --log` does it (the
-// frame's vision and referee records and the controller's frame record serialised and handed to
-// the recorder's writer thread). Target (issue 15): within 5 % of BM_Tick/5v5.
+// frame's vision and referee records and the controller's frame record copied into a batch that
+// the recorder's writer thread serialises: app/tick_records.h). Target (issue 15): within 5 % of
+// BM_Tick/5v5.
 
 #include <benchmark/benchmark.h>
 
@@ -22,13 +23,10 @@
 
 #include "app_config.h"
 #include "controller.h"
-#include "frame_record.h"
 #include "harness.h"
 #include "playmaker/io/log_recorder.h"
-#include "playmaker/io/referee_codec.h"
-#include "playmaker/io/ssl_log.h"
 #include "playmaker/play/parser.h"
-#include "playmaker/vision/ssl_vision_codec.h"
+#include "tick_records.h"
 
 namespace playmaker {
 namespace {
@@ -62,25 +60,14 @@ std::vector<RecordedFrame> record_game() {
   return out;
 }
 
-// What the harness records of one tick: the input, then the controller's frame record.
-void record_tick(io::LogRecorder& recorder, app::FrameRecordEncoder& encoder,
-                 const app::Controller& controller, const app::TickInput& in,
-                 const TeamCommands& commands) {
-  const auto t_ns = static_cast<std::int64_t>(in.now_s * 1e9);
-  for (const DetectionFrame& f : in.frames) {
-    (void)recorder.record({.timestamp_ns = t_ns,
-                           .type = static_cast<std::int32_t>(io::LogMessageType::kVision2014),
-                           .payload = vision::encode_ssl_detection(f)});
-  }
-  for (const RefereeMessage& m : in.referee) {
-    const std::vector<std::uint8_t> bytes = io::encode_referee(m);
-    (void)recorder.record({.timestamp_ns = t_ns,
-                           .type = static_cast<std::int32_t>(io::LogMessageType::kRefbox2013),
-                           .payload = std::string(bytes.begin(), bytes.end())});
-  }
-  (void)recorder.record({.timestamp_ns = t_ns,
-                         .type = static_cast<std::int32_t>(io::LogMessageType::kPlaymakerFrame),
-                         .payload = encoder.encode(controller, commands, in.now_s, 1e-4)});
+// What the harness records of one tick: the input, then the controller's frame record, copied
+// into a batch that the recorder's writer serialises.
+void record_tick(app::TickLogger& logger, const app::Controller& controller,
+                 const app::TickInput& in, const TeamCommands& commands) {
+  app::TickRecords& tick = logger.begin(static_cast<std::int64_t>(in.now_s * 1e9));
+  tick.set_input(in.frames, in.referee);
+  logger.add_frame(0, controller, commands, in.now_s, 1e-4, in.referee);
+  (void)logger.commit();
 }
 
 void run_ticks(benchmark::State& state, bool recording) {
@@ -110,8 +97,8 @@ void run_ticks(benchmark::State& state, bool recording) {
   const auto log_path = std::filesystem::temp_directory_path() /
                         ("playmaker-tick-bench-" + std::to_string(::getpid()) + ".log");
   std::optional<io::LogRecorder> recorder;
-  app::FrameRecordEncoder encoder;
-  if (recording) recorder.emplace(log_path);
+  std::optional<app::TickLogger> logger;
+  if (recording) logger.emplace(recorder.emplace(log_path));
   for (auto _ : state) {
     state.PauseTiming();
     if (i >= game.size()) {
@@ -131,7 +118,7 @@ void run_ticks(benchmark::State& state, bool recording) {
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
     const TeamCommands& commands = controller.tick(in);
-    if (recorder) record_tick(*recorder, encoder, controller, in, commands);
+    if (logger) record_tick(*logger, controller, in, commands);
     benchmark::DoNotOptimize(commands);
     const auto t1 = std::chrono::steady_clock::now();
     ticks_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
@@ -143,6 +130,7 @@ void run_ticks(benchmark::State& state, bool recording) {
   }
   if (recorder) {
     state.counters["dropped"] = static_cast<double>(recorder->dropped());
+    logger.reset();
     recorder.reset();
     std::filesystem::remove(log_path);
   }

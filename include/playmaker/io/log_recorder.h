@@ -6,6 +6,11 @@
 // When the queue holds more than its limit (the disk has stalled) new records are dropped and
 // counted; a write error (a full disk) stops the recording, and error() says why. Not copyable or
 // movable (owns the thread).
+//
+// Serialising is most of what a record costs, so a frame may hand over a copy of what it records
+// instead (DeferredRecords) and leave the encoding to the writer thread: record(batch) queues it,
+// the writer calls batch->make() in queue order and writes what it made, and then keeps the spent
+// batch for reuse(), so that the frame refills warm buffers instead of allocating.
 
 #include <condition_variable>
 #include <cstddef>
@@ -16,6 +21,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "playmaker/io/ssl_log.h"
 
@@ -31,6 +37,17 @@ struct LogRecorderConfig {
   std::size_t wake_bytes = 1024u * 1024u;
 };
 
+// Records whose payloads are made on the writer thread, from what the frame copied into the batch.
+class DeferredRecords {
+ public:
+  virtual ~DeferredRecords() = default;
+  // Appends the batch's records to `out`, in order. Called once per record(), on the writer
+  // thread; may throw (the recording then stops with the error, as for a write error).
+  virtual void make(std::vector<LogRecord>& out) = 0;
+  // About how many bytes make() will produce, for the queue's limits.
+  [[nodiscard]] virtual std::size_t approx_bytes() const = 0;
+};
+
 class LogRecorder {
  public:
   // Opens the file at once (LogWriter: throws std::runtime_error naming it when it cannot).
@@ -43,6 +60,11 @@ class LogRecorder {
   // Never blocks on the disk. False when the record was dropped (queue full, or stopped by an
   // error).
   bool record(LogRecord record);
+  // The same for a batch made later on the writer thread (false: dropped, and kept for reuse).
+  bool record(std::unique_ptr<DeferredRecords> batch);
+  // A batch the writer has made and written, for the caller to refill (its buffers are warm);
+  // nullptr when there is none. The caller knows which kinds it recorded.
+  [[nodiscard]] std::unique_ptr<DeferredRecords> reuse();
   // Waits until everything recorded so far is written and flushed.
   void sync();
 
@@ -53,6 +75,12 @@ class LogRecorder {
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
  private:
+  struct Entry {
+    LogRecord record;
+    std::unique_ptr<DeferredRecords> batch;  // when set, `record` is unused
+    std::size_t bytes = 0;
+  };
+  bool enqueue(Entry entry);
   void run();
 
   std::filesystem::path path_;
@@ -61,7 +89,8 @@ class LogRecorder {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable synced_;
-  std::deque<LogRecord> queue_;
+  std::deque<Entry> queue_;
+  std::vector<std::unique_ptr<DeferredRecords>> spent_;  // made and written, for reuse()
   std::size_t queued_bytes_ = 0;
   std::uint64_t written_ = 0;
   std::uint64_t dropped_ = 0;
