@@ -13,6 +13,7 @@
 
 #include "frame_record.h"
 #include "harness.h"
+#include "log_player.h"
 #include "log_replay.h"
 #include "playmaker/io/log_recorder.h"
 #include "playmaker/io/ssl_log.h"
@@ -103,6 +104,31 @@ TEST(LogReplay, OurMatchReplaysToTheSameFrameRecords) {
                           if (!(replayed == *t.original)) ++differ;
                         });
   EXPECT_GT(differ, ticks / 10);
+
+  // A player that jumps far into the log (decoding each team from its last key record) lands
+  // on exactly the moment that playing through every frame reaches: the key records hold all
+  // (the plays, the phase, the tactics, every position absolute).
+  app::LogPlayer stepped(path);
+  double t_s = 0.0;
+  for (const double target_s : {7.3, 19.9, 33.3}) {
+    for (; t_s < target_s; t_s += 1.0 / 30.0) (void)stepped.advance_to(t_s);
+    (void)stepped.advance_to(target_s);
+    app::LogPlayer jumped(path);
+    (void)jumped.advance_to(target_s);
+    const app::LogMoment& a = stepped.moment();
+    const app::LogMoment& b = jumped.moment();
+    EXPECT_EQ(a.timestamp_ns, b.timestamp_ns);
+    for (const TeamColor c : {TeamColor::kBlue, TeamColor::kYellow}) {
+      ASSERT_TRUE(a.team(c) && b.team(c));
+      // Only the statistics that changed with the record may differ (a key record has all).
+      app::RecordedFrame x = *a.team(c), y = *b.team(c);
+      x.plays.clear();
+      y.plays.clear();
+      EXPECT_EQ(x, y) << target_s << " s, " << to_string(c) << ": " << difference(x, y);
+    }
+    EXPECT_EQ(a.ball_m, b.ball_m);
+    EXPECT_EQ(a.referee.has_value(), b.referee.has_value());
+  }
   std::filesystem::remove(path);
 }
 
