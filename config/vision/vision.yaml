@@ -4,6 +4,11 @@ detector:
   robot_height_m: 0.15    # the pattern is on the robots' tops
   ball_radius_m: 0.0215
   max_balls: 4
+  # The robot pattern (only the standard 2010 one) and how many of its four id dots a robot
+  # needs: 2 or more give its orientation, 4 its id; 0 or 1 is centre-only (a centre dot alone
+  # is a robot, orientation unknown), for a team that only needs the other team's positions.
+  pattern: "2010"
+  min_id_dots: 2
 cameras:
   # One camera 4 m above the centre of the F180 field, image +x along field +x.
   - source: "0"           # VideoCapture: device index, /dev/videoN, a video file or img_%04d.png

@@ -1,6 +1,8 @@
 // playmaker vision (--image FILE | --video FILE | --device DEV) [--config FILE] [--json]
-//                  [--debug-image OUT.png]: runs the colour-blob vision on images and prints what
-// it sees: pixel and field positions, ids, orientations and confidences.
+//                  [--debug-image OUT.png] [--explain]: runs the colour-blob vision on images
+// and prints what it sees: pixel and field positions, ids, orientations and confidences; with
+// --explain also why every blob was kept or rejected and the id dots around every robot
+// candidate (vision/detector.h).
 
 #include <fmt/format.h>
 
@@ -25,6 +27,7 @@ struct VisionOptions {
   int camera_id = -1;  // -1: the first camera of the config
   int frames = 0;      // 0: every frame of a video, 1 of an image, 30 of a device
   bool json = false;
+  bool explain = false;
 };
 
 nlohmann::json to_json(const DetectionFrame& f) {
@@ -53,6 +56,44 @@ nlohmann::json to_json(const DetectionFrame& f) {
   j["robots_blue"] = robots(f.robots_blue);
   j["robots_yellow"] = robots(f.robots_yellow);
   return j;
+}
+
+nlohmann::json to_json(const vision::DetectionExplanation& e) {
+  nlohmann::json blobs = nlohmann::json::array();
+  for (const vision::BlobExplanation& b : e.blobs) {
+    nlohmann::json j = {{"class", vision::to_string(b.color)},
+                        {"pixel_x", b.pixel.x()},
+                        {"pixel_y", b.pixel.y()},
+                        {"area_px", b.area_px},
+                        {"expected_area_px", b.expected_area_px},
+                        {"verdict", vision::to_string(b.verdict)},
+                        {"detail", b.detail}};
+    if (b.field_m) {
+      j["x_m"] = b.field_m->x();
+      j["y_m"] = b.field_m->y();
+    }
+    blobs.push_back(j);
+  }
+  nlohmann::json robots = nlohmann::json::array();
+  for (const vision::RobotExplanation& r : e.robots) {
+    nlohmann::json dots = nlohmann::json::array();
+    for (const vision::NearDot& d : r.dots)
+      dots.push_back({{"pink", d.pink},
+                      {"distance_m", d.distance_m},
+                      {"pixel_x", d.pixel.x()},
+                      {"pixel_y", d.pixel.y()},
+                      {"used", d.used}});
+    robots.push_back({{"team", vision::to_string(r.team)},
+                      {"pixel_x", r.pixel.x()},
+                      {"pixel_y", r.pixel.y()},
+                      {"x_m", r.centre_m.x()},
+                      {"y_m", r.centre_m.y()},
+                      {"kept", r.kept},
+                      {"why", r.why},
+                      {"dots_used", r.dots_used},
+                      {"dots", dots}});
+  }
+  return {{"blobs", blobs}, {"robots", robots}};
 }
 
 void print_text(const DetectionFrame& f) {
@@ -117,6 +158,7 @@ int run_vision(const VisionOptions& o) {
   }
 
   nlohmann::json all = nlohmann::json::array();
+  vision::DetectionExplanation explain;
   cv::Mat debug;
   int n = 0;
   for (; limit == 0 || n < limit; ++n) {
@@ -131,11 +173,15 @@ int run_vision(const VisionOptions& o) {
       fmt::print(stderr,
                  "frame {}: warning: the image is {}x{} but camera {} is calibrated for {}x{}\n", n,
                  view.width_px, view.height_px, camera_id, width, height);
-    const DetectionFrame f = pipeline.process(view, camera_id, static_cast<std::uint64_t>(n));
-    if (o.json)
+    const DetectionFrame f = pipeline.process(view, camera_id, static_cast<std::uint64_t>(n), 0.0,
+                                              0.0, o.explain ? &explain : nullptr);
+    if (o.json) {
       all.push_back(to_json(f));
-    else
+      if (o.explain) all.back()["explain"] = to_json(explain);
+    } else {
       print_text(f);
+      if (o.explain) fmt::print("{}", vision::format_explanation(explain, config.detector));
+    }
     if (!o.debug_image.empty() && n == 0)
       debug = vision::draw_debug_image(view, pipeline.table(), pipeline.segmenter(), f);
   }
@@ -173,6 +219,9 @@ void add_vision_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--frames", o->frames,
                   "how many frames (default: every frame of a video, 30 of a device)");
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--explain", o->explain,
+                "say why every blob was kept or rejected and which id dots each robot candidate "
+                "has (text; with --json an \"explain\" list per frame)");
   cmd->add_option("--debug-image", o->debug_image,
                   "write the first frame's segmentation and detections here (PNG)");
   cmd->callback([o, exit_code] {

@@ -1,5 +1,7 @@
 #include "playmaker/vision/detector.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -23,13 +25,86 @@ void read(config::Node& n, DetectorConfig& c) {
   n.get("ball_min_fill", c.ball_min_fill, 0.0, 1.0);
   n.get("max_balls", c.max_balls, 0, 64);
   n.get("max_robots_per_team", c.max_robots_per_team, 0, 64);
+  n.get("pattern", c.pattern);
+  n.get("min_id_dots", c.min_id_dots, 0, 4);
   n.finish();
+  if (c.pattern != "2010")
+    throw n.error("pattern", "'" + c.pattern + "' is not a robot pattern we read (only \"2010\")");
   if (c.center_min_area_ratio > c.center_max_area_ratio)
     throw n.error("center_min_area_ratio", "is above center_max_area_ratio");
   if (c.dot_min_area_ratio > c.dot_max_area_ratio)
     throw n.error("dot_min_area_ratio", "is above dot_max_area_ratio");
   if (c.ball_min_area_ratio > c.ball_max_area_ratio)
     throw n.error("ball_min_area_ratio", "is above ball_max_area_ratio");
+}
+
+std::string_view to_string(BlobVerdict v) {
+  switch (v) {
+    case BlobVerdict::kBall:
+      return "ball";
+    case BlobVerdict::kIdDot:
+      return "id dot";
+    case BlobVerdict::kRobot:
+      return "robot";
+    case BlobVerdict::kBehindCamera:
+      return "rejected: not on the floor's plane";
+    case BlobVerdict::kTooSmall:
+      return "rejected: too small";
+    case BlobVerdict::kTooLarge:
+      return "rejected: too large";
+    case BlobVerdict::kNotRound:
+      return "rejected: not round";
+    case BlobVerdict::kNotFilled:
+      return "rejected: not filled";
+    case BlobVerdict::kTooFewDots:
+      return "rejected: no pattern dots near enough";
+    case BlobVerdict::kDuplicate:
+      return "rejected: part of a better robot";
+    case BlobVerdict::kOverLimit:
+      return "rejected: over the limit";
+    case BlobVerdict::kNotUsed:
+      break;
+  }
+  return "not looked at";
+}
+
+std::string format_explanation(const DetectionExplanation& e, const DetectorConfig& config) {
+  std::string out =
+      fmt::format("{} blob{} (the regions of each class of at least its min_area_px):\n",
+                  e.blobs.size(), e.blobs.size() == 1 ? "" : "s");
+  for (const BlobExplanation& b : e.blobs) {
+    out += fmt::format("  {:6}  pixel ({:7.1f}, {:7.1f})  area {:5} px", to_string(b.color),
+                       b.pixel.x(), b.pixel.y(), b.area_px);
+    if (b.expected_area_px > 0.0) out += fmt::format(" of {:6.1f} expected", b.expected_area_px);
+    if (b.field_m)
+      out += fmt::format("  field ({:+.3f}, {:+.3f}) m", b.field_m->x(), b.field_m->y());
+    out += fmt::format("  {}", to_string(b.verdict));
+    if (!b.detail.empty()) out += ": " + b.detail;
+    out += "\n";
+  }
+  out += fmt::format(
+      "{} robot candidate{} (centre dots of the right size; id dots {:.0f} ± {:.0f} "
+      "mm from the centre count, {} needed):\n",
+      e.robots.size(), e.robots.size() == 1 ? "" : "s",
+      1e3 * std::hypot(kIdDotOffsetsM()[0].x(), kIdDotOffsetsM()[0].y()),
+      1e3 * config.dot_distance_tolerance_m, config.min_id_dots);
+  for (const RobotExplanation& r : e.robots) {
+    out += fmt::format("  {:6}  pixel ({:7.1f}, {:7.1f})  centre ({:+.3f}, {:+.3f}) m  {}\n",
+                       to_string(r.team), r.pixel.x(), r.pixel.y(), r.centre_m.x(), r.centre_m.y(),
+                       r.why);
+    if (r.kept) {
+      out += fmt::format("          at ({:+.3f}, {:+.3f}) m, {:+.1f} deg, confidence {:.2f}\n",
+                         r.detection.pos_m.x(), r.detection.pos_m.y(),
+                         r.detection.orientation_rad * 180.0 / kPi, r.detection.confidence);
+    }
+    if (r.dots.empty()) out += "          no id dots within twice the pattern's radius\n";
+    for (const NearDot& d : r.dots) {
+      out += fmt::format("          {:5} dot at {:5.1f} mm  pixel ({:7.1f}, {:7.1f})  {}\n",
+                         d.pink ? "pink" : "green", 1e3 * d.distance_m, d.pixel.x(), d.pixel.y(),
+                         d.used ? "used" : "not used");
+    }
+  }
+  return out;
 }
 
 double expected_disc_area_px(const CameraCalibration& camera, const Vec3& p, double diameter_m) {
@@ -82,22 +157,55 @@ PatternFit fit_pattern(const std::array<double, 4>& dot_angle_rad, std::size_t c
   return best;
 }
 
+// The size verdict for a blob of `ratio` of its expected area (and the words for it).
+BlobVerdict size_verdict(double ratio, double min_ratio, double max_ratio, std::string& detail) {
+  detail = fmt::format("{:.2f} of the expected area (limits {:.2f} to {:.2f})", ratio, min_ratio,
+                       max_ratio);
+  if (ratio < min_ratio) return BlobVerdict::kTooSmall;
+  if (ratio > max_ratio) return BlobVerdict::kTooLarge;
+  return BlobVerdict::kNotUsed;  // the size is right
+}
+
+BlobExplanation* add_blob(DetectionExplanation* explain, const Region& r,
+                          const std::optional<Vec2>& field_m, double expected) {
+  if (explain == nullptr) return nullptr;
+  BlobExplanation& b = explain->blobs.emplace_back();
+  b.color = r.color;
+  b.pixel = {r.cx_px, r.cy_px};
+  b.area_px = r.area_px;
+  b.expected_area_px = expected;
+  b.field_m = field_m;
+  return &b;
+}
+
 }  // namespace
 
 void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
                            const CameraCalibration& camera, const std::vector<Dot>& dots,
-                           std::vector<RobotDetection>& out) const {
+                           std::vector<RobotDetection>& out, DetectionExplanation* explain) const {
   const double h = config_.robot_height_m;
   const double dot_r = std::hypot(kIdDotOffsetsM()[0].x(), kIdDotOffsetsM()[0].y());
+  const auto min_dots = static_cast<std::size_t>(config_.min_id_dots);
   std::vector<RobotDetection> found;
+  std::vector<std::size_t> found_explained;  // per found robot: its explain->robots index
   for (const Region& r : segmenter.regions(team)) {
     const auto center = camera.unproject({r.cx_px, r.cy_px}, h);
-    if (!center) continue;
     const double expected =
-        expected_disc_area_px(camera, {center->x(), center->y(), h}, kCenterDotDiameterM);
-    if (expected <= 0.0) continue;
+        center ? expected_disc_area_px(camera, {center->x(), center->y(), h}, kCenterDotDiameterM)
+               : 0.0;
+    BlobExplanation* blob = add_blob(explain, r, center, expected);
+    if (!center || expected <= 0.0) {
+      if (blob) blob->verdict = BlobVerdict::kBehindCamera;
+      continue;
+    }
     const double ratio = r.area_px / expected;
-    if (ratio < config_.center_min_area_ratio || ratio > config_.center_max_area_ratio) continue;
+    if (blob) {
+      blob->verdict = size_verdict(ratio, config_.center_min_area_ratio,
+                                   config_.center_max_area_ratio, blob->detail);
+      if (blob->verdict != BlobVerdict::kNotUsed) continue;
+    } else if (ratio < config_.center_min_area_ratio || ratio > config_.center_max_area_ratio) {
+      continue;
+    }
 
     // The id dots: up to four nearest the pattern's radius.
     std::array<std::size_t, 4> pick{};  // the first `count` entries: indexes into `dots`
@@ -118,68 +226,172 @@ void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
       pick_err[k] = err;
       count = std::min<std::size_t>(count + 1, 4);
     }
-    if (count < 2) continue;
-    std::array<double, 4> angle{};
-    for (std::size_t k = 0; k < count; ++k) angle[k] = angle_of(dots[pick[k]].pos_m - *center);
-    const PatternFit fit = fit_pattern(angle, count);
+    RobotExplanation* candidate = nullptr;
+    if (explain != nullptr) {
+      candidate = &explain->robots.emplace_back();
+      candidate->team = team;
+      candidate->pixel = {r.cx_px, r.cy_px};
+      candidate->centre_m = *center;
+      candidate->dots_used = static_cast<int>(count);
+      for (std::size_t i = 0; i < dots.size(); ++i) {
+        const double d = (dots[i].pos_m - *center).norm();
+        if (d > 2.0 * dot_r) continue;
+        const bool used = std::find(pick.begin(), pick.begin() + static_cast<long>(count), i) !=
+                          pick.begin() + static_cast<long>(count);
+        candidate->dots.push_back({dots[i].pos_m, dots[i].pixel, dots[i].pink, d, used});
+      }
+      std::sort(candidate->dots.begin(), candidate->dots.end(),
+                [](const NearDot& a, const NearDot& b) { return a.distance_m < b.distance_m; });
+    }
+    if (count < min_dots) {
+      if (blob) {
+        blob->verdict = BlobVerdict::kTooFewDots;
+        blob->detail = fmt::format("{} id dot{} at {:.0f} ± {:.0f} mm, {} needed", count,
+                                   count == 1 ? "" : "s", 1e3 * dot_r,
+                                   1e3 * config_.dot_distance_tolerance_m, min_dots);
+        candidate->why = std::string(to_string(blob->verdict)) + " (" + blob->detail + ")";
+      }
+      continue;
+    }
 
     RobotDetection d;
-    d.orientation_rad = wrap_angle(fit.theta_rad);
-    // The centre from all markers: the centre dot and each id dot moved back by its offset.
-    Vec2 sum = *center;
-    for (std::size_t k = 0; k < count; ++k)
-      sum += dots[pick[k]].pos_m - rotate(kIdDotOffsetsM()[fit.slot_of_dot[k]], d.orientation_rad);
-    d.pos_m = sum / static_cast<double>(count + 1);
-    if (count == 4) {
-      std::array<bool, 4> pink{};
-      for (std::size_t k = 0; k < 4; ++k) pink[fit.slot_of_dot[k]] = dots[pick[k]].pink;
-      d.id = pattern_id(pink);
+    const double area_score = std::min(ratio, 1.0 / ratio);
+    if (count < 2) {
+      // Centre only: where the centre dot is; the one dot (if any) cannot say which slot it is.
+      d.pos_m = *center;
+      d.orientation_rad = 0.0;
+      d.confidence = std::clamp(kCentreOnlyConfidence * std::min(1.0, 0.5 + area_score), 0.0,
+                                kCentreOnlyConfidence);
+    } else {
+      std::array<double, 4> angle{};
+      for (std::size_t k = 0; k < count; ++k) angle[k] = angle_of(dots[pick[k]].pos_m - *center);
+      const PatternFit fit = fit_pattern(angle, count);
+      d.orientation_rad = wrap_angle(fit.theta_rad);
+      // The centre from the markers that were seen, each equally: the centre dot and each id
+      // dot moved back by its slot's offset. A missing dot is left out, not guessed, so it
+      // does not pull the position toward where it should have been.
+      Vec2 sum = *center;
+      for (std::size_t k = 0; k < count; ++k)
+        sum +=
+            dots[pick[k]].pos_m - rotate(kIdDotOffsetsM()[fit.slot_of_dot[k]], d.orientation_rad);
+      d.pos_m = sum / static_cast<double>(count + 1);
+      if (count == 4) {
+        std::array<bool, 4> pink{};
+        for (std::size_t k = 0; k < 4; ++k) pink[fit.slot_of_dot[k]] = dots[pick[k]].pink;
+        d.id = pattern_id(pink);
+      }
+      const double rms_rad = std::sqrt(fit.residual_rad2 / static_cast<double>(count));
+      const double count_score = count == 4 ? 1.0 : (count == 3 ? 0.6 : 0.3);
+      d.confidence = std::clamp(
+          count_score * std::exp(-std::pow(rms_rad / 0.25, 2)) * std::min(1.0, 0.5 + area_score),
+          0.0, 1.0);
     }
     if (const auto px = camera.project({d.pos_m.x(), d.pos_m.y(), h}))
       d.pixel = *px;
     else
       d.pixel = {r.cx_px, r.cy_px};
-    const double rms_rad = std::sqrt(fit.residual_rad2 / static_cast<double>(count));
-    const double area_score = std::min(ratio, 1.0 / ratio);
-    const double count_score = count == 4 ? 1.0 : (count == 3 ? 0.6 : 0.3);
-    d.confidence = std::clamp(
-        count_score * std::exp(-std::pow(rms_rad / 0.25, 2)) * std::min(1.0, 0.5 + area_score), 0.0,
-        1.0);
+    if (blob) {
+      blob->verdict = BlobVerdict::kRobot;
+      blob->detail += fmt::format("; {} id dot{}", count, count == 1 ? "" : "s");
+      candidate->detection = d;
+      found_explained.push_back(explain->robots.size() - 1);
+    }
     found.push_back(d);
   }
-  std::stable_sort(
-      found.begin(), found.end(),
-      [](const RobotDetection& a, const RobotDetection& b) { return a.confidence > b.confidence; });
-  for (const RobotDetection& d : found) {
-    if (static_cast<int>(out.size()) >= config_.max_robots_per_team) break;
-    const bool duplicate = std::any_of(out.begin(), out.end(), [&](const RobotDetection& o) {
+  std::vector<std::size_t> order(found.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return found[a].confidence > found[b].confidence;
+  });
+  for (const std::size_t i : order) {
+    const RobotDetection& d = found[i];
+    RobotExplanation* candidate = explain ? &explain->robots[found_explained[i]] : nullptr;
+    if (static_cast<int>(out.size()) >= config_.max_robots_per_team) {
+      if (candidate) candidate->why = "rejected: over max_robots_per_team";
+      continue;
+    }
+    const auto better = std::find_if(out.begin(), out.end(), [&](const RobotDetection& o) {
       return (o.pos_m - d.pos_m).norm() < config_.robot_merge_distance_m;
     });
-    if (!duplicate) out.push_back(d);
+    if (better != out.end()) {
+      if (candidate) {
+        candidate->why = fmt::format("{} ({:.0f} mm from one of confidence {:.2f})",
+                                     to_string(BlobVerdict::kDuplicate),
+                                     1e3 * (better->pos_m - d.pos_m).norm(), better->confidence);
+      }
+      continue;
+    }
+    out.push_back(d);
+    if (candidate) {
+      candidate->kept = true;
+      candidate->why = d.id >= 0
+                           ? fmt::format("robot {}", d.id)
+                           : fmt::format("robot, id unread ({} of 4 dots)", candidate->dots_used);
+    }
+  }
+  // The verdicts of the blobs follow their robots' (a duplicate's centre dot says so).
+  if (explain != nullptr) {
+    for (BlobExplanation& b : explain->blobs) {
+      if (b.color != team || b.verdict != BlobVerdict::kRobot) continue;
+      for (const RobotExplanation& c : explain->robots) {
+        if (c.team == team && c.pixel == b.pixel && !c.kept) {
+          b.verdict = c.why.find("over max") != std::string::npos ? BlobVerdict::kOverLimit
+                                                                  : BlobVerdict::kDuplicate;
+        }
+      }
+    }
   }
 }
 
 void Detector::detect(const Segmenter& segmenter, const CameraCalibration& camera,
-                      DetectionFrame& frame) const {
+                      DetectionFrame& frame, DetectionExplanation* explain) const {
   frame.balls.clear();
   frame.robots_blue.clear();
   frame.robots_yellow.clear();
+  if (explain != nullptr) explain->clear();
   const double h = config_.robot_height_m;
 
   // Balls.
   for (const Region& r : segmenter.regions(ColorClass::kOrange)) {
-    if (static_cast<int>(frame.balls.size()) >= config_.max_balls) break;
+    if (static_cast<int>(frame.balls.size()) >= config_.max_balls) {
+      if (BlobExplanation* b = add_blob(explain, r, std::nullopt, 0.0)) {
+        b->verdict = BlobVerdict::kOverLimit;
+        b->detail = fmt::format("max_balls {}", config_.max_balls);
+        continue;
+      }
+      break;
+    }
     const auto pos = camera.unproject({r.cx_px, r.cy_px}, config_.ball_radius_m);
-    if (!pos) continue;
-    const double expected = expected_disc_area_px(
-        camera, {pos->x(), pos->y(), config_.ball_radius_m}, 2.0 * config_.ball_radius_m);
-    if (expected <= 0.0) continue;
+    const double expected =
+        pos ? expected_disc_area_px(camera, {pos->x(), pos->y(), config_.ball_radius_m},
+                                    2.0 * config_.ball_radius_m)
+            : 0.0;
+    BlobExplanation* blob = add_blob(explain, r, pos, expected);
+    if (!pos || expected <= 0.0) {
+      if (blob) blob->verdict = BlobVerdict::kBehindCamera;
+      continue;
+    }
     const double ratio = r.area_px / expected;
-    if (ratio < config_.ball_min_area_ratio || ratio > config_.ball_max_area_ratio) continue;
     const double w = r.width_px(), hh = r.height_px();
     const double aspect = std::max(w, hh) / std::min(w, hh);
     const double fill = r.area_px / (w * hh);
-    if (aspect > config_.ball_max_aspect || fill < config_.ball_min_fill) continue;
+    if (blob) {
+      blob->verdict = size_verdict(ratio, config_.ball_min_area_ratio, config_.ball_max_area_ratio,
+                                   blob->detail);
+      blob->detail += fmt::format("; aspect {:.2f} (max {:.2f}), fill {:.2f} (min {:.2f})", aspect,
+                                  config_.ball_max_aspect, fill, config_.ball_min_fill);
+      if (blob->verdict == BlobVerdict::kNotUsed) {
+        if (aspect > config_.ball_max_aspect)
+          blob->verdict = BlobVerdict::kNotRound;
+        else if (fill < config_.ball_min_fill)
+          blob->verdict = BlobVerdict::kNotFilled;
+      }
+      if (blob->verdict != BlobVerdict::kNotUsed) continue;
+      blob->verdict = BlobVerdict::kBall;
+    } else if (ratio < config_.ball_min_area_ratio || ratio > config_.ball_max_area_ratio ||
+               aspect > config_.ball_max_aspect || fill < config_.ball_min_fill) {
+      continue;
+    }
     BallDetection b;
     b.pos_m = *pos;
     b.pixel = {r.cx_px, r.cy_px};
@@ -195,17 +407,27 @@ void Detector::detect(const Segmenter& segmenter, const CameraCalibration& camer
   for (const ColorClass c : {ColorClass::kPink, ColorClass::kGreen}) {
     for (const Region& r : segmenter.regions(c)) {
       const auto pos = camera.unproject({r.cx_px, r.cy_px}, h);
-      if (!pos) continue;
       const double expected =
-          expected_disc_area_px(camera, {pos->x(), pos->y(), h}, kIdDotDiameterM);
-      if (expected <= 0.0) continue;
+          pos ? expected_disc_area_px(camera, {pos->x(), pos->y(), h}, kIdDotDiameterM) : 0.0;
+      BlobExplanation* blob = add_blob(explain, r, pos, expected);
+      if (!pos || expected <= 0.0) {
+        if (blob) blob->verdict = BlobVerdict::kBehindCamera;
+        continue;
+      }
       const double ratio = r.area_px / expected;
-      if (ratio < config_.dot_min_area_ratio || ratio > config_.dot_max_area_ratio) continue;
+      if (blob) {
+        blob->verdict = size_verdict(ratio, config_.dot_min_area_ratio, config_.dot_max_area_ratio,
+                                     blob->detail);
+        if (blob->verdict != BlobVerdict::kNotUsed) continue;
+        blob->verdict = BlobVerdict::kIdDot;
+      } else if (ratio < config_.dot_min_area_ratio || ratio > config_.dot_max_area_ratio) {
+        continue;
+      }
       dots_.push_back({*pos, {r.cx_px, r.cy_px}, c == ColorClass::kPink, ratio});
     }
   }
-  detect_team(segmenter, ColorClass::kBlue, camera, dots_, frame.robots_blue);
-  detect_team(segmenter, ColorClass::kYellow, camera, dots_, frame.robots_yellow);
+  detect_team(segmenter, ColorClass::kBlue, camera, dots_, frame.robots_blue, explain);
+  detect_team(segmenter, ColorClass::kYellow, camera, dots_, frame.robots_yellow, explain);
 }
 
 }  // namespace playmaker::vision

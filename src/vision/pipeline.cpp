@@ -12,7 +12,7 @@ void VisionPipeline::set_colors(const ColorConfig& colors) {
 
 DetectionFrame VisionPipeline::process(const ImageView& image, int camera_id,
                                        std::uint64_t frame_number, double t_capture_s,
-                                       double t_sent_s) {
+                                       double t_sent_s, DetectionExplanation* explain) {
   DetectionFrame frame;
   frame.camera_id = camera_id;
   frame.frame_number = frame_number;
@@ -20,11 +20,12 @@ DetectionFrame VisionPipeline::process(const ImageView& image, int camera_id,
   frame.t_sent_s = t_sent_s;
   const CameraConfig* camera = config_.camera(camera_id);
   if (camera == nullptr || !image.valid()) {
+    if (explain != nullptr) explain->clear();
     ++rejected_;
     return frame;
   }
   segmenter_.segment(image, table_);
-  detector_.detect(segmenter_, camera->calibration, frame);
+  detector_.detect(segmenter_, camera->calibration, frame, explain);
   return frame;
 }
 

@@ -9,7 +9,10 @@
 
 namespace playmaker::vision {
 
-// The four id-dot slots, in the robot frame (+x forward, +y left).
+// The four id-dot slots, in the robot frame (+x forward, +y left). The two dots of one side are
+// 90° apart around the centre, as the other side's are: a robot seen with only those two has two
+// orientations that fit (its position is right with either); any other two, three or four dots
+// fix it.
 enum PatternSlot { kFrontLeft = 0, kFrontRight = 1, kBackLeft = 2, kBackRight = 3 };
 
 inline constexpr double kCenterDotDiameterM = 0.050;

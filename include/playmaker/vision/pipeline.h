@@ -27,9 +27,11 @@ class VisionPipeline {
 
   // One image of camera `camera_id`. Never throws for bad input: an unknown camera or an invalid
   // image gives a frame with no detections (and counts in rejected_images()).
+  // With `explain`, also why each blob was kept or rejected (detector.h).
   [[nodiscard]] DetectionFrame process(const ImageView& image, int camera_id,
                                        std::uint64_t frame_number = 0, double t_capture_s = 0.0,
-                                       double t_sent_s = 0.0);
+                                       double t_sent_s = 0.0,
+                                       DetectionExplanation* explain = nullptr);
 
   // Changes the colour thresholds (recompiles the tables).
   void set_colors(const ColorConfig& colors);
