@@ -14,6 +14,29 @@ Yuv bgr_to_yuv(int b, int g, int r) {
   return {std::clamp(y, 0, 255), u, v};
 }
 
+std::vector<BoxOverlap> box_overlaps(const ColorConfig& colors) {
+  std::vector<BoxOverlap> out;
+  const auto intersect = [](const std::array<int, 2>& a, const std::array<int, 2>& b) {
+    return std::array<int, 2>{std::max(a[0], b[0]), std::min(a[1], b[1])};
+  };
+  for (std::size_t a = 1; a < colors.classes.size(); ++a) {
+    for (std::size_t b = a + 1; b < colors.classes.size(); ++b) {
+      const ColorThresholds& ta = colors.classes[a];
+      const ColorThresholds& tb = colors.classes[b];
+      if (!ta.enabled || !tb.enabled) continue;
+      ColorThresholds shared;
+      shared.y = intersect(ta.y, tb.y);
+      shared.u = intersect(ta.u, tb.u);
+      shared.v = intersect(ta.v, tb.v);
+      if (shared.y[0] > shared.y[1] || shared.u[0] > shared.u[1] || shared.v[0] > shared.v[1])
+        continue;
+      shared.min_area_px = 0;
+      out.push_back({static_cast<ColorClass>(a), static_cast<ColorClass>(b), shared});
+    }
+  }
+  return out;
+}
+
 ColorTable::ColorTable(const ColorConfig& config)
     : config_(config),
       yuv_(kSize, 0),

@@ -17,3 +17,10 @@ set_tests_properties(log.cli PROPERTIES TIMEOUT 600)
 add_test(NAME render.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.py
                                  $<TARGET_FILE:playmaker>)
 set_tests_properties(render.cli PROPERTIES TIMEOUT 600)
+
+# `playmaker calibrate-colors` from outside: overlaps reported, per-class margins, nothing written
+# on an error.
+add_test(NAME calibrate_colors.cli
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_colors_cli_test.py
+                 $<TARGET_FILE:playmaker>)
+set_tests_properties(calibrate_colors.cli PROPERTIES TIMEOUT 120)

@@ -63,6 +63,16 @@ void read(config::Node& node, ColorConfig& colors);
 // The YAML text of a ColorConfig (for calibrate-colors), readable by read().
 [[nodiscard]] std::string to_yaml(const ColorConfig& colors, int indent = 0);
 
+// Two enabled classes whose boxes share YUV values. A pixel in the shared box is classified as the
+// class listed first (kColorClassNames order: orange, yellow, blue, pink, green), the winner; the
+// loser never sees those values (the orange ball's box over the pink dots' is the classic case).
+struct BoxOverlap {
+  ColorClass winner = ColorClass::kNone;
+  ColorClass loser = ColorClass::kNone;
+  ColorThresholds shared;  // the box both hold
+};
+[[nodiscard]] std::vector<BoxOverlap> box_overlaps(const ColorConfig& colors);
+
 // BT.601 full range, the same integer arithmetic everywhere (tables, calibration, renderer tests).
 struct Yuv {
   int y = 0, u = 0, v = 0;
