@@ -1,5 +1,6 @@
 // Vision benchmarks (issue 6): the whole colour-blob pipeline on a rendered 780×580 frame with ten
-// robots and a ball, against the plain OpenCV way of doing the same job on the same frame.
+// robots and a ball, against the plain OpenCV way of doing the same job on the same frame; and
+// (issue 19) the same scene at 1280×1024, the resolution of today's SSL cameras.
 
 #include <benchmark/benchmark.h>
 
@@ -20,11 +21,23 @@ struct BenchFrame {
   cv::Mat uyvy;
 };
 
-const BenchFrame& bench_frame() {
-  static const BenchFrame frame = [] {
-    BenchFrame f;
-    f.config = vision::load_vision_config(vision::default_vision_config_path());
-    const sim::CameraRenderer renderer(f.config.cameras.front().calibration, FieldGeometry{});
+// The scene through the configured camera, or (`width_px` > 0) through one of that many pixels
+// across with the focal length scaled to see the same field, at the image's aspect.
+BenchFrame make_frame(int width_px, int height_px) {
+  BenchFrame f;
+  f.config = vision::load_vision_config(vision::default_vision_config_path());
+  CameraCalibration& camera = f.config.cameras.front().calibration;
+  if (width_px > 0) {
+    const double scale = static_cast<double>(width_px) / camera.image_width_px;
+    camera.image_width_px = width_px;
+    camera.image_height_px = height_px;
+    camera.intrinsics.fx_px *= scale;
+    camera.intrinsics.fy_px *= scale;
+    camera.intrinsics.cx_px = 0.5 * width_px;
+    camera.intrinsics.cy_px = 0.5 * height_px;
+  }
+  {
+    const sim::CameraRenderer renderer(camera, FieldGeometry{});
     sim::RenderScene scene;
     for (int k = 0; k < 10; ++k)
       scene.robots.push_back({k < 5 ? TeamColor::kBlue : TeamColor::kYellow,
@@ -34,8 +47,12 @@ const BenchFrame& bench_frame() {
     Rng rng(1);
     f.bgr = renderer.render(scene, rng);
     f.uyvy = vision::bgr_to_yuv422(f.bgr, vision::PixelFormat::kUyvy);
-    return f;
-  }();
+  }
+  return f;
+}
+
+const BenchFrame& bench_frame() {
+  static const BenchFrame frame = make_frame(0, 0);
   return frame;
 }
 
@@ -56,6 +73,18 @@ void BM_Vision(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Vision)->Name("BM_Vision/780x580")->Unit(benchmark::kMillisecond);
+
+void BM_VisionLarge(benchmark::State& state) {
+  static const BenchFrame f = make_frame(1280, 1024);
+  vision::VisionPipeline pipeline(f.config);
+  const vision::ImageView view = vision::view_of(f.uyvy, vision::PixelFormat::kUyvy);
+  check(state, pipeline.process(view, 0));
+  for (auto _ : state) {
+    DetectionFrame d = pipeline.process(view, 0);
+    benchmark::DoNotOptimize(d);
+  }
+}
+BENCHMARK(BM_VisionLarge)->Name("BM_Vision/1280x1024")->Unit(benchmark::kMillisecond);
 
 // The same pipeline on the BGR rendering (one lookup per pixel from the BGR table).
 void BM_VisionBgr(benchmark::State& state) {
