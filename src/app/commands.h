@@ -18,6 +18,7 @@ namespace playmaker::app {
 void add_config_command(CLI::App& app, int* exit_code);
 void add_vision_command(CLI::App& app, int* exit_code);
 void add_calibrate_colors_command(CLI::App& app, int* exit_code);
+void add_calibrate_camera_command(CLI::App& app, int* exit_code);
 void add_check_command(CLI::App& app, int* exit_code);
 void add_sim_command(CLI::App& app, int* exit_code);
 void add_run_command(CLI::App& app, int* exit_code);

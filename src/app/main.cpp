@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   playmaker::app::add_config_command(app, &exit_code);
   playmaker::app::add_vision_command(app, &exit_code);
   playmaker::app::add_calibrate_colors_command(app, &exit_code);
+  playmaker::app::add_calibrate_camera_command(app, &exit_code);
   playmaker::app::add_check_command(app, &exit_code);
   playmaker::app::add_sim_command(app, &exit_code);
   playmaker::app::add_run_command(app, &exit_code);

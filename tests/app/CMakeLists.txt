@@ -1,5 +1,8 @@
 # The tests read back PNGs and videos directly (the product goes through vision/media.h).
 playmaker_test(app LIBS playmaker_app opencv_imgcodecs opencv_videoio)
+# calibrate_camera_cli_test runs the real binary.
+target_compile_definitions(test_app PRIVATE PLAYMAKER_BINARY="$<TARGET_FILE:playmaker>")
+add_dependencies(test_app playmaker)
 
 # `playmaker experiment` run from outside: its files, their formats and its exit codes.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
