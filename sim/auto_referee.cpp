@@ -207,15 +207,7 @@ AutoReferee::PhaseStep AutoReferee::advance_phase(double t_s, const Vec2& ball_m
       return {.frame_done = true, .place = take_restart(t_s, ball_m)};
     case Phase::kPrepareKickoff:
       if (t_s >= restart_at_s_) {
-        if (state_.stage == RefereeStage::kNormalFirstHalfPre ||
-            state_.stage == RefereeStage::kNormalSecondHalfPre) {
-          state_.stage = state_.stage == RefereeStage::kNormalFirstHalfPre
-                             ? RefereeStage::kNormalFirstHalf
-                             : RefereeStage::kNormalSecondHalf;
-          half_start_s_ = t_s;
-          half_started_ = true;
-          state_.stage_time_left_s = config_.half_length_s;
-        }
+        begin_half_if_before(t_s);
         phase_ = Phase::kKickoffReady;
         progress_anchor_s_ = t_s;
         issue(t_s, RefereeCommand::kNormalStart);
@@ -235,11 +227,88 @@ AutoReferee::PhaseStep AutoReferee::advance_phase(double t_s, const Vec2& ball_m
         return {.frame_done = true, .place = std::nullopt};
       }
       return {};
+    case Phase::kManual:
+      return {.frame_done = true, .place = std::nullopt};
     case Phase::kRunning:
     case Phase::kOver:
       return {};
   }
   return {};
+}
+
+void AutoReferee::begin_half_if_before(double t_s) {
+  // A person may start the second half before the break is over (the ends changed when it began).
+  if (state_.stage != RefereeStage::kNormalFirstHalfPre &&
+      state_.stage != RefereeStage::kNormalSecondHalfPre &&
+      state_.stage != RefereeStage::kNormalHalfTime) {
+    return;
+  }
+  state_.stage = state_.stage == RefereeStage::kNormalFirstHalfPre
+                     ? RefereeStage::kNormalFirstHalf
+                     : RefereeStage::kNormalSecondHalf;
+  half_start_s_ = t_s;
+  half_started_ = true;
+  state_.stage_time_left_s = config_.half_length_s;
+}
+
+bool AutoReferee::command(double t_s, RefereeCommand command, const Vec2& ball_m,
+                          std::optional<Vec2> target_m, std::optional<Vec2>* place_m) {
+  using C = RefereeCommand;
+  place_m->reset();
+  if (phase_ == Phase::kOver) return false;
+  // The team that kicks a penalty attacks the goal the other team defends.
+  const auto penalty_mark = [&](TeamColor kicker) {
+    const double side = defends_positive_x(opponent(kicker)) ? 1.0 : -1.0;
+    return Vec2(side * (field_.half_length_m() - field_.penalty_mark_distance_m), 0.0);
+  };
+  std::optional<Vec2> designated;
+  Phase next = Phase::kManual;
+  switch (command) {
+    case C::kHalt:
+    case C::kStop:
+      break;
+    case C::kBallPlacementBlue:
+    case C::kBallPlacementYellow:
+      if (!target_m) return false;
+      designated = target_m;
+      break;
+    case C::kPrepareKickoffBlue:
+    case C::kPrepareKickoffYellow:
+      *place_m = Vec2(0.0, 0.0);
+      break;
+    case C::kPreparePenaltyBlue:
+    case C::kPreparePenaltyYellow:
+      *place_m =
+          penalty_mark(command == C::kPreparePenaltyBlue ? TeamColor::kBlue : TeamColor::kYellow);
+      break;
+    case C::kNormalStart:
+      begin_half_if_before(t_s);
+      next = Phase::kKickoffReady;
+      break;
+    case C::kForceStart:
+      begin_half_if_before(t_s);
+      next = Phase::kRunning;
+      break;
+    case C::kDirectFreeBlue:
+    case C::kDirectFreeYellow:
+    case C::kIndirectFreeBlue:
+    case C::kIndirectFreeYellow:
+      designated = ball_m;
+      next = Phase::kFreeKick;
+      break;
+    default:
+      return false;
+  }
+  // The person has the whistle from the first frame on: no automatic kickoff after theirs.
+  started_ = true;
+  placement_.reset();
+  phase_ = next;
+  // A restart waits for the ball to move from where it is (or is placed) now.
+  restart_spot_m_ = place_m->value_or(ball_m);
+  progress_anchor_m_ = restart_spot_m_;
+  progress_anchor_s_ = t_s;
+  issue(t_s, command, designated);
+  return true;
 }
 
 std::optional<Vec2> AutoReferee::take_restart(double t_s, const Vec2& ball_m) {

@@ -601,6 +601,19 @@ std::vector<RefereeMessage> Simulator::take_referee_messages() {
   return out;
 }
 
+bool Simulator::issue_referee_command(RefereeCommand command, std::optional<Vec2> target_m) {
+  Impl& s = *impl_;
+  if (target_m && !s.field.playing_area().contains(*target_m)) return false;
+  std::optional<Vec2> place;
+  if (!s.referee.command(s.t_s, command, s.ball_pos(), target_m, &place)) return false;
+  if (place) {
+    s.clear_spot(*place);
+    s.set_ball(*place, {0.0, 0.0});
+  }
+  for (RefereeMessage& m : s.referee.take_messages()) s.referee_messages.push_back(std::move(m));
+  return true;
+}
+
 const RefereeMessage& Simulator::referee() const {
   return impl_->referee.state();
 }

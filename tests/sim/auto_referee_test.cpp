@@ -297,6 +297,95 @@ TEST(AutoReferee, SimulatorPlacesTheBallForTheKickoffAfterAGoal) {
   EXPECT_TRUE(sim.take_referee_messages().empty());
 }
 
+TEST(AutoReferee, APersonsStopHoldsTheGameUntilTheirNextCommand) {
+  RefereeConfig config;
+  Harness h(config);
+  h.run_until(config.stop_s + config.prepare_kickoff_s + 0.1);  // the kickoff is on
+  std::optional<Vec2> place;
+  ASSERT_TRUE(h.referee.command(h.t_s, C::kStop, h.ball, std::nullopt, &place));
+  EXPECT_FALSE(place.has_value());
+  EXPECT_EQ(h.referee.state().command, C::kStop);
+  EXPECT_FALSE(h.referee.in_play());
+  // Long after the auto-referee would have restarted a STOP of its own, it is still STOP.
+  const std::size_t before = h.referee.take_messages().size();
+  EXPECT_EQ(before, 1u);
+  h.run_until(h.t_s + 3.0 * config.stop_s);
+  EXPECT_EQ(h.referee.state().command, C::kStop);
+  EXPECT_TRUE(h.referee.take_messages().empty());
+  ASSERT_TRUE(h.referee.command(h.t_s, C::kForceStart, h.ball, std::nullopt, &place));
+  EXPECT_EQ(h.referee.state().command, C::kForceStart);
+  EXPECT_TRUE(h.referee.in_play());
+}
+
+TEST(AutoReferee, APersonsKickoffAndPenaltyPlaceTheBallAndNormalStartBeginsTheHalf) {
+  RefereeConfig config;  // blue defends -x
+  Harness h(config);
+  std::optional<Vec2> place;
+  h.ball = {1.0, 1.0};
+  // Before the auto-referee's own kickoff has started the half.
+  ASSERT_TRUE(h.referee.command(h.t_s, C::kPrepareKickoffYellow, h.ball, std::nullopt, &place));
+  ASSERT_TRUE(place.has_value());
+  EXPECT_EQ(*place, Vec2(0.0, 0.0));
+  EXPECT_EQ(h.referee.state().stage, RefereeStage::kNormalFirstHalfPre);
+  h.run_until(h.t_s + config.stop_s + config.prepare_kickoff_s + 0.5);
+  EXPECT_EQ(h.referee.state().command, C::kPrepareKickoffYellow);  // waits for the person
+  ASSERT_TRUE(h.referee.command(h.t_s, C::kNormalStart, h.ball, std::nullopt, &place));
+  EXPECT_EQ(h.referee.state().stage, RefereeStage::kNormalFirstHalf);
+  EXPECT_TRUE(h.referee.in_play());
+  // Blue's penalty is kicked at yellow's goal, at +x.
+  ASSERT_TRUE(h.referee.command(h.t_s, C::kPreparePenaltyBlue, h.ball, std::nullopt, &place));
+  ASSERT_TRUE(place.has_value());
+  EXPECT_NEAR(place->x(), div_b().half_length_m() - div_b().penalty_mark_distance_m, 1e-9);
+  EXPECT_EQ(place->y(), 0.0);
+  ASSERT_TRUE(h.referee.command(h.t_s, C::kPreparePenaltyYellow, h.ball, std::nullopt, &place));
+  EXPECT_LT(place->x(), 0.0);
+}
+
+TEST(AutoReferee, APersonsFreeKickAndPlacementCarryTheirSpots) {
+  RefereeConfig config;
+  Harness h(config);
+  h.run_until(config.stop_s + config.prepare_kickoff_s + 0.1);
+  std::optional<Vec2> place;
+  h.ball = {0.5, -0.25};
+  ASSERT_TRUE(h.referee.command(h.t_s, C::kIndirectFreeBlue, h.ball, std::nullopt, &place));
+  EXPECT_EQ(h.referee.state().designated_position_m, std::optional<Vec2>(h.ball));
+  EXPECT_FALSE(place.has_value());
+  EXPECT_FALSE(h.referee.command(h.t_s, C::kBallPlacementYellow, h.ball, std::nullopt, &place));
+  EXPECT_EQ(h.referee.state().command, C::kIndirectFreeBlue);
+  ASSERT_TRUE(h.referee.command(h.t_s, C::kBallPlacementYellow, h.ball, Vec2(-1.0, 0.5), &place));
+  EXPECT_EQ(h.referee.state().command, C::kBallPlacementYellow);
+  EXPECT_EQ(h.referee.state().designated_position_m, std::optional<Vec2>(Vec2(-1.0, 0.5)));
+  // Not a person's to give here.
+  const std::uint32_t counter = h.referee.state().command_counter;
+  for (const C c : {C::kTimeoutBlue, C::kGoalYellow}) {
+    EXPECT_FALSE(h.referee.command(h.t_s, c, h.ball, std::nullopt, &place));
+  }
+  EXPECT_EQ(h.referee.state().command_counter, counter);
+}
+
+TEST(AutoReferee, SimulatorIssuesAPersonsCommandAndPlacesTheBall) {
+  SimConfig config;
+  Simulator sim(config, FieldGeometry{}, RobotModel{}, 1);
+  sim.place_ball({0.6, 0.3});
+  sim.step();
+  (void)sim.take_referee_messages();
+  ASSERT_TRUE(sim.issue_referee_command(C::kHalt));
+  EXPECT_EQ(sim.referee().command, C::kHalt);
+  ASSERT_TRUE(sim.issue_referee_command(C::kPrepareKickoffBlue));
+  EXPECT_NEAR(sim.ball().pos_m.norm(), 0.0, 1e-9);
+  const std::vector<RefereeMessage> messages = sim.take_referee_messages();
+  ASSERT_EQ(messages.size(), 2u);
+  EXPECT_EQ(messages[0].command, C::kHalt);
+  EXPECT_EQ(messages[1].command, C::kPrepareKickoffBlue);
+  for (int i = 0; i < 600; ++i) sim.step();
+  EXPECT_EQ(sim.referee().command, C::kPrepareKickoffBlue);
+  // A placement outside the field's lines is refused.
+  EXPECT_FALSE(sim.issue_referee_command(C::kBallPlacementBlue, Vec2(9.0, 0.0)));
+  EXPECT_EQ(sim.referee().command, C::kPrepareKickoffBlue);
+  ASSERT_TRUE(sim.issue_referee_command(C::kBallPlacementBlue, Vec2(0.5, 0.5)));
+  EXPECT_EQ(sim.referee().designated_position_m, std::optional<Vec2>(Vec2(0.5, 0.5)));
+}
+
 TEST(AutoReferee, SimulatorCarriesTheRobotsToTheOtherEndAtHalfTime) {
   SimConfig config;
   config.referee.start_with_kickoff = false;

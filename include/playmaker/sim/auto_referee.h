@@ -39,6 +39,18 @@ class AutoReferee {
   // restart is issued if the ball was moved off the spot meanwhile.
   [[nodiscard]] std::optional<Vec2> update(double t_s, const Vec2& ball_m);
 
+  // A command from a person acting as the referee (the live view's buttons): HALT, STOP,
+  // FORCE_START, NORMAL_START, PREPARE_KICKOFF_*, PREPARE_PENALTY_*, DIRECT_FREE_*,
+  // INDIRECT_FREE_* and BALL_PLACEMENT_* (which needs `target_m`, the placement's spot, vision
+  // frame). After HALT, STOP, a kickoff's or a penalty's preparation or a placement nothing
+  // automatic happens until the person's next command (the half's clock runs on); NORMAL_START,
+  // FORCE_START and free kicks hand the game back to the auto-referee. Returns where the ball is
+  // to be placed now (the centre for a kickoff, the penalty mark for a penalty), in `*place_m`.
+  // False, and nothing changed, for any other command, a placement without a target, or once
+  // the match is over.
+  [[nodiscard]] bool command(double t_s, RefereeCommand command, const Vec2& ball_m,
+                             std::optional<Vec2> target_m, std::optional<Vec2>* place_m);
+
   [[nodiscard]] std::vector<RefereeMessage> take_messages();
   [[nodiscard]] const RefereeMessage& state() const { return state_; }
   // The ball is in play (goals and the ball out count).
@@ -56,6 +68,7 @@ class AutoReferee {
     kFreeKick,        // DIRECT_FREE_*, until the ball moves
     kHalfTime,        // the break, until `restart_at_s_`
     kOver,            // POST_GAME, HALT
+    kManual,          // a person's command (command()), until their next one
   };
   enum class RestartKind { kKickoff, kFreeKick, kForceStart };
   struct Restart {
@@ -84,6 +97,8 @@ class AutoReferee {
   // The ball in play: out of the field, or no progress for too long.
   void watch_ball(double t_s, const Vec2& ball_m);
   void issue(double t_s, RefereeCommand command, std::optional<Vec2> designated = std::nullopt);
+  // A NORMAL_START or FORCE_START in a stage before a half: the half begins.
+  void begin_half_if_before(double t_s);
   void stop_then(double t_s, const Restart& restart);
   void ball_out(double t_s, const Vec2& ball_m);
   [[nodiscard]] Vec2 neutral_spot(const Vec2& ball_m) const;

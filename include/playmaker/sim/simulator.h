@@ -72,6 +72,12 @@ class Simulator {
   [[nodiscard]] std::vector<DetectionFrame> take_detections();
   // Referee messages issued since the last call, oldest first.
   [[nodiscard]] std::vector<RefereeMessage> take_referee_messages();
+  // A person acting as the referee (AutoReferee::command): the command is issued now, and the
+  // ball placed at once where it asks (the centre for a kickoff, the penalty mark for a penalty).
+  // `target_m` is a ball placement's spot (vision frame). False, and nothing changed, for a
+  // command a person does not issue here (timeouts, goals), a placement without a target or one
+  // outside the field's lines, and once the match is over.
+  bool issue_referee_command(RefereeCommand command, std::optional<Vec2> target_m = std::nullopt);
   // The referee's current state (command, stage, time left, score).
   [[nodiscard]] const RefereeMessage& referee() const;
   [[nodiscard]] bool match_over() const;
