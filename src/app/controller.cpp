@@ -78,6 +78,13 @@ const TeamCommands& Controller::tick_unguarded(const TickInput& input) {
 
   note_fresh_vision(input);
   const std::vector<int>& ids = config_.team.robot_ids;
+  for (const DetectionFrame& f : input.frames) {
+    if (!std::isfinite(f.t_capture_s)) continue;
+    const double capture_s = std::min(f.t_capture_s, input.now_s);
+    newest_capture_s_ = std::max(newest_capture_s_.value_or(capture_s), capture_s);
+  }
+  trace_.vision_age_s.reset();
+  if (newest_capture_s_) trace_.vision_age_s = input.now_s - *newest_capture_s_;
 
   trace_.unseen_ids.clear();
   // The team watchdog: with none of our robots seen, the world is a guess, so nobody moves.
@@ -182,6 +189,10 @@ tactics::Intent Controller::robot_intent(const world::RobotState& robot,
     intent = o->intent;
     rt.tactic = o->tactic;
     rt.role_index = o->role_index;
+    rt.job = o->job;
+    rt.opportunist = o->opportunist;
+    rt.held = o->held;
+    rt.status = o->status;
   }
   for (SetTactic& t : set_tactics_) {
     if (t.robot_id != robot.id) continue;

@@ -44,6 +44,13 @@ struct RobotTrace {
   std::string tactic;
   int role_index = -1;
   tactics::Intent intent;
+  // Why it runs what it runs, as the executor says (exec::RobotOutput): its job, whether it ran
+  // the opportunity tactic instead of its own, whether it is held (halt, a restart's wait), and
+  // its tactic's status.
+  exec::Job job = exec::Job::kExtra;
+  bool opportunist = false;
+  bool held = false;
+  tactics::Status status = tactics::Status::kInProgress;
   nav::PlanStatus plan = nav::PlanStatus::kStopped;
   Vec2 waypoint_m{0.0, 0.0};  // the next point of the path (attack frame)
   // The planned path after the robot's own position (attack frame), its first kTracePathPoints
@@ -62,6 +69,9 @@ struct TickTrace {
   // console alike): the one place the loop's halt bit comes from.
   bool referee_halt = true;
   std::vector<int> unseen_ids;  // configured robots halted this frame: untracked or unseen
+  // Time since the newest camera frame's capture, on the loop's clock, at this tick; nullopt
+  // before the first frame with a capture time.
+  std::optional<double> vision_age_s;
   std::vector<RobotTrace> robots;
 };
 
@@ -79,6 +89,8 @@ class Controller {
 
   [[nodiscard]] const world::World& world() const { return world_; }
   [[nodiscard]] const TickTrace& trace() const { return trace_; }
+  // The commands of the last tick (what tick() returned).
+  [[nodiscard]] const TeamCommands& commands() const { return last_commands_; }
   [[nodiscard]] exec::Strategy& strategy() { return strategy_; }
   [[nodiscard]] const exec::Strategy& strategy() const { return strategy_; }
   [[nodiscard]] TeamColor color() const { return config_.team.color; }
@@ -142,6 +154,7 @@ class Controller {
   // watchdog), and per configured id (index as in team.robot_ids) of that robot's own (the
   // per-robot watchdog: one camera of several dying stops only what only it saw).
   double last_fresh_s_ = -1e9;
+  std::optional<double> newest_capture_s_;  // of any camera frame, for TickTrace::vision_age_s
   std::vector<double> last_seen_s_;
   std::vector<bool> unseen_reported_;
   bool seen_frame_ = false;  // before the first sight of our robots they wait without an error
