@@ -26,3 +26,20 @@ add_executable(playmaker main.cpp)
 playmaker_strict(playmaker)
 target_link_libraries(playmaker PRIVATE playmaker_app)
 set_target_properties(playmaker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PLAYMAKER_BIN_DIR})
+
+# The live view's page beside the executable, where default_web_root() looks first: copied at build
+# time, so that a build folder (or a copy of its playmaker with web/) serves the page it was built
+# with. An install puts it under share/playmaker/web/view.
+file(GLOB view_web_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/view/*)
+set(view_web_copies)
+foreach(file ${view_web_files})
+  get_filename_component(name ${file} NAME)
+  set(copy ${PLAYMAKER_BIN_DIR}/web/view/${name})
+  add_custom_command(OUTPUT ${copy} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${copy}
+                     DEPENDS ${file} VERBATIM)
+  list(APPEND view_web_copies ${copy})
+endforeach()
+add_custom_target(playmaker_view_web ALL DEPENDS ${view_web_copies})
+add_dependencies(playmaker playmaker_view_web)
+install(TARGETS playmaker RUNTIME DESTINATION bin)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/web/view/ DESTINATION share/playmaker/web/view)

@@ -7,7 +7,8 @@
 //   over the configuration's sim section: latency, missed detections, two cameras, lost commands,
 //   kick-speed spread. --view serves the live view (src/app/view/, web/view/) at
 //   http://127.0.0.1:PORT/ (default 8090) and paces the match at real time (--speed X: X times
-//   real time, max: as fast as it runs); the page can drag the ball or a robot to a new place;
+//   real time, max: as fast as it runs); the page can act as the referee and drag the ball or a
+//   robot to a new place;
 //   once the match is over the page shows the final state until SIGINT or SIGTERM.
 // playmaker sim --scenario FILE [--seed N] [--json] [--tracks]
 //   runs a simulator scenario (sim/scenarios/*.yaml) and prints what happened: goals, referee
@@ -93,10 +94,14 @@ struct LiveView {
   void on_step(Harness& h) {
     // What the page asked since the last frame (usually nothing): before the snapshot, so that it
     // shows the ball where it was dragged.
-    for (const std::string& m : server->take_messages()) view::apply_sim_message(m, h.sim());
+    for (const view::ViewMessage& m : server->take_messages()) {
+      const view::SimControlResult r = view::apply_sim_message(m.text, h.sim());
+      if (!r.ok) server->reply(m.client, view::error_reply(m.text, r.error));
+    }
     const auto start = std::chrono::steady_clock::now();
     view::fill_snapshot(h, ours, snapshot);
     snapshot.speed_x = speed_x;
+    snapshot.sim_control = true;
     server->publish(snapshot);
     const double cost_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

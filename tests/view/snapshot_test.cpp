@@ -68,6 +68,29 @@ TEST_F(SnapshotOfAMatch, HoldsEveryRobotAndBothTeamsInTheVisionFrame) {
     }
   }
   EXPECT_GT(paths, 0);
+  for (std::size_t t = 0; t < 2; ++t) {
+    const ViewTeam& team = s.teams[t];
+    const Controller& c = h_.controller(kBoth[t]);
+    EXPECT_EQ(team.weights.size(), c.strategy().playbook().entries.size());
+    EXPECT_GT(team.play_elapsed_s, 0.0);
+    ASSERT_TRUE(team.vision_age_s.has_value());
+    EXPECT_GE(*team.vision_age_s, 0.0);
+    EXPECT_LT(*team.vision_age_s, 0.1);
+    int with_params = 0;
+    for (const ViewPlan& plan : team.robots) {
+      EXPECT_FALSE(plan.job.empty());
+      EXPECT_FALSE(plan.status.empty());
+      ASSERT_TRUE(plan.command.has_value()) << plan.id;
+      ASSERT_TRUE(plan.vel_mps.has_value()) << plan.id;
+      // The velocity the world model tracks, turned into the vision frame.
+      const world::RobotState* r = c.world().find_us(plan.id);
+      ASSERT_NE(r, nullptr);
+      EXPECT_EQ(*plan.vel_mps, c.flipped() ? Vec2(-r->vel_mps) : r->vel_mps);
+      if (!plan.params.empty()) ++with_params;
+    }
+    // The plays' tactics are called with parameters (a region, a role, a keyword, ...).
+    EXPECT_GT(with_params, 0) << to_string(team.color) << " " << team.play;
+  }
   // One team defends each half: exactly one of them is flipped.
   EXPECT_NE(s.teams[0].defends_positive_x, s.teams[1].defends_positive_x);
   EXPECT_FALSE(s.recent_tick_s.empty());
@@ -109,6 +132,43 @@ TEST_F(SnapshotOfAMatch, JsonHasWhatThePageDraws) {
   EXPECT_GE(j.at("timing").at("tick_p99_ms").get<double>(),
             j.at("timing").at("tick_p50_ms").get<double>());
   EXPECT_TRUE(j.at("teams").at(0).at("predicates").is_array());
+  const nlohmann::json& team = j.at("teams").at(0);
+  EXPECT_EQ(team.at("weights").size(), s.teams[0].weights.size());
+  EXPECT_EQ(team.at("weights").at(0).at("play"), s.teams[0].weights[0].play);
+  EXPECT_TRUE(team.at("vision_age_ms").is_number());
+  EXPECT_TRUE(team.at("play_elapsed_s").is_number());
+  const nlohmann::json& robot = team.at("robots").at(0);
+  for (const char* key : {"params", "job", "status", "plan", "vel", "command"}) {
+    EXPECT_TRUE(robot.contains(key)) << key;
+  }
+  EXPECT_TRUE(robot.at("command").at("vel").is_array());
+  EXPECT_EQ(j.at("sim_control"), false);
+}
+
+// `playmaker run --view`: what one controller's world model sees, in the vision frame.
+TEST_F(SnapshotOfAMatch, OfACompetitionRunIsWhatTheControllerSees) {
+  h_.run(5.0);
+  const Controller& c = h_.controller(TeamColor::kYellow);
+  const std::vector<float> ticks = {1e-4F, 2e-4F, 3e-4F};
+  ViewSnapshot s;
+  fill_snapshot(c, 5.0, ticks, s);
+  EXPECT_EQ(s.t_s, 5.0);
+  ASSERT_EQ(s.teams.size(), 1u);
+  EXPECT_EQ(s.teams[0].color, TeamColor::kYellow);
+  EXPECT_EQ(s.teams[0].play, c.trace().play);
+  EXPECT_EQ(s.robots.size(), c.world().us.size() + c.world().them.size());
+  // The tracked robots lie where the simulator has them, within tracking error.
+  const sim::TruthState truth = h_.sim().truth();
+  for (const ViewRobot& r : s.robots) {
+    const auto t = std::find_if(truth.robots.begin(), truth.robots.end(),
+                                [&](const auto& q) { return q.team == r.team && q.id == r.id; });
+    ASSERT_NE(t, truth.robots.end());
+    EXPECT_LT((t->pose.pos_m - r.pose.pos_m).norm(), 0.1) << to_string(r.team) << r.id;
+  }
+  EXPECT_LT((s.ball_m - truth.ball.pos_m).norm(), 0.2);
+  EXPECT_EQ(s.score_blue, h_.sim().referee().score_blue);
+  EXPECT_EQ(s.score_yellow, h_.sim().referee().score_yellow);
+  EXPECT_EQ(s.recent_tick_s.size(), 3u);
 }
 
 }  // namespace

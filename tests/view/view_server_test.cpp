@@ -3,17 +3,12 @@
 // dropped for a client that cannot keep up, and a server that keeps serving through a client
 // that never reads, hundreds of connects and disconnects, and malformed requests.
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -24,178 +19,18 @@
 
 #include "view/snapshot.h"
 #include "view/view_server.h"
+#include "ws_test_client.h"
 
 namespace playmaker::app::view {
 namespace {
 
 using std::chrono::milliseconds;
 using Clock = std::chrono::steady_clock;
-
-// A TCP connection to the server on loopback; closed by the destructor.
-class Socket {
- public:
-  explicit Socket(int port, int receive_buffer_bytes = 0) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
-    if (fd_ < 0) throw std::runtime_error("socket");
-    if (receive_buffer_bytes > 0) {
-      ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &receive_buffer_bytes, sizeof receive_buffer_bytes);
-    }
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_port = htons(static_cast<std::uint16_t>(port));
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (::connect(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
-      ::close(fd_);
-      throw std::runtime_error("connect");
-    }
-  }
-  ~Socket() { ::close(fd_); }
-  Socket(const Socket&) = delete;
-  Socket& operator=(const Socket&) = delete;
-
-  void send(const std::string& text) const {
-    std::size_t at = 0;
-    while (at < text.size()) {
-      const ssize_t n = ::send(fd_, text.data() + at, text.size() - at, MSG_NOSIGNAL);
-      if (n <= 0) return;  // the server closed: what it does with garbage is its business
-      at += static_cast<std::size_t>(n);
-    }
-  }
-
-  // Up to `n` bytes, waiting at most `timeout`; empty when the peer closed or nothing came.
-  [[nodiscard]] std::string receive_some(std::size_t n, milliseconds timeout) const {
-    pollfd p{fd_, POLLIN, 0};
-    if (::poll(&p, 1, static_cast<int>(timeout.count())) <= 0) return {};
-    std::string buf(n, '\0');
-    const ssize_t got = ::recv(fd_, buf.data(), n, 0);
-    buf.resize(got > 0 ? static_cast<std::size_t>(got) : 0);
-    return buf;
-  }
-
-  // Exactly `n` bytes, or nullopt when they do not all come within `timeout`.
-  [[nodiscard]] std::optional<std::string> receive_exactly(std::size_t n,
-                                                           milliseconds timeout) const {
-    std::string out;
-    const auto until = Clock::now() + timeout;
-    while (out.size() < n) {
-      const auto left = std::chrono::duration_cast<milliseconds>(until - Clock::now());
-      if (left.count() <= 0) return std::nullopt;
-      const std::string part = receive_some(n - out.size(), left);
-      if (part.empty()) return std::nullopt;
-      out += part;
-    }
-    return out;
-  }
-
-  // Everything until the peer closes (or `timeout` passes).
-  [[nodiscard]] std::string receive_all(milliseconds timeout) const {
-    std::string out;
-    const auto until = Clock::now() + timeout;
-    while (Clock::now() < until) {
-      const std::string part =
-          receive_some(65536, std::chrono::duration_cast<milliseconds>(until - Clock::now()));
-      if (part.empty()) break;
-      out += part;
-    }
-    return out;
-  }
-
-  // The response head (through the blank line).
-  [[nodiscard]] std::string receive_head(milliseconds timeout) const {
-    std::string out;
-    while (out.find("\r\n\r\n") == std::string::npos) {
-      const std::optional<std::string> c = receive_exactly(1, timeout);
-      if (!c) break;
-      out += *c;
-    }
-    return out;
-  }
-
- private:
-  int fd_;
-};
-
-std::string http_get(int port, const std::string& path) {
-  const Socket s(port);
-  s.send("GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n");
-  return s.receive_all(milliseconds(3000));
-}
-
-// The body of a 200 response; empty otherwise.
-std::string http_body(int port, const std::string& path) {
-  const std::string r = http_get(port, path);
-  if (r.rfind("HTTP/1.1 200", 0) != 0) return {};
-  const std::size_t at = r.find("\r\n\r\n");
-  return at == std::string::npos ? std::string() : r.substr(at + 4);
-}
-
-// A WebSocket client: the handshake, then text messages as the server sends them (unmasked).
-class WsClient {
- public:
-  explicit WsClient(int port, int receive_buffer_bytes = 0) : socket_(port, receive_buffer_bytes) {
-    socket_.send(
-        "GET /ws HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n");
-    head_ = socket_.receive_head(milliseconds(3000));
-  }
-  [[nodiscard]] bool upgraded() const { return head_.rfind("HTTP/1.1 101", 0) == 0; }
-  void send_raw(const std::string& bytes) const { socket_.send(bytes); }
-
-  // The next text message, or nullopt when none comes within `timeout` (what has come of it
-  // stays buffered for the next call).
-  [[nodiscard]] std::optional<std::string> next(milliseconds timeout) {
-    const auto until = Clock::now() + timeout;
-    while (true) {
-      if (auto m = take_frame()) {
-        if (m->first == 0x1) return std::move(m->second);
-        if (m->first == 0x8) return std::nullopt;  // closed
-        continue;                                  // a ping (or anything else): not a snapshot
-      }
-      const auto left = std::chrono::duration_cast<milliseconds>(until - Clock::now());
-      const std::string part = socket_.receive_some(65536, std::max(left, milliseconds(0)));
-      if (part.empty()) return std::nullopt;
-      buffer_ += part;
-    }
-  }
-
-  // The newest of the messages that arrive within `window`.
-  [[nodiscard]] std::optional<std::string> drain(milliseconds window, int* count = nullptr) {
-    std::optional<std::string> last;
-    const auto until = Clock::now() + window;
-    while (Clock::now() < until) {
-      auto m = next(std::chrono::duration_cast<milliseconds>(until - Clock::now()));
-      if (!m) break;
-      last = std::move(m);
-      if (count != nullptr) ++*count;
-    }
-    return last;
-  }
-
- private:
-  // One whole frame (opcode, payload) off the front of the buffer, if it holds one.
-  std::optional<std::pair<unsigned, std::string>> take_frame() {
-    if (buffer_.size() < 2) return std::nullopt;
-    const unsigned opcode = static_cast<unsigned char>(buffer_[0]) & 0x0fu;
-    std::uint64_t len = static_cast<unsigned char>(buffer_[1]) & 0x7fu;
-    std::size_t at = 2;
-    if (len >= 126) {
-      const std::size_t bytes = len == 126 ? 2 : 8;
-      if (buffer_.size() < at + bytes) return std::nullopt;
-      len = 0;
-      for (std::size_t i = 0; i < bytes; ++i) {
-        len = (len << 8) | static_cast<unsigned char>(buffer_[at + i]);
-      }
-      at += bytes;
-    }
-    if (buffer_.size() < at + len) return std::nullopt;
-    std::pair<unsigned, std::string> out{opcode, buffer_.substr(at, static_cast<std::size_t>(len))};
-    buffer_.erase(0, at + static_cast<std::size_t>(len));
-    return out;
-  }
-
-  Socket socket_;
-  std::string head_;
-  std::string buffer_;  // received, not yet taken
-};
+using testing_ws::http_body;
+using testing_ws::http_get;
+using testing_ws::masked_text;
+using testing_ws::Socket;
+using testing_ws::WsClient;
 
 std::uint64_t frame_of(const std::string& json) {
   return nlohmann::json::parse(json).at("frame").get<std::uint64_t>();
@@ -394,6 +229,75 @@ TEST(ViewServer, SurvivesMalformedRequests) {
   const auto m = after.drain(milliseconds(500));
   ASSERT_TRUE(m.has_value());
   EXPECT_EQ(frame_of(*m), 2u);
+}
+
+// Text messages until one that says "reply", within `timeout`.
+std::optional<nlohmann::json> next_reply(WsClient& client, milliseconds timeout) {
+  const auto until = Clock::now() + timeout;
+  while (Clock::now() < until) {
+    const auto m = client.next(std::chrono::duration_cast<milliseconds>(until - Clock::now()));
+    if (!m) return std::nullopt;
+    nlohmann::json j = nlohmann::json::parse(*m);
+    if (j.contains("reply")) return j;
+  }
+  return std::nullopt;
+}
+
+TEST(ViewServer, RepliesToTheClientThatSentAMessage) {
+  ViewServer server(test_settings());
+  WsClient sender(server.port());
+  WsClient other(server.port());
+  ASSERT_TRUE(sender.upgraded());
+  ASSERT_TRUE(other.upgraded());
+  sender.send_raw(masked_text(R"({"cmd":"nonsense"})"));
+  std::vector<ViewMessage> messages;
+  for (int i = 0; i < 100 && messages.empty(); ++i) {
+    messages = server.take_messages();
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_EQ(messages[0].text, R"({"cmd":"nonsense"})");
+  server.reply(messages[0].client, error_reply(messages[0].text, "unknown cmd 'nonsense'"));
+  ViewSnapshot s = sample_snapshot();
+  server.publish(s);
+  const auto reply = next_reply(sender, milliseconds(2000));
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->at("reply"), "error");
+  EXPECT_EQ(reply->at("message"), R"({"cmd":"nonsense"})");
+  EXPECT_EQ(reply->at("error"), "unknown cmd 'nonsense'");
+  EXPECT_FALSE(next_reply(other, milliseconds(300)).has_value());
+  // A client that has gone gets nothing, and nothing breaks.
+  server.reply(987654, error_reply("x", "y"));
+  EXPECT_EQ(server.clients(), 2u);
+}
+
+// civetweb's mg_stop alone took 2 s (its master thread looks at the stop flag between 2 s polls
+// of the listening socket); the server knocks on its own port, and tells pages to close.
+TEST(ViewServer, StopsPromptly) {
+  {
+    auto server = std::make_unique<ViewServer>(test_settings());
+    ViewSnapshot s = sample_snapshot();
+    server->publish(s);
+    (void)http_body(server->port(), "/snapshot.json");
+    const auto start = Clock::now();
+    server.reset();
+    EXPECT_LT(Clock::now() - start, milliseconds(1000));
+  }
+  // With a page connected that closes when the server asks it to, as a browser does.
+  auto server = std::make_unique<ViewServer>(test_settings());
+  auto page = std::make_unique<WsClient>(server->port());
+  ASSERT_TRUE(page->upgraded());
+  ViewSnapshot s = sample_snapshot();
+  server->publish(s);
+  ASSERT_TRUE(page->next(milliseconds(2000)).has_value());
+  const auto start = Clock::now();
+  std::thread stopper([&server] { server.reset(); });
+  // next() is nullopt at the close frame (the snapshots before it are read through).
+  while (page->next(milliseconds(1500)).has_value()) {
+  }
+  page.reset();
+  stopper.join();
+  EXPECT_LT(Clock::now() - start, milliseconds(1000));
 }
 
 }  // namespace

@@ -64,7 +64,11 @@ int run_view(const ViewOptions& o) {
     auto last = std::chrono::steady_clock::now();
     auto next = last;
     while (!view::stop_requested()) {
-      for (const std::string& m : server.take_messages()) replay.handle(m);
+      for (const view::ViewMessage& m : server.take_messages()) {
+        if (!replay.handle(m.text)) {
+          server.reply(m.client, view::error_reply(m.text, "not a replay command (README.md)"));
+        }
+      }
       const auto now = std::chrono::steady_clock::now();
       replay.advance(std::chrono::duration<double>(now - last).count());
       last = now;

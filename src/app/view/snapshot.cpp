@@ -1,8 +1,13 @@
 #include "view/snapshot.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "harness.h"
 #include "log_player.h"
@@ -17,39 +22,91 @@ Vec2 to_vision(const Vec2& p, bool flipped) {
   return flipped ? Vec2{-p.x(), -p.y()} : p;
 }
 
-void fill_team(const Controller& c, ViewTeam& t) {
-  const TickTrace& trace = c.trace();
-  const world::World& w = c.world();
-  const bool flipped = c.flipped();
-  t.color = c.color();
-  t.play = trace.play;
-  t.step = trace.step;
-  t.phase = world::to_string(w.game.phase);
-  t.vision_stale = trace.vision_stale;
-  t.defends_positive_x = flipped;
-  t.predicates = 0;
-  for (std::size_t i = 0; i < world::kPredicates.size() && i < 32; ++i) {
-    const world::PredicateInfo& p = world::kPredicates[i];
-    if (p.arg == world::PredicateArg::kNone && world::evaluate(p.predicate, w)) {
-      t.predicates |= 1u << i;
+std::string_view to_string(nav::PlanStatus p) {
+  switch (p) {
+    case nav::PlanStatus::kStraight:
+      return "straight";
+    case nav::PlanStatus::kReused:
+      return "reused";
+    case nav::PlanStatus::kPlanned:
+      return "planned";
+    case nav::PlanStatus::kPartial:
+      return "partial";
+    case nav::PlanStatus::kStopped:
+      return "stopped";
+  }
+  return "?";
+}
+
+// A coordinate as the play language writes it ({[side][origin][d] x y}, mm), appended.
+void append_coordinate(const play::Coordinate& c, std::string& out) {
+  static constexpr std::array<char, 5> kSides{'A', 'B', 'S', 'O', 'G'};
+  out += '{';
+  if (c.side != play::SideRef::kAbsolute) out += kSides[static_cast<std::size_t>(c.side)];
+  if (c.origin == play::OriginRef::kBall) out += 'B';
+  if (c.dynamic) out += 'd';
+  if (out.back() != '{') out += ' ';
+  fmt::format_to(std::back_inserter(out), "{:.0f} {:.0f}}}", c.vec_m.x() * 1e3, c.vec_m.y() * 1e3);
+}
+
+// A tactic call's parameters as a play writes them (lengths in mm, angles in degrees).
+void format_params(const play::TacticCall& call, std::string& out) {
+  out.clear();
+  for (const play::Param& p : call.params) {
+    if (!out.empty()) out += ' ';
+    switch (p.kind) {
+      case play::Param::Kind::kNumber:
+        fmt::format_to(std::back_inserter(out), "{:g}", p.number);
+        break;
+      case play::Param::Kind::kLength:
+        fmt::format_to(std::back_inserter(out), "{:.0f}", p.number * 1e3);
+        break;
+      case play::Param::Kind::kAngle:
+        fmt::format_to(std::back_inserter(out), "{:.0f}", p.number * 180.0 / std::numbers::pi);
+        break;
+      case play::Param::Kind::kInteger:
+      case play::Param::Kind::kRole:
+      case play::Param::Kind::kOpponentRole:
+        fmt::format_to(std::back_inserter(out), "{}", p.integer);
+        break;
+      case play::Param::Kind::kKeyword:
+        out += p.keyword;
+        break;
+      case play::Param::Kind::kCoordinate:
+        append_coordinate(p.coordinate, out);
+        break;
+      case play::Param::Kind::kDirection:
+        fmt::format_to(std::back_inserter(out), "{{{:.0f}}}",
+                       p.direction.angle_rad * 180.0 / std::numbers::pi);
+        break;
+      case play::Param::Kind::kRegion:
+        if (p.region.kind == play::Region::Kind::kCircle) {
+          out += "{C ";
+          append_coordinate(p.region.p1, out);
+          fmt::format_to(std::back_inserter(out), " {:.0f}}}", p.region.radius_m * 1e3);
+        } else {
+          out += "{R ";
+          append_coordinate(p.region.p1, out);
+          out += ' ';
+          append_coordinate(p.region.p2, out);
+          fmt::format_to(std::back_inserter(out), " {:.0f}}}", p.region.half_width_m * 1e3);
+        }
+        break;
     }
   }
-  t.robots.resize(trace.robots.size());
-  for (std::size_t i = 0; i < trace.robots.size(); ++i) {
-    const RobotTrace& rt = trace.robots[i];
-    ViewPlan& plan = t.robots[i];
-    plan.id = rt.id;
-    plan.tactic = rt.tactic;
-    plan.role_index = rt.role_index;
-    if (rt.intent.mode == tactics::Intent::Mode::kPosition) {
-      plan.target_m = to_vision(rt.intent.target.pos_m, flipped);
-    } else {
-      plan.target_m.reset();
-    }
-    plan.path_m.resize(rt.path_m.size());
-    std::transform(rt.path_m.begin(), rt.path_m.end(), plan.path_m.begin(),
-                   [flipped](const Vec2& p) { return to_vision(p, flipped); });
+}
+
+// The call the play gives role `role_index` at `step` (a role with fewer tactics keeps its last,
+// as the executor does); nullptr outside the play.
+const play::TacticCall* role_call(const play::Play* play, int role_index, int step) {
+  if (play == nullptr || role_index < 0 ||
+      static_cast<std::size_t>(role_index) >= play->roles.size()) {
+    return nullptr;
   }
+  const std::vector<play::TacticCall>& calls =
+      play->roles[static_cast<std::size_t>(role_index)].tactics;
+  if (calls.empty()) return nullptr;
+  return &calls[std::min(static_cast<std::size_t>(std::max(step, 0)), calls.size() - 1)];
 }
 
 // Metres to millimetres, rounded: the page needs no more, and the JSON stays short.
@@ -70,6 +127,82 @@ double quantile(std::vector<double>& v, double q) {
 }
 
 }  // namespace
+
+void fill_team(const Controller& c, ViewTeam& t) {
+  const TickTrace& trace = c.trace();
+  const world::World& w = c.world();
+  const bool flipped = c.flipped();
+  const exec::Strategy& strategy = c.strategy();
+  t.color = c.color();
+  t.play = trace.play;
+  t.step = trace.step;
+  t.phase = world::to_string(w.game.phase);
+  t.vision_stale = trace.vision_stale;
+  t.defends_positive_x = flipped;
+  t.play_elapsed_s = strategy.executor().has_play() ? strategy.executor().elapsed_s() : 0.0;
+  t.vision_age_s = trace.vision_age_s;
+  const std::vector<play::PlaybookEntry>& entries = strategy.playbook().entries;
+  const std::vector<double>& weights = strategy.weights();
+  t.weights.resize(std::min(entries.size(), weights.size()));
+  for (std::size_t i = 0; i < t.weights.size(); ++i) {
+    t.weights[i].play = entries[i].name;
+    t.weights[i].weight = weights[i];
+  }
+  t.predicates = 0;
+  for (std::size_t i = 0; i < world::kPredicates.size() && i < 32; ++i) {
+    const world::PredicateInfo& p = world::kPredicates[i];
+    if (p.arg == world::PredicateArg::kNone && world::evaluate(p.predicate, w)) {
+      t.predicates |= 1u << i;
+    }
+  }
+  const play::Play* play = strategy.executor().play();
+  const std::vector<RobotCommand>& commands = c.commands().robots;
+  t.robots.resize(trace.robots.size());
+  for (std::size_t i = 0; i < trace.robots.size(); ++i) {
+    const RobotTrace& rt = trace.robots[i];
+    ViewPlan& plan = t.robots[i];
+    plan.id = rt.id;
+    plan.tactic = rt.tactic;
+    plan.role_index = rt.role_index;
+    const play::TacticCall* call = rt.opportunist || rt.job != exec::Job::kRole
+                                       ? nullptr
+                                       : role_call(play, rt.role_index, trace.step);
+    if (call != nullptr && call->name == rt.tactic) {
+      format_params(*call, plan.params);
+    } else {
+      plan.params.clear();
+    }
+    if (rt.intent.mode == tactics::Intent::Mode::kPosition) {
+      plan.target_m = to_vision(rt.intent.target.pos_m, flipped);
+    } else {
+      plan.target_m.reset();
+    }
+    plan.path_m.resize(rt.path_m.size());
+    std::transform(rt.path_m.begin(), rt.path_m.end(), plan.path_m.begin(),
+                   [flipped](const Vec2& p) { return to_vision(p, flipped); });
+    plan.job = exec::to_string(rt.job);
+    plan.opportunist = rt.opportunist;
+    plan.held = rt.held;
+    plan.status = tactics::to_string(rt.status);
+    plan.plan = to_string(rt.plan);
+    if (const world::RobotState* r = w.find_us(rt.id)) {
+      plan.vel_mps = to_vision(r->vel_mps, flipped);
+      plan.angular_radps = r->angular_radps;
+    } else {
+      plan.vel_mps.reset();
+    }
+    plan.command.reset();
+    for (const RobotCommand& cmd : commands) {
+      if (cmd.id != rt.id) continue;
+      plan.command = ViewCommand{.vel_robot_mps = cmd.vel_robot_mps,
+                                 .angular_radps = cmd.angular_radps,
+                                 .kick_speed_mps = cmd.kick_speed_mps,
+                                 .chip = cmd.chip,
+                                 .dribbler = cmd.dribbler,
+                                 .halt = cmd.halt};
+    }
+  }
+}
 
 void fill_snapshot(const Harness& h, std::span<const TeamColor> ours, ViewSnapshot& s) {
   const sim::Simulator& sim = h.sim();
@@ -100,6 +233,40 @@ void fill_snapshot(const Harness& h, std::span<const TeamColor> ours, ViewSnapsh
   for (std::size_t i = 0; i < ours.size(); ++i) {
     s.teams[i].tick_s = ticks.size() >= ours.size() ? ticks[ticks.size() - ours.size() + i] : 0.0;
   }
+}
+
+void fill_snapshot(const Controller& c, double now_s, std::span<const float> recent_tick_s,
+                   ViewSnapshot& s) {
+  const world::World& w = c.world();
+  const bool flipped = c.flipped();
+  s.t_s = now_s;
+  s.field = w.field;
+  s.robot_radius_m = c.config().robot.radius_m;
+  s.ball_valid = w.ball.valid;
+  s.ball_m = to_vision(w.ball.pos_m, flipped);
+  const TeamColor us = c.color();
+  s.robots.resize(w.us.size() + w.them.size());
+  std::size_t n = 0;
+  for (const auto* team : {&w.us, &w.them}) {
+    const TeamColor color = team == &w.us ? us : opponent(us);
+    for (const world::RobotState& r : *team) {
+      s.robots[n++] = {.team = color,
+                       .id = r.id,
+                       .pose = {to_vision(r.pose.pos_m, flipped),
+                                flipped ? r.pose.theta_rad + std::numbers::pi : r.pose.theta_rad}};
+    }
+  }
+  s.teams.resize(1);
+  fill_team(c, s.teams[0]);
+  s.teams[0].tick_s = recent_tick_s.empty() ? 0.0 : recent_tick_s.back();
+  const world::GameState& g = w.game;
+  s.command = g.last_command;
+  s.stage = g.stage;
+  s.stage_time_left_s = 0.0;  // the world model does not keep it
+  s.score_blue = us == TeamColor::kBlue ? g.our_score : g.their_score;
+  s.score_yellow = us == TeamColor::kBlue ? g.their_score : g.our_score;
+  const std::size_t k = std::min(recent_tick_s.size(), kRecentTicks);
+  s.recent_tick_s.assign(recent_tick_s.end() - static_cast<std::ptrdiff_t>(k), recent_tick_s.end());
 }
 
 void fill_snapshot(const LogMoment& m, ViewSnapshot& s) {
@@ -174,11 +341,35 @@ std::string to_json(const ViewSnapshot& s) {
     for (const ViewPlan& p : t.robots) {
       nlohmann::json path = nlohmann::json::array();
       for (const Vec2& q : p.path_m) path.push_back(point_mm(q));
-      plans.push_back({{"id", p.id},
-                       {"tactic", p.tactic},
-                       {"role", p.role_index},
-                       {"target", p.target_m ? point_mm(*p.target_m) : nlohmann::json()},
-                       {"path", path}});
+      nlohmann::json plan = {{"id", p.id},
+                             {"tactic", p.tactic},
+                             {"params", p.params},
+                             {"role", p.role_index},
+                             {"target", p.target_m ? point_mm(*p.target_m) : nlohmann::json()},
+                             {"path", path},
+                             {"job", p.job},
+                             {"opportunist", p.opportunist},
+                             {"held", p.held},
+                             {"status", p.status},
+                             {"plan", p.plan},
+                             {"vel", p.vel_mps ? point_mm(*p.vel_mps) : nlohmann::json()},
+                             {"angular", std::round(p.angular_radps * 100.0) / 100.0}};
+      if (p.command) {
+        const ViewCommand& c = *p.command;
+        plan["command"] = {{"vel", point_mm(c.vel_robot_mps)},
+                           {"angular", std::round(c.angular_radps * 100.0) / 100.0},
+                           {"kick", std::round(c.kick_speed_mps * 100.0) / 100.0},
+                           {"chip", c.chip},
+                           {"dribbler", std::round(c.dribbler * 100.0) / 100.0},
+                           {"halt", c.halt}};
+      } else {
+        plan["command"] = nullptr;
+      }
+      plans.push_back(std::move(plan));
+    }
+    nlohmann::json weights = nlohmann::json::array();
+    for (const ViewWeight& w : t.weights) {
+      weights.push_back({{"play", w.play}, {"weight", std::round(w.weight * 1e4) / 1e4}});
     }
     nlohmann::json predicates = nlohmann::json::array();
     for (std::size_t i = 0; i < world::kPredicates.size() && i < 32; ++i) {
@@ -192,6 +383,10 @@ std::string to_json(const ViewSnapshot& s) {
                      {"defends_positive_x", t.defends_positive_x},
                      {"predicates", predicates},
                      {"tick_ms", t.tick_s * 1e3},
+                     {"play_elapsed_s", std::round(t.play_elapsed_s * 100.0) / 100.0},
+                     {"vision_age_ms",
+                      t.vision_age_s ? nlohmann::json(*t.vision_age_s * 1e3) : nlohmann::json()},
+                     {"weights", weights},
                      {"robots", plans}});
   }
   std::vector<double> ticks = s.recent_tick_s;
@@ -224,6 +419,7 @@ std::string to_json(const ViewSnapshot& s) {
       {"score", {{"blue", s.score_blue}, {"yellow", s.score_yellow}}},
       {"match_over", s.match_over},
       {"speed_x", s.speed_x},
+      {"sim_control", s.sim_control},
       {"timing", {{"tick_p50_ms", p50_ms}, {"tick_p99_ms", p99_ms}, {"ticks", ticks.size()}}},
   };
   if (s.replay.active) {

@@ -1,6 +1,10 @@
 #include "view/view_server.h"
 
+#include <arpa/inet.h>
 #include <civetweb.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -9,6 +13,7 @@
 #include <iterator>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -18,7 +23,56 @@
 
 namespace playmaker::app::view {
 
+std::string error_reply(std::string_view message, std::string_view error) {
+  // The message may be anything the page sent: dumped with replacement of bad UTF-8.
+  return nlohmann::json{{"reply", "error"}, {"message", std::string(message)}, {"error", error}}
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+namespace {
+
+// Opens and closes a TCP connection to our own listening socket (an address of "any" is reached
+// on loopback). Errors are of no interest: the knock is only to wake civetweb's poll().
+void knock(const std::string& address, int port) {
+  const bool any = address.empty() || address == "0.0.0.0" || address == "::";
+  sockaddr_storage storage{};
+  socklen_t length = 0;
+  auto* v4 = reinterpret_cast<sockaddr_in*>(&storage);
+  auto* v6 = reinterpret_cast<sockaddr_in6*>(&storage);
+  if (any || ::inet_pton(AF_INET, address.c_str(), &v4->sin_addr) == 1) {
+    v4->sin_family = AF_INET;
+    v4->sin_port = htons(static_cast<std::uint16_t>(port));
+    if (any) v4->sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    length = sizeof(sockaddr_in);
+  } else if (::inet_pton(AF_INET6, address.c_str(), &v6->sin6_addr) == 1) {
+    v6->sin6_family = AF_INET6;
+    v6->sin6_port = htons(static_cast<std::uint16_t>(port));
+    length = sizeof(sockaddr_in6);
+  } else {
+    return;
+  }
+  const int fd = ::socket(storage.ss_family, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return;
+  (void)::connect(fd, reinterpret_cast<const sockaddr*>(&storage), length);
+  ::close(fd);
+}
+
+}  // namespace
+
 std::filesystem::path default_web_root() {
+  // Beside the executable first (the build copies the page there; an install puts it under
+  // share/), so that a copied or installed playmaker serves the page it was built with; then the
+  // source tree it was built from.
+  std::vector<std::filesystem::path> candidates;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / "web" / "view");
+    candidates.push_back(exe.parent_path().parent_path() / "share" / "playmaker" / "web" / "view");
+  }
+  for (const std::filesystem::path& p : candidates) {
+    if (std::filesystem::is_regular_file(p / "index.html", ec)) return p;
+  }
   return std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "web" / "view";
 }
 
@@ -26,9 +80,14 @@ struct ViewServer::Impl {
   // One WebSocket client: its sender thread and what it has sent.
   struct Client {
     mg_connection* conn = nullptr;
+    std::uint64_t id = 0;
     std::thread sender;
-    bool closing = false;  // guarded by json_mutex
+    bool closing = false;             // guarded by json_mutex
+    std::deque<std::string> replies;  // guarded by json_mutex; sent before the next snapshot
   };
+  // Answers waiting for one client, at most: a page that floods commands and never reads loses
+  // the oldest.
+  static constexpr std::size_t kMaxReplies = 16;
 
   ViewServerSettings settings;
   mg_context* ctx = nullptr;
@@ -50,11 +109,12 @@ struct ViewServer::Impl {
 
   // The pages' messages, and the timeline.
   std::mutex inbox_mutex;
-  std::deque<std::string> inbox;
+  std::deque<ViewMessage> inbox;
   std::string timeline = "{}";
 
   std::mutex clients_mutex;
   std::map<const mg_connection*, std::unique_ptr<Client>> clients;
+  std::uint64_t next_client_id = 1;  // guarded by clients_mutex
   std::atomic<std::uint64_t> messages{0};
 
   [[nodiscard]] std::chrono::nanoseconds frame_period() const {
@@ -96,8 +156,27 @@ struct ViewServer::Impl {
     std::uint64_t sent = 0;
     std::unique_lock lock(json_mutex);
     while (true) {
-      json_cv.wait(lock, [&] { return stopping || c->closing || json_version != sent; });
-      if (stopping || c->closing) return;
+      json_cv.wait(lock, [&] {
+        return stopping || c->closing || json_version != sent || !c->replies.empty();
+      });
+      if (c->closing) return;
+      if (stopping) {
+        // A close frame: the page answers it at once, which wakes the connection's worker
+        // thread for mg_stop (it looks at its stop flag only every 2 s while nothing arrives).
+        lock.unlock();
+        mg_websocket_write(c->conn, MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE, "", 0);
+        return;
+      }
+      if (!c->replies.empty()) {
+        const std::string reply = std::move(c->replies.front());
+        c->replies.pop_front();
+        lock.unlock();
+        const int n =
+            mg_websocket_write(c->conn, MG_WEBSOCKET_OPCODE_TEXT, reply.data(), reply.size());
+        lock.lock();
+        if (n <= 0) return;
+        continue;
+      }
       const std::shared_ptr<const std::string> text = json;
       sent = json_version;
       lock.unlock();
@@ -106,7 +185,8 @@ struct ViewServer::Impl {
       lock.lock();
       if (n <= 0) return;
       messages.fetch_add(1, std::memory_order_relaxed);
-      json_cv.wait_for(lock, frame_period(), [&] { return stopping || c->closing; });
+      json_cv.wait_for(lock, frame_period(),
+                       [&] { return stopping || c->closing || !c->replies.empty(); });
     }
   }
 
@@ -151,6 +231,7 @@ struct ViewServer::Impl {
     client->conn = conn;
     Client* c = client.get();
     const std::lock_guard lock(self.clients_mutex);
+    c->id = self.next_client_id++;
     c->sender = std::thread([&self, c] { self.send_loop(c); });
     self.clients.emplace(conn, std::move(client));
   }
@@ -176,9 +257,15 @@ struct ViewServer::Impl {
     if (opcode == MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE) return 0;
     if (opcode != MG_WEBSOCKET_OPCODE_TEXT || len > kMaxMessageBytes) return 1;
     Impl& self = of(conn);
+    std::uint64_t client = 0;
+    {
+      const std::lock_guard lock(self.clients_mutex);
+      const auto it = self.clients.find(conn);
+      if (it != self.clients.end()) client = it->second->id;
+    }
     const std::lock_guard lock(self.inbox_mutex);
     if (self.inbox.size() >= kMaxMessages) self.inbox.pop_front();
-    self.inbox.emplace_back(data, len);
+    self.inbox.push_back({.client = client, .text = std::string(data, len)});
     return 1;
   }
 
@@ -253,9 +340,22 @@ ViewServer::~ViewServer() {
     m.stopping = true;
   }
   m.json_cv.notify_all();
-  // Closes every connection (each client's close handler joins its sender) and joins civetweb's
-  // threads.
+  // mg_stop closes every connection (each client's close handler joins its sender) and joins
+  // civetweb's threads. Its master thread waits in poll() on the listening socket for up to
+  // SOCKET_TIMEOUT_QUANTUM (2 s in civetweb 1.15) before it looks at the stop flag again, and
+  // that was the 2 s every shutdown took: a connection to our own port wakes it. One that comes
+  // before mg_stop has set the flag is taken as a request and the master sleeps again, so the
+  // waker knocks every 10 ms until mg_stop returns.
+  std::atomic<bool> stopped{false};
+  std::thread waker([&m, &stopped] {
+    while (!stopped.load()) {
+      knock(m.settings.address, m.port);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
   mg_stop(m.ctx);
+  stopped.store(true);
+  waker.join();
   m.serialiser.join();
   mg_exit_library();
 }
@@ -275,12 +375,29 @@ void ViewServer::end_match() {
   impl_->slot.frame = ++impl_->slot_version;
 }
 
-std::vector<std::string> ViewServer::take_messages() {
+std::vector<ViewMessage> ViewServer::take_messages() {
   const std::lock_guard lock(impl_->inbox_mutex);
-  std::vector<std::string> out(std::make_move_iterator(impl_->inbox.begin()),
+  if (impl_->inbox.empty()) return {};
+  std::vector<ViewMessage> out(std::make_move_iterator(impl_->inbox.begin()),
                                std::make_move_iterator(impl_->inbox.end()));
   impl_->inbox.clear();
   return out;
+}
+
+void ViewServer::reply(std::uint64_t client, std::string json) {
+  Impl& m = *impl_;
+  {
+    const std::lock_guard lock(m.clients_mutex);
+    Impl::Client* c = nullptr;
+    for (const auto& [conn, cl] : m.clients) {
+      if (cl->id == client) c = cl.get();
+    }
+    if (c == nullptr) return;
+    const std::lock_guard json_lock(m.json_mutex);
+    if (c->replies.size() >= Impl::kMaxReplies) c->replies.pop_front();
+    c->replies.push_back(std::move(json));
+  }
+  m.json_cv.notify_all();
 }
 
 void ViewServer::set_timeline(std::string json) {

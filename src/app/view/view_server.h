@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "view/snapshot.h"
@@ -35,7 +36,7 @@ struct ViewServerSettings {
   // view has no authentication.
   std::string address = "127.0.0.1";
   int port = 8090;                   // 0: any free port (port() says which)
-  std::filesystem::path web_root{};  // the page's files; empty: web/view of the source tree
+  std::filesystem::path web_root{};  // the page's files; empty: default_web_root()
   double max_rate_hz = 30.0;         // snapshots sent to one client per second, at most
   int max_clients = 16;              // WebSocket clients at once; more are refused
   // How long a write to a client that does not read may block its sender before it gives up on
@@ -43,7 +44,19 @@ struct ViewServerSettings {
   int write_timeout_ms = 2000;
 };
 
-// web/view of the source tree.
+// A text message from a page, and the client that sent it (for ViewServer::reply).
+struct ViewMessage {
+  std::uint64_t client = 0;
+  std::string text;
+};
+
+// The reply a page gets for a message that was refused (web/view/README.md):
+// {"reply":"error","message":TEXT,"error":WHY}.
+[[nodiscard]] std::string error_reply(std::string_view message, std::string_view error);
+
+// Where the page's files are: <exe dir>/web/view (copied there by the build), else
+// <exe dir>/../share/playmaker/web/view (an install), else web/view of the source tree; the first
+// with an index.html.
 [[nodiscard]] std::filesystem::path default_web_root();
 
 class ViewServer {
@@ -65,8 +78,13 @@ class ViewServer {
   void end_match();
 
   // The page's messages since the last call, oldest first (at most kMaxMessages are kept, the
-  // oldest dropped; longer than kMaxMessageBytes: dropped). Called by the loop.
-  [[nodiscard]] std::vector<std::string> take_messages();
+  // oldest dropped; longer than kMaxMessageBytes: dropped), each with the client that sent it.
+  // Called by the loop.
+  [[nodiscard]] std::vector<ViewMessage> take_messages();
+  // Sends `json` to the client that sent a message (ViewMessage::client), ahead of its next
+  // snapshot: the answer to a command (an error the page shows). Nothing when it has gone. Cheap:
+  // a queue under a lock; the client's sender does the writing.
+  void reply(std::uint64_t client, std::string json);
   static constexpr std::size_t kMaxMessages = 64;
   static constexpr std::size_t kMaxMessageBytes = 4096;
   // What GET /timeline.json answers (a replay's goals and play changes); "{}" until set.
