@@ -99,8 +99,9 @@ async function addressOf(p) {
 }
 
 async function live(browser, consoleErrors) {
-  // 20 simulated seconds at 4x: five seconds of a live match, then the final state until SIGINT.
-  sim = start(['sim', '--view', '0', '--speed', '4', '--duration', '20', '--seed', '2']);
+  // 40 simulated seconds at 4x: ten seconds of a live match (a few of them halted by the test's
+  // referee), then the final state until SIGINT.
+  sim = start(['sim', '--view', '0', '--speed', '4', '--duration', '40', '--seed', '2']);
   const url = await addressOf(sim);
   const page = await openPage(browser, url, consoleErrors);
 
@@ -144,35 +145,97 @@ async function live(browser, consoleErrors) {
   check(changed > 1500, `the canvas changes between the two pictures (${changed} pixels)`);
   console.log(`screenshot: ${join(outDir, 'view_screenshot.png')}`);
 
-  // Dragging the ball with the mouse places it there in the simulator.
+  // The referee's buttons: HALT reaches the simulator (its snapshot.json says so, and the page).
+  const processCommand = async () => (await (await fetch(new URL('snapshot.json', url))).json()).referee.command;
+  await page.click('#referee-bar button[data-command="HALT"]');
+  check(await waitFor(async () => (await processCommand()) === 'HALT', 5000),
+    `the halt button halts the simulator (${await processCommand()})`);
+  check(await page.waitForFunction(() => document.getElementById('referee').textContent.startsWith('HALT'),
+    { timeout: 5000 }).then(() => true, () => false), 'the page shows the HALT');
+
+  // In HALT nobody moves: once the ball has come to rest the mouse grabs it where it is drawn.
+  const ballAt = () => page.evaluate(() => window.playmakerView.latest.ball);
+  check(await waitFor(async () => {
+    const p = await ballAt();
+    await sleep(150);
+    const q = await ballAt();
+    return p && q && p[0] === q[0] && p[1] === q[1];
+  }, 10_000, 0), 'the ball comes to rest in HALT');
+  // Dragging the ball with the mouse places it there in the simulator: a snapshot the process
+  // sends after the mouse is let go shows it there.
   const target = [-1000, 800];
-  const ballNear = async () => {
-    const ball = await page.evaluate(() => window.playmakerView.snapshot.ball);
-    return ball && Math.hypot(ball[0] - target[0], ball[1] - target[1]) < 100;
-  };
-  // At 4x a rolling ball moves ~10 cm between reading where it is and pressing the mouse there,
-  // and a restart of the referee's can put it back on a spot: try again when either happens.
-  let grabbed = false;
-  let placed = false;
-  for (let attempt = 0; attempt < 5 && !placed; ++attempt) {
-    const px = await page.evaluate((t) => {
-      const v = window.playmakerView;
-      const r = document.getElementById('field').getBoundingClientRect();
-      const dpr = window.devicePixelRatio || 1;
-      const at = (p) => [r.left + (v.tf.cx + p[0] * v.tf.scale) / dpr, r.top + (v.tf.cy - p[1] * v.tf.scale) / dpr];
-      return { from: at(v.snapshot.ball), to: at(t) };
-    }, target);
-    await page.mouse.move(px.from[0], px.from[1]);
-    await page.mouse.down();
-    const got = await page.evaluate(() => window.playmakerView.dragging !== null);
-    grabbed = grabbed || got;
-    if (got) await page.mouse.move(px.to[0], px.to[1], { steps: 8 });
-    await page.mouse.up();
-    placed = got && await waitFor(ballNear, 1500);
-    if (!placed) console.log(`drag attempt ${attempt + 1}: ${got ? 'the ball is not there' : 'missed the ball'}`);
-  }
-  check(grabbed, 'the mouse grabs the ball');
-  check(placed, `dragging the ball puts it at (${target}) in the simulator`);
+  await page.evaluate((t) => {
+    window.__placedAt = null;
+    window.playmakerView.onSnapshot = (s) => {
+      if (s.ball && Math.hypot(s.ball[0] - t[0], s.ball[1] - t[1]) < 30) window.__placedAt = s.frame;
+    };
+  }, target);
+  const px = await page.evaluate((t) => {
+    const v = window.playmakerView;
+    const r = document.getElementById('field').getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    const at = (p) => [r.left + (v.tf.cx + p[0] * v.tf.scale) / dpr, r.top + (v.tf.cy - p[1] * v.tf.scale) / dpr];
+    return { from: at(v.snapshot.ball), to: at(t) };
+  }, target);
+  await page.mouse.move(px.from[0], px.from[1]);
+  await page.mouse.down();
+  check(await page.evaluate(() => window.playmakerView.dragging !== null), 'the mouse grabs the ball');
+  await page.mouse.move(px.to[0], px.to[1], { steps: 8 });
+  await page.mouse.up();
+  check(await waitFor(() => page.evaluate(() => window.__placedAt !== null), 5000),
+    `dragging the ball puts it at (${target}) in the simulator`);
+  await page.evaluate(() => { window.playmakerView.onSnapshot = null; });
+
+  // A click on a robot shows its full state.
+  const robotPx = await page.evaluate(() => {
+    const v = window.playmakerView;
+    const r = document.getElementById('field').getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    const robot = v.snapshot.robots.find((q) => q.team === 'blue');
+    return { team: robot.team, id: robot.id, x: r.left + (v.tf.cx + robot.x * v.tf.scale) / dpr,
+      y: r.top + (v.tf.cy - robot.y * v.tf.scale) / dpr };
+  });
+  await page.mouse.click(robotPx.x, robotPx.y);
+  const detail = await page.waitForFunction(() => {
+    const rows = [...document.querySelectorAll('#robot-detail tr')].map((tr) => tr.textContent);
+    return rows.some((t) => t.startsWith('command')) && rows.some((t) => t.startsWith('velocity')) ? rows : null;
+  }, { timeout: 5000 }).then((h) => h.jsonValue(), () => null);
+  check(detail !== null && (await page.$eval('#robot-title', (e) => e.textContent)).startsWith(`blue ${robotPx.id}`),
+    `clicking blue ${robotPx.id} shows its state (${detail ? detail.join(' | ') : 'nothing'})`);
+
+  // A command the process refuses comes back as an error the page shows, and changes nothing.
+  await page.evaluate(() => window.playmakerView.send({ cmd: 'referee', command: 'NOT_A_COMMAND' }));
+  check(await page.waitForFunction(() => document.getElementById('notice').textContent.includes('NOT_A_COMMAND'),
+    { timeout: 5000 }).then(() => true, () => false), 'a refused command is reported on the page');
+  check((await processCommand()) === 'HALT', 'and the game state stays');
+
+  // FORCE_START hands the game back.
+  await page.click('#referee-bar button[data-command="FORCE_START"]');
+  check(await waitFor(async () => (await processCommand()) === 'FORCE_START', 5000),
+    'the force start button restarts the game in the simulator');
+
+  // Pausing the view freezes the picture while the match goes on; resuming jumps to live.
+  await page.click('#live-pause');
+  const frozen = await page.evaluate(() => window.playmakerView.snapshot.frame);
+  await sleep(500);
+  const paused = await page.evaluate(() => ({
+    shown: window.playmakerView.snapshot.frame, latest: window.playmakerView.latest.frame }));
+  check(paused.shown === frozen && paused.latest > frozen + 10,
+    `a paused view keeps its picture while the match goes on (shows ${paused.shown}, live ${paused.latest})`);
+  await page.click('#live-pause');
+  check(await waitFor(() => page.evaluate(() => window.playmakerView.snapshot.frame >= window.playmakerView.latest.frame), 2000),
+    'resume shows the live match again');
+
+  // The weights chart and the timing line.
+  const extras = await page.evaluate(() => ({
+    points: window.playmakerView.weightHistory.blue.length,
+    chart: !document.getElementById('weights-blue').parentElement.hidden,
+    age: document.getElementById('vision-age').textContent,
+    step: document.getElementById('step-blue').textContent,
+  }));
+  check(extras.points > 0 && extras.chart, `the play weights are charted (${extras.points} points)`);
+  check(/vision age blue \d+ ms/.test(extras.age), `the vision age is shown (${extras.age})`);
+  check(/ s$/.test(extras.step), `the play's run time is shown (${extras.step})`);
 
   // The live header shows the play of the snapshot it drew (both teams).
   const live = await page.evaluate(() => ({
@@ -296,13 +359,18 @@ try {
 } catch (e) {
   check(false, `unexpected: ${e.stack || e}`);
 } finally {
-  if (browser) await browser.close();
+  // Stopped while the page is still connected: shutdown is prompt (civetweb's stop used to take
+  // 2 s; loosely timed, from outside).
   if (sim) {
+    const stopAt = Date.now();
     if (sim.exitCode === null) sim.child.kill('SIGINT');
     await Promise.race([sim.exited, sleep(10_000)]);
+    const stopMs = Date.now() - stopAt;
     check(sim.exitCode === 0, `SIGINT stops the process with exit code 0 (${sim.exitCode})`);
+    check(stopMs < 1000, `it exits within 1 s of SIGINT with a page open (${stopMs} ms)`);
     if (sim.exitCode === null) sim.child.kill('SIGKILL');
   }
+  if (browser) await browser.close();
   clearTimeout(guard);
 }
 if (failures.length > 0 && sim) {
