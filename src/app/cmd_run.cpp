@@ -1,11 +1,12 @@
 // playmaker run [--config FILE] [--dry-run] [--grsim] [--link radio|grsim|none]
 //               [--vision ssl_vision|camera] [--vision-port N] [--duration S]
 //               [--frame-log FILE] [--log FILE] [--weights FILE] [--no-console]
-//               [--log-level LEVEL]
+//               [--log-level LEVEL] [--view [PORT]] [--view-address ADDR]
 //   the competition loop (DESIGN.md §7): vision and referee in, commands out over the radio (or
 //   grSim, or nowhere with --dry-run), at the configured rate, until SIGINT/SIGTERM. SIGHUP
 //   reloads the playbook and the tactics (so does the referee's HALT). At exit the robots are
-//   halted, the learned weights saved, and the frame timing printed.
+//   halted, the learned weights saved, and the frame timing printed. --view serves the live view
+//   (web/view/) of what the controller sees and does at http://127.0.0.1:PORT/ (default 8090).
 
 #include <fmt/format.h>
 
@@ -13,6 +14,7 @@
 #include <csignal>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
@@ -23,6 +25,8 @@
 #include "playmaker/core/invariant.h"
 #include "playmaker/core/log.h"
 #include "playmaker/source_tree.h"
+#include "view/cmd_view.h"
+#include "view/view_server.h"
 
 namespace playmaker::app {
 namespace {
@@ -58,6 +62,9 @@ struct RunOptions {
   std::string weights;
   bool no_console = false;
   std::string log_level = "info";
+  bool view = false;
+  std::string view_port;  // empty: 8090
+  std::string view_address = "127.0.0.1";
 };
 
 void install_handlers() {
@@ -107,6 +114,20 @@ int run_command(const RunOptions& o) {
     if (o.no_console) c.console_referee = false;
 
     const AppConfig app = load_app_config(c.controller_config);
+    // Before the sockets and the radio: a port that is taken stops the run before it starts.
+    std::optional<view::ViewServer> view_server;
+    if (o.view) {
+      const std::optional<int> port = view::parse_view_port(o.view_port);
+      if (!port) {
+        fmt::print(stderr, "playmaker run: --view: expected a port 0..65535, saw '{}'\n",
+                   o.view_port);
+        return 2;
+      }
+      view_server.emplace(view::ViewServerSettings{.address = o.view_address, .port = *port});
+      // stderr, flushed: a script waits for this line.
+      fmt::print(stderr, "view: {}\n", view_server->url());
+      std::fflush(stderr);
+    }
     MonotonicClock clock;
     LoopParts parts = make_loop_parts(c, app, clock, log);
     LoopSettings settings{.weights_path = c.weights_path,
@@ -114,7 +135,8 @@ int run_command(const RunOptions& o) {
                           .ssl_log = o.ssl_log,
                           .reload_on_halt = c.reload_on_halt,
                           .seed = c.seed,
-                          .halt_sent = &g_halt_sent};
+                          .halt_sent = &g_halt_sent,
+                          .view = view_server ? &*view_server : nullptr};
     CompetitionLoop loop(app, settings, std::move(parts), clock, log);
     log.info(
         "run", "{} at {:.0f} Hz; vision {}; link {}{}", to_string(app.team.color),
@@ -167,7 +189,16 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--weights", opts->weights, "Learned weights file (.plb)");
   cmd->add_flag("--no-console", opts->no_console, "Do not read referee commands from stdin");
   add_log_level_option(cmd, &opts->log_level);
-  cmd->callback([opts, exit_code] { *exit_code = run_command(*opts); });
+  auto* view = cmd->add_option("--view", opts->view_port,
+                               "serve the live view at http://127.0.0.1:PORT/ (default 8090; 0: "
+                               "any free port)")
+                   ->expected(0, 1);
+  cmd->add_option("--view-address", opts->view_address,
+                  "the address the live view listens on (default 127.0.0.1, this machine only)");
+  cmd->callback([opts, exit_code, view] {
+    opts->view = view->count() > 0;
+    *exit_code = run_command(*opts);
+  });
 }
 
 }  // namespace playmaker::app

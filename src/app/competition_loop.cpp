@@ -349,6 +349,7 @@ void CompetitionLoop::step() {
     if (!trace.referee_halt) game_has_run_ = true;
     prev_referee_halt_ = trace.referee_halt;
     background_work();
+    if (settings_.view != nullptr) publish_view(in.now_s);
     if (ssl_log_) record_ssl_log(in, in.now_s, send_s);
     write_log(std::move(frames), referee_, corrections, send_s);
   } catch (const std::exception& e) {
@@ -369,6 +370,15 @@ void CompetitionLoop::step() {
   if (dt_s > app_.loop.frame_period_s) ++stats_.overruns;
   stats_.tick_max_s = std::max(stats_.tick_max_s, dt_s);
   if (tick_s_.size() < (1U << 22)) tick_s_.push_back(static_cast<float>(dt_s));
+}
+
+void CompetitionLoop::publish_view(double now_s) {
+  view::ViewServer& server = *settings_.view;
+  for (const view::ViewMessage& m : server.take_messages()) {
+    server.reply(m.client, view::error_reply(m.text, "a competition run takes no commands"));
+  }
+  view::fill_snapshot(*controller_, now_s, tick_s_, view_snapshot_);
+  server.publish(view_snapshot_);
 }
 
 void CompetitionLoop::write_log(std::vector<DetectionFrame> frames, const io::RefereeInput& referee,

@@ -51,6 +51,8 @@
 #include "playmaker/tactics/tactics_config.h"
 #include "playmaker/vision/vision_config.h"
 #include "tick_records.h"
+#include "view/snapshot.h"
+#include "view/view_server.h"
 
 namespace playmaker::app {
 
@@ -117,6 +119,10 @@ struct LoopSettings {
   std::atomic<bool>* halt_sent = nullptr;
   // How long the shutdown waits for the weights to reach the disk.
   double shutdown_save_budget_s = 3.0;
+  // The live view (`playmaker run --view`; owned by the caller, outliving the loop): after each
+  // frame's send the loop fills its snapshot in place and swaps it into the server's slot.
+  // nullptr: none.
+  view::ViewServer* view = nullptr;
 };
 
 struct LoopParts {
@@ -218,6 +224,9 @@ class CompetitionLoop {
   void write_log(std::vector<DetectionFrame> frames, const io::RefereeInput& referee,
                  int gate_corrections, double frame_time_s);
   void record_ssl_log(const TickInput& in, double now_s, double tick_s);
+  // The live view's frame: the page's messages answered (a run takes none), the snapshot
+  // published.
+  void publish_view(double now_s);
 
   AppConfig app_;
   LoopSettings settings_;
@@ -246,7 +255,8 @@ class CompetitionLoop {
   bool last_halt_ = false;
   bool shut_down_ = false;
   LoopStats stats_;
-  std::vector<float> tick_s_;  // processing times, for the percentiles at exit
+  std::vector<float> tick_s_;         // processing times, for the percentiles at exit
+  view::ViewSnapshot view_snapshot_;  // filled in place each frame when settings_.view is set
 };
 
 }  // namespace playmaker::app

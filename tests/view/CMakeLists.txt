@@ -22,3 +22,17 @@ foreach(mode live replay)
   endif()
   set_tests_properties(view.browser.${mode} PROPERTIES LABELS view SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
+
+# The live view from outside, against real playmaker processes (tests/safety/support.h spawns
+# them and speaks SSL-Vision and the game controller on loopback): `playmaker run --view`'s
+# WebSocket, and the page's files found beside a copied executable.
+add_executable(test_view_process process/run_view_test.cpp process/web_root_test.cpp
+                                 ${CMAKE_SOURCE_DIR}/tests/safety/support.cpp)
+target_include_directories(test_view_process PRIVATE ${CMAKE_SOURCE_DIR}/tests/safety)
+playmaker_strict(test_view_process)
+target_link_libraries(test_view_process PRIVATE playmaker_io playmaker_play GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(test_view_process PRIVATE PLAYMAKER_BINARY="$<TARGET_FILE:playmaker>"
+                           PLAYMAKER_BINARY_DIR="${PLAYMAKER_BIN_DIR}")
+add_dependencies(test_view_process playmaker)
+gtest_discover_tests(test_view_process DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS view)
