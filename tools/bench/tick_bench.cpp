@@ -9,14 +9,26 @@
 // frame's vision and referee records and the controller's frame record copied into a batch that
 // the recorder's writer thread serialises: app/tick_records.h). Target (issue 15): within 5 % of
 // BM_Tick/5v5.
+//
+// BM_Tick/5v5/view/0clients and /2clients: the same frame with the live view on, as `playmaker
+// sim --view` does it (the snapshot filled in place from the controller and swapped into the
+// server's slot after the tick), with no page connected and with two loopback WebSocket clients
+// reading everything the server sends. Target (issue 16): /2clients within 5 % of /0clients.
 
 #include <benchmark/benchmark.h>
 
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
+
+#include <atomic>
+#include <span>
+#include <thread>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +39,8 @@
 #include "playmaker/io/log_recorder.h"
 #include "playmaker/play/parser.h"
 #include "tick_records.h"
+#include "view/snapshot.h"
+#include "view/view_server.h"
 
 namespace playmaker {
 namespace {
@@ -70,7 +84,58 @@ void record_tick(app::TickLogger& logger, const app::Controller& controller,
   (void)logger.commit();
 }
 
-void run_ticks(benchmark::State& state, bool recording) {
+// A browser's part, on a thread of its own: a WebSocket to the view on loopback that reads (and
+// drops) everything it is sent until it is destroyed.
+class ReadingClient {
+ public:
+  explicit ReadingClient(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(port));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    timeval timeout{.tv_sec = 0, .tv_usec = 100'000};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    if (::connect(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) return;
+    const std::string hello =
+        "GET /ws HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
+    (void)::send(fd_, hello.data(), hello.size(), MSG_NOSIGNAL);
+    reader_ = std::thread([this] {
+      std::vector<char> buffer(1 << 16);
+      while (!stop_.load()) {
+        const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), 0);
+        if (n > 0) bytes_ += static_cast<std::uint64_t>(n);
+        if (n == 0) return;
+      }
+    });
+  }
+  ~ReadingClient() {
+    stop_.store(true);
+    if (reader_.joinable()) reader_.join();
+    ::close(fd_);
+  }
+  ReadingClient(const ReadingClient&) = delete;
+  ReadingClient& operator=(const ReadingClient&) = delete;
+  [[nodiscard]] std::uint64_t bytes() const { return bytes_.load(); }
+
+ private:
+  int fd_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> bytes_{0};
+  std::thread reader_;
+};
+
+// What one frame adds with the live view on: the snapshot from the controller, swapped in.
+void publish_tick(app::view::ViewServer& server, const app::Controller& controller, double now_s,
+                  std::span<const float> recent_tick_s, app::view::ViewSnapshot& snapshot) {
+  app::view::fill_snapshot(controller, now_s, recent_tick_s, snapshot);
+  server.publish(snapshot);
+}
+
+enum class Extra { kNone, kRecording, kView };
+
+void run_ticks(benchmark::State& state, Extra extra, int view_clients = 0) {
+  const bool recording = extra == Extra::kRecording;
   static const std::vector<RecordedFrame> game = record_game();
   const app::AppConfig config = app::load_app_config(app::default_config_path());
   // Blue's configuration in that game: the harness's own (app::sim_team_config).
@@ -99,6 +164,22 @@ void run_ticks(benchmark::State& state, bool recording) {
   std::optional<io::LogRecorder> recorder;
   std::optional<app::TickLogger> logger;
   if (recording) logger.emplace(recorder.emplace(log_path));
+  std::optional<app::view::ViewServer> server;
+  std::vector<std::unique_ptr<ReadingClient>> clients;
+  app::view::ViewSnapshot snapshot;
+  std::vector<float> recent_tick_s(app::view::kRecentTicks, 1e-4F);
+  if (extra == Extra::kView) {
+    server.emplace(app::view::ViewServerSettings{.port = 0});
+    for (int k = 0; k < view_clients; ++k) {
+      clients.push_back(std::make_unique<ReadingClient>(server->port()));
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (server->clients() < clients.size() && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (server->clients() < clients.size())
+      state.SkipWithError("the view's clients did not connect");
+  }
   for (auto _ : state) {
     state.PauseTiming();
     if (i >= game.size()) {
@@ -119,6 +200,7 @@ void run_ticks(benchmark::State& state, bool recording) {
     const auto t0 = std::chrono::steady_clock::now();
     const TeamCommands& commands = controller.tick(in);
     if (logger) record_tick(*logger, controller, in, commands);
+    if (server) publish_tick(*server, controller, in.now_s, recent_tick_s, snapshot);
     benchmark::DoNotOptimize(commands);
     const auto t1 = std::chrono::steady_clock::now();
     ticks_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
@@ -127,6 +209,14 @@ void run_ticks(benchmark::State& state, bool recording) {
     std::sort(ticks_us.begin(), ticks_us.end());
     state.counters["p50_us"] = ticks_us[ticks_us.size() / 2];
     state.counters["p99_us"] = ticks_us[std::min(ticks_us.size() - 1, ticks_us.size() * 99 / 100)];
+  }
+  if (server) {
+    std::uint64_t bytes = 0;
+    for (const auto& c : clients) bytes += c->bytes();
+    state.counters["client_kB"] = static_cast<double>(bytes) / 1e3;
+    state.counters["sent"] = static_cast<double>(server->messages_sent());
+    clients.clear();
+    server.reset();
   }
   if (recorder) {
     state.counters["dropped"] = static_cast<double>(recorder->dropped());
@@ -137,13 +227,21 @@ void run_ticks(benchmark::State& state, bool recording) {
 }
 
 void BM_Tick(benchmark::State& state) {
-  run_ticks(state, false);
+  run_ticks(state, Extra::kNone);
 }
 void BM_TickRecording(benchmark::State& state) {
-  run_ticks(state, true);
+  run_ticks(state, Extra::kRecording);
+}
+void BM_TickViewNoClients(benchmark::State& state) {
+  run_ticks(state, Extra::kView, 0);
+}
+void BM_TickViewTwoClients(benchmark::State& state) {
+  run_ticks(state, Extra::kView, 2);
 }
 BENCHMARK(BM_Tick)->Name("BM_Tick/5v5")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickRecording)->Name("BM_Tick/5v5/recording")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TickViewNoClients)->Name("BM_Tick/5v5/view/0clients")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TickViewTwoClients)->Name("BM_Tick/5v5/view/2clients")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace playmaker
