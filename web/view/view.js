@@ -30,7 +30,8 @@ const view = {
 const kMaxWeightPoints = 4000;
 const kPalette = ['#ff8c00', '#58a6ff', '#3fb950', '#f778ba', '#d2a8ff', '#ffa657', '#79c0ff',
   '#56d364', '#ff7b72', '#e3b341', '#a5d6ff', '#bc8cff'];
-// A message to the process (a replay's play, pause, seek, step, speed).
+// A message to the process (a replay's play, pause, seek, step, speed; a simulated match's referee
+// commands and placements). What it refuses comes back as a reply (socket.onmessage).
 view.send = (message) => {
   if (view.socket && view.socket.readyState === WebSocket.OPEN) {
     view.socket.send(JSON.stringify(message));
@@ -72,19 +73,17 @@ function connect() {
 
 // Makes `s` the snapshot drawn and shown.
 function show(s) {
-  {
-    // A seek (or a jump of the clock): the old trail would draw a line across the field.
-    if (view.snapshot && (s.t_s < view.snapshot.t_s || s.t_s - view.snapshot.t_s > 0.5)) {
-      view.trail = [];
-    }
-    view.snapshot = s;
-    if (s.ball) {
-      const last = view.trail[view.trail.length - 1];
-      if (!last || last[0] !== s.ball[0] || last[1] !== s.ball[1]) view.trail.push(s.ball);
-      if (view.trail.length > kTrailFrames) view.trail.shift();
-    }
-    showHeader(s);
+  // A seek (or a jump of the clock): the old trail would draw a line across the field.
+  if (view.snapshot && (s.t_s < view.snapshot.t_s || s.t_s - view.snapshot.t_s > 0.5)) {
+    view.trail = [];
   }
+  view.snapshot = s;
+  if (s.ball) {
+    const last = view.trail[view.trail.length - 1];
+    if (!last || last[0] !== s.ball[0] || last[1] !== s.ball[1]) view.trail.push(s.ball);
+    if (view.trail.length > kTrailFrames) view.trail.shift();
+  }
+  showHeader(s);
 }
 
 // The weights' history of each team: a point whenever they change (and on a jump back of the

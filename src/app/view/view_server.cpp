@@ -105,6 +105,7 @@ struct ViewServer::Impl {
   std::shared_ptr<const std::string> json;
   std::uint64_t json_version = 0;
   bool stopping = false;
+  std::size_t goodbyes = 0;  // senders that have sent their close frame since `stopping`
   std::thread serialiser;
 
   // The pages' messages, and the timeline.
@@ -165,6 +166,9 @@ struct ViewServer::Impl {
         // thread for mg_stop (it looks at its stop flag only every 2 s while nothing arrives).
         lock.unlock();
         mg_websocket_write(c->conn, MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE, "", 0);
+        lock.lock();
+        ++goodbyes;
+        json_cv.notify_all();
         return;
       }
       if (!c->replies.empty()) {
@@ -335,11 +339,20 @@ ViewServer::ViewServer(const ViewServerSettings& settings) : impl_(std::make_uni
 
 ViewServer::~ViewServer() {
   Impl& m = *impl_;
+  std::size_t senders = 0;
   {
-    const std::lock_guard lock(m.json_mutex);
-    m.stopping = true;
+    const std::lock_guard lock(m.clients_mutex);
+    senders = m.clients.size();
   }
-  m.json_cv.notify_all();
+  {
+    std::unique_lock lock(m.json_mutex);
+    m.stopping = true;
+    m.json_cv.notify_all();
+    // The senders' close frames go out before mg_stop sets its stop flag, after which civetweb
+    // writes nothing. A sender stuck on a page that does not read gives up within this.
+    m.json_cv.wait_for(lock, std::chrono::milliseconds(250),
+                       [&m, senders] { return m.goodbyes >= senders; });
+  }
   // mg_stop closes every connection (each client's close handler joins its sender) and joins
   // civetweb's threads. Its master thread waits in poll() on the listening socket for up to
   // SOCKET_TIMEOUT_QUANTUM (2 s in civetweb 1.15) before it looks at the stop flag again, and
