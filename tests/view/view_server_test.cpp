@@ -148,17 +148,23 @@ TEST(ViewServer, KeepsServingWhileAClientNeverReads) {
   ViewSnapshot s = large_snapshot();
   // Two seconds of a 60 Hz loop, publishing ~60 kB snapshots; the reader keeps getting them.
   int received = 0;
+  std::uint64_t newest = 0;  // the newest frame the reader has had
+  const auto take = [&](std::optional<std::string> m) {
+    if (!m) return;
+    ++received;
+    newest = frame_of(*m);
+  };
   for (int frame = 0; frame < 120; ++frame) {
     server.publish(s);
-    if (reader.next(milliseconds(0))) ++received;
+    take(reader.next(milliseconds(0)));
     std::this_thread::sleep_for(milliseconds(16));
-    if (auto m = reader.drain(milliseconds(1))) ++received;
+    take(reader.drain(milliseconds(1)));
   }
   EXPECT_EQ(server.published(), 120u);
   EXPECT_GT(received, 10);
-  const auto last = reader.drain(milliseconds(500));
-  ASSERT_TRUE(last.has_value());
-  EXPECT_EQ(frame_of(*last), 120u);
+  // The last frame reaches the reader (it may have come already, within the loop).
+  for (int i = 0; i < 10 && newest != 120u; ++i) take(reader.drain(milliseconds(100)));
+  EXPECT_EQ(newest, 120u);
   EXPECT_FALSE(http_body(server.port(), "/snapshot.json").empty());
 }
 
