@@ -165,7 +165,13 @@ int run_match_command(const SimOptions& o) {
         live.publishes > 0 ? 1e6 * live.publish_total_s / static_cast<double>(live.publishes) : 0.0,
         1e6 * live.publish_max_s, live.server->url());
     std::fflush(stderr);
-    while (!view::stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    while (!view::stop_requested()) {
+      // Nothing steers a match that is over; the page is told so.
+      for (const view::ViewMessage& m : live.server->take_messages()) {
+        live.server->reply(m.client, view::error_reply(m.text, "the match is over"));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
     return 0;
   });
 }

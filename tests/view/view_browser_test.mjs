@@ -99,9 +99,10 @@ async function addressOf(p) {
 }
 
 async function live(browser, consoleErrors) {
-  // 40 simulated seconds at 4x: ten seconds of a live match (a few of them halted by the test's
-  // referee), then the final state until SIGINT.
-  sim = start(['sim', '--view', '0', '--speed', '4', '--duration', '40', '--seed', '2']);
+  // 60 simulated seconds at 4x: fifteen seconds of a live match (some of them halted by the
+  // test's referee; a loaded machine slows the test, not the match), then the final state until
+  // SIGINT.
+  sim = start(['sim', '--view', '0', '--speed', '4', '--duration', '60', '--seed', '2']);
   const url = await addressOf(sim);
   const page = await openPage(browser, url, consoleErrors);
 
@@ -162,8 +163,21 @@ async function live(browser, consoleErrors) {
     return p && q && p[0] === q[0] && p[1] === q[1];
   }, 10_000, 0), 'the ball comes to rest in HALT');
   // Dragging the ball with the mouse places it there in the simulator: a snapshot the process
-  // sends after the mouse is let go shows it there.
-  const target = [-1000, 800];
+  // sends after the mouse is let go shows it there. The place is one away from every robot
+  // (a ball put against a robot is pushed off the spot).
+  const target = await page.evaluate(() => {
+    const s = window.playmakerView.latest;
+    let best = [0, 0];
+    let bestGap = -1;
+    for (let x = -1000; x <= 1000; x += 250) {
+      for (let y = -800; y <= 800; y += 200) {
+        const gap = Math.min(...s.robots.map((r) => Math.hypot(r.x - x, r.y - y)),
+          Math.hypot(s.ball[0] - x, s.ball[1] - y));
+        if (gap > bestGap) { best = [x, y]; bestGap = gap; }
+      }
+    }
+    return best;
+  });
   await page.evaluate((t) => {
     window.__placedAt = null;
     window.playmakerView.onSnapshot = (s) => {
@@ -269,6 +283,9 @@ async function live(browser, consoleErrors) {
     `the page shows the final plays (${shown.playBlue}, ${shown.playYellow})`);
   check(final.match_over === true, 'the final snapshot is marked match_over');
   check(sim.exitCode === null, 'the process keeps serving after the match');
+  await page.evaluate(() => window.playmakerView.send({ cmd: 'referee', command: 'FORCE_START' }));
+  check(await page.waitForFunction(() => document.getElementById('notice').textContent.includes('the match is over'),
+    { timeout: 5000 }).then(() => true, () => false), 'a command after the match is refused: the match is over');
 }
 
 async function replay(browser, consoleErrors) {
