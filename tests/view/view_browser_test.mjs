@@ -36,8 +36,11 @@ try {
 }
 
 const failures = [];
+const testStart = Date.now();
 function check(ok, what) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  // Each line says when (seconds since the test began): a slow step on a loaded machine shows.
+  const t = ((Date.now() - testStart) / 1000).toFixed(1).padStart(5);
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${t} s  ${what}`);
   if (!ok) failures.push(what);
 }
 
@@ -99,10 +102,10 @@ async function addressOf(p) {
 }
 
 async function live(browser, consoleErrors) {
-  // 60 simulated seconds at 4x: fifteen seconds of a live match (some of them halted by the
-  // test's referee; a loaded machine slows the test, not the match), then the final state until
-  // SIGINT.
-  sim = start(['sim', '--view', '0', '--speed', '4', '--duration', '60', '--seed', '2']);
+  // 80 simulated seconds at 4x: twenty seconds of a live match (some of them halted by the
+  // test's referee; a loaded machine slows the test, not the match: the steps need about five
+  // seconds of it on a quiet one), then the final state until SIGINT.
+  sim = start(['sim', '--view', '0', '--speed', '4', '--duration', '80', '--seed', '2']);
   const url = await addressOf(sim);
   const page = await openPage(browser, url, consoleErrors);
 
@@ -145,6 +148,18 @@ async function live(browser, consoleErrors) {
   // A robot is ~25 px across at this size: more than the ball and its trail can change alone.
   check(changed > 1500, `the canvas changes between the two pictures (${changed} pixels)`);
   console.log(`screenshot: ${join(outDir, 'view_screenshot.png')}`);
+
+  // Pausing the view freezes the picture while the match goes on; resuming jumps to live.
+  await page.click('#live-pause');
+  const frozen = await page.evaluate(() => window.playmakerView.snapshot.frame);
+  await sleep(500);
+  const paused = await page.evaluate(() => ({
+    shown: window.playmakerView.snapshot.frame, latest: window.playmakerView.latest.frame }));
+  check(paused.shown === frozen && paused.latest > frozen + 10,
+    `a paused view keeps its picture while the match goes on (shows ${paused.shown}, live ${paused.latest})`);
+  await page.click('#live-pause');
+  check(await waitFor(() => page.evaluate(() => window.playmakerView.snapshot.frame >= window.playmakerView.latest.frame), 2000),
+    'resume shows the live match again');
 
   // The referee's buttons: HALT reaches the simulator (its snapshot.json says so, and the page).
   const processCommand = async () => (await (await fetch(new URL('snapshot.json', url))).json()).referee.command;
@@ -228,18 +243,6 @@ async function live(browser, consoleErrors) {
   check(await waitFor(async () => (await processCommand()) === 'FORCE_START', 5000),
     'the force start button restarts the game in the simulator');
 
-  // Pausing the view freezes the picture while the match goes on; resuming jumps to live.
-  await page.click('#live-pause');
-  const frozen = await page.evaluate(() => window.playmakerView.snapshot.frame);
-  await sleep(500);
-  const paused = await page.evaluate(() => ({
-    shown: window.playmakerView.snapshot.frame, latest: window.playmakerView.latest.frame }));
-  check(paused.shown === frozen && paused.latest > frozen + 10,
-    `a paused view keeps its picture while the match goes on (shows ${paused.shown}, live ${paused.latest})`);
-  await page.click('#live-pause');
-  check(await waitFor(() => page.evaluate(() => window.playmakerView.snapshot.frame >= window.playmakerView.latest.frame), 2000),
-    'resume shows the live match again');
-
   // The weights chart and the timing line.
   const extras = await page.evaluate(() => ({
     points: window.playmakerView.weightHistory.blue.length,
@@ -262,7 +265,7 @@ async function live(browser, consoleErrors) {
 
   // The match ends: the process prints its report and the page shows the final state, which
   // stays served.
-  check(await waitFor(() => /^Score: blue \d+ - \d+ yellow/m.test(sim.stdout), 30_000),
+  check(await waitFor(() => /^Score: blue \d+ - \d+ yellow/m.test(sim.stdout), 40_000),
     'the match ends and the process prints its score');
   const [, blueGoals, yellowGoals] = sim.stdout.match(/^Score: blue (\d+) - (\d+) yellow/m);
   check(await page.waitForFunction(() => !document.getElementById('match-over').hidden,
