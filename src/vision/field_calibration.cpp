@@ -13,8 +13,8 @@ namespace playmaker::vision {
 namespace {
 
 // The parameters fitted: focal length (fy keeps its ratio to fx), k1, k2, the Rodrigues vector of
-// the rotation and the camera's position in the field frame.
-constexpr int kF = 0, kK1 = 1, kK2 = 2, kRot = 3, kPos = 6, kParams = 9;
+// the rotation, the camera's position in the field frame and the principal point.
+constexpr int kF = 0, kK1 = 1, kK2 = 2, kRot = 3, kPos = 6, kCx = 9, kCy = 10, kParams = 11;
 using Params = Eigen::Matrix<double, kParams, 1>;
 
 Params params_of(const CameraCalibration& c) {
@@ -24,6 +24,8 @@ Params params_of(const CameraCalibration& c) {
   x(kK2) = c.distortion.k2;
   x.segment<3>(kRot) = c.pose.rodrigues();
   x.segment<3>(kPos) = c.pose.position_m();
+  x(kCx) = c.intrinsics.cx_px;
+  x(kCy) = c.intrinsics.cy_px;
   return x;
 }
 
@@ -32,6 +34,8 @@ CameraCalibration camera_of(const CameraCalibration& base, const Params& x) {
   const double aspect = base.intrinsics.fy_px / base.intrinsics.fx_px;
   c.intrinsics.fx_px = x(kF);
   c.intrinsics.fy_px = x(kF) * aspect;
+  c.intrinsics.cx_px = x(kCx);
+  c.intrinsics.cy_px = x(kCy);
   c.distortion.k1 = x(kK1);
   c.distortion.k2 = x(kK2);
   const Vec3 rvec = x.segment<3>(kRot);
@@ -54,8 +58,8 @@ struct LmResult {
 LmResult levenberg_marquardt(const CameraCalibration& base, Params x,
                              const std::array<bool, kParams>& fixed, const ResidualFn& residuals,
                              int iterations, double huber_px) {
-  static const std::array<double, kParams> step{0.5,  1e-4, 1e-4, 1e-5, 1e-5,
-                                                1e-5, 1e-4, 1e-4, 1e-4};
+  static const std::array<double, kParams> step{0.5,  1e-4, 1e-4, 1e-5, 1e-5, 1e-5,
+                                                1e-4, 1e-4, 1e-4, 0.5,  0.5};
   std::vector<double> r, rp, rm;
   const auto cost = [&](const Params& p, std::vector<double>& out) {
     residuals(camera_of(base, p), out);
@@ -139,6 +143,32 @@ LmResult levenberg_marquardt(const CameraCalibration& base, Params x,
     if (std::isfinite(v)) sum += v * v, ++count;
   out.rms = count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 1e9;
   return out;
+}
+
+// The largest correlation of parameter `k` with any other parameter not in `fixed`, in the fit's
+// covariance (from LM's normal matrix): near 1, the view cannot tell them apart.
+double max_correlation(const Eigen::Matrix<double, kParams, kParams>& normal,
+                       const std::array<bool, kParams>& fixed, int k, int* with) {
+  std::vector<int> free;
+  for (int i = 0; i < kParams; ++i)
+    if (!fixed[static_cast<std::size_t>(i)]) free.push_back(i);
+  const auto m = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd H(m, m);
+  for (Eigen::Index i = 0; i < m; ++i)
+    for (Eigen::Index j = 0; j < m; ++j)
+      H(i, j) = normal(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]);
+  const Eigen::MatrixXd cov = H.completeOrthogonalDecomposition().pseudoInverse();
+  const auto at = static_cast<Eigen::Index>(std::find(free.begin(), free.end(), k) - free.begin());
+  double worst = 0.0;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (j == at) continue;
+    const double c = cov(at, j) / std::sqrt(std::max(cov(at, at) * cov(j, j), 1e-300));
+    if (std::abs(c) > std::abs(worst)) {
+      worst = c;
+      if (with != nullptr) *with = free[static_cast<std::size_t>(j)];
+    }
+  }
+  return worst;
 }
 
 // How white each pixel is (Y above the carpet's, where the chroma is near grey), averaged over
@@ -283,6 +313,7 @@ FieldCalibrationResult calibrate_from_field_lines(const std::vector<cv::Mat>& im
     fixed[kF] = true;  // until the fit shows it can tell the focal length from the height
   }
   if (!settings.fit_distortion) fixed[kK1] = fixed[kK2] = true;
+  fixed[kCx] = fixed[kCy] = true;  // until the fit shows it can tell them from the tilt
   Params x = params_of(initial);
   if (settings.camera_height_m) x(kPos + 2) = *settings.camera_height_m;
   if (x(kPos + 2) <= 0.0)
@@ -342,34 +373,40 @@ FieldCalibrationResult calibrate_from_field_lines(const std::vector<cv::Mat>& im
     std::array<bool, kParams> both = fixed;
     both[kF] = false;
     const LmResult probe = levenberg_marquardt(initial, x, both, across(fit), 1, 1.5);
-    std::vector<int> free;
-    for (int k = 0; k < kParams; ++k)
-      if (!both[static_cast<std::size_t>(k)]) free.push_back(k);
-    const auto m = static_cast<Eigen::Index>(free.size());
-    Eigen::MatrixXd H(m, m);
-    for (Eigen::Index i = 0; i < m; ++i)
-      for (Eigen::Index j = 0; j < m; ++j)
-        H(i, j) = probe.normal(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]);
-    const Eigen::MatrixXd cov = H.completeOrthogonalDecomposition().pseudoInverse();
-    const auto fi =
-        static_cast<Eigen::Index>(std::find(free.begin(), free.end(), kF) - free.begin());
-    const auto zi =
-        static_cast<Eigen::Index>(std::find(free.begin(), free.end(), kPos + 2) - free.begin());
-    const double corr = cov(fi, zi) / std::sqrt(std::max(cov(fi, fi) * cov(zi, zi), 1e-300));
+    int with = -1;
+    const double corr = max_correlation(probe.normal, both, kF, &with);
     if (std::abs(corr) < 0.98) {
       lm = levenberg_marquardt(initial, x, both, across(fit), 20, 1.5);
       x = lm.x;
+      fixed = both;
       result.notes.push_back(fmt::format(
-          "the focal length and the height were both fitted (their correlation {:.3f})", corr));
+          "the focal length and the height were both fitted (largest correlation {:.3f})", corr));
     } else {
       result.notes.push_back(fmt::format(
-          "one view cannot tell the focal length from the camera's height here (correlation "
+          "one view cannot tell the focal length from the camera's {} here (correlation "
           "{:.3f}): the focal length was kept at {:.1f} px; give --height (measured) to fit it",
-          corr, x(kF)));
+          with == kPos + 2 ? "height" : "pose", corr, x(kF)));
     }
   }
-  result.notes.push_back(fmt::format("the principal point is kept at ({:.1f}, {:.1f}) px",
-                                     initial.intrinsics.cx_px, initial.intrinsics.cy_px));
+  // And the principal point from the tilt: a camera looking straight down cannot.
+  {
+    std::array<bool, kParams> centre = fixed;
+    centre[kCx] = centre[kCy] = false;
+    const LmResult probe = levenberg_marquardt(initial, x, centre, across(fit), 1, 1.5);
+    const double corr = std::max(std::abs(max_correlation(probe.normal, centre, kCx, nullptr)),
+                                 std::abs(max_correlation(probe.normal, centre, kCy, nullptr)));
+    if (corr < 0.98) {
+      lm = levenberg_marquardt(initial, x, centre, across(fit), 20, 1.5);
+      x = lm.x;
+      result.notes.push_back(
+          fmt::format("the principal point was fitted (largest correlation {:.3f})", corr));
+    } else {
+      result.notes.push_back(fmt::format(
+          "one view cannot tell the principal point from the camera's tilt here (correlation "
+          "{:.3f}): it was kept at ({:.1f}, {:.1f}) px",
+          corr, initial.intrinsics.cx_px, initial.intrinsics.cy_px));
+    }
+  }
   result.camera = camera_of(initial, x);
   const Vec3 position = result.camera.pose.position_m();
   if (position.z() <= 0.0)
@@ -416,7 +453,7 @@ CameraCalibration pose_from_points(const CameraCalibration& initial,
   if (points.size() < 4)
     throw CalibrationError(fmt::format("{} field points given, 4 needed", points.size()));
   std::array<bool, kParams> fixed{};
-  fixed[kF] = fixed[kK1] = fixed[kK2] = true;
+  fixed[kF] = fixed[kK1] = fixed[kK2] = fixed[kCx] = fixed[kCy] = true;
   // The best fits of `pts` with the camera above and below the floor, from starts above and
   // below the field at four headings (a fit may cross the floor on its way).
   struct Fit {
@@ -452,9 +489,9 @@ CameraCalibration pose_from_points(const CameraCalibration& initial,
   const Fits given = fits(points);
   if (given.above.rms <= 3.0 || given.above.rms <= given.below.rms + 0.5) {
     if (given.above.rms > 10.0)
-      throw CalibrationError(fmt::format(
-          "the field points fit no camera above the floor (best {:.1f} px): check them",
-          given.above.rms));
+      throw CalibrationError(
+          fmt::format("the field points fit no camera above the floor (best {:.1f} px): check them",
+                      given.above.rms));
     return camera_of(initial, given.above.x);
   }
   const Fit& below = given.below;

@@ -1,11 +1,13 @@
 // The live view's server (src/app/view/view_server.h) from outside, over real sockets on
 // loopback: the page and the snapshot over HTTP, snapshots pushed over the WebSocket with frames
 // dropped for a client that cannot keep up, and a server that keeps serving through a client
-// that never reads, hundreds of connects and disconnects, and malformed requests.
+// that never reads, a thousand connects and disconnects (the loop's publishing never waits), and
+// malformed requests.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -172,7 +174,25 @@ TEST(ViewServer, SurvivesManyConnectsAndDisconnects) {
   ViewServer server(test_settings());
   ViewSnapshot s = sample_snapshot();
   server.publish(s);
-  for (int i = 0; i < 200; ++i) {
+  // The loop goes on publishing at 60 Hz through the storm; the longest publish shows whether it
+  // ever waited on the server (a blocked loop would show seconds; the bound is that loose on
+  // purpose: the frame's cost itself is BM_Tick/5v5/view's).
+  std::atomic<bool> storm{true};
+  std::atomic<long long> longest_publish_us{0};
+  std::atomic<int> published{0};
+  std::thread loop([&] {
+    ViewSnapshot frame = sample_snapshot();
+    while (storm) {
+      const auto t0 = Clock::now();
+      server.publish(frame);
+      const auto us =
+          std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - t0).count();
+      longest_publish_us = std::max<long long>(longest_publish_us, us);
+      ++published;
+      std::this_thread::sleep_for(milliseconds(16));
+    }
+  });
+  for (int i = 0; i < 1000; ++i) {
     if (i % 3 == 0) {
       const Socket bare(server.port());  // connects, says nothing, goes
     } else if (i % 3 == 1) {
@@ -183,6 +203,10 @@ TEST(ViewServer, SurvivesManyConnectsAndDisconnects) {
       half.send("GET /snapshot.json HTTP/1.1\r\nHost: 127.0.0.1\r\n");  // and goes mid-request
     }
   }
+  storm = false;
+  loop.join();
+  EXPECT_GT(published.load(), 0);
+  EXPECT_LT(longest_publish_us.load(), 100000) << "the loop waited on the server";
   // Every client civetweb still holds goes within its timeouts; the server serves on.
   EXPECT_FALSE(http_body(server.port(), "/snapshot.json").empty());
   WsClient after(server.port());
@@ -190,7 +214,7 @@ TEST(ViewServer, SurvivesManyConnectsAndDisconnects) {
   server.publish(s);
   const auto m = after.drain(milliseconds(500));
   ASSERT_TRUE(m.has_value());
-  EXPECT_EQ(frame_of(*m), 2u);
+  EXPECT_EQ(frame_of(*m), server.published());
   for (int i = 0; i < 100 && server.clients() > 1; ++i)
     std::this_thread::sleep_for(milliseconds(50));
   EXPECT_EQ(server.clients(), 1u);
@@ -234,7 +258,7 @@ TEST(ViewServer, SurvivesMalformedRequests) {
   server.publish(s);
   const auto m = after.drain(milliseconds(500));
   ASSERT_TRUE(m.has_value());
-  EXPECT_EQ(frame_of(*m), 2u);
+  EXPECT_EQ(frame_of(*m), server.published());
 }
 
 // Text messages until one that says "reply", within `timeout`.

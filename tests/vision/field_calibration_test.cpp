@@ -70,6 +70,9 @@ TEST(FieldCalibration, RecoversTheLensAndThePoseFromTheLines) {
   EXPECT_LT(worst, 1.0);
   ASSERT_FALSE(r.notes.empty());
   EXPECT_NE(r.notes.front().find("height is fixed"), std::string::npos) << r.notes.front();
+  // Looking nearly straight down, the principal point cannot be told from the tilt: kept, said.
+  EXPECT_NE(r.notes.back().find("principal point"), std::string::npos) << r.notes.back();
+  EXPECT_EQ(r.camera.intrinsics.cx_px, 390.0);
 }
 
 TEST(FieldCalibration, WithoutTheHeightOneViewSaysWhatItKept) {

@@ -3,9 +3,10 @@
 // calibrate-camera`), as SSL-Vision calibrates: points along every line of the field model (the
 // touch and goal lines, the halfway line, the centre circle, the defense areas) are projected with
 // the current estimate, the white line is looked for across each one (its centre, to a fraction of
-// a pixel), and the focal length, radial distortion k1 and k2 and the pose are fitted by
-// Levenberg-Marquardt to put every point on the middle of its line (the residual is across the
-// line, so a point may slide along it). The search narrows round after round.
+// a pixel), and the focal length, radial distortion k1 and k2, the pose and (where the view can
+// tell it) the principal point are fitted by Levenberg-Marquardt to put every point on the middle
+// of its line (the residual is across the line, so a point may slide along it). The search
+// narrows round after round.
 //
 // Frames: the field frame is SSL-Vision's, in metres: x along the field's length (toward the goal
 // on the image's right when the camera's yaw is 0), y along its width, z up from the floor. A
@@ -15,6 +16,8 @@
 // One view of a flat field cannot tell the focal length from the camera's height well when the
 // camera looks straight down: unless the fit can tell them apart, the focal length is kept as it
 // was, or the height (`camera_height_m`, a tape measure's) is fixed and the focal length fitted.
+// The principal point likewise joins the fit only where the view tells it from the camera's tilt
+// (their correlation in the fit below 0.98); the notes say what was kept and why.
 
 #include <opencv2/core.hpp>
 #include <optional>
