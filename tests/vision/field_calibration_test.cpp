@@ -100,7 +100,7 @@ TEST(FieldCalibration, AnImageOfAnotherSizeOrNoLinesIsAnError) {
 std::vector<FieldPointObservation> clicked(const CameraCalibration& c) {
   std::vector<FieldPointObservation> out;
   for (const Vec3& p : {Vec3{-1.4, -1.2, 0}, Vec3{1.4, -1.2, 0}, Vec3{1.4, 1.2, 0},
-                       Vec3{-1.4, 1.2, 0}, Vec3{0.0, 0.23, 0}, Vec3{1.175, 0.5, 0}})
+                        Vec3{-1.4, 1.2, 0}, Vec3{0.0, 0.23, 0}, Vec3{1.175, 0.5, 0}})
     out.push_back({p, *c.project(p)});
   return out;
 }
