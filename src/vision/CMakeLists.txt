@@ -16,3 +16,5 @@ set_target_properties(playmaker_media PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PLAY
 add_dependencies(playmaker_vision playmaker_media)
 target_compile_definitions(playmaker_vision
                            PRIVATE PLAYMAKER_MEDIA_BUILD_PATH="$<TARGET_FILE:playmaker_media>")
+# Installed where media.cpp looks from an installed executable (bin/../lib/playmaker).
+install(TARGETS playmaker_media LIBRARY DESTINATION lib/playmaker)
