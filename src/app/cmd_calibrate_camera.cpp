@@ -101,6 +101,35 @@ std::optional<std::string> replace_calibration(const std::string& text,
   return std::nullopt;
 }
 
+// Camera `c`'s section into the config (or --output), through a temporary and a rename, and read
+// back before the rename. False, having said why, when it could not be.
+bool write_camera_section(const CameraCalibrationOptions& o, const CameraCalibration& c) {
+  const std::filesystem::path out(o.output.empty() ? o.config : o.output);
+  std::ifstream f(o.config);
+  std::stringstream text;
+  text << f.rdbuf();
+  const auto updated = replace_calibration(text.str(), c);
+  if (!updated) {
+    fmt::print(stderr, "{}: error: no calibration block for camera {} to replace\n", o.config,
+               c.camera_id);
+    return false;
+  }
+  const std::filesystem::path tmp = out.string() + ".tmp";
+  std::ofstream(tmp) << *updated;
+  try {
+    const vision::VisionConfig back = vision::load_vision_config(tmp);
+    if (back.camera(c.camera_id) == nullptr) throw std::runtime_error("the camera is gone");
+  } catch (const std::exception& e) {
+    std::filesystem::remove(tmp);
+    fmt::print(stderr, "{}: error: the updated config does not read back: {}\n", out.string(),
+               e.what());
+    return false;
+  }
+  std::filesystem::rename(tmp, out);
+  fmt::print("wrote camera {} into {}\n", c.camera_id, out.string());
+  return true;
+}
+
 int run_calibrate_camera(const CameraCalibrationOptions& o) {
   const vision::VisionConfig config = vision::load_vision_config(o.config);  // guarded()
   const int id = o.camera_id >= 0
@@ -159,29 +188,7 @@ int run_calibrate_camera(const CameraCalibrationOptions& o) {
         std::acos(std::clamp(-axis.z(), -1.0, 1.0)) * 180.0 / kPi, c.intrinsics.fx_px,
         c.distortion.k1, c.distortion.k2);
     for (const std::string& n : r.notes) fmt::print("note: {}\n", n);
-    // The camera section, written through a temporary and a rename, and read back first.
-    const std::filesystem::path out(o.output.empty() ? o.config : o.output);
-    std::ifstream f(o.config);
-    std::stringstream text;
-    text << f.rdbuf();
-    const auto updated = replace_calibration(text.str(), c);
-    if (!updated)
-      return fmt::print(stderr, "{}: error: no calibration block for camera {} to replace\n",
-                        o.config, id),
-             1;
-    const std::filesystem::path tmp = out.string() + ".tmp";
-    std::ofstream(tmp) << *updated;
-    try {
-      const vision::VisionConfig back = vision::load_vision_config(tmp);
-      if (back.camera(id) == nullptr) throw std::runtime_error("the camera is gone");
-    } catch (const std::exception& e) {
-      std::filesystem::remove(tmp);
-      return fmt::print(stderr, "{}: error: the updated config does not read back: {}\n",
-                        out.string(), e.what()),
-             1;
-    }
-    std::filesystem::rename(tmp, out);
-    fmt::print("wrote camera {} into {}\n", id, out.string());
+    if (!write_camera_section(o, c)) return 1;
     if (!o.debug_image.empty() &&
         !vision::media::write_image(o.debug_image,
                                     vision::draw_field_model(images.front(), c, field)))

@@ -116,18 +116,8 @@ int run_command(const RunOptions& o) {
     const AppConfig app = load_app_config(c.controller_config);
     // Before the sockets and the radio: a port that is taken stops the run before it starts.
     std::optional<view::ViewServer> view_server;
-    if (o.view) {
-      const std::optional<int> port = view::parse_view_port(o.view_port);
-      if (!port) {
-        fmt::print(stderr, "playmaker run: --view: expected a port 0..65535, saw '{}'\n",
-                   o.view_port);
-        return 2;
-      }
-      view_server.emplace(view::ViewServerSettings{.address = o.view_address, .port = *port});
-      // stderr, flushed: a script waits for this line.
-      fmt::print(stderr, "view: {}\n", view_server->url());
-      std::fflush(stderr);
-    }
+    if (o.view && !view::start_view_server("run", o.view_port, o.view_address, view_server))
+      return 2;
     MonotonicClock clock;
     LoopParts parts = make_loop_parts(c, app, clock, log);
     LoopSettings settings{.weights_path = c.weights_path,

@@ -137,18 +137,9 @@ int run_match_command(const SimOptions& o) {
     s.speed_x = *speed_x;
     LiveView live;
     if (o.view) {
-      const std::optional<int> port = view::parse_view_port(o.view_port);
-      if (!port) {
-        fmt::print(stderr, "playmaker sim: --view: expected a port 0..65535, saw '{}'\n",
-                   o.view_port);
-        return 2;
-      }
-      live.server.emplace(view::ViewServerSettings{.address = o.view_address, .port = *port});
+      if (!view::start_view_server("sim", o.view_port, o.view_address, live.server)) return 2;
       live.speed_x = s.speed_x;
       s.on_step = [&live](Harness& h) { live.on_step(h); };
-      // stderr, flushed: stdout stays the report's (--json), and a script waits for this line.
-      fmt::print(stderr, "view: {}\n", live.server->url());
-      std::fflush(stderr);
     }
     const MatchReport report = run_match(s, log);
     fmt::print("{}\n", o.json ? to_json(report) : to_text(report));

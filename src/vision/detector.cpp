@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "playmaker/vision/pattern.h"
 
@@ -187,7 +188,8 @@ void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
   const double dot_r = std::hypot(kIdDotOffsetsM()[0].x(), kIdDotOffsetsM()[0].y());
   const auto min_dots = static_cast<std::size_t>(config_.min_id_dots);
   std::vector<RobotDetection> found;
-  std::vector<std::size_t> found_explained;  // per found robot: its explain->robots index
+  // Per found robot, when explaining: its explain->robots and explain->blobs indexes.
+  std::vector<std::pair<std::size_t, std::size_t>> found_explained;
   for (const Region& r : segmenter.regions(team)) {
     const auto center = camera.unproject({r.cx_px, r.cy_px}, h);
     const double expected =
@@ -294,7 +296,7 @@ void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
       blob->verdict = BlobVerdict::kRobot;
       blob->detail += fmt::format("; {} id dot{}", count, count == 1 ? "" : "s");
       candidate->detection = d;
-      found_explained.push_back(explain->robots.size() - 1);
+      found_explained.emplace_back(explain->robots.size() - 1, explain->blobs.size() - 1);
     }
     found.push_back(d);
   }
@@ -305,9 +307,13 @@ void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
   });
   for (const std::size_t i : order) {
     const RobotDetection& d = found[i];
-    RobotExplanation* candidate = explain ? &explain->robots[found_explained[i]] : nullptr;
+    RobotExplanation* candidate = explain ? &explain->robots[found_explained[i].first] : nullptr;
+    BlobExplanation* blob = explain ? &explain->blobs[found_explained[i].second] : nullptr;
     if (static_cast<int>(out.size()) >= config_.max_robots_per_team) {
-      if (candidate) candidate->why = "rejected: over max_robots_per_team";
+      if (candidate) {
+        candidate->why = "rejected: over max_robots_per_team";
+        blob->verdict = BlobVerdict::kOverLimit;
+      }
       continue;
     }
     const auto better = std::find_if(out.begin(), out.end(), [&](const RobotDetection& o) {
@@ -318,6 +324,7 @@ void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
         candidate->why = fmt::format("{} ({:.0f} mm from one of confidence {:.2f})",
                                      to_string(BlobVerdict::kDuplicate),
                                      1e3 * (better->pos_m - d.pos_m).norm(), better->confidence);
+        blob->verdict = BlobVerdict::kDuplicate;
       }
       continue;
     }
@@ -327,18 +334,6 @@ void Detector::detect_team(const Segmenter& segmenter, ColorClass team,
       candidate->why = d.id >= 0
                            ? fmt::format("robot {}", d.id)
                            : fmt::format("robot, id unread ({} of 4 dots)", candidate->dots_used);
-    }
-  }
-  // The verdicts of the blobs follow their robots' (a duplicate's centre dot says so).
-  if (explain != nullptr) {
-    for (BlobExplanation& b : explain->blobs) {
-      if (b.color != team || b.verdict != BlobVerdict::kRobot) continue;
-      for (const RobotExplanation& c : explain->robots) {
-        if (c.team == team && c.pixel == b.pixel && !c.kept) {
-          b.verdict = c.why.find("over max") != std::string::npos ? BlobVerdict::kOverLimit
-                                                                  : BlobVerdict::kDuplicate;
-        }
-      }
     }
   }
 }

@@ -62,8 +62,8 @@ void check(benchmark::State& state, const DetectionFrame& d) {
 }
 
 // The camera's native YUV 4:2:2 (what SSL cameras deliver at 780×580).
-void BM_Vision(benchmark::State& state) {
-  const BenchFrame& f = bench_frame();
+// The pipeline over one frame's camera YUV 4:2:2, again and again.
+void run_uyvy(benchmark::State& state, const BenchFrame& f) {
   vision::VisionPipeline pipeline(f.config);
   const vision::ImageView view = vision::view_of(f.uyvy, vision::PixelFormat::kUyvy);
   check(state, pipeline.process(view, 0));
@@ -72,17 +72,15 @@ void BM_Vision(benchmark::State& state) {
     benchmark::DoNotOptimize(d);
   }
 }
+
+void BM_Vision(benchmark::State& state) {
+  run_uyvy(state, bench_frame());
+}
 BENCHMARK(BM_Vision)->Name("BM_Vision/780x580")->Unit(benchmark::kMillisecond);
 
 void BM_VisionLarge(benchmark::State& state) {
   static const BenchFrame f = make_frame(1280, 1024);
-  vision::VisionPipeline pipeline(f.config);
-  const vision::ImageView view = vision::view_of(f.uyvy, vision::PixelFormat::kUyvy);
-  check(state, pipeline.process(view, 0));
-  for (auto _ : state) {
-    DetectionFrame d = pipeline.process(view, 0);
-    benchmark::DoNotOptimize(d);
-  }
+  run_uyvy(state, f);
 }
 BENCHMARK(BM_VisionLarge)->Name("BM_Vision/1280x1024")->Unit(benchmark::kMillisecond);
 

@@ -27,6 +27,20 @@ std::optional<int> parse_view_port(const std::string& text) {
   return std::nullopt;
 }
 
+bool start_view_server(std::string_view command, const std::string& port_text,
+                       const std::string& address, std::optional<ViewServer>& out) {
+  const std::optional<int> port = parse_view_port(port_text);
+  if (!port) {
+    fmt::print(stderr, "playmaker {}: --view: expected a port 0..65535, saw '{}'\n", command,
+               port_text);
+    return false;
+  }
+  out.emplace(ViewServerSettings{.address = address, .port = *port});
+  fmt::print(stderr, "view: {}\n", out->url());
+  std::fflush(stderr);
+  return true;
+}
+
 }  // namespace view
 
 namespace {

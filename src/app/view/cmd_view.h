@@ -8,6 +8,9 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include "view/view_server.h"
 
 namespace playmaker::app {
 
@@ -17,6 +20,11 @@ namespace view {
 // A live view's port from the command line: empty gives the default 8090; nullopt when the text
 // is not a port 0..65535 (0: any free one).
 [[nodiscard]] std::optional<int> parse_view_port(const std::string& text);
+// `--view [PORT] --view-address ADDR` of `playmaker <command>`: starts the server into `out` and
+// prints its address on stderr, flushed (stdout stays the command's, and a script waits for the
+// line). False, having said why, when the port is not one.
+[[nodiscard]] bool start_view_server(std::string_view command, const std::string& port_text,
+                                     const std::string& address, std::optional<ViewServer>& out);
 }  // namespace view
 
 }  // namespace playmaker::app
