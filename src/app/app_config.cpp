@@ -20,8 +20,26 @@ AppConfig load_app_config(const std::filesystem::path& path) {
   return read_app_config(root);
 }
 
-AppConfig read_app_config(config::Node& root) {
+namespace {
+
+// `base:` chains deeper than this are a loop (a division file on the main one is two).
+constexpr int kMaxBaseDepth = 8;
+
+AppConfig read_app_config(config::Node& root, int depth) {
   AppConfig c;
+  // `base: FILE`: another top-level configuration read first; this file's sections are read over
+  // it, key by key (a division's file changes the field, the robot, the team and a few numbers
+  // and keeps everything else of config/playmaker.yaml).
+  std::string base;
+  root.get("base", base);
+  if (!base.empty()) {
+    if (depth >= kMaxBaseDepth) {
+      throw root.error("base", "more than " + std::to_string(kMaxBaseDepth) +
+                                   " nested base files: does a base name itself?");
+    }
+    config::Node base_root = config::Node::load_file(root.folder() / base);
+    c = read_app_config(base_root, depth + 1);
+  }
   c.source_file = root.file();
   if (auto n = root.child("field")) read(*n, c.field);
   if (auto n = root.child("robot")) read(*n, c.robot);
@@ -33,19 +51,38 @@ AppConfig read_app_config(config::Node& root) {
   if (auto n = root.child("motion")) read(*n, c.motion);
   if (auto n = root.child("sim")) read(*n, c.sim);
   if (auto n = root.child("radio")) read(*n, c.radio);
-  std::string tactics = "../tactics";
-  root.get("tactics", tactics);
-  c.tactics_folder = root.folder() / tactics;
+  if (base.empty() || root.has("tactics")) {
+    std::string tactics = "../tactics";
+    root.get("tactics", tactics);
+    c.tactics_folder = root.folder() / tactics;
+  }
+  // Always again: the tactics' defaults depend on the robot model.
   c.tactics = tactics::load_tactics_config(c.tactics_folder, c.robot);
-  std::string playbook = "../plays/main.plb";
-  root.get("playbook", playbook);
-  c.playbook = root.folder() / playbook;
+  if (base.empty() || root.has("playbook")) {
+    std::string playbook = "../plays/main.plb";
+    root.get("playbook", playbook);
+    c.playbook = root.folder() / playbook;
+  }
   root.finish();
   return c;
 }
 
+}  // namespace
+
+AppConfig read_app_config(config::Node& root) {
+  return read_app_config(root, 0);
+}
+
 std::filesystem::path default_config_path() {
   return std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config" / "playmaker.yaml";
+}
+
+std::optional<std::filesystem::path> division_config_path(std::string_view division) {
+  const std::filesystem::path dir = std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config";
+  if (division == "2002") return dir / "playmaker.yaml";
+  if (division == "b" || division == "B") return dir / "div_b.yaml";
+  if (division == "a" || division == "A") return dir / "div_a.yaml";
+  return std::nullopt;
 }
 
 }  // namespace playmaker::app

@@ -4,7 +4,9 @@
 // inline; every section is checked key by key by the component that owns it.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "playmaker/core/config.h"
 #include "playmaker/core/field.h"
@@ -68,5 +70,11 @@ struct AppConfig {
 
 // config/playmaker.yaml of the source tree.
 [[nodiscard]] std::filesystem::path default_config_path();
+
+// The top-level configuration of a division (`--division`): "2002" the paper's five a side on
+// the 2.8 × 2.4 m F180 field (config/playmaker.yaml), "b" six a side on 9 × 6 m
+// (config/div_b.yaml), "a" eleven a side on 12 × 9 m (config/div_a.yaml). Each picks the field,
+// the team size, the robot model and the playbooks together. nullopt for any other name.
+[[nodiscard]] std::optional<std::filesystem::path> division_config_path(std::string_view division);
 
 }  // namespace playmaker::app

@@ -1,4 +1,5 @@
-// playmaker sim [--config FILE] [--seed N] [--duration S] [--blue PLAYBOOK] [--yellow PLAYBOOK]
+// playmaker sim [--config FILE | --division a|b|2002] [--robots N] [--seed N] [--duration S]
+// [--blue PLAYBOOK] [--yellow PLAYBOOK]
 //               [--realism] [--json] [--log-level LEVEL] [--log FILE]
 //               [--view [PORT]] [--view-address ADDR] [--speed X|max]
 //   plays a headless match in the simulator, a Playmaker controller on each side, and prints the
@@ -52,6 +53,8 @@ struct SimOptions {
   // Match options.
   bool realism = false;
   std::string config_path;
+  std::string division;  // empty: --config's
+  int robots = 0;        // 0: the configuration's team size
   double duration_s = 0.0;
   std::string blue_playbook;
   std::string yellow_playbook;
@@ -118,8 +121,19 @@ int run_match_command(const SimOptions& o) {
   const Logger log(level);
   return guarded("sim", [&] {
     MatchSettings s;
-    s.config = load_app_config(o.config_path.empty() ? default_config_path()
-                                                     : std::filesystem::path(o.config_path));
+    std::filesystem::path config_path =
+        o.config_path.empty() ? default_config_path() : std::filesystem::path(o.config_path);
+    if (!o.division.empty()) {
+      const auto division = division_config_path(o.division);
+      if (!division) {
+        fmt::print(stderr, "playmaker sim: --division: expected a, b or 2002, saw '{}'\n",
+                   o.division);
+        return 2;
+      }
+      config_path = *division;
+    }
+    s.config = load_app_config(config_path);
+    s.robots_per_team = o.robots;
     if (o.realism) s.config.sim = sim::load_sim_config(realistic_sim_config_path(), s.config.sim);
     s.seed = o.seed_given ? o.seed : 1;
     s.duration_s = o.duration_s;
@@ -190,7 +204,17 @@ void add_sim_command(CLI::App& app, int* exit_code) {
       ->each([o](const std::string&) { o->seed_given = true; });
   cmd->add_flag("--json", o->json, "print one JSON object instead of text");
   cmd->add_flag("--tracks", o->tracks, "also print the ball's and robots' positions every frame");
-  cmd->add_option("--config", o->config_path, "the configuration (default config/playmaker.yaml)");
+  auto* config_opt = cmd->add_option("--config", o->config_path,
+                                     "the configuration (default config/playmaker.yaml)");
+  cmd->add_option("--division", o->division,
+                  "a (11 a side, 12 x 9 m), b (6 a side, 9 x 6 m) or 2002 (5 a side, 2.8 x 2.4 m): "
+                  "the field, team size, robot model and playbooks together (config/div_a.yaml, "
+                  "config/div_b.yaml, config/playmaker.yaml)")
+      ->excludes(config_opt);
+  cmd->add_option("--robots", o->robots,
+                  "robots a side, ids 0..N-1, the last the goalie (default: the configuration's "
+                  "team)")
+      ->check(CLI::Range(1, 11));
   cmd->add_option("--duration", o->duration_s,
                   "simulated seconds to play (default: two halves, as the referee says)");
   cmd->add_option("--blue", o->blue_playbook, "blue's playbook (default: the config's)");

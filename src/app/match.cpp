@@ -43,9 +43,11 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
              .camera_vision = s.camera_vision,
              .vision_config = s.vision_config},
             log);
-  place_match_formation(h, s.robots_per_team);
-  h.add_team(match_team(h, TeamColor::kBlue, s.robots_per_team), std::move(blue_book));
-  h.add_team(match_team(h, TeamColor::kYellow, s.robots_per_team), std::move(yellow_book));
+  const int robots =
+      s.robots_per_team > 0 ? s.robots_per_team : static_cast<int>(s.config.team.robot_ids.size());
+  place_match_formation(h, robots);
+  h.add_team(match_team(h, TeamColor::kBlue, robots), std::move(blue_book));
+  h.add_team(match_team(h, TeamColor::kYellow, robots), std::move(yellow_book));
   const sim::SimConfig& sim_config = h.sim().config();
   // Every tick's wall-clock time, for the report's max and p99: two a frame.
   h.reserve_tick_times(

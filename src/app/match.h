@@ -29,7 +29,9 @@ struct MatchSettings {
   // Simulated seconds to play; 0: until the referee ends the match (two halves of
   // config.sim.referee.half_length_s).
   double duration_s = 0.0;
-  int robots_per_team = 5;  // ids 0..n-1, the last one the goalie
+  // Robots a side, ids 0..n-1, the last one the goalie; 0: as many as config.team.robot_ids
+  // (the division's team size: 5 in 2002, 6 in Division B, 11 in Division A).
+  int robots_per_team = 0;
   // true: the controllers see through our own vision: the simulator's state is rendered as the
   // overhead camera image (lens distortion, noise, lighting) and run through the colour-blob
   // pipeline, instead of the simulator's detection model (`playmaker sim --vision camera`).

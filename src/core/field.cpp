@@ -68,4 +68,11 @@ void read(config::Node& n, FieldGeometry& f) {
   if (const auto problem = validate(f)) throw n.error(problem->key, problem->message);
 }
 
+FieldGeometry load_field(const std::filesystem::path& path) {
+  config::Node node = config::Node::load_file(path);
+  FieldGeometry field;
+  read(node, field);
+  return field;
+}
+
 }  // namespace playmaker

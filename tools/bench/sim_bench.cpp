@@ -1,23 +1,34 @@
 // The simulator's frame: BM_SimFrame/5v5 is one 1/60 s control frame (4 physics substeps of
 // 1/240 s, the kicker and dribbler, the auto-referee and the camera model with noise) with ten
 // moving robots and a moving ball on the 2002 field. Target (issue 2): median under 40 µs.
+// BM_SimFrame/11v11: the same with 22 robots on the Division A field; target (issue 20) 80 µs.
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
+#include "playmaker/core/field.h"
 #include "playmaker/core/random.h"
 #include "playmaker/sim/formation.h"
 #include "playmaker/sim/simulator.h"
+#include "playmaker/source_tree.h"
 
 namespace playmaker::sim {
 namespace {
 
+// The Division A field (config/fields/div_a.yaml's sizes) for eleven a side, else 2002's.
+FieldGeometry field_for(int robots_per_team) {
+  FieldGeometry f;
+  if (robots_per_team <= 5) return f;
+  return load_field(std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config/fields/div_a.yaml");
+}
+
 void BM_SimFrame(benchmark::State& state, int robots_per_team) {
   SimConfig config;
   config.referee.start_with_kickoff = false;
-  Simulator sim(config, FieldGeometry{}, RobotModel{}, 1);
+  Simulator sim(config, field_for(robots_per_team), RobotModel{}, 1);
   std::vector<int> ids;
   for (int i = 0; i < robots_per_team; ++i) ids.push_back(i);
   place_kickoff_formation(sim, TeamColor::kBlue, ids, robots_per_team - 1, false, true);
@@ -64,6 +75,8 @@ void BM_SimFrame(benchmark::State& state, int robots_per_team) {
                          benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_SimFrame, 5v5, 5);
+// Eleven a side on the 12 x 9 m field. Target (issue 20): median under 80 us.
+BENCHMARK_CAPTURE(BM_SimFrame, 11v11, 11);
 
 }  // namespace
 }  // namespace playmaker::sim

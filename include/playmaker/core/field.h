@@ -4,6 +4,7 @@
 // symmetric, so the same sizes hold in the vision frame (core/camera_model.h). Defaults are the
 // 2002 F180 field that the CMDragons plays were written for (play-language-facts.md §1.3).
 
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -70,5 +71,8 @@ struct FieldGeometry {
 
 // Reads the keys named as the members; every error is located at its key (validate()'s rules).
 void read(config::Node& node, FieldGeometry& field);
+
+// A field geometry file (config/fields/*.yaml). Throws config::ConfigError naming the file.
+[[nodiscard]] FieldGeometry load_field(const std::filesystem::path& path);
 
 }  // namespace playmaker

@@ -13,7 +13,8 @@ namespace playmaker::scenarios {
 CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& blue_playbook,
                                const std::string& yellow_playbook, std::uint64_t seed,
                                double duration_s) {
-  constexpr int kRobots = 5;
+  // The configuration's team size: 5 in 2002, 6 in Division B, 11 in Division A.
+  const int kRobots = static_cast<int>(config.team.robot_ids.size());
   app::Harness h(config, {.seed = seed, .referee = true});
   app::place_match_formation(h, kRobots);
   const app::SimTeam blue = app::match_team(h, TeamColor::kBlue, kRobots);

@@ -26,7 +26,8 @@ struct CheckedMatch {
   std::uint64_t lost_commands = 0;
 };
 
-// Playbooks relative to the source tree; duration 0: until the referee ends the match.
+// Playbooks relative to the source tree; duration 0: until the referee ends the match. Each
+// team has config.team.robot_ids.size() robots, ids 0..n-1, the last the goalie.
 [[nodiscard]] CheckedMatch run_checked_match(const app::AppConfig& config,
                                              const std::string& blue_playbook,
                                              const std::string& yellow_playbook, std::uint64_t seed,
