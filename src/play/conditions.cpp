@@ -7,7 +7,9 @@
 namespace playmaker::play {
 
 bool holds(const PredicateTerm& term, const world::World& world) {
-  return world::evaluate(term.predicate, world, term.arg) != term.negated;
+  // A length argument may be field-relative (`{ball_x_gt (0.3 hl)}`): resolved on this world.
+  const double arg = term.length_arg().on(world.field);
+  return world::evaluate(term.predicate, world, arg) != term.negated;
 }
 
 bool holds(const Conjunction& terms, const world::World& world) {

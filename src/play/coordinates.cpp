@@ -1,5 +1,6 @@
 #include "playmaker/play/coordinates.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace playmaker::play {
@@ -16,6 +17,11 @@ double strong_sign(const world::World& world) {
 }
 
 }  // namespace
+
+double region_length_m(const FieldLength& l, const world::World& world) {
+  // A plain length was checked >= 0 by the parser; a field-relative one can only be checked here.
+  return l.relative() ? std::max(0.0, l.on(world.field)) : l.m;
+}
 
 double side_sign(SideRef side, const world::World& world) {
   switch (side) {
@@ -37,7 +43,9 @@ double side_sign(SideRef side, const world::World& world) {
 }
 
 Vec2 evaluate(const Coordinate& c, const world::World& world) {
+  // The field terms are part of the vector: reflected and moved to the ball with it.
   Vec2 v = c.vec_m;
+  if (c.relative()) v += Vec2(on(c.x_per_size, world.field), on(c.y_per_size, world.field));
   v.y() *= side_sign(c.side, world);
   if (c.origin == OriginRef::kBall) v += world.ball.pos_m;
   return v;
@@ -119,8 +127,8 @@ ResolvedRegion resolve(const Region& r, const world::World& world) {
   ResolvedRegion out;
   out.kind = r.kind;
   out.p1_m = evaluate(r.p1, world);
-  out.half_width_m = r.half_width_m;
-  out.radius_m = r.radius_m;
+  out.half_width_m = region_length_m(r.half_width(), world);
+  out.radius_m = region_length_m(r.radius(), world);
   if (r.kind == Region::Kind::kCircle) {
     out.p2_m = out.p1_m;
     out.center_vel_mps = velocity(r.p1, world);
@@ -152,8 +160,8 @@ ResolvedRegion RegionValue::resolve(const world::World& world) {
   ResolvedRegion out;
   out.kind = r_.kind;
   out.p1_m = p1_.position(world);
-  out.half_width_m = r_.half_width_m;
-  out.radius_m = r_.radius_m;
+  out.half_width_m = region_length_m(r_.half_width(), world);
+  out.radius_m = region_length_m(r_.radius(), world);
   if (r_.kind == Region::Kind::kCircle) {
     out.p2_m = out.p1_m;
     out.center_vel_mps = p1_.velocity(world);

@@ -97,6 +97,29 @@ Token Lexer::lex() {
       return single(Token::Kind::kBang);
     case ':':
       return single(Token::Kind::kColon);
+    case '(': {
+      // To the matching ')': field lengths do not nest, so the first ')' closes it; a '(' or a
+      // comment before it is left to the parser's reading of the inside to report.
+      const std::size_t close = s_.find_first_of(")#", pos_ + 1);
+      if (close == std::string_view::npos || s_[close] == '#') {
+        t.kind = Token::Kind::kBad;
+        t.text = s_.substr(pos_, 1);
+        t.problem =
+            "unbalanced '(': expected ')' to close the field length before the end of "
+            "the line";
+        pos_ = s_.size();
+        return t;
+      }
+      t.kind = Token::Kind::kParen;
+      t.text = s_.substr(pos_, close + 1 - pos_);
+      pos_ = close + 1;
+      return t;
+    }
+    case ')':
+      t.kind = Token::Kind::kBad;
+      t.text = s_.substr(pos_++, 1);
+      t.problem = "unbalanced ')': no '(' opens it";
+      return t;
     default:
       break;
   }

@@ -9,9 +9,9 @@
 namespace playmaker::play::detail {
 
 struct Token {
-  enum class Kind { kWord, kNumber, kLBrace, kRBrace, kBang, kColon, kEnd, kBad };
+  enum class Kind { kWord, kNumber, kLBrace, kRBrace, kBang, kColon, kParen, kEnd, kBad };
   Kind kind = Kind::kEnd;
-  std::string_view text;  // as written; empty for kEnd
+  std::string_view text;  // as written, a kParen with its parentheses; empty for kEnd
   int line = 0;           // 1-based
   int column = 0;         // 1-based, in bytes
   double number = 0.0;    // kNumber
@@ -23,7 +23,8 @@ struct Token {
 [[nodiscard]] std::string describe(const Token& t);
 
 // Tokens of one line: words [A-Za-z_][A-Za-z0-9_]*, numbers (sign, digits, fraction, exponent),
-// `{ } ! :`; `#` starts a comment to the end of the line. Anything else is a kBad token.
+// `{ } ! :`, a parenthesised field length `( ... )` as one kParen token (the parser reads its
+// inside); `#` starts a comment to the end of the line. Anything else is a kBad token.
 class Lexer {
  public:
   Lexer(std::string_view line_text, int line);

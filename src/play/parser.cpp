@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -361,7 +363,8 @@ class PlayParser {
     while (!lex.at_end()) {
       const Token t = lex.next();
       if (t.kind != TK::kNumber || !t.integral) {
-        diags_.error(t, "expected a robot slot (1 to 5) in FIXEDROLES, saw " + describe(t));
+        diags_.error(t, fmt::format("expected a robot slot (1 to {}) in FIXEDROLES, saw {}",
+                                    kMaxRoles, describe(t)));
         return;
       }
       if (t.number < 1 || t.number > kMaxRoles) {
@@ -372,7 +375,9 @@ class PlayParser {
       slots.push_back(static_cast<int>(t.number) - 1);
     }
     if (slots.empty()) {
-      diags_.error(lex.peek(), "expected a robot slot (1 to 5) in FIXEDROLES, saw end of line");
+      diags_.error(lex.peek(), fmt::format("expected a robot slot (1 to {}) in FIXEDROLES, saw end "
+                                           "of line",
+                                           kMaxRoles));
       return;
     }
     play_.fixed_roles = std::move(slots);
@@ -512,11 +517,20 @@ class PlayParser {
     p.span = span_of(lex.peek());
     switch (spec.kind) {
       case Param::Kind::kNumber:
-      case Param::Kind::kAngle:
-      case Param::Kind::kLength: {
+      case Param::Kind::kAngle: {
         const Token t = lex.next();
         if (t.kind != TK::kNumber) return expected(t), std::nullopt;
-        p.number = spec.kind == Param::Kind::kLength ? mm_to_m(t.number) : t.number;
+        p.number = t.number;
+        return p;
+      }
+      case Param::Kind::kLength: {
+        const Token& t = lex.peek();
+        if (t.kind != TK::kNumber && t.kind != TK::kParen)
+          return expected(lex.next()), std::nullopt;
+        const auto l = length(lex, what);
+        if (!l) return std::nullopt;
+        p.number = l->m;
+        p.per_size = l->per_size;
         return p;
       }
       case Param::Kind::kInteger:
@@ -634,6 +648,125 @@ class PlayParser {
     diags_.error(t, fmt::format("expected {}, saw {}", what, describe(t)));
     return std::nullopt;
   }
+  // length := number (mm) | field-length
+  std::optional<FieldLength> length(Lexer& lex, std::string_view what) {
+    const Token t = lex.next();
+    if (t.kind == TK::kNumber) return FieldLength{mm_to_m(t.number), {}};
+    if (t.kind == TK::kParen) return field_length(t);
+    diags_.error(t, fmt::format("expected {}, saw {}", what, describe(t)));
+    return std::nullopt;
+  }
+
+  // field-length := "(" [sign] term { sign term } ")"   sign := "+" | "-"
+  // term := number [name] | name      (a number in mm; a name a field size or a landmark)
+  // The inside of a kParen token, read by character: `0.5hl` is one term, `hl-300` two.
+  std::optional<FieldLength> field_length(const Token& t) {
+    const std::string_view s = t.text;  // with its parentheses
+    const std::size_t end = s.size() - 1;
+    const auto col = [&](std::size_t i) { return t.column + static_cast<int>(i); };
+    const auto fail = [&](std::size_t i, std::string message) {
+      diags_.error(t.line, col(i), std::move(message));
+      return std::nullopt;
+    };
+    const auto space = [&](std::size_t i) { return s[i] == ' ' || s[i] == '\t' || s[i] == '\r'; };
+    const auto digit = [&](std::size_t i) { return i < end && s[i] >= '0' && s[i] <= '9'; };
+    const auto word_start = [&](std::size_t i) {
+      return i < end && (std::isalpha(static_cast<unsigned char>(s[i])) != 0 || s[i] == '_');
+    };
+    const auto word_char = [&](std::size_t i) { return word_start(i) || digit(i); };
+    const auto seen = [&](std::size_t i) {
+      return i >= end ? std::string("')'") : fmt::format("'{}'", s[i]);
+    };
+    std::size_t i = 1;
+    const auto skip = [&] {
+      while (i < end && space(i)) ++i;
+    };
+    skip();
+    if (i == end)
+      return fail(0,
+                  "empty field length '()': write millimetres and field sizes, e.g. "
+                  "(their_defense - 300) or (0.5 hl)");
+    double mm = 0.0;
+    FieldCoefficients k{};
+    bool first = true;
+    while (true) {
+      skip();
+      double sign = 1.0;
+      std::string after = "at the start of";
+      if (i < end && (s[i] == '+' || s[i] == '-')) {
+        sign = s[i] == '-' ? -1.0 : 1.0;
+        after = fmt::format("after '{}' in", s[i]);
+        ++i;
+        skip();
+      } else if (!first) {
+        return fail(i,
+                    fmt::format("expected '+' or '-' between the terms of {}, saw {}", s, seen(i)));
+      }
+      first = false;
+      // number := digits [. digits] [e [sign] digits]
+      std::optional<double> factor;
+      if (digit(i) || (i < end && s[i] == '.' && digit(i + 1))) {
+        const std::size_t b = i;
+        while (digit(i)) ++i;
+        if (i < end && s[i] == '.') {
+          ++i;
+          while (digit(i)) ++i;
+        }
+        if (i < end && (s[i] == 'e' || s[i] == 'E')) {
+          std::size_t j = i + 1;
+          if (j < end && (s[j] == '+' || s[j] == '-')) ++j;
+          if (digit(j)) {
+            i = j;
+            while (digit(i)) ++i;
+          }
+        }
+        double v = 0.0;
+        const auto r = std::from_chars(s.data() + b, s.data() + i, v);
+        if (r.ec != std::errc() || !std::isfinite(v))
+          return fail(b, fmt::format("number '{}' in {} is out of range", s.substr(b, i - b), s));
+        factor = v;
+        skip();
+      }
+      if (word_start(i)) {
+        const std::size_t b = i;
+        while (word_char(i)) ++i;
+        const std::string_view name = s.substr(b, i - b);
+        const auto per_size = find_field_term(name);
+        if (!per_size) return fail(b, unknown_field_term(name, s));
+        skip();
+        if (word_start(i)) {
+          std::size_t e = i;
+          while (word_char(e)) ++e;
+          return fail(i,
+                      fmt::format("'{} {}' in {} multiplies a field size by a field size: a term "
+                                  "is a number, a name, or a number times a name",
+                                  name, s.substr(i, e - i), s));
+        }
+        const double c = sign * factor.value_or(1.0);
+        for (std::size_t n = 0; n < kFieldSizes; ++n) k[n] += c * (*per_size)[n];
+      } else if (factor) {
+        mm += sign * *factor;
+      } else {
+        return fail(
+            i, fmt::format("expected a number or a field size {} {}, saw {}", after, s, seen(i)));
+      }
+      skip();
+      if (i >= end) break;
+    }
+    return FieldLength{mm_to_m(mm), k};
+  }
+
+  static std::string unknown_field_term(std::string_view name, std::string_view expr) {
+    std::vector<std::string_view> names;
+    for (const auto& n : kFieldSizeNames) names.push_back(n.name);
+    for (const auto& l : kFieldLandmarks) names.push_back(l.name);
+    std::string sizes, landmarks;
+    for (const auto& n : kFieldSizeNames) sizes += (sizes.empty() ? "" : " ") + std::string(n.name);
+    for (const auto& l : kFieldLandmarks)
+      landmarks += (landmarks.empty() ? "" : " ") + std::string(l.name);
+    return fmt::format("unknown field size '{}' in {}: the sizes are {} and the landmarks {}{}",
+                       name, expr, sizes, landmarks, suggestion(name, names, kSame));
+  }
 
   // coordinate := ["{"] [prefix] x y ["}"]   (mm)
   std::optional<Coordinate> coordinate(Lexer& lex, std::string_view what) {
@@ -647,12 +780,14 @@ class PlayParser {
     c.origin = pre->origin;
     c.dynamic = pre->dynamic;
     const std::string x_what = fmt::format("the x of {} (mm)", what);
-    const auto x = number(lex, x_what);
+    const auto x = length(lex, x_what);
     if (!x) return std::nullopt;
-    const auto y = number(lex, fmt::format("the y of {} (mm)", what));
+    const auto y = length(lex, fmt::format("the y of {} (mm)", what));
     if (!y) return std::nullopt;
     if (braced && !close_brace(lex, open, "the coordinate")) return std::nullopt;
-    c.vec_m = Vec2(mm_to_m(*x), mm_to_m(*y));
+    c.vec_m = Vec2(x->m, y->m);
+    c.x_per_size = x->per_size;
+    c.y_per_size = y->per_size;
     return c;
   }
 
@@ -696,18 +831,22 @@ class PlayParser {
       if (!p2) return std::nullopt;
       r.p2 = *p2;
     }
-    const Token t = lex.next();
-    if (t.kind != TK::kNumber) {
+    const Token t = lex.peek();
+    if (t.kind != TK::kNumber && t.kind != TK::kParen) {
       diags_.error(t, fmt::format("expected the region's {} (mm), saw {}",
                                   rect ? "half-width" : "radius", describe(t)));
       return std::nullopt;
     }
-    if (t.number < 0) {
+    const auto w = length(lex, "");
+    if (!w) return std::nullopt;
+    // A field-relative one can only be checked on a field (play/coordinates.h clamps it at 0).
+    if (!w->relative() && w->m < 0) {
       diags_.error(t, fmt::format("the region's {} must be >= 0, saw {}",
                                   rect ? "half-width" : "radius", describe(t)));
       return std::nullopt;
     }
-    (rect ? r.half_width_m : r.radius_m) = mm_to_m(t.number);
+    (rect ? r.half_width_m : r.radius_m) = w->m;
+    (rect ? r.half_width_per_size : r.radius_per_size) = w->per_size;
     if (braced && !close_brace(lex, open, "the region")) return std::nullopt;
     return r;
   }
@@ -759,14 +898,21 @@ class PlayParser {
                                        name.text, term.negated ? "!" : "", name.text));
         return std::nullopt;
       }
-      const Token a = lex.next();
       const bool count = info->arg == world::PredicateArg::kCount;
-      if (a.kind != TK::kNumber || (count && (!a.integral || a.number < 0))) {
-        diags_.error(a, fmt::format("expected the argument of '{}' ({}), saw {}", name.text,
-                                    count ? "a count of robots" : "a length in mm", describe(a)));
-        return std::nullopt;
+      if (!count && lex.peek().kind == TK::kParen) {
+        const auto l = field_length(lex.next());
+        if (!l) return std::nullopt;
+        term.arg = l->m;
+        term.arg_per_size = l->per_size;
+      } else {
+        const Token a = lex.next();
+        if (a.kind != TK::kNumber || (count && (!a.integral || a.number < 0))) {
+          diags_.error(a, fmt::format("expected the argument of '{}' ({}), saw {}", name.text,
+                                      count ? "a count of robots" : "a length in mm", describe(a)));
+          return std::nullopt;
+        }
+        term.arg = count ? a.number : mm_to_m(a.number);
       }
-      term.arg = count ? a.number : mm_to_m(a.number);
     }
     if (braced) {
       const Token t = lex.next();
@@ -879,16 +1025,70 @@ ParseResult<Play> load_play(const std::filesystem::path& path) {
 // ---------------------------------------------------------------------------------------------
 // Playbooks.
 
+namespace {
+
+// robots := "robots" N ["-" M]   (team sizes, the goalie included; at most once per playbook)
+void robots_line(Lexer& lex, Diagnostics& diags, Playbook& book, SourceSpan* seen) {
+  const Token kw = lex.next();
+  if (seen->line > 0) {
+    diags.error(kw, fmt::format("second 'robots' line (the first is at line {}): a playbook says "
+                                "its team sizes once",
+                                seen->line));
+    return;
+  }
+  *seen = span_of(kw);
+  const std::string expected = fmt::format(
+      "a team size N or N-M (robots on the field, the goalie included, 1 to {})", kMaxTeamRobots);
+  const Token n = lex.next();
+  if (n.kind != TK::kNumber || !n.integral || n.text.front() == '-' || n.text.front() == '+') {
+    diags.error(n, fmt::format("expected {} after 'robots', saw {}", expected, describe(n)));
+    return;
+  }
+  double lo = n.number, hi = n.number;
+  if (!lex.at_end()) {
+    // "2-4" lexes as the numbers 2 and -4.
+    const Token m = lex.next();
+    if (m.kind != TK::kNumber || !m.integral || m.text.front() != '-' || m.text.size() < 2) {
+      diags.error(m, fmt::format("expected {} after 'robots', saw {}", expected, describe(m)));
+      return;
+    }
+    hi = -m.number;
+    if (!lex.at_end()) {
+      const Token extra = lex.peek();
+      diags.error(extra, fmt::format("unexpected {} after the team sizes", describe(extra)));
+      return;
+    }
+  }
+  if (lo < 1 || hi > kMaxTeamRobots) {
+    diags.error(
+        n, fmt::format("team sizes count from 1 to {} robots, saw {}-{}", kMaxTeamRobots, lo, hi));
+    return;
+  }
+  if (lo > hi) {
+    diags.error(n, fmt::format("'robots {}-{}': the smaller team size comes first", lo, hi));
+    return;
+  }
+  book.min_robots = static_cast<int>(lo);
+  book.max_robots = static_cast<int>(hi);
+}
+
+}  // namespace
+
 ParseResult<Playbook> parse_playbook(std::string_view text, std::string file,
                                      const PlayLoader& load) {
   Diagnostics diags(file);
   std::vector<Diagnostic> play_diags;
+  SourceSpan robots_span;
   Playbook book;
   book.file = file;
   const auto lines = split_lines(text);
   for (std::size_t i = 0; i < lines.size() && !diags.full(); ++i) {
     Lexer lex(lines[i], static_cast<int>(i) + 1);
     if (lex.at_end()) continue;
+    if (const Token& first = lex.peek(); first.kind == TK::kWord && first.text == "robots") {
+      robots_line(lex, diags, book, &robots_span);
+      continue;
+    }
     // entry := weight name
     const Token w = lex.next();
     if (w.kind != TK::kNumber) {

@@ -44,7 +44,7 @@ Pose2 facing_ball(const Vec2& p, const world::World& w) {
 struct PointParams {
   bool block = false;  // block: the point is our goal's centre, shifted toward side_pref
   play::Coordinate point;
-  double min_m = 0.0, max_m = 0.0;
+  play::FieldLength min, max;  // resolved on the world's field every run
   int side_pref = 0;
 };
 class DefendPoint final : public TacticWith<DefendPoint, PointParams> {
@@ -66,7 +66,8 @@ class DefendPoint final : public TacticWith<DefendPoint, PointParams> {
  private:
   Pose2 target(const Context& ctx, const Vec2& c) const {
     const Vec2 ball = ctx.world.ball.pos_m;
-    Vec2 p = on_ray_to_ball(c, ball, p_.min_m, p_.max_m, ctx.config.defend.keep_off_ball_m);
+    const FieldGeometry& f = ctx.world.field;
+    Vec2 p = on_ray_to_ball(c, ball, p_.min.on(f), p_.max.on(f), ctx.config.defend.keep_off_ball_m);
     if (p_.block && p_.side_pref != 0) {
       // Shifted sideways so that the goalie covers the other half of the goal.
       const Vec2 dir = (p - c).norm() > 1e-6 ? Vec2((p - c).normalized()) : Vec2(1.0, 0.0);
@@ -85,7 +86,7 @@ class DefendPoint final : public TacticWith<DefendPoint, PointParams> {
 struct LineParams {
   bool lane = false;
   play::Coordinate c1, c2;
-  double min_m = 0.0, max_m = 0.0;
+  play::FieldLength min, max;  // resolved on the world's field every run
 };
 class DefendLine final : public TacticWith<DefendLine, LineParams> {
  public:
@@ -108,7 +109,8 @@ class DefendLine final : public TacticWith<DefendLine, LineParams> {
     if (!p_.lane) {
       const Vec2 q = defended_point(s, ball);
       return facing_ball(
-          on_ray_to_ball(q, ball, p_.min_m, p_.max_m, ctx.config.defend.keep_off_ball_m),
+          on_ray_to_ball(q, ball, p_.min.on(ctx.world.field), p_.max.on(ctx.world.field),
+                         ctx.config.defend.keep_off_ball_m),
           ctx.world);
     }
     const Segment shot{ball, ctx.world.field.our_goal_center()};
@@ -249,7 +251,7 @@ std::unique_ptr<Tactic> make_defense_tactic(const play::TacticCall& call) {
   const std::string& n = call.name;
   auto length = [&](std::size_t i) {
     const auto* p = param(call, i, K::kLength);
-    return p ? p->number : 0.0;
+    return p ? p->length() : play::FieldLength{};
   };
   auto coord = [&](std::size_t i) {
     const auto* p = param(call, i, K::kCoordinate);
@@ -257,24 +259,24 @@ std::unique_ptr<Tactic> make_defense_tactic(const play::TacticCall& call) {
   };
   if (n == "defend_point") {
     return std::make_unique<DefendPoint>(
-        PointParams{.block = false, .point = coord(0), .min_m = length(1), .max_m = length(2)});
+        PointParams{.block = false, .point = coord(0), .min = length(1), .max = length(2)});
   }
   if (n == "block") {
     const auto* side = param(call, 2, K::kInteger);
     PointParams p;
     p.block = true;
-    p.min_m = length(0);
-    p.max_m = length(1);
+    p.min = length(0);
+    p.max = length(1);
     p.side_pref = side ? side->integer : 0;
     return std::make_unique<DefendPoint>(p);
   }
   if (n == "defend_line") {
     return std::make_unique<DefendLine>(LineParams{
-        .lane = false, .c1 = coord(0), .c2 = coord(1), .min_m = length(2), .max_m = length(3)});
+        .lane = false, .c1 = coord(0), .c2 = coord(1), .min = length(2), .max = length(3)});
   }
   if (n == "defend_lane")
     return std::make_unique<DefendLine>(
-        LineParams{.lane = true, .c1 = coord(0), .c2 = coord(1), .min_m = 0.0, .max_m = 0.0});
+        LineParams{.lane = true, .c1 = coord(0), .c2 = coord(1), .min = {}, .max = {}});
   if (n == "mark") {
     MarkParams p;
     if (const auto* o = param(call, 0, K::kOpponentRole)) p.orole = o->integer;

@@ -2,7 +2,8 @@
 // A tactic's coordinate, direction and region parameters as values it evaluates against the World
 // (play/coordinates.h evaluates them). A coordinate without `d` is resolved at its first use
 // and then frozen (play-language-facts.md §1.3, §1.10 #7): get() freezes, peek() does not (for
-// the const estimated_time_s, which the executor calls before the first run).
+// the const estimated_time_s, which the executor calls before the first run). A length parameter
+// is a play::FieldLength that a tactic resolves with on(ctx.world.field) each time it runs.
 
 #include <optional>
 
@@ -42,7 +43,8 @@ class RegionValue {
  public:
   RegionValue() = default;
   explicit RegionValue(const play::Region& r) : r_(r) {}
-  // Freezes the region's non-`d` coordinates (its corners or centre) at first use.
+  // Freezes the region's non-`d` coordinates (its corners or centre) at first use, and resolves
+  // its half-width or radius on w.field (a field length, `(0.3 dd)`, follows the field).
   void update(const world::World& w);
   [[nodiscard]] Vec2 center() const;
   // The `i`-th of `n` spread points covering the region (deterministic, i in [0, n)).
@@ -56,7 +58,9 @@ class RegionValue {
  private:
   play::Region r_;
   PointValue p1_{r_.p1}, p2_{r_.p2};
-  Vec2 a_{0.0, 0.0}, b_{0.0, 0.0};  // evaluated: rectangle ends, or the centre in a_
+  Vec2 a_{0.0, 0.0}, b_{0.0, 0.0};         // evaluated: rectangle ends, or the centre in a_
+  double half_width_m_ = r_.half_width_m;  // evaluated on the field
+  double radius_m_ = r_.radius_m;
   bool evaluated_ = false;
 };
 

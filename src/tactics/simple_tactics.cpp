@@ -24,7 +24,7 @@ class Stop final : public TacticWith<Stop, std::string> {
 
 // velocity vx vy va: a fixed attack-frame velocity (m/s, rad/s).
 struct VelocityParams {
-  Vec2 vel_mps{0.0, 0.0};
+  play::FieldLength vx, vy;  // per second; a field length per second is resolved every run
   double angular_radps = 0.0;
 };
 class Velocity final : public TacticWith<Velocity, VelocityParams> {
@@ -36,7 +36,7 @@ class Velocity final : public TacticWith<Velocity, VelocityParams> {
   Result run(const Context& ctx, const world::RobotState& robot) override {
     Intent in;
     in.mode = Intent::Mode::kVelocity;
-    in.vel_mps = p_.vel_mps;
+    in.vel_mps = Vec2(p_.vx.on(ctx.world.field), p_.vy.on(ctx.world.field));
     in.angular_radps = p_.angular_radps;
     return apply_rules(ctx, robot, Result{in, Status::kInProgress}, AreaRule::kFieldRobot);
   }
@@ -105,8 +105,8 @@ std::unique_ptr<Tactic> make_simple_tactic(const play::TacticCall& call) {
   if (n == "stop" || n == "brick") return std::make_unique<Stop>(n);
   if (n == "velocity") {
     VelocityParams p;
-    if (const auto* a = param(call, 0, K::kLength)) p.vel_mps.x() = a->number;
-    if (const auto* a = param(call, 1, K::kLength)) p.vel_mps.y() = a->number;
+    if (const auto* a = param(call, 0, K::kLength)) p.vx = a->length();
+    if (const auto* a = param(call, 1, K::kLength)) p.vy = a->length();
     if (const auto* a = param(call, 2, K::kNumber)) p.angular_radps = a->number;
     return std::make_unique<Velocity>(p);
   }

@@ -228,7 +228,7 @@ TEST(PlayForms, AWholePlayGivesItsSyntaxTree) {
   EXPECT_EQ(p, expected);
 }
 
-TEST(PlayForms, OneToFiveRolesAndTheDefaultTimeout) {
+TEST(PlayForms, OneToMaxRolesAndTheDefaultTimeout) {
   std::string text = "PLAY T\n";
   for (int i = 1; i <= kMaxRoles; ++i) {
     text += "ROLE " + std::to_string(i) + "\n\tstop\n";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "playmaker/core/geometry.h"
+#include "playmaker/play/field_length.h"
 #include "playmaker/world/opponent_roles.h"
 #include "playmaker/world/predicates.h"
 
@@ -34,8 +35,17 @@ struct Coordinate {
   SideRef side = SideRef::kAbsolute;
   OriginRef origin = OriginRef::kAbsolute;
   bool dynamic = false;  // `d`: re-evaluated every frame; otherwise frozen at first use
-  Vec2 vec_m{0.0, 0.0};
+  Vec2 vec_m{0.0, 0.0};  // the constant part (all of it for a plain `{x y}`)
   SourceSpan span;
+  // Field-relative parts of x and y (`{(their_defense - 300) (0.5 hw)}`), added to vec_m on the
+  // world's field before the side letter reflects and the ball origin adds (play/coordinates.h).
+  // Last, so that aggregate initialisers written before field lengths still mean the same.
+  FieldCoefficients x_per_size{};
+  FieldCoefficients y_per_size{};
+
+  [[nodiscard]] FieldLength x() const { return {vec_m.x(), x_per_size}; }
+  [[nodiscard]] FieldLength y() const { return {vec_m.y(), y_per_size}; }
+  [[nodiscard]] bool relative() const { return any(x_per_size) || any(y_per_size); }
   bool operator==(const Coordinate&) const = default;
 };
 
@@ -55,9 +65,14 @@ struct Region {
   Kind kind = Kind::kRectangle;
   Coordinate p1;            // rectangle start, or the circle's centre
   Coordinate p2;            // rectangle end (unused for a circle)
-  double half_width_m = 0;  // rectangle
-  double radius_m = 0;      // circle
+  double half_width_m = 0;  // rectangle (the constant part)
+  double radius_m = 0;      // circle (the constant part)
   SourceSpan span;
+  FieldCoefficients half_width_per_size{};  // field-relative parts of the two
+  FieldCoefficients radius_per_size{};
+
+  [[nodiscard]] FieldLength half_width() const { return {half_width_m, half_width_per_size}; }
+  [[nodiscard]] FieldLength radius() const { return {radius_m, radius_per_size}; }
   bool operator==(const Region&) const = default;
 };
 
@@ -76,13 +91,17 @@ struct Param {
     kRegion
   };
   Kind kind = Kind::kNumber;
-  double number = 0.0;  // kNumber raw; kLength metres; kAngle radians
+  double number = 0.0;  // kNumber raw; kLength metres (the constant part); kAngle radians
   int integer = 0;      // kInteger; kRole: 0-based play role index; kOpponentRole: OROLE index
   std::string keyword;  // kKeyword, as written (e.g. "A", "N", "D", "from_shot")
   Coordinate coordinate;
   Direction direction;
   Region region;
   SourceSpan span;
+  FieldCoefficients per_size{};  // kLength: its field-relative part (`(dd + 150)`)
+
+  // kLength as written: resolve it with on(world.field) where the tactic runs.
+  [[nodiscard]] FieldLength length() const { return {number, per_size}; }
   bool operator==(const Param&) const = default;
 };
 
@@ -96,8 +115,11 @@ struct TacticCall {
 struct PredicateTerm {
   world::Predicate predicate = world::Predicate::kOffense;
   bool negated = false;
-  double arg = 0.0;  // SI (metres) or a count
+  double arg = 0.0;  // SI (metres; the constant part of a length) or a count
   SourceSpan span;
+  FieldCoefficients arg_per_size{};  // a length argument's field-relative part
+
+  [[nodiscard]] FieldLength length_arg() const { return {arg, arg_per_size}; }
   bool operator==(const PredicateTerm&) const = default;
 };
 using Conjunction = std::vector<PredicateTerm>;
@@ -135,7 +157,7 @@ struct Play {
   double timeout_s = kDefaultTimeoutS;
   std::vector<int> fixed_roles;  // FIXEDROLES, 0-based robot slots per role; empty when absent
   std::vector<OpponentRoleDecl> opponent_roles;
-  std::vector<Role> roles;  // priority order; 1 to 5 roles
+  std::vector<Role> roles;  // priority order; 1 to kMaxRoles (10) roles
   SourceSpan span;
   bool operator==(const Play&) const = default;
 };
@@ -148,9 +170,15 @@ struct PlaybookEntry {
   bool operator==(const PlaybookEntry&) const = default;
 };
 
+// Team sizes (robots on the field, the goalie included) a playbook is for: `robots N` or
+// `robots N-M`; any when absent.
+inline constexpr int kMaxTeamRobots = 11;
+
 struct Playbook {
   std::string file;
   std::vector<PlaybookEntry> entries;
+  int min_robots = 1;
+  int max_robots = kMaxTeamRobots;
   bool operator==(const Playbook&) const = default;
 };
 

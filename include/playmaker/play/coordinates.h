@@ -8,6 +8,8 @@
 //   their y; O ball side when |ball y| > goal half-width, else strong side; G the field side, the
 //   identity in our attack frame (the world model already flipped the view). A sign of 0 is +1.
 // - Origin letter: A absolute; B the vector (after reflection) is added to the ball position.
+// - Field lengths (`{(their_defense - 300) (0.5 hw)}`, play/field_length.h) are evaluated on
+//   world.field into the vector before the side letter and the origin apply.
 // - `d`: dynamic, recomputed every frame; with the ball origin it moves with the ball and reports
 //   the ball's velocity. Without `d` a coordinate is resolved once, at first use, and then frozen
 //   (CoordinateValue); the free functions below never freeze.
@@ -25,7 +27,12 @@ namespace playmaker::play {
 // The factor a side letter applies to y: +1 or -1.
 [[nodiscard]] double side_sign(SideRef side, const world::World& world);
 
-// The coordinate's position now (no freezing).
+// A region's half-width or radius on the world's field, metres (a field-relative one that comes
+// out negative on a small field is 0).
+[[nodiscard]] double region_length_m(const FieldLength& l, const world::World& world);
+
+// The coordinate's position now (no freezing). Its field-relative terms are evaluated on
+// world.field first, then reflected and moved as the constant part is.
 [[nodiscard]] Vec2 evaluate(const Coordinate& c, const world::World& world);
 // The target velocity a coordinate reports: the ball's for a dynamic ball-relative coordinate,
 // else zero.

@@ -39,8 +39,9 @@ struct ParseResult {
 
 // A play file stops being parsed after this many errors (one more diagnostic says so).
 inline constexpr int kMaxErrorsPerFile = 20;
-// Plays have 1 to kMaxRoles roles (CMDragons: exactly 4; our extension, plays/README.md).
-inline constexpr int kMaxRoles = 5;
+// Plays have 1 to kMaxRoles roles (CMDragons: exactly 4; our extension, plays/README.md): enough
+// for Division A's 11 robots, one of them the goalie.
+inline constexpr int kMaxRoles = 10;
 
 [[nodiscard]] ParseResult<Play> parse_play(std::string_view text, std::string file);
 // Reads and parses a .ply file; an unreadable file is one diagnostic without a line.
