@@ -27,3 +27,8 @@ add_test(NAME calibrate_colors.cli
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_colors_cli_test.py
                  $<TARGET_FILE:playmaker>)
 set_tests_properties(calibrate_colors.cli PROPERTIES TIMEOUT 120)
+
+# `playmaker check` from outside: --field's warnings at line:column, and the plain summary as before.
+add_test(NAME check.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.py
+                                $<TARGET_FILE:playmaker> ${PROJECT_SOURCE_DIR})
+set_tests_properties(check.cli PROPERTIES TIMEOUT 120)
