@@ -55,7 +55,7 @@ void SafetyMonitor::observe(const TeamCommands& commands) {
     r.max_command_dribbler =
         seen_finite_ ? std::max(r.max_command_dribbler, c.dribbler) : c.dribbler;
     seen_finite_ = true;
-    if (speed > model_.max_speed_mps * (1.0 + kCommandSpeedTolerance)) {
+    if (speed > model_.max_speed_mps * (1.0 + command_speed_tolerance(model_))) {
       ++r.over_speed_commands;
       note(fmt::format("speed over {} m/s: {}", model_.max_speed_mps, describe(commands, c)));
     }
@@ -96,6 +96,12 @@ void SafetyMonitor::observe(const TruthState& truth) {
                        to_string(robot.team), robot.id, truth.t_s, speed, limit_mps));
     }
   }
+}
+
+double SafetyMonitor::command_speed_tolerance(const RobotModel& model) {
+  const double half_turn = 0.5 * model.max_angular_speed_radps * kControlPeriodS;
+  const double correction = half_turn > 1e-9 ? half_turn / std::sin(half_turn) - 1.0 : 0.0;
+  return std::max(kCommandSpeedTolerance, correction + 1e-5);
 }
 
 }  // namespace playmaker::sim

@@ -35,9 +35,11 @@ constexpr int kMaxTacticErrorsLogged = 10;
     if (p.kind != q.kind) return false;
     switch (p.kind) {
       case play::Param::Kind::kNumber:
-      case play::Param::Kind::kLength:
       case play::Param::Kind::kAngle:
         if (p.number != q.number) return false;
+        break;
+      case play::Param::Kind::kLength:  // the field-relative part too: (dd + 150) is not 150
+        if (p.number != q.number || p.per_size != q.per_size) return false;
         break;
       case play::Param::Kind::kInteger:
       case play::Param::Kind::kRole:

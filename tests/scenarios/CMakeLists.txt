@@ -25,3 +25,12 @@ target_link_libraries(test_scenario_realism PRIVATE playmaker_scenario_support G
                       GTest::gtest_main)
 gtest_discover_tests(test_scenario_realism DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS
                      realism)
+
+# Issue 20: the division playbooks against the division's naive opponent, six and eleven a side
+# (`ctest -L divisions`).
+add_executable(test_scenario_divisions matches/division_wins_test.cpp)
+playmaker_strict(test_scenario_divisions)
+target_link_libraries(test_scenario_divisions PRIVATE playmaker_scenario_support GTest::gtest
+                      GTest::gtest_main)
+gtest_discover_tests(test_scenario_divisions DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 2400 LABELS
+                     divisions)

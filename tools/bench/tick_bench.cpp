@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,14 +57,15 @@ play::Playbook main_playbook(const app::AppConfig& c) {
   return r.value ? *r.value : play::Playbook{};
 }
 
-// 20 s of a game between two Playmaker teams in the match runner's harness (seed 7), as the blue
-// controller receives it.
-std::vector<RecordedFrame> record_game() {
-  const app::AppConfig config = app::load_app_config(app::default_config_path());
+// 20 s of a game between two Playmaker teams in the match runner's harness (seed 7) on the
+// configuration at `config_path` with its own team size, as the blue controller receives it.
+std::vector<RecordedFrame> record_game(const std::filesystem::path& config_path) {
+  const app::AppConfig config = app::load_app_config(config_path);
+  const int robots = static_cast<int>(config.team.robot_ids.size());
   app::Harness h(config, {.seed = 7});
-  app::place_match_formation(h, 5);
-  h.add_team(app::match_team(h, TeamColor::kBlue, 5), main_playbook(config));
-  h.add_team(app::match_team(h, TeamColor::kYellow, 5), main_playbook(config));
+  app::place_match_formation(h, robots);
+  h.add_team(app::match_team(h, TeamColor::kBlue, robots), main_playbook(config));
+  h.add_team(app::match_team(h, TeamColor::kYellow, robots), main_playbook(config));
   std::vector<RecordedFrame> out;
   while (h.sim().time_s() < 20.0) {
     h.step();
@@ -134,13 +136,20 @@ void publish_tick(app::view::ViewServer& server, const app::Controller& controll
 
 enum class Extra { kNone, kRecording, kView };
 
-void run_ticks(benchmark::State& state, Extra extra, int view_clients = 0) {
+void run_ticks(benchmark::State& state, Extra extra, int view_clients = 0,
+               const std::filesystem::path& config_path = app::default_config_path()) {
   const bool recording = extra == Extra::kRecording;
-  static const std::vector<RecordedFrame> game = record_game();
-  const app::AppConfig config = app::load_app_config(app::default_config_path());
-  // Blue's configuration in that game: the harness's own (app::sim_team_config).
-  const app::AppConfig cfg = app::sim_team_config(
-      config, {.color = TeamColor::kBlue, .robot_ids = {0, 1, 2, 3, 4}, .goalie_id = 4});
+  // One recording per configuration, made on first use.
+  static std::map<std::filesystem::path, std::vector<RecordedFrame>> games;
+  auto it = games.find(config_path);
+  if (it == games.end()) it = games.emplace(config_path, record_game(config_path)).first;
+  const std::vector<RecordedFrame>& game = it->second;
+  const app::AppConfig config = app::load_app_config(config_path);
+  // Blue's configuration in that game: the harness's own (app::sim_team_config, match_team).
+  const int robots = static_cast<int>(config.team.robot_ids.size());
+  app::SimTeam blue{.color = TeamColor::kBlue, .robot_ids = {}, .goalie_id = robots - 1};
+  for (int k = 0; k < robots; ++k) blue.robot_ids.push_back(k);
+  const app::AppConfig cfg = app::sim_team_config(config, blue);
   app::Controller controller(cfg, main_playbook(cfg), Logger::null(), 3);
   // Time the running game, not the kickoff (the recording starts with 6 s of restart): the
   // first third is played untimed, so that the controller has the referee's commands (a
@@ -239,6 +248,12 @@ void BM_TickViewTwoClients(benchmark::State& state) {
   run_ticks(state, Extra::kView, 2);
 }
 BENCHMARK(BM_Tick)->Name("BM_Tick/5v5")->Unit(benchmark::kMicrosecond);
+// Eleven a side on the 12 x 9 m field (config/div_a.yaml). Target (issue 20): median under
+// 400 us, 99th percentile under 2 ms.
+void BM_Tick11(benchmark::State& state) {
+  run_ticks(state, Extra::kNone, 0, *app::division_config_path("a"));
+}
+BENCHMARK(BM_Tick11)->Name("BM_Tick/11v11")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickRecording)->Name("BM_Tick/5v5/recording")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickViewNoClients)->Name("BM_Tick/5v5/view/0clients")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickViewTwoClients)->Name("BM_Tick/5v5/view/2clients")->Unit(benchmark::kMicrosecond);

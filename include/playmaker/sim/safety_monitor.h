@@ -59,6 +59,11 @@ class SafetyMonitor {
   // (src/motion/motion_controller.cpp), 0.074 % at 8 rad/s and 60 Hz. Measured under the realistic
   // preset: 2.0000104 m/s for 2 m/s at 0.67 rad/s.
   static constexpr double kCommandSpeedTolerance = 1e-3;
+  // The control period that correction is made over (60 Hz, config/playmaker.yaml loop).
+  static constexpr double kControlPeriodS = 1.0 / 60.0;
+  // The allowance for a model: kCommandSpeedTolerance, or the correction at the model's top
+  // turn rate when that is larger (0.17 % at Division A's 12 rad/s).
+  [[nodiscard]] static double command_speed_tolerance(const RobotModel& model);
   // A robot's true speed may exceed its drive's limit by this factor (1.1: 10 %) when it is
   // pushed or bumped; beyond that something drives it past its limits.
   static constexpr double kMotionTolerance = 1.1;

@@ -1,0 +1,32 @@
+# Division A: eleven robots a side on the 12 × 9 m field (`playmaker sim --division a`,
+# `playmaker run --config config/div_a.yaml`). Everything not set here is config/playmaker.yaml's.
+base: playmaker.yaml
+field: fields/div_a.yaml
+robot: robots/div_a.yaml
+team:
+  robot_ids: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+  goalie_id: 10
+world:
+  # The 2002 numbers scaled with the field's half-length (0.4 m of 1.4 m): 1.7 m of 6 m.
+  predicates:
+    side_x_m: 1.7
+    opponents_our_side_x_m: 1.7
+    ball_dead_band_m: 0.15
+strategy:
+  executor:
+    # The prioritised greedy order is the paper's for five robots; with more, the Hungarian method
+    # within priority tiers (role 1 alone, then the rest) gives the least total time.
+    assignment: optimal
+    optimal_tier_ends: [1]
+    # Robots beyond the play's roles: the defaults in field lengths (plays/README.md).
+    extra_robot_tactics:
+      - "block (dd + 200) (dd + 700) 1"
+      - "block (dd + 200) (dd + 700) -1"
+      - "position {(-0.45 hl) (0.45 hw)}"
+      - "position {(-0.45 hl) (-0.45 hw)}"
+      - "position {(0.1 hl) (0.6 hw)}"
+      - "position {(0.1 hl) (-0.6 hw)}"
+      - "position {(-0.15 hl) 0}"
+      - "position {(0.35 hl) (0.3 hw)}"
+      - "position {(0.35 hl) (-0.3 hw)}"
+playbook: ../plays/divisions/main.plb

@@ -1,0 +1,27 @@
+# Division B: six robots a side on the 9 × 6 m field (`playmaker sim --division b`,
+# `playmaker run --config config/div_b.yaml`). Everything not set here is config/playmaker.yaml's.
+base: playmaker.yaml
+field: fields/div_b.yaml
+robot: robots/div_b.yaml
+team:
+  robot_ids: [0, 1, 2, 3, 4, 5]
+  goalie_id: 5
+world:
+  # The 2002 numbers scaled with the field's half-length (0.4 m of 1.4 m): 1.3 m of 4.5 m.
+  predicates:
+    side_x_m: 1.3
+    opponents_our_side_x_m: 1.3
+    ball_dead_band_m: 0.15
+strategy:
+  executor:
+    # The prioritised greedy order is the paper's for five robots; with more, the Hungarian method
+    # within priority tiers (role 1 alone, then the rest) gives the least total time.
+    assignment: optimal
+    optimal_tier_ends: [1]
+    # Robots beyond the play's roles: the defaults in field lengths (plays/README.md).
+    extra_robot_tactics:
+      - "block (dd + 200) (dd + 700) 1"
+      - "block (dd + 200) (dd + 700) -1"
+      - "position {(-0.45 hl) (0.45 hw)}"
+      - "position {(-0.45 hl) (-0.45 hw)}"
+playbook: ../plays/divisions/main.plb
