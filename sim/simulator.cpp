@@ -617,6 +617,10 @@ bool Simulator::issue_referee_command(RefereeCommand command, std::optional<Vec2
 const RefereeMessage& Simulator::referee() const {
   return impl_->referee.state();
 }
+std::optional<TeamColor> Simulator::last_touch() const {
+  return impl_->referee.last_touch();
+}
+
 bool Simulator::match_over() const {
   return impl_->referee.match_over();
 }

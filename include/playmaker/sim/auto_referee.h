@@ -32,6 +32,8 @@ class AutoReferee {
   std::optional<GoalEvent> observe_ball(double t_s, const Vec2& ball_m);
   // A robot of `team` touched the ball (for free kicks after the ball out).
   void touched(TeamColor team) { last_touch_ = team; }
+  // The team that touched the ball last since the last restart; nullopt: nobody yet.
+  [[nodiscard]] std::optional<TeamColor> last_touch() const { return last_touch_; }
 
   // Once per control frame, after the physics. Returns where to place the ball when a restart
   // needs it there now: as the STOP before the restart begins (as ball placement does, so that

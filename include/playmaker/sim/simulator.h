@@ -81,6 +81,9 @@ class Simulator {
   // The referee's current state (command, stage, time left, score).
   [[nodiscard]] const RefereeMessage& referee() const;
   [[nodiscard]] bool match_over() const;
+  // The team whose robot touched the ball last (AutoReferee::last_touch); nullopt: nobody since
+  // the last restart.
+  [[nodiscard]] std::optional<TeamColor> last_touch() const;
   // Every goal so far.
   [[nodiscard]] const std::vector<GoalEvent>& goals() const;
 
