@@ -44,7 +44,8 @@ Harness::Harness(const AppConfig& config, const HarnessSettings& settings, Logge
       settings_(settings),
       log_(std::move(log)),
       sim_(harness_sim_config(config, settings.referee), config.field, config.robot, settings.seed),
-      safety_(config.robot) {
+      safety_(config.robot),
+      rules_(config.field, config.robot.radius_m) {
   // The rendered camera: every frame the truth is drawn and run through our vision; the frames
   // wait out the simulator camera's latency like the detection model's do.
   if (settings.camera_vision) {
@@ -58,6 +59,9 @@ Harness::Harness(const AppConfig& config, const HarnessSettings& settings, Logge
 
 Controller& Harness::add_team(const SimTeam& team, play::Playbook playbook) {
   // Independent seeded streams for the two teams' play selection and planners.
+  rules_.set_team(team.color, {.robots = static_cast<int>(team.robot_ids.size()),
+                               .goalie_id = team.goalie_id,
+                               .defends_positive_x = team.defends_positive_x});
   const std::uint64_t stream = settings_.seed * 2 + (team.color == TeamColor::kBlue ? 1 : 2);
   controllers_.push_back(std::make_unique<Controller>(
       sim_team_config(config_, team), std::move(playbook),
@@ -154,7 +158,9 @@ void Harness::step() {
   }
   if (recorder_) (void)recorder_->commit();
   sim_.step();
-  safety_.observe(sim_.truth());
+  const sim::TruthState truth = sim_.truth();
+  safety_.observe(truth);
+  rules_.observe(truth, sim_.referee(), sim_.last_touch());
 }
 
 std::int64_t Harness::log_time_ns() const {

@@ -18,8 +18,8 @@
 // alone, DESIGN.md §2), and src/app is already the include directory the tests and benchmarks
 // reach the Controller through.
 //
-// Owns the simulator, the controllers and the safety monitor. Not copyable; not movable either:
-// callers hold on to sim() and controller() between steps.
+// Owns the simulator, the controllers, the safety monitor and the rules monitor. Not copyable; not
+// movable either: callers hold on to sim() and controller() between steps.
 
 #include <cstdint>
 #include <deque>
@@ -35,6 +35,7 @@
 #include "playmaker/core/log.h"
 #include "playmaker/io/log_recorder.h"
 #include "playmaker/play/ast.h"
+#include "playmaker/sim/rules_monitor.h"
 #include "playmaker/sim/safety_monitor.h"
 #include "playmaker/sim/simulator.h"
 #include "playmaker/sim_vision/rendered_vision.h"
@@ -97,7 +98,8 @@ class Harness {
 
   // One control frame: camera frames and referee messages -> every controller (blue's commands
   // reach the simulator before yellow ticks, as on a shared radio) -> one simulator step. Every
-  // command sent and the robots' motion after the step go through the safety monitor.
+  // command sent and the robots' motion after the step go through the safety monitor; the truth
+  // and the referee's state after the step through the rules monitor.
   void step();
   // Steps for `seconds` of simulated time (rounded up to whole frames).
   void run(double seconds);
@@ -126,6 +128,8 @@ class Harness {
   [[nodiscard]] const AppConfig& config() const { return config_; }
   [[nodiscard]] std::uint64_t seed() const { return settings_.seed; }
   [[nodiscard]] const sim::SafetyReport& safety() const { return safety_.report(); }
+  // The SSL rules the robots broke so far (sim/rules_monitor.h), judged with the teams added.
+  [[nodiscard]] const sim::RulesReport& rules() const { return rules_.report(); }
   // Wall-clock time of every controller tick so far (both teams), for the match report.
   [[nodiscard]] std::span<const double> tick_times_s() const { return tick_s_; }
   [[nodiscard]] std::span<double> tick_times_s() { return tick_s_; }
@@ -143,6 +147,7 @@ class Harness {
   Logger log_;
   sim::Simulator sim_;
   sim::SafetyMonitor safety_;
+  sim::RulesMonitor rules_;
   std::vector<std::unique_ptr<Controller>> controllers_;
   bool started_ = false;  // the FORCE_START of a game without a referee was sent
   std::optional<sim::RenderedVision> camera_;

@@ -90,6 +90,7 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.blue = report_for(h.controller(TeamColor::kBlue), blue_path, r.score_blue);
   r.yellow = report_for(h.controller(TeamColor::kYellow), yellow_path, r.score_yellow);
   r.safety = h.safety();
+  r.rules = h.rules();
   r.robot = s.config.robot;
   r.lost_commands = sim.lost_commands();
   if (recorder) {
@@ -167,6 +168,54 @@ nlohmann::json safety_json(const MatchReport& r) {
   };
 }
 
+nlohmann::json episode_json(const sim::RuleEpisode& e) {
+  return {{"rule", std::string(sim::to_string(e.rule))},
+          {"robot", e.robot_id},
+          {"t_s", e.t_s},
+          {"what", e.what}};
+}
+
+nlohmann::json rules_json(const sim::RulesReport& r) {
+  nlohmann::json j = {{"violations", r.violations()},
+                      {"episodes", r.episodes()},
+                      {"frames", r.frames},
+                      {"robot_frames", r.robot_frames},
+                      {"max_ball_speed_mps", r.max_ball_speed_mps}};
+  for (const TeamColor c : {TeamColor::kBlue, TeamColor::kYellow}) {
+    const sim::TeamRulesReport& t = r.team(c);
+    nlohmann::json team = {{"violations", t.violations()}, {"episodes", t.episodes()}};
+    for (int i = 0; i < sim::kRuleCount; ++i) {
+      const auto rule = static_cast<sim::Rule>(i);
+      team[std::string(sim::to_string(rule))] = {{"frames", t[rule].frames},
+                                                 {"episodes", t[rule].episodes}};
+    }
+    nlohmann::json first = nlohmann::json::array();
+    for (const auto& e : r.first_episodes)
+      if (e.team == c) first.push_back(episode_json(e));
+    team["first_episodes"] = first;
+    j[std::string(to_string(c))] = team;
+  }
+  nlohmann::json first = nlohmann::json::array();
+  for (const auto& e : r.first_episodes)
+    if (!e.team) first.push_back(episode_json(e));
+  j["unattributed_ball_speed"] = {{"frames", r.unattributed_ball_speed.frames},
+                                  {"episodes", r.unattributed_ball_speed.episodes},
+                                  {"first_episodes", first}};
+  return j;
+}
+
+// "own_defense_area 3 (41 frames), ..." for the rules a team broke; "none" when it broke none.
+std::string rules_line(const sim::TeamRulesReport& t) {
+  std::string out;
+  for (int i = 0; i < sim::kRuleCount; ++i) {
+    const auto rule = static_cast<sim::Rule>(i);
+    if (t[rule].episodes == 0 && t[rule].frames == 0) continue;
+    out += fmt::format("{}{} {} ({} frames)", out.empty() ? "" : ", ", sim::to_string(rule),
+                       t[rule].episodes, t[rule].frames);
+  }
+  return out.empty() ? "none" : out;
+}
+
 }  // namespace
 
 std::string to_json(const MatchReport& r) {
@@ -182,6 +231,7 @@ std::string to_json(const MatchReport& r) {
       {"goals", goals},
       {"plays", {{"blue", team_json(r.blue)}, {"yellow", team_json(r.yellow)}}},
       {"safety", safety_json(r)},
+      {"rules", rules_json(r.rules)},
   };
   if (!r.log_path.empty()) {
     j["log"] = {{"path", r.log_path},
@@ -207,6 +257,14 @@ std::string to_text(const MatchReport& r) {
       sr.violations(), sr.commands, sr.max_command_speed_mps, r.robot.max_speed_mps,
       sr.max_robot_speed_mps, r.lost_commands, 1e3 * r.tick_max_s, 1e3 * r.tick_p99_s);
   if (!sr.first_violation.empty()) out += fmt::format("  first: {}\n", sr.first_violation);
+  const sim::RulesReport& rr = r.rules;
+  out += fmt::format("Rules: {} episodes, {} robot-frames; fastest ball {:.2f} m/s\n",
+                     rr.episodes(), rr.violations(), rr.max_ball_speed_mps);
+  out += fmt::format("  blue: {}\n  yellow: {}\n", rules_line(rr.blue), rules_line(rr.yellow));
+  if (rr.unattributed_ball_speed.episodes > 0)
+    out += fmt::format("  ball_speed nobody touched: {} ({} frames)\n",
+                       rr.unattributed_ball_speed.episodes, rr.unattributed_ball_speed.frames);
+  if (!rr.first_episodes.empty()) out += fmt::format("  first: {}\n", rr.first_episodes[0].what);
   if (!r.log_path.empty()) {
     out += fmt::format("Log: {} records in {}{}{}\n", r.log_records, r.log_path,
                        r.log_dropped > 0 ? fmt::format(", {} dropped", r.log_dropped) : "",

@@ -14,6 +14,7 @@
 #include "playmaker/core/log.h"
 #include "playmaker/exec/strategy.h"
 #include "playmaker/play/ast.h"
+#include "playmaker/sim/rules_monitor.h"
 #include "playmaker/sim/safety_monitor.h"
 #include "playmaker/sim/truth.h"
 
@@ -68,6 +69,8 @@ struct MatchReport {
   sim::SafetyReport safety;
   RobotModel robot;                 // the limits the safety report is judged against
   std::uint64_t lost_commands = 0;  // robot commands the simulated radio lost
+  // The SSL rules the robots broke (sim/rules_monitor.h): per team and rule, frames and episodes.
+  sim::RulesReport rules;
   // The recording (--log): where, how many records were written and dropped, and why it
   // stopped if it did.
   std::string log_path;
