@@ -52,3 +52,6 @@ referee:
   no_progress_s: 10.0        # the ball stuck this long: restart at a neutral spot
   no_progress_distance_m: 0.05
   restart_line_distance_m: 0.2  # free kicks after the ball out are this far inside the lines
+  placement: teleport        # teleport: the ball is moved to the free kick's spot; robots:
+                             # BALL_PLACEMENT for the free kick's team, whose robots carry it
+  placement_time_s: 30.0     # robots: past this the placement failed (the rules' 30 s)

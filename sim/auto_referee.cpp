@@ -12,6 +12,18 @@ namespace {
 constexpr double kTakenDistance_m = 0.05;
 // A ball this close to its placed spot has not been moved.
 constexpr double kPlacedTolerance_m = 0.005;
+// A robots' placement succeeds with the ball this near its target (the rules' 0.15 m), nearly
+// still, and no robot of the placing team within kPlacementClear_m (the rules' 0.05 m) of it, all
+// for kPlacementHold_s (the game controller watches for a moment too).
+constexpr double kPlacementTolerance_m = 0.15;
+constexpr double kPlacementStillSpeed_mps = 0.1;
+constexpr double kPlacementClear_m = 0.05;
+constexpr double kPlacementHold_s = 0.5;
+
+RefereeCommand placement_for(TeamColor t) {
+  return t == TeamColor::kBlue ? RefereeCommand::kBallPlacementBlue
+                               : RefereeCommand::kBallPlacementYellow;
+}
 
 RefereeCommand kickoff_for(TeamColor t) {
   return t == TeamColor::kBlue ? RefereeCommand::kPrepareKickoffBlue
@@ -25,10 +37,11 @@ RefereeCommand free_kick_for(TeamColor t) {
 }  // namespace
 
 AutoReferee::AutoReferee(const RefereeConfig& config, const FieldGeometry& field,
-                         double ball_radius_m)
+                         double ball_radius_m, double robot_radius_m)
     : config_(config),
       field_(field),
       ball_radius_m_(ball_radius_m),
+      robot_radius_m_(robot_radius_m),
       blue_positive_(config.blue_defends_positive_x) {
   state_.blue_on_positive_half = blue_positive_;
   if (!config_.enabled) {
@@ -79,7 +92,10 @@ void AutoReferee::issue(double t_s, RefereeCommand command, std::optional<Vec2> 
 
 void AutoReferee::stop_then(double t_s, const Restart& restart) {
   restart_ = restart;
-  placement_ = restart.pos_m;
+  // Robots place a free kick's ball after the STOP; everything else is teleported now.
+  if (restart_.kind != RestartKind::kFreeKick || config_.placement == PlacementMode::kTeleport)
+    restart_.placed = true;
+  if (restart_.placed) placement_ = restart.pos_m;
   restart_at_s_ = t_s + config_.stop_s;
   phase_ = Phase::kStopped;
   issue(t_s, RefereeCommand::kStop);
@@ -125,8 +141,9 @@ void AutoReferee::ball_out(double t_s, const Vec2& ball_m) {
   }
 }
 
-std::optional<Vec2> AutoReferee::update(double t_s, const Vec2& ball_m) {
-  std::optional<Vec2> place = step(t_s, ball_m);
+std::optional<Vec2> AutoReferee::update(double t_s, const BallTruth& ball,
+                                        std::span<const RobotTruth> robots) {
+  std::optional<Vec2> place = step(t_s, ball, robots);
   if (placement_) {
     place = placement_;
     placement_.reset();
@@ -134,13 +151,16 @@ std::optional<Vec2> AutoReferee::update(double t_s, const Vec2& ball_m) {
   return place;
 }
 
-std::optional<Vec2> AutoReferee::step(double t_s, const Vec2& ball_m) {
+std::optional<Vec2> AutoReferee::step(double t_s, const BallTruth& ball,
+                                      std::span<const RobotTruth> robots) {
+  const Vec2& ball_m = ball.pos_m;
   state_.t_s = t_s;
   if (!config_.enabled) return std::nullopt;
   if (!started_) start(t_s, ball_m);
   if (phase_ == Phase::kOver) return std::nullopt;
   if (end_half_when_due(t_s)) return std::nullopt;
-  const PhaseStep next = advance_phase(t_s, ball_m);
+  const PhaseStep next = phase_ == Phase::kPlacement ? watch_placement(t_s, ball, robots)
+                                                     : advance_phase(t_s, ball_m);
   if (next.frame_done) return next.place;
   if (phase_ != Phase::kRunning && phase_ != Phase::kKickoffReady && phase_ != Phase::kFreeKick)
     return std::nullopt;
@@ -228,6 +248,7 @@ AutoReferee::PhaseStep AutoReferee::advance_phase(double t_s, const Vec2& ball_m
       }
       return {};
     case Phase::kManual:
+    case Phase::kPlacement:  // step() watches it
       return {.frame_done = true, .place = std::nullopt};
     case Phase::kRunning:
     case Phase::kOver:
@@ -311,7 +332,56 @@ bool AutoReferee::command(double t_s, RefereeCommand command, const Vec2& ball_m
   return true;
 }
 
+AutoReferee::PhaseStep AutoReferee::watch_placement(double t_s, const BallTruth& ball,
+                                                    std::span<const RobotTruth> robots) {
+  const TeamColor team = restart_.team;
+  const Vec2& target = restart_.pos_m;
+  bool ok = (ball.pos_m - target).norm() <= kPlacementTolerance_m &&
+            ball.vel_mps.norm() < kPlacementStillSpeed_mps;
+  for (const RobotTruth& r : robots) {
+    if (!ok) break;
+    const double gap_m = (r.pose.pos_m - ball.pos_m).norm() - robot_radius_m_ - ball_radius_m_;
+    if (r.team == team && gap_m < kPlacementClear_m) ok = false;
+  }
+  TeamPlacementStats& stats = team == TeamColor::kBlue ? placement_stats_.blue
+                                                       : placement_stats_.yellow;
+  if (!ok) {
+    placement_ok_since_s_ = -1.0;
+  } else if (placement_ok_since_s_ < 0.0) {
+    placement_ok_since_s_ = t_s;
+  } else if (t_s - placement_ok_since_s_ >= kPlacementHold_s) {
+    const double took_s = t_s - placement_start_s_;
+    ++stats.succeeded;
+    stats.succeeded_time_sum_s += took_s;
+    stats.succeeded_time_max_s = std::max(stats.succeeded_time_max_s, took_s);
+    // The free kick, taken from where the ball lies now (it counts as taken 0.05 m from there).
+    phase_ = Phase::kFreeKick;
+    restart_spot_m_ = ball.pos_m;
+    progress_anchor_m_ = ball.pos_m;
+    progress_anchor_s_ = t_s;
+    last_touch_.reset();
+    issue(t_s, free_kick_for(team), target);
+    return {.frame_done = true, .place = std::nullopt};
+  }
+  if (t_s - placement_start_s_ < config_.placement_time_s)
+    return {.frame_done = true, .place = std::nullopt};
+  // Failed: the ball is moved to the spot, and the other team takes the free kick after a STOP.
+  ++stats.failed;
+  stop_then(t_s, {RestartKind::kFreeKick, opponent(team), target, /*placed=*/true});
+  return {.frame_done = true, .place = std::nullopt};
+}
+
 std::optional<Vec2> AutoReferee::take_restart(double t_s, const Vec2& ball_m) {
+  if (restart_.kind == RestartKind::kFreeKick && !restart_.placed &&
+      (ball_m - restart_.pos_m).norm() > kPlacementTolerance_m) {
+    // The free kick's team places the ball first.
+    phase_ = Phase::kPlacement;
+    placement_start_s_ = t_s;
+    placement_ok_since_s_ = -1.0;
+    ++(restart_.team == TeamColor::kBlue ? placement_stats_.blue : placement_stats_.yellow).issued;
+    issue(t_s, placement_for(restart_.team), restart_.pos_m);
+    return std::nullopt;
+  }
   restart_spot_m_ = restart_.pos_m;
   progress_anchor_m_ = restart_.pos_m;
   progress_anchor_s_ = t_s;
@@ -330,6 +400,12 @@ std::optional<Vec2> AutoReferee::take_restart(double t_s, const Vec2& ball_m) {
       phase_ = Phase::kRunning;
       issue(t_s, RefereeCommand::kForceStart);
       break;
+  }
+  // Already near enough for the robots' placement: taken from where it lies.
+  if (!restart_.placed) {
+    restart_spot_m_ = ball_m;
+    progress_anchor_m_ = ball_m;
+    return std::nullopt;
   }
   // Placed when the STOP began; again only if a robot moved it off the spot meanwhile.
   if ((ball_m - restart_.pos_m).norm() > kPlacedTolerance_m) return restart_.pos_m;

@@ -63,6 +63,9 @@ void read(config::Node& n, RefereeConfig& c) {
   n.get("no_progress_s", c.no_progress_s, 0.1, 3600.0);
   n.get("no_progress_distance_m", c.no_progress_distance_m, 0.0, 5.0);
   n.get("restart_line_distance_m", c.restart_line_distance_m, 0.0, 2.0);
+  n.get_enum("placement", c.placement,
+             {{"teleport", PlacementMode::kTeleport}, {"robots", PlacementMode::kRobots}});
+  n.get("placement_time_s", c.placement_time_s, 1.0, 600.0);
   n.finish();
 }
 

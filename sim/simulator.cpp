@@ -110,7 +110,7 @@ struct Simulator::Impl {
         rng(Rng(seed).fork(1)),
         radio_rng(Rng(seed).fork(3)),
         camera(c.camera, f, m, c.ball.radius_m, Rng(seed).fork(2)),
-        referee(c.referee, f, c.ball.radius_m),
+        referee(c.referee, f, c.ball.radius_m, m.radius_m),
         listener(c.ball, &referee),
         world(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
     world->SetContactListener(&listener);
@@ -562,7 +562,10 @@ void Simulator::step() {
   for (int i = 0; i < s.config.physics.substeps; ++i) s.substep(*this);
   ++s.frame;
   const bool blue_positive = s.referee.defends_positive_x(TeamColor::kBlue);
-  const std::optional<Vec2> spot = s.referee.update(s.t_s, s.ball_pos());
+  // The robots only while a placement is watched (truth() allocates).
+  const TruthState truth = s.referee.watching_placement() ? s.truth() : TruthState{};
+  const std::optional<Vec2> spot =
+      s.referee.update(s.t_s, BallTruth{s.ball_pos(), s.ball_vel()}, truth.robots);
   if (s.referee.defends_positive_x(TeamColor::kBlue) != blue_positive) s.change_ends();
   if (spot) {
     s.clear_spot(*spot);
@@ -621,6 +624,9 @@ std::optional<TeamColor> Simulator::last_touch() const {
   return impl_->referee.last_touch();
 }
 
+const PlacementStats& Simulator::placement_stats() const {
+  return impl_->referee.placement_stats();
+}
 bool Simulator::match_over() const {
   return impl_->referee.match_over();
 }

@@ -1,12 +1,14 @@
 // playmaker sim [--config FILE | --division a|b|2002] [--robots N] [--seed N] [--duration S]
-// [--blue PLAYBOOK] [--yellow PLAYBOOK]
-//               [--realism] [--json] [--log-level LEVEL] [--log FILE]
-//               [--view [PORT]] [--view-address ADDR] [--speed X|max]
+//               [--blue PLAYBOOK] [--yellow PLAYBOOK] [--realism] [--placement teleport|robots]
+//               [--json] [--log-level LEVEL] [--log FILE] [--view [PORT]] [--view-address ADDR]
+//               [--speed X|max]
 //   plays a headless match in the simulator, a Playmaker controller on each side, and prints the
 //   score, the plays chosen, their outcomes, the adapted weights and the safety report (commands
 //   and motion against the robot model, the worst tick). --realism reads config/sim_realistic.yaml
 //   over the configuration's sim section: latency, missed detections, two cameras, lost commands,
-//   kick-speed spread. --view serves the live view (src/app/view/, web/view/) at
+//   kick-speed spread. --placement robots has the auto-referee issue BALL_PLACEMENT before a free
+//   kick after the ball out, the robots carrying the ball (the report counts the placements).
+//   --view serves the live view (src/app/view/, web/view/) at
 //   http://127.0.0.1:PORT/ (default 8090) and paces the match at real time (--speed X: X times
 //   real time, max: as fast as it runs); the page can act as the referee and drag the ball or a
 //   robot to a new place;
@@ -52,6 +54,7 @@ struct SimOptions {
   bool tracks = false;
   // Match options.
   bool realism = false;
+  std::string placement;  // empty: the configuration's
   std::string config_path;
   std::string division;  // empty: --config's
   int robots = 0;        // 0: the configuration's team size
@@ -135,6 +138,9 @@ int run_match_command(const SimOptions& o) {
     s.config = load_app_config(config_path);
     s.robots_per_team = o.robots;
     if (o.realism) s.config.sim = sim::load_sim_config(realistic_sim_config_path(), s.config.sim);
+    if (!o.placement.empty())
+      s.config.sim.referee.placement =
+          o.placement == "robots" ? sim::PlacementMode::kRobots : sim::PlacementMode::kTeleport;
     s.seed = o.seed_given ? o.seed : 1;
     s.duration_s = o.duration_s;
     s.blue_playbook = o.blue_playbook;
@@ -222,6 +228,10 @@ void add_sim_command(CLI::App& app, int* exit_code) {
   cmd->add_flag("--realism", o->realism,
                 "the realistic simulation preset: config/sim_realistic.yaml over the sim section "
                 "(35 ms latency, missed detections, two cameras, lost commands, kick spread)");
+  cmd->add_option("--placement", o->placement,
+                  "how the ball gets to a free kick's spot: teleport (default) or robots "
+                  "(BALL_PLACEMENT for the free kick's team)")
+      ->check(CLI::IsMember({"teleport", "robots"}));
   add_log_level_option(cmd, &o->log_level);  // info: every play selection
   cmd->add_option("--vision", o->vision,
                   "model: the simulator's detections (default); camera: render the overhead "

@@ -242,6 +242,17 @@ void Controller::build_plan_request(const world::RobotState& robot, const tactic
         clearance = std::min(clearance, std::max(ball.radius_m, room));
       }
       req.circles.push_back({world_.ball.pos_m, clearance});
+      // Their placement: the segment from the ball to the target too, as a chain of circles (the
+      // planner knows circles and boxes), 0.1 m apart: the chain's waist is within 2.5 mm of
+      // the clearance.
+      const world::GameState& g = world_.game;
+      if (g.phase == world::GamePhase::kBallPlacement && g.restart_owner == world::Side::kThem &&
+          g.placement_target_m && !goalie_in_area) {
+        const Vec2 d = *g.placement_target_m - world_.ball.pos_m;
+        const int n = std::min(100, static_cast<int>(std::ceil(d.norm() / 0.1)));
+        for (int k = 1; k <= n; ++k)
+          req.circles.push_back({world_.ball.pos_m + d * (static_cast<double>(k) / n), clearance});
+      }
     } else if (intent.avoid_ball) {
       req.circles.push_back(nav::ball_obstacle(world_.ball.pos_m, oc));
     }

@@ -93,6 +93,8 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.rules = h.rules();
   r.robot = s.config.robot;
   r.lost_commands = sim.lost_commands();
+  r.placement_by_robots = s.config.sim.referee.placement == sim::PlacementMode::kRobots;
+  r.placements = sim.placement_stats();
   if (recorder) {
     r.log_path = s.log_path.string();
     r.log_records = r_log_records;
@@ -214,7 +216,13 @@ std::string rules_line(const sim::TeamRulesReport& t) {
                        t[rule].episodes, t[rule].frames);
   }
   return out.empty() ? "none" : out;
-}
+  nlohmann::json placement_json(const sim::TeamPlacementStats& p) {
+    return {{"issued", p.issued},
+            {"succeeded", p.succeeded},
+            {"failed", p.failed},
+            {"succeeded_time_sum_s", p.succeeded_time_sum_s},
+            {"succeeded_time_max_s", p.succeeded_time_max_s}};
+  }
 
 }  // namespace
 
@@ -232,6 +240,10 @@ std::string to_json(const MatchReport& r) {
       {"plays", {{"blue", team_json(r.blue)}, {"yellow", team_json(r.yellow)}}},
       {"safety", safety_json(r)},
       {"rules", rules_json(r.rules)},
+      {"placements",
+       {{"by", r.placement_by_robots ? "robots" : "teleport"},
+        {"blue", placement_json(r.placements.blue)},
+        {"yellow", placement_json(r.placements.yellow)}}},
   };
   if (!r.log_path.empty()) {
     j["log"] = {{"path", r.log_path},
@@ -265,6 +277,16 @@ std::string to_text(const MatchReport& r) {
     out += fmt::format("  ball_speed nobody touched: {} ({} frames)\n",
                        rr.unattributed_ball_speed.episodes, rr.unattributed_ball_speed.frames);
   if (!rr.first_episodes.empty()) out += fmt::format("  first: {}\n", rr.first_episodes[0].what);
+  if (r.placement_by_robots) {
+    const auto line = [](const sim::TeamPlacementStats& p) {
+      return fmt::format("{} issued, {} succeeded ({:.1f} s mean, {:.1f} s max), {} failed",
+                         p.issued, p.succeeded,
+                         p.succeeded > 0 ? p.succeeded_time_sum_s / p.succeeded : 0.0,
+                         p.succeeded_time_max_s, p.failed);
+    };
+    out += fmt::format("Placements: blue {}; yellow {}\n", line(r.placements.blue),
+                       line(r.placements.yellow));
+  }
   if (!r.log_path.empty()) {
     out += fmt::format("Log: {} records in {}{}{}\n", r.log_records, r.log_path,
                        r.log_dropped > 0 ? fmt::format(", {} dropped", r.log_dropped) : "",

@@ -14,6 +14,7 @@
 #include "playmaker/core/log.h"
 #include "playmaker/exec/strategy.h"
 #include "playmaker/play/ast.h"
+#include "playmaker/sim/auto_referee.h"
 #include "playmaker/sim/rules_monitor.h"
 #include "playmaker/sim/safety_monitor.h"
 #include "playmaker/sim/truth.h"
@@ -71,6 +72,9 @@ struct MatchReport {
   std::uint64_t lost_commands = 0;  // robot commands the simulated radio lost
   // The SSL rules the robots broke (sim/rules_monitor.h): per team and rule, frames and episodes.
   sim::RulesReport rules;
+  // The auto-referee's robots' placements (sim.referee.placement: robots; all zero with teleport).
+  bool placement_by_robots = false;
+  sim::PlacementStats placements;
   // The recording (--log): where, how many records were written and dropped, and why it
   // stopped if it did.
   std::string log_path;

@@ -12,11 +12,12 @@ MovePermissions move_permissions(const world::GameState& game) {
   const bool restart = is_restart_phase(phase);
   MovePermissions may;
   may.halted = phase == world::GamePhase::kHalt || phase == world::GamePhase::kTimeout;
-  // A kickoff or penalty is prepared until NORMAL_START (`ready`); a free kick or placement is
-  // ours to take at once.
-  may.our_restart_kick = restart && game.restart_owner == world::Side::kUs &&
-                         (phase == world::GamePhase::kFreeKick ||
-                          phase == world::GamePhase::kBallPlacement || game.ready);
+  // A kickoff or penalty is prepared until NORMAL_START (`ready`); a free kick is ours to take at
+  // once. A placement is not a kick: one robot places, nobody is held.
+  const bool ours = restart && game.restart_owner == world::Side::kUs;
+  may.our_placement = ours && phase == world::GamePhase::kBallPlacement;
+  may.our_restart_kick =
+      ours && !may.our_placement && (phase == world::GamePhase::kFreeKick || game.ready);
   may.neutral_restart = restart && game.restart_owner == world::Side::kNone;
   return may;
 }

@@ -12,6 +12,7 @@
 #include "playmaker/exec/role_assignment.h"
 #include "playmaker/play/parser.h"
 #include "playmaker/tactics/evaluation.h"
+#include "playmaker/tactics/skills.h"
 #include "playmaker/world/opponent_roles.h"
 
 namespace playmaker::exec {
@@ -93,6 +94,10 @@ std::string_view to_string(Job job) {
       return "goalie";
     case Job::kExtra:
       return "extra";
+    case Job::kPlacer:
+      return "placer";
+    case Job::kOff:
+      return "off";
   }
   return "?";
 }
@@ -111,6 +116,8 @@ PlayExecutor::PlayExecutor(const ExecutorConfig& cfg, const tactics::TacticsConf
   if (extra_calls_.empty()) extra_calls_.push_back(parse_or_throw("stop", "executor"));
   opportunity_offense_ = make(offense_call_);
   opportunity_defense_ = make(defense_call_);
+  placement_call_.name = "place_ball";  // the referee's target
+  placement_proto_ = make(placement_call_);
 }
 
 PlayExecutor::PlayExecutor(PlayExecutor&&) noexcept = default;
@@ -437,6 +444,13 @@ void PlayExecutor::prepare_robots(const world::World& world, const MovePermissio
   field_.clear();
   for (const auto& r : world.us)
     if (r.id != goalie_id_) field_.push_back(&r);
+  choose_taken_off(world);
+  if (may.our_placement) {
+    choose_placer(world);
+  } else if (placer_id_ >= 0 || placement_tactic_) {
+    placer_id_ = -1;
+    placement_tactic_.reset();
+  }
 
   memo_robots_ = -1;  // no estimates yet this frame
   if (play_) {
@@ -450,6 +464,83 @@ void PlayExecutor::prepare_robots(const world::World& world, const MovePermissio
   } else if (opportunist_id_ >= 0) {
     drop_opportunist();
   }
+}
+
+void PlayExecutor::choose_taken_off(const world::World& world) {
+  const int limit = world.game.our_max_robots;
+  const int goalie = goalie_id_ >= 0 ? 1 : 0;
+  const int over = limit < 0 ? 0 : static_cast<int>(field_.size()) + goalie - limit;
+  if (over <= 0) {
+    taken_off_.clear();
+    return;
+  }
+  // Keep who is off while the count stays and they are all seen (no shuffling every frame).
+  int kept = 0;
+  for (const int id : taken_off_)
+    for (const auto* r : field_) kept += r->id == id ? 1 : 0;
+  if (kept != static_cast<int>(taken_off_.size()) || kept != over) {
+    // Extras first (rank above every role), then the lowest-priority roles.
+    off_rank_.clear();
+    for (const auto* r : field_) {
+      const int role = role_of(role_robot_ids_, r->id);
+      off_rank_.emplace_back(role < 0 ? std::numeric_limits<int>::max() : role, r->id);
+    }
+    std::sort(off_rank_.begin(), off_rank_.end(), std::greater<>());
+    taken_off_.clear();
+    const int n = std::min(over, static_cast<int>(off_rank_.size()));
+    for (int k = 0; k < n; ++k) taken_off_.push_back(off_rank_[static_cast<std::size_t>(k)].second);
+    log_.info(kLog, "the referee allows {} robots: {} taken off the field", limit, n);
+  }
+  std::erase_if(field_, [&](const world::RobotState* r) {
+    return std::find(taken_off_.begin(), taken_off_.end(), r->id) != taken_off_.end();
+  });
+}
+
+void PlayExecutor::choose_placer(const world::World& world) {
+  if (!placement_proto_) return;
+  const auto seen = [&](int id) {
+    if (id == goalie_id_) return field_.empty();
+    for (const auto* r : field_)
+      if (r->id == id) return true;
+    return false;
+  };
+  if (placer_id_ >= 0 && placement_tactic_ && seen(placer_id_)) return;
+  int best_id = -1;
+  double best_s = std::numeric_limits<double>::infinity();
+  for (const auto* r : field_) {
+    const double t = placement_proto_->estimated_time_s(context(world, -1), *r);
+    if (t < best_s || best_id < 0) {
+      best_s = t;
+      best_id = r->id;
+    }
+  }
+  if (best_id < 0) best_id = goalie_id_;  // the goalie only when it is alone
+  placer_id_ = best_id;
+  placement_tactic_ = best_id >= 0 ? placement_proto_->clone() : nullptr;
+  if (best_id >= 0) ++tactics_made_;
+  if (best_id >= 0) log_.info(kLog, "ball placement: robot {} places the ball", best_id);
+}
+
+void PlayExecutor::run_taken_off(const world::World& world, const world::RobotState& robot,
+                                 RobotOutput& o) {
+  o.job = Job::kOff;
+  o.tactic = "off";
+  o.held = move_permissions(world.game).halted;
+  if (o.held) return;
+  // Beside the nearer touch line, spread along it about the half-way line, the centre 0.2 m past
+  // the line (inside the walls, with a margin).
+  const FieldGeometry& f = world.field;
+  const tactics::TacticsConfig& tc = tactics_config_;
+  const double side = robot.pose.pos_m.y() >= 0.0 ? 1.0 : -1.0;
+  const double beyond_m =
+      std::min(0.2, f.boundary_width_m - tc.robot.radius_m - tc.common.wall_clearance_m);
+  int k = 0;
+  for (std::size_t i = 0; i < taken_off_.size(); ++i)
+    if (taken_off_[i] == robot.id) k = static_cast<int>(i);
+  const double x = (k % 2 ? 1.0 : -1.0) * (0.3 + 0.3 * (k / 2));
+  o.intent = tactics::go_to_pose({{x, side * (f.half_width_m() + beyond_m)}, -side * 0.5 * kPi});
+  o.intent.max_speed_mps = tc.common.stop_max_speed_mps;
+  if (!world.game.running()) o.intent.ball_clearance_m = tc.common.stop_ball_clearance_m;
 }
 
 void PlayExecutor::choose_default_variants(const world::World& world) {
@@ -580,6 +671,15 @@ void PlayExecutor::run_robot(const world::World& world, const world::RobotState&
   o = RobotOutput{};
   o.tactic = std::move(tactic);
   o.robot_id = robot.id;
+  if (robot.id == placer_id_ && placement_tactic_) {
+    o.job = Job::kPlacer;
+    run_tactic(placement_tactic_.get(), -1, world, robot, o);
+    return;
+  }
+  if (std::find(taken_off_.begin(), taken_off_.end(), robot.id) != taken_off_.end()) {
+    run_taken_off(world, robot, o);
+    return;
+  }
   if (robot.id == goalie_id_) {
     run_goalie(world, robot, may, o);
     return;

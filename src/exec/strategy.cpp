@@ -255,6 +255,10 @@ void Strategy::handle_referee(const world::World& world, bool* reselect) {
   }
 }
 
+bool Strategy::our_placement(const world::GameState& g) {
+  return g.phase == world::GamePhase::kBallPlacement && g.restart_owner == world::Side::kUs;
+}
+
 void Strategy::select(const world::World& world) {
   applicable_.assign(playbook_.entries.size(), 0);
   for (std::size_t i = 0; i < playbook_.entries.size(); ++i)
@@ -306,8 +310,17 @@ const StrategyOutput& Strategy::update_unguarded(const world::World& world) {
   // Between the executor's end check and its robots: credit the end, then select when the play
   // ended while the game runs, a referee event asks for it, or nothing runs. An ended play with
   // nothing selected (in Stop) keeps running, its clocks too.
+  // Our placement is no play's: the executor's placer places the ball, nothing is selected or
+  // credited until the restart after it.
+  const bool placing = our_placement(g);
   const ExecutorFrame& frame = executor_.update(world, [&](const std::optional<PlayEnd>& end) {
-    if (end && current_) end_current(end->outcome, end->reason, world.t_s);
+    if (end && current_ && !placing) end_current(end->outcome, end->reason, world.t_s);
+    if (placing) {
+      if (current_) end_current(std::nullopt, "ball placement for us", world.t_s);
+      executor_.clear();
+      executing_.reset();
+      return;
+    }
     if (reselect || !executor_.has_play() || (!current_ && !g.stopped())) select(world);
   });
 

@@ -59,6 +59,12 @@ std::optional<RefereeMessage> decode_referee(std::span<const std::uint8_t> bytes
   if (packet.has_blue_team_on_positive_half()) {
     m.blue_on_positive_half = packet.blue_team_on_positive_half();
   }
+  // A count beyond any team's robots is a bad value, dropped (no limit) rather than trusted.
+  constexpr std::uint32_t kMaxBots = 64;
+  if (packet.blue().has_max_allowed_bots() && packet.blue().max_allowed_bots() <= kMaxBots)
+    m.max_allowed_blue = static_cast<int>(packet.blue().max_allowed_bots());
+  if (packet.yellow().has_max_allowed_bots() && packet.yellow().max_allowed_bots() <= kMaxBots)
+    m.max_allowed_yellow = static_cast<int>(packet.yellow().max_allowed_bots());
   m.blue_team_name = packet.blue().name();
   m.yellow_team_name = packet.yellow().name();
   return m;
@@ -72,10 +78,12 @@ std::vector<std::uint8_t> encode_referee(const RefereeMessage& m) {
   packet.set_command(static_cast<ssl::Referee::Command>(m.command));
   packet.set_command_counter(m.command_counter);
   packet.set_command_timestamp(to_us<std::uint64_t>(m.t_s));
-  for (auto [info, score, goalie, name] :
-       {std::tuple{packet.mutable_blue(), m.score_blue, m.goalie_blue, &m.blue_team_name},
-        std::tuple{packet.mutable_yellow(), m.score_yellow, m.goalie_yellow,
-                   &m.yellow_team_name}}) {
+  for (auto [info, score, goalie, name, max_bots] :
+       {std::tuple{packet.mutable_blue(), m.score_blue, m.goalie_blue, &m.blue_team_name,
+                   m.max_allowed_blue},
+        std::tuple{packet.mutable_yellow(), m.score_yellow, m.goalie_yellow, &m.yellow_team_name,
+                   m.max_allowed_yellow}}) {
+    if (max_bots) info->set_max_allowed_bots(static_cast<std::uint32_t>(std::max(*max_bots, 0)));
     info->set_name(*name);
     info->set_score(static_cast<std::uint32_t>(score));
     info->set_red_cards(0);

@@ -64,7 +64,7 @@ constexpr std::array<ParamSpec, 2> kPose{{
     {.kind = K::kDirection, .name = "facing", .optional = true},
 }};
 
-constexpr std::array<TacticInfo, 36> kTactics{{
+constexpr std::array<TacticInfo, 37> kTactics{{
     // Ball handling (active).
     {"shoot", kShoot, true, "kick at their goal: A aims (default), N does not, D <role> deflects"},
     {"steal", kOptCoord, true, "take the ball from an opponent, then face the coordinate"},
@@ -78,6 +78,8 @@ constexpr std::array<TacticInfo, 36> kTactics{{
     {"dribble_to_position", kPose, true, "dribble the ball to the point, facing the direction"},
     {"receive_deflection", kNone, true, "receive a pass and deflect it at their goal"},
     {"charge_ball", kNone, true, "drive through the ball toward their goal (penalty, kickoff)"},
+    {"place_ball", kOptCoord, true,
+     "our ball placement: carry the ball to the point (default: the referee's target), leave it"},
     // Positioning (not active).
     {"position_for_loose_ball", kRegionOnly, false, "wait in the region where the ball may go"},
     {"position_for_rebound", kRegionOnly, false, "wait in the region for a rebound off the goalie"},

@@ -1,6 +1,6 @@
 // The active tactics, which handle the ball: shoot, steal, clear, active_def, pass, receive_pass,
 // dribble_to_shoot, dribble_to_region, spin_to_region, dribble_to_position, receive_deflection,
-// charge_ball. Status as CMDragons' robot layer: a kick ends shoot (Succeeded), pass and clear
+// charge_ball, place_ball. Status as CMDragons' robot layer: a kick ends shoot (Succeeded), pass and clear
 // (Completed); the ball on the front ends receive_pass and steal; the ball in the region ends
 // dribble_to_region / spin_to_region; the robot within 20 mm of its target ends
 // dribble_to_position / dribble_to_shoot. Busy while the kicker is armed in the kick run.
@@ -470,6 +470,118 @@ class Dribble final : public TacticWith<Dribble, DribbleParams> {
   std::optional<Vec2> spot_;
 };
 
+// place_ball [coord]: our BALL_PLACEMENT (the executor runs it for the placer; default target:
+// the referee's). A phase table, as the ball skill's:
+//   fetch:   the ball skill, lined up toward the target, until the ball is on the front;
+//   carry:   dribble it (dribble.yaml's speed and turn limits) until the ball is within
+//            kPlacedWithin_m of the target and the robot nearly still; the ball lost -> fetch;
+//   release: dribbler off, standing, for kReleaseS (the ball settles on the floor);
+//   back:    straight back, slowly, to kBackOffGap_m between the body and the ball (the rules ask
+//            for 0.05 m; the next command then asks for 0.5 m) -> Completed, standing there.
+// The ball rolled off the target (farther than kLostFrom_m) at any point after fetch -> fetch.
+class PlaceBall final : public TacticWith<PlaceBall, std::optional<play::Coordinate>> {
+ public:
+  enum class Phase { kFetch, kCarry, kRelease, kBack, kDone };
+
+  explicit PlaceBall(std::optional<play::Coordinate> c) : TacticWith(std::move(c)) {
+    if (p_) point_ = PointValue(*p_);
+  }
+  std::string_view name() const override { return "place_ball"; }
+  bool active() const override { return true; }
+  double estimated_time_s(const Context& ctx, const world::RobotState& robot) const override {
+    const Vec2 t = target(ctx.world);
+    const double carry = (t - ctx.world.ball.pos_m).norm() / ctx.config.dribble.max_speed_mps;
+    return time_to_ball_s(ctx, robot, t) + carry;
+  }
+  Result run(const Context& ctx, const world::RobotState& robot) override {
+    const TacticsConfig& cfg = ctx.config;
+    const world::World& w = ctx.world;
+    const Vec2 goal = point_ ? point_->get(w) : target(w);
+    const double reach = cfg.robot.front_distance_m + cfg.common.ball_radius_m;
+    const double ball_off_m = (w.ball.pos_m - goal).norm();
+    if (phase_ != Phase::kFetch && phase_ != Phase::kCarry && ball_off_m > kLostFrom_m) {
+      phase_ = Phase::kFetch;
+      skill_.reset();
+    }
+    const bool holding = ball_on_front(robot, w.ball, cfg, cfg.capture.on_front_tolerance_m);
+    if (phase_ == Phase::kCarry && !holding) phase_ = Phase::kFetch;
+    if (phase_ == Phase::kFetch) {
+      const auto k = skill_.run(ctx, robot, goal, std::nullopt);
+      if (!k.holding)
+        return apply_rules(ctx, robot, Result{k.intent, Status::kInProgress}, AreaRule::kPlacer);
+      phase_ = Phase::kCarry;
+      heading_rad_ = robot.pose.theta_rad;
+    }
+    Intent in;
+    Status status = Status::kInProgress;
+    switch (phase_) {
+      case Phase::kFetch:
+        break;
+      case Phase::kCarry: {
+        // Facing the way it carries the ball until close, then that heading kept (the carry
+        // direction of a ball already at the target means nothing).
+        const Vec2 to = goal - w.ball.pos_m;
+        if (to.norm() > cfg.dribble.face_goal_within_m) heading_rad_ = angle_of(to);
+        in = dribble_to(ctx, robot, {goal - unit_vector(heading_rad_) * reach, heading_rad_});
+        if (ball_off_m < kPlacedWithin_m && robot.vel_mps.norm() < kStillSpeed_mps) {
+          phase_ = Phase::kRelease;
+          since_t_s_ = w.t_s;
+        }
+        break;
+      }
+      case Phase::kRelease:
+        in = go_to_pose(robot.pose);
+        in.avoid_ball = false;
+        in.dribbler = 0.0;
+        if (w.t_s - since_t_s_ >= kReleaseS) {
+          phase_ = Phase::kBack;
+          back_from_m_ = w.ball.pos_m;
+        }
+        break;
+      case Phase::kBack:
+      case Phase::kDone: {
+        Vec2 away = robot.pose.pos_m - back_from_m_;
+        if (away.norm() < 1e-6) away = -unit_vector(robot.pose.theta_rad);
+        const double gap_m = cfg.robot.radius_m + cfg.common.ball_radius_m + kBackOffGap_m;
+        const Pose2 back{back_from_m_ + away.normalized() * gap_m, robot.pose.theta_rad};
+        in = go_to_pose(back);
+        in.avoid_ball = false;  // straight back, not around it
+        in.max_speed_mps = kBackSpeed_mps;
+        if (phase_ == Phase::kBack &&
+            at_pose(robot, back, cfg.common.position_tolerance_m))
+          phase_ = Phase::kDone;
+        if (phase_ == Phase::kDone) status = Status::kCompleted;
+        break;
+      }
+    }
+    return apply_rules(ctx, robot, Result{in, status}, AreaRule::kPlacer);
+  }
+  [[nodiscard]] Phase phase() const { return phase_; }
+
+ private:
+  // The referee's target, or (none given) where the ball is: nothing to carry.
+  static Vec2 target(const world::World& w) {
+    return w.game.placement_target_m.value_or(w.ball.pos_m);
+  }
+
+  // The rules' tolerance is 0.15 m: released well within it, the ball's roll-off and the
+  // tracking noise stay inside.
+  static constexpr double kPlacedWithin_m = 0.05;
+  static constexpr double kLostFrom_m = 0.12;
+  static constexpr double kStillSpeed_mps = 0.1;
+  static constexpr double kReleaseS = 0.3;
+  // Twice the rules' 0.05 m, for tracking noise on both the robot and the ball.
+  static constexpr double kBackOffGap_m = 0.1;
+  static constexpr double kBackSpeed_mps = 0.5;
+
+  BallSkill skill_;
+  std::optional<PointValue> point_;
+  Phase phase_ = Phase::kFetch;
+  double heading_rad_ = 0.0;
+  double since_t_s_ = 0.0;
+  Vec2 back_from_m_{0.0, 0.0};
+};
+
 }  // namespace
 
 std::unique_ptr<Tactic> make_ball_tactic(const play::TacticCall& call) {
@@ -507,6 +619,7 @@ std::unique_ptr<Tactic> make_ball_tactic(const play::TacticCall& call) {
   if (n == "dribble_to_region") return dribble(DribbleKind::kRegion);
   if (n == "spin_to_region") return dribble(DribbleKind::kSpin);
   if (n == "dribble_to_position") return dribble(DribbleKind::kPosition);
+  if (n == "place_ball") return std::make_unique<PlaceBall>(opt_coord());
   return nullptr;
 }
 

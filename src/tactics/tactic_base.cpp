@@ -51,6 +51,23 @@ bool their_restart_pending(const world::GameState& g) {
          g.phase == GamePhase::kPenalty || g.phase == GamePhase::kBallPlacement;
 }
 
+// `p` moved out to `keep_m` from the segment a-b: perpendicular to it beside its interior,
+// radially from an end beyond it; `side` picks the way when `p` lies on the segment.
+Vec2 away_from_segment(const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& side,
+                       double keep_m) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const Vec2 q = a + ab * u;
+  Vec2 d = p - q;
+  if (d.norm() >= keep_m) return p;
+  if (d.norm() < 1e-6) {
+    const Vec2 n = len2 > 1e-12 ? Vec2(-ab.y(), ab.x()).normalized() : Vec2(0.0, 1.0);
+    d = n.dot(side - q) >= 0.0 ? n : Vec2(-n);
+  }
+  return q + d.normalized() * keep_m;
+}
+
 }  // namespace
 
 Vec2 outside_defense_areas(const FieldGeometry& field, const Vec2& p, double grow_m) {
@@ -73,11 +90,17 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
     in = Intent{};
     return r;
   }
-  const bool stop = game.phase == world::GamePhase::kStop;
-  if (!game.we_may_touch_ball()) {
+  const bool placement = game.phase == world::GamePhase::kBallPlacement;
+  const bool our_placement = placement && game.restart_owner == world::Side::kUs;
+  const bool their_placement = placement && game.restart_owner == world::Side::kThem;
+  const bool placer = our_placement && rule == AreaRule::kPlacer;
+  // Our placement is STOP for everyone but the placer.
+  const bool stop = game.phase == world::GamePhase::kStop || (our_placement && !placer);
+  if (!game.we_may_touch_ball() || (our_placement && !placer)) {
     in.kick_speed_mps = 0.0;
     in.dribbler = 0.0;
   }
+  if (placer) in.kick_speed_mps = 0.0;
   if ((stop || their_restart_pending(game)) && ctx.world.ball.valid) {
     in.ball_clearance_m = std::max(in.ball_clearance_m, cfg.common.stop_ball_clearance_m);
     in.avoid_ball = true;  // kicker and dribbler are off above: we may not touch the ball
@@ -93,9 +116,17 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
         in.target.pos_m = ball + d.normalized() * keep;
         in.target_vel_mps = Vec2::Zero();
       }
+      if (their_placement && game.placement_target_m) {
+        const Vec2 moved =
+            away_from_segment(ball, *game.placement_target_m, in.target.pos_m, robot.pose.pos_m, keep);
+        if (moved != in.target.pos_m) {
+          in.target.pos_m = moved;
+          in.target_vel_mps = Vec2::Zero();
+        }
+      }
     }
   }
-  if (stop) {
+  if (stop || their_placement) {
     in.max_speed_mps = in.max_speed_mps > 0.0
                            ? std::min(in.max_speed_mps, cfg.common.stop_max_speed_mps)
                            : cfg.common.stop_max_speed_mps;

@@ -14,12 +14,17 @@
 
 namespace playmaker::tactics {
 
-enum class AreaRule { kFieldRobot, kGoalie };
+// kPlacer: a field robot placing the ball in our BALL_PLACEMENT (place_ball): it may handle the
+// ball, never kick it, and keeps the other rules of a field robot.
+enum class AreaRule { kFieldRobot, kGoalie, kPlacer };
 
 // The rules of the game on an Intent (run() calls it last):
 // - HALT: stop;
-// - STOP, and the opponents' restarts before their kick: keep stop_ball_clearance_m from the ball
-//   (the target is pushed out of that circle), and in STOP at most stop_max_speed_mps, no kick;
+// - STOP, our ball placement (every robot but the placer) and the opponents' restarts before
+//   their kick: keep stop_ball_clearance_m from the ball (the target is pushed out of that
+//   circle); in STOP, our placement and theirs at most stop_max_speed_mps, no kick;
+// - their ball placement: the target is also moved out of stop_ball_clearance_m around the
+//   segment from the ball to the placement's target, perpendicular to it;
 // - field robots: never into either defense area (the target moves out of it by the robot radius
 //   plus a margin, and may_enter_our_defense_area is false);
 // - the goalie: its target is clamped into our defense area.

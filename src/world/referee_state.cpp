@@ -123,6 +123,8 @@ void RefereeState::on_message(const RefereeMessage& m) {
   if (our_goalie >= 0 && our_goalie <= 15) state_.our_goalie_id = our_goalie;
   state_.their_goalie_id = (their_goalie >= 0 && their_goalie <= 15) ? their_goalie : -1;
   if (m.blue_on_positive_half) blue_positive_ = m.blue_on_positive_half;
+  const std::optional<int>& our_max = blue ? m.max_allowed_blue : m.max_allowed_yellow;
+  state_.our_max_robots = our_max && *our_max >= 0 ? *our_max : -1;
 
   const bool is_new = !have_message_ || m.command_counter != state_.command_counter;
   have_message_ = true;

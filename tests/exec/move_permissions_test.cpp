@@ -35,15 +35,23 @@ TEST(MovePermissions, EveryoneMovesInARunningGameAndInStop) {
   }
 }
 
-TEST(MovePermissions, OnOurFreeKickOrPlacementOnlyTheTopRoleAndTheGoalieMove) {
-  for (const GamePhase phase : {GamePhase::kFreeKick, GamePhase::kBallPlacement}) {
-    const MovePermissions may = move_permissions(game(phase, Side::kUs));
-    EXPECT_TRUE(may.our_restart_kick);
-    EXPECT_FALSE(role_held(may, true));
-    EXPECT_TRUE(role_held(may, false));
-    EXPECT_TRUE(extra_held(may));
-    EXPECT_FALSE(goalie_held(may, true));
-  }
+TEST(MovePermissions, OnOurFreeKickOnlyTheTopRoleAndTheGoalieMove) {
+  const MovePermissions may = move_permissions(game(GamePhase::kFreeKick, Side::kUs));
+  EXPECT_TRUE(may.our_restart_kick);
+  EXPECT_FALSE(may.our_placement);
+  EXPECT_FALSE(role_held(may, true));
+  EXPECT_TRUE(role_held(may, false));
+  EXPECT_TRUE(extra_held(may));
+  EXPECT_FALSE(goalie_held(may, true));
+}
+
+TEST(MovePermissions, OurPlacementHoldsNobody) {
+  const MovePermissions may = move_permissions(game(GamePhase::kBallPlacement, Side::kUs));
+  EXPECT_TRUE(may.our_placement);
+  EXPECT_FALSE(may.our_restart_kick);
+  EXPECT_FALSE(role_held(may, false));
+  EXPECT_FALSE(extra_held(may));
+  EXPECT_FALSE(goalie_held(may, true));
 }
 
 TEST(MovePermissions, OurKickoffOrPenaltyHoldsTheOthersOnlyOnceReady) {

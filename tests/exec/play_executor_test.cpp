@@ -672,5 +672,91 @@ TEST(PlayExecutor, BadTacticTextInTheConfigIsALoadError) {
                std::invalid_argument);
 }
 
+TEST(PlayExecutor, OurPlacementHasTheNearestFieldRobotPlaceTheBallAndNobodyHeld) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world(4);
+  w.game.phase = world::GamePhase::kBallPlacement;
+  w.game.restart_owner = world::Side::kUs;
+  w.game.placement_target_m = Vec2(0.5, 0.5);
+  w.ball.pos_m = {-0.75, 0.3};  // robot 3 at (-0.8, 0.5) is the nearest
+  auto out = ex.update(w).robots;
+  EXPECT_EQ(ex.placer_id(), 3);
+  for (const auto& o : out) {
+    EXPECT_FALSE(o.held) << o.robot_id;
+    if (o.robot_id == 3) {
+      EXPECT_EQ(o.job, Job::kPlacer);
+      EXPECT_EQ(o.tactic, "place_ball");
+    } else {
+      // The others keep STOP's distance and speed, and keep off the ball.
+      EXPECT_NE(o.job, Job::kPlacer);
+      EXPECT_EQ(o.intent.dribbler, 0.0) << o.robot_id;
+      EXPECT_EQ(o.intent.kick_speed_mps, 0.0) << o.robot_id;
+      if (o.intent.mode == tactics::Intent::Mode::kPosition && o.job != Job::kGoalie) {
+        EXPECT_GE((o.intent.target.pos_m - w.ball.pos_m).norm(),
+                  tcfg.common.stop_ball_clearance_m)
+            << o.robot_id;
+        EXPECT_LE(o.intent.max_speed_mps, tcfg.common.stop_max_speed_mps) << o.robot_id;
+      }
+    }
+  }
+  // The placer is kept while the placement lasts, even when another robot comes nearer.
+  find(w, 0)->pose.pos_m = w.ball.pos_m + Vec2(0.1, 0.0);
+  (void)ex.update(w);
+  EXPECT_EQ(ex.placer_id(), 3);
+  w.game.phase = world::GamePhase::kFreeKick;
+  (void)ex.update(w);
+  EXPECT_EQ(ex.placer_id(), -1);
+}
+
+TEST(PlayExecutor, TheGoaliePlacesTheBallOnlyWhenAlone) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world(1);
+  w.game.phase = world::GamePhase::kBallPlacement;
+  w.game.restart_owner = world::Side::kUs;
+  w.game.placement_target_m = Vec2(-1.0, 0.0);
+  w.ball.pos_m = {-1.2, 0.0};  // beside the goalie
+  (void)ex.update(w);
+  EXPECT_EQ(ex.placer_id(), 0);
+  world::World alone = running_world(0);
+  alone.game = w.game;
+  alone.ball = w.ball;
+  PlayExecutor ex2(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  (void)ex2.update(alone);
+  EXPECT_EQ(ex2.placer_id(), 4);
+}
+
+TEST(PlayExecutor, RobotsOverTheRefereesLimitLeaveTheFieldExtrasFirstNeverTheGoalie) {
+  tactics::TacticsConfig tcfg;
+  PlayExecutor ex(quiet_config(), tcfg, Logger::null(), testing::real_factory());
+  world::World w = running_world(4);  // 4 field robots and the goalie
+  w.field.boundary_width_m = 0.3;
+  ex.start(parse(far_play("position {0 0}")), w.t_s);
+  w.game.our_max_robots = 3;
+  const auto out = ex.update(w).robots;
+  ASSERT_EQ(ex.taken_off_ids().size(), 2u);
+  int off = 0;
+  for (const auto& o : out) {
+    if (o.job != Job::kOff) continue;
+    ++off;
+    EXPECT_NE(o.robot_id, 4) << "never the goalie";
+    ASSERT_EQ(o.intent.mode, tactics::Intent::Mode::kPosition);
+    const Vec2 p = o.intent.target.pos_m;
+    // Beyond the touch line by 0.2 m, inside the walls, near the half-way line.
+    EXPECT_GE(std::abs(p.y()), w.field.half_width_m() + 0.2 - 1e-9);
+    EXPECT_LE(std::abs(p.y()) + tcfg.robot.radius_m,
+              w.field.half_width_m() + w.field.boundary_width_m);
+    EXPECT_LT(std::abs(p.x()), 1.0);
+  }
+  EXPECT_EQ(off, 2);
+  // The play's roles that remain are filled in priority order: role 1 and 2 are held.
+  EXPECT_GE(ex.role_robot_ids()[0], 0);
+  EXPECT_GE(ex.role_robot_ids()[1], 0);
+  // No limit again: everyone plays.
+  w.game.our_max_robots = -1;
+  for (const auto& o : ex.update(w).robots) EXPECT_NE(o.job, Job::kOff);
+}
+
 }  // namespace
 }  // namespace playmaker::exec

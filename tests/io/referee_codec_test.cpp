@@ -142,5 +142,35 @@ TEST(RefereeCodec, EncoderSaturatesTimesBeyondTheWireRange) {
   EXPECT_EQ(packet.packet_timestamp(), 0u);
 }
 
+TEST(RefereeCodec, RoundTripsMaxAllowedBotsAndLeavesThemUnsetWhenAbsent) {
+  RefereeMessage m = sample();
+  m.max_allowed_blue = 5;
+  m.max_allowed_yellow = 0;
+  std::string error;
+  const auto back = decode_referee(encode_referee(m), 1.0, &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(back->max_allowed_blue, 5);
+  EXPECT_EQ(back->max_allowed_yellow, 0);
+  // Field 13 of TeamInfo, as the game controller sends it.
+  const std::vector<std::uint8_t> wire = encode_referee(m);
+  ssl::Referee packet;
+  ASSERT_TRUE(packet.ParseFromArray(wire.data(), static_cast<int>(wire.size())));
+  EXPECT_EQ(packet.blue().GetDescriptor()->FindFieldByName("max_allowed_bots")->number(), 13);
+  EXPECT_EQ(packet.blue().max_allowed_bots(), 5u);
+  const auto none = decode_referee(encode_referee(sample()), 1.0, &error);
+  ASSERT_TRUE(none) << error;
+  EXPECT_FALSE(none->max_allowed_blue);
+  EXPECT_FALSE(none->max_allowed_yellow);
+  // A count no team has is dropped, not trusted.
+  packet.mutable_yellow()->set_max_allowed_bots(1000);
+  const std::string bytes = packet.SerializeAsString();
+  const auto bad = decode_referee(
+      std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                    bytes.size()),
+      1.0, &error);
+  ASSERT_TRUE(bad) << error;
+  EXPECT_FALSE(bad->max_allowed_yellow);
+}
+
 }  // namespace
 }  // namespace playmaker::io

@@ -416,5 +416,78 @@ TEST(AutoReferee, SimulatorCarriesTheRobotsToTheOtherEndAtHalfTime) {
   EXPECT_NEAR(sim.ball().pos_m.y(), -0.2, 0.01);
 }
 
+// Robots' placement: the ball out is STOP, then BALL_PLACEMENT for the free kick's team at the
+// restart spot, the ball left where it is; placed (within 0.15 m, still, the placer 0.05 m away
+// for 0.5 s) it is that team's free kick.
+TEST(AutoReferee, RobotsPlacementSucceedsWhenTheBallIsLeftAtTheTarget) {
+  RefereeConfig config;
+  config.start_with_kickoff = false;
+  config.placement = PlacementMode::kRobots;
+  Harness h(config);
+  h.run_until(0.5);
+  h.referee.touched(TeamColor::kBlue);
+  const Vec2 out{1.2, 3.0 + kBallRadius_m + 0.02};
+  h.ball_to(out);
+  EXPECT_EQ(h.messages.back().command, C::kStop);
+  h.run_until(h.t_s + config.stop_s + 0.1);
+  EXPECT_TRUE(h.placements.empty()) << "no teleport";
+  ASSERT_EQ(h.messages.back().command, C::kBallPlacementYellow);
+  ASSERT_TRUE(h.messages.back().designated_position_m);
+  const Vec2 target = *h.messages.back().designated_position_m;
+  EXPECT_NEAR(target.y(), 3.0 - config.restart_line_distance_m, 1e-9);
+  EXPECT_TRUE(h.referee.watching_placement());
+  EXPECT_EQ(h.referee.placement_stats().yellow.issued, 1);
+  // A yellow robot holds the ball at the target: not yet placed.
+  RobotTruth placer{.team = TeamColor::kYellow, .id = 2};
+  const Vec2 ball = target + Vec2(0.1, 0.0);
+  placer.pose.pos_m = ball + Vec2(0.09 + kBallRadius_m + 0.01, 0.0);
+  const std::vector<RobotTruth> robots{placer};
+  const auto frames = [&](double seconds, const std::vector<RobotTruth>& rs) {
+    for (int i = 0; i < static_cast<int>(seconds * 60); ++i) {
+      h.t_s += kFrame_s;
+      (void)h.referee.update(h.t_s, BallTruth{ball, {0.0, 0.0}}, rs);
+      for (const RefereeMessage& m : h.referee.take_messages()) h.messages.push_back(m);
+    }
+  };
+  frames(2.0, robots);
+  EXPECT_EQ(h.messages.back().command, C::kBallPlacementYellow);
+  // It backs off: 0.5 s later the free kick.
+  std::vector<RobotTruth> away = robots;
+  away[0].pose.pos_m.x() += 0.1;
+  frames(0.4, away);
+  EXPECT_EQ(h.messages.back().command, C::kBallPlacementYellow);
+  frames(0.2, away);
+  EXPECT_EQ(h.messages.back().command, C::kDirectFreeYellow);
+  EXPECT_EQ(h.referee.placement_stats().yellow.succeeded, 1);
+  EXPECT_EQ(h.referee.placement_stats().yellow.failed, 0);
+  EXPECT_NEAR(h.referee.placement_stats().yellow.succeeded_time_max_s, 2.6, 0.05);  // 0.1 s of run_until
+  EXPECT_TRUE(h.placements.empty());
+}
+
+// Past the time limit the placement failed: the ball is moved to the spot, STOP, and the other
+// team takes the free kick.
+TEST(AutoReferee, RobotsPlacementThatTimesOutGivesTheFreeKickToTheOtherTeam) {
+  RefereeConfig config;
+  config.start_with_kickoff = false;
+  config.placement = PlacementMode::kRobots;
+  config.placement_time_s = 5.0;
+  Harness h(config);
+  h.run_until(0.5);
+  h.referee.touched(TeamColor::kBlue);
+  h.ball_to({1.2, 3.0 + kBallRadius_m + 0.02});
+  h.run_until(h.t_s + config.stop_s + 0.1);
+  ASSERT_EQ(h.messages.back().command, C::kBallPlacementYellow);
+  const Vec2 target = *h.messages.back().designated_position_m;
+  h.run_until(h.t_s + config.placement_time_s + 0.1);
+  EXPECT_EQ(h.messages.back().command, C::kStop);
+  ASSERT_EQ(h.placements.size(), 1u);
+  EXPECT_EQ(h.placements[0], target);
+  h.run_until(h.t_s + config.stop_s + 0.1);
+  EXPECT_EQ(h.messages.back().command, C::kDirectFreeBlue);
+  EXPECT_EQ(h.referee.placement_stats().yellow.issued, 1);
+  EXPECT_EQ(h.referee.placement_stats().yellow.failed, 1);
+  EXPECT_EQ(h.referee.placement_stats().blue, TeamPlacementStats{});
+}
+
 }  // namespace
 }  // namespace playmaker::sim

@@ -290,5 +290,21 @@ TEST(LegacyReferee, SequenceOfAMatch) {
   EXPECT_GE(ref.state().command_counter, 8u);
 }
 
+TEST_F(RefereeStateTest, OurRobotLimitIsOurColoursMaxAllowedBots) {
+  EXPECT_EQ(s().our_max_robots, -1);
+  RefereeMessage m;
+  m.command = C::kStop;
+  m.command_counter = ++counter;
+  m.stage = RefereeStage::kNormalFirstHalf;
+  m.goalie_blue = 4;
+  m.max_allowed_blue = 5;
+  m.max_allowed_yellow = 6;
+  ref.on_message(m);
+  EXPECT_EQ(s().our_max_robots, 5);
+  m.max_allowed_blue.reset();
+  ref.on_message(m);
+  EXPECT_EQ(s().our_max_robots, -1) << "no limit said: none";
+}
+
 }  // namespace
 }  // namespace playmaker::world

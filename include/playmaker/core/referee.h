@@ -68,6 +68,10 @@ struct RefereeMessage {
   int goalie_yellow = -1;
   std::optional<Vec2> designated_position_m;  // ball placement target, vision frame
   std::optional<bool> blue_on_positive_half;  // blue's goal at +x
+  // How many robots each team may have on the field (TeamInfo.max_allowed_bots, field 13); none:
+  // the source does not say (no limit).
+  std::optional<int> max_allowed_blue;
+  std::optional<int> max_allowed_yellow;
   // The teams' names as the game controller has them (TeamInfo.name); empty from sources that
   // do not name teams (the legacy box, the console, the simulator).
   std::string blue_team_name;

@@ -1,7 +1,8 @@
 #pragma once
 // Who may move this frame (play-language-facts.md §1.8): nobody in Halt or Timeout; on our restart
 // only the highest-priority role (and the goalie) until the kick; the goalie not on a neutral
-// restart when configured so. A pure function of the referee state; the executor holds the rest.
+// restart when configured so. Our ball placement holds nobody: the placer places the ball and
+// the others keep STOP's rules (tactics' apply_rules). A pure function of the referee state; the executor holds the rest.
 
 #include "playmaker/world/world.h"
 
@@ -11,6 +12,7 @@ struct MovePermissions {
   bool halted = false;            // Halt or Timeout: nobody moves
   bool our_restart_kick = false;  // our restart, to be kicked: only the top role (and goalie) move
   bool neutral_restart = false;   // a restart phase owned by neither team
+  bool our_placement = false;     // our BALL_PLACEMENT: the executor's placer carries the ball
   bool operator==(const MovePermissions&) const = default;
 };
 

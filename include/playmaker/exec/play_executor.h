@@ -13,6 +13,12 @@
 // - Opportunism: shoot in offense, clear in defense, for a robot that can within 0.5 s.
 // - Who moves: nobody in Halt/Timeout; on our restart only the highest-priority role (and the
 //   goalie) until the kick; the goalie not on a neutral restart.
+// - Our ball placement (BALL_PLACEMENT for us): the robot that can place the ball soonest (the
+//   place_ball tactic's estimate; the goalie only when alone) runs place_ball, kept for the whole
+//   placement; every other robot runs what it would (STOP's rules, from apply_rules).
+// - The referee's robot limit (GameState::our_max_robots): the robots over it — extras first,
+//   then the lowest-priority roles, never the goalie — leave the field to beside the nearer touch
+//   line at the half-way line, and play no part (Job::kOff).
 // - Termination: DONE conditions, TIMEOUT (counted only while the game runs), an aborted active
 //   tactic, and (optionally) the end of the sequence. Goals and referee restarts are the
 //   Strategy's business (they need credit across plays).
@@ -55,6 +61,8 @@ enum class Job {
   kRole,    // holds play role `role_index`
   kGoalie,  // the goalie, outside the play
   kExtra,   // a field robot without a role (the safe default)
+  kPlacer,  // places the ball in our BALL_PLACEMENT
+  kOff,     // over the referee's robot limit: off the field
 };
 [[nodiscard]] std::string_view to_string(Job job);
 
@@ -130,6 +138,10 @@ class PlayExecutor {
   // The robot id holding each role (-1: unfilled), as of the last update().
   [[nodiscard]] const std::vector<int>& role_robot_ids() const { return role_robot_ids_; }
   [[nodiscard]] int opportunist_id() const { return opportunist_id_; }
+  // The robot placing the ball in our placement (-1: none), and those over the robot limit, as
+  // of the last update().
+  [[nodiscard]] int placer_id() const { return placer_id_; }
+  [[nodiscard]] const std::vector<int>& taken_off_ids() const { return taken_off_; }
   // Tactics made so far (for a play's roles, defaults, the goalie, opportunists): the frames
   // that make one are the ones that may allocate (tests/alloc).
   [[nodiscard]] std::uint64_t tactics_made() const { return tactics_made_; }
@@ -167,6 +179,11 @@ class PlayExecutor {
   void run_tactic(tactics::Tactic* tactic, int role_index, const world::World& world,
                   const world::RobotState& robot, RobotOutput& o);
   void drop_opportunist();
+  // The placer for our placement (kept while it is seen), from field_ or the goalie when alone.
+  void choose_placer(const world::World& world);
+  // The robots over the referee's limit (kept while the count stays), removed from field_.
+  void choose_taken_off(const world::World& world);
+  void run_taken_off(const world::World& world, const world::RobotState& robot, RobotOutput& o);
   void make_step_tactics(bool first);
   void assign_roles(const world::World& world, const std::vector<const world::RobotState*>& field);
   // Offense: the goal is open enough from the ball for the opportunity shot to replace a role's
@@ -211,6 +228,13 @@ class PlayExecutor {
   std::vector<const world::RobotState*> default_ids_;
   std::vector<std::size_t> default_variant_;
   std::vector<std::unique_ptr<tactics::Tactic>> default_protos_;
+
+  play::TacticCall placement_call_;
+  std::unique_ptr<tactics::Tactic> placement_proto_;  // for the placer's estimates
+  std::unique_ptr<tactics::Tactic> placement_tactic_;
+  int placer_id_ = -1;
+  std::vector<int> taken_off_;
+  std::vector<std::pair<int, int>> off_rank_;  // choose_taken_off's scratch: (rank, robot id)
 
   int opportunist_id_ = -1;
   world::Situation opportunist_situation_ = world::Situation::kSpecial;

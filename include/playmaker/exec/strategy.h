@@ -132,6 +132,7 @@ class Strategy {
   void credit_stoppage(play::Outcome outcome, const std::string& reason, double stoppage_t_s);
   void end_current(std::optional<play::Outcome> outcome, const std::string& reason, double t_s);
   void select(const world::World& world);
+  [[nodiscard]] static bool our_placement(const world::GameState& g);
 
   StrategyConfig cfg_;
   play::Playbook playbook_;

@@ -5,12 +5,16 @@
 // team that conceded), the ball leaving the field (STOP, placement, free kick for the other team),
 // no progress (STOP, a neutral spot, FORCE_START), halves and the end of the match.
 //
-// Ball placement is done by the simulator teleporting the ball ("restart placement") where
-// `update` says, instead of a robot carrying it as the game controller's BALL_PLACEMENT asks: it
-// keeps simulated matches moving and tests simple. No BALL_PLACEMENT command is issued; the free
-// kick's message carries the spot in designated_position_m.
+// Ball placement (RefereeConfig::placement): by default the simulator teleports the ball
+// ("restart placement") where `update` says, instead of a robot carrying it as the game
+// controller's BALL_PLACEMENT asks: it keeps simulated matches moving and tests simple. No
+// BALL_PLACEMENT command is issued; the free kick's message carries the spot in
+// designated_position_m. With PlacementMode::kRobots a free kick after the ball out is preceded by
+// BALL_PLACEMENT_* for the team that takes it, and the referee watches the true ball and that
+// team's robots (update's `ball` and `robots`) until the placement succeeds or its time is up.
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "playmaker/core/field.h"
@@ -21,10 +25,33 @@
 
 namespace playmaker::sim {
 
+// One team's ball placements under PlacementMode::kRobots.
+struct TeamPlacementStats {
+  int issued = 0;
+  int succeeded = 0;
+  int failed = 0;  // the time limit passed: the ball was moved and the free kick went to the other
+  double succeeded_time_sum_s = 0.0;  // from BALL_PLACEMENT to success, over the succeeded ones
+  double succeeded_time_max_s = 0.0;
+
+  bool operator==(const TeamPlacementStats&) const = default;
+};
+struct PlacementStats {
+  TeamPlacementStats blue;
+  TeamPlacementStats yellow;
+
+  [[nodiscard]] const TeamPlacementStats& of(TeamColor t) const {
+    return t == TeamColor::kBlue ? blue : yellow;
+  }
+  bool operator==(const PlacementStats&) const = default;
+};
+
 // Copyable value.
 class AutoReferee {
  public:
-  AutoReferee(const RefereeConfig& config, const FieldGeometry& field, double ball_radius_m);
+  // `robot_radius_m`: how far a robot's body reaches from its centre, for the placement's
+  // "no robot of the placing team within 0.05 m of the ball".
+  AutoReferee(const RefereeConfig& config, const FieldGeometry& field, double ball_radius_m,
+              double robot_radius_m = 0.09);
 
   // The ball after a physics step. Returns the goal when the ball has just fully crossed a goal
   // line inside the goal and the goal counts (in play; or always when the referee is off, once
@@ -39,7 +66,15 @@ class AutoReferee {
   // needs it there now: as the STOP before the restart begins (as ball placement does, so that
   // both teams take their 0.5 m from the ball where the restart will be), and again when the
   // restart is issued if the ball was moved off the spot meanwhile.
-  [[nodiscard]] std::optional<Vec2> update(double t_s, const Vec2& ball_m);
+  // `ball` and `robots` (vision frame) are read only while a robots' placement is watched.
+  [[nodiscard]] std::optional<Vec2> update(double t_s, const BallTruth& ball,
+                                           std::span<const RobotTruth> robots);
+  [[nodiscard]] std::optional<Vec2> update(double t_s, const Vec2& ball_m) {
+    return update(t_s, BallTruth{ball_m, {0.0, 0.0}}, {});
+  }
+  // A robots' placement is on (update wants the ball's velocity and the robots).
+  [[nodiscard]] bool watching_placement() const { return phase_ == Phase::kPlacement; }
+  [[nodiscard]] const PlacementStats& placement_stats() const { return placement_stats_; }
 
   // A command from a person acting as the referee (the live view's buttons): HALT, STOP,
   // FORCE_START, NORMAL_START, PREPARE_KICKOFF_*, PREPARE_PENALTY_*, DIRECT_FREE_*,
@@ -68,6 +103,7 @@ class AutoReferee {
     kPrepareKickoff,  // PREPARE_KICKOFF_*, until NORMAL_START at `restart_at_s_`
     kKickoffReady,    // NORMAL_START, until the ball moves
     kFreeKick,        // DIRECT_FREE_*, until the ball moves
+    kPlacement,       // BALL_PLACEMENT_* (PlacementMode::kRobots), until it succeeds or fails
     kHalfTime,        // the break, until `restart_at_s_`
     kOver,            // POST_GAME, HALT
     kManual,          // a person's command (command()), until their next one
@@ -77,6 +113,7 @@ class AutoReferee {
     RestartKind kind = RestartKind::kKickoff;
     TeamColor team = TeamColor::kBlue;
     Vec2 pos_m{0.0, 0.0};
+    bool placed = false;  // the ball is (being) teleported to pos_m: no robots' placement
   };
 
   // What advance_phase() did to this frame: whether the frame ends there (nothing more to watch),
@@ -87,7 +124,12 @@ class AutoReferee {
   };
 
   // update() less the STOP's placement: the phases, and the placement again at the restart.
-  [[nodiscard]] std::optional<Vec2> step(double t_s, const Vec2& ball_m);
+  [[nodiscard]] std::optional<Vec2> step(double t_s, const BallTruth& ball,
+                                         std::span<const RobotTruth> robots);
+  // A robots' placement this frame: success (the free kick), failure (the ball teleported and a
+  // STOP before the other team's free kick), or on.
+  [[nodiscard]] PhaseStep watch_placement(double t_s, const BallTruth& ball,
+                                          std::span<const RobotTruth> robots);
   // The first frame: a kickoff after a STOP, or straight into play.
   void start(double t_s, const Vec2& ball_m);
   // The half's clock; at its end, half time or the end of the match. True when it ended now.
@@ -108,6 +150,7 @@ class AutoReferee {
   RefereeConfig config_;
   FieldGeometry field_;
   double ball_radius_m_;
+  double robot_radius_m_;
   RefereeMessage state_;
   std::vector<RefereeMessage> outbox_;
   Phase phase_ = Phase::kRunning;
@@ -123,6 +166,9 @@ class AutoReferee {
   Vec2 restart_spot_m_{0.0, 0.0};  // the ball's spot at a kickoff or free kick
   std::optional<Vec2> placement_;  // for update() to return: the STOP's restart spot
   bool started_ = false;
+  double placement_start_s_ = 0.0;
+  double placement_ok_since_s_ = -1.0;  // the ball placed and left alone since (-1: not now)
+  PlacementStats placement_stats_;
 };
 
 }  // namespace playmaker::sim

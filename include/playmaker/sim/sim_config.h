@@ -76,6 +76,12 @@ struct RadioConfig {
   bool operator==(const RadioConfig&) const = default;
 };
 
+// How the ball gets to a free kick's spot after it left the field.
+enum class PlacementMode {
+  kTeleport,  // the simulator moves it there during the STOP (no BALL_PLACEMENT is issued)
+  kRobots,    // BALL_PLACEMENT_* for the team that takes the free kick: its robots carry it
+};
+
 struct RefereeConfig {
   bool enabled = true;  // off: no commands, no placement (goals are still listed)
   // True: the game starts with STOP and a kickoff; false: it starts running (FORCE_START at 0 s),
@@ -94,6 +100,12 @@ struct RefereeConfig {
   double no_progress_s = 10.0;
   double no_progress_distance_m = 0.05;  // the ball moved less than this from where it stopped
   double restart_line_distance_m = 0.2;  // free kicks after the ball out are this far inside
+  // kRobots: after the ball out, STOP, then BALL_PLACEMENT for the free kick's team, which has
+  // placement_time_s (the rules' 30 s) to put the ball within 0.15 m of the spot; past it the
+  // ball is moved there and the free kick goes to the other team. Kickoffs and neutral restarts
+  // are placed by teleporting in both modes.
+  PlacementMode placement = PlacementMode::kTeleport;
+  double placement_time_s = 30.0;
 
   bool operator==(const RefereeConfig&) const = default;
 };

@@ -24,6 +24,7 @@
 #include "playmaker/core/referee.h"
 #include "playmaker/core/robot_command.h"
 #include "playmaker/core/robot_model.h"
+#include "playmaker/sim/auto_referee.h"
 #include "playmaker/sim/sim_config.h"
 #include "playmaker/sim/truth.h"
 
@@ -80,6 +81,8 @@ class Simulator {
   bool issue_referee_command(RefereeCommand command, std::optional<Vec2> target_m = std::nullopt);
   // The referee's current state (command, stage, time left, score).
   [[nodiscard]] const RefereeMessage& referee() const;
+  // The auto-referee's robots' placements so far (RefereeConfig::placement).
+  [[nodiscard]] const PlacementStats& placement_stats() const;
   [[nodiscard]] bool match_over() const;
   // The team whose robot touched the ball last (AutoReferee::last_touch); nullopt: nobody since
   // the last restart.

@@ -70,14 +70,18 @@ struct GameState {
   int our_goalie_id = -1;
   int their_goalie_id = -1;
   std::optional<Vec2> placement_target_m;  // attack frame
+  // How many robots the referee lets us have on the field (TeamInfo.max_allowed_bots; -1: no
+  // limit given).
+  int our_max_robots = -1;
 
   [[nodiscard]] bool running() const { return phase == GamePhase::kRunning; }
   // Whether our robots may touch the ball now: in normal play, and for our own restart once it
-  // may be taken (a free kick at once, a kickoff or penalty after NORMAL_START).
+  // may be taken (a free kick at once, a kickoff or penalty after NORMAL_START), and in our ball
+  // placement (the placer only: tactics' apply_rules keeps the others off it).
   [[nodiscard]] bool we_may_touch_ball() const {
     if (running()) return true;
     if (restart_owner != Side::kUs) return false;
-    return phase == GamePhase::kFreeKick ||
+    return phase == GamePhase::kFreeKick || phase == GamePhase::kBallPlacement ||
            ((phase == GamePhase::kKickoff || phase == GamePhase::kPenalty) && ready);
   }
   [[nodiscard]] bool stopped() const {
