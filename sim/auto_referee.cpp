@@ -159,8 +159,8 @@ std::optional<Vec2> AutoReferee::step(double t_s, const BallTruth& ball,
   if (!started_) start(t_s, ball_m);
   if (phase_ == Phase::kOver) return std::nullopt;
   if (end_half_when_due(t_s)) return std::nullopt;
-  const PhaseStep next = phase_ == Phase::kPlacement ? watch_placement(t_s, ball, robots)
-                                                     : advance_phase(t_s, ball_m);
+  const PhaseStep next =
+      phase_ == Phase::kPlacement ? watch_placement(t_s, ball, robots) : advance_phase(t_s, ball_m);
   if (next.frame_done) return next.place;
   if (phase_ != Phase::kRunning && phase_ != Phase::kKickoffReady && phase_ != Phase::kFreeKick)
     return std::nullopt;
@@ -343,8 +343,8 @@ AutoReferee::PhaseStep AutoReferee::watch_placement(double t_s, const BallTruth&
     const double gap_m = (r.pose.pos_m - ball.pos_m).norm() - robot_radius_m_ - ball_radius_m_;
     if (r.team == team && gap_m < kPlacementClear_m) ok = false;
   }
-  TeamPlacementStats& stats = team == TeamColor::kBlue ? placement_stats_.blue
-                                                       : placement_stats_.yellow;
+  TeamPlacementStats& stats =
+      team == TeamColor::kBlue ? placement_stats_.blue : placement_stats_.yellow;
   if (!ok) {
     placement_ok_since_s_ = -1.0;
   } else if (placement_ok_since_s_ < 0.0) {

@@ -1,8 +1,8 @@
 // The active tactics, which handle the ball: shoot, steal, clear, active_def, pass, receive_pass,
 // dribble_to_shoot, dribble_to_region, spin_to_region, dribble_to_position, receive_deflection,
-// charge_ball, place_ball. Status as CMDragons' robot layer: a kick ends shoot (Succeeded), pass and clear
-// (Completed); the ball on the front ends receive_pass and steal; the ball in the region ends
-// dribble_to_region / spin_to_region; the robot within 20 mm of its target ends
+// charge_ball, place_ball. Status as CMDragons' robot layer: a kick ends shoot (Succeeded), pass
+// and clear (Completed); the ball on the front ends receive_pass and steal; the ball in the region
+// ends dribble_to_region / spin_to_region; the robot within 20 mm of its target ends
 // dribble_to_position / dribble_to_shoot. Busy while the kicker is armed in the kick run.
 
 #include <algorithm>
@@ -547,8 +547,7 @@ class PlaceBall final : public TacticWith<PlaceBall, std::optional<play::Coordin
         in = go_to_pose(back);
         in.avoid_ball = false;  // straight back, not around it
         in.max_speed_mps = kBackSpeed_mps;
-        if (phase_ == Phase::kBack &&
-            at_pose(robot, back, cfg.common.position_tolerance_m))
+        if (phase_ == Phase::kBack && at_pose(robot, back, cfg.common.position_tolerance_m))
           phase_ = Phase::kDone;
         if (phase_ == Phase::kDone) status = Status::kCompleted;
         break;

@@ -117,8 +117,8 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
         in.target_vel_mps = Vec2::Zero();
       }
       if (their_placement && game.placement_target_m) {
-        const Vec2 moved =
-            away_from_segment(ball, *game.placement_target_m, in.target.pos_m, robot.pose.pos_m, keep);
+        const Vec2 moved = away_from_segment(ball, *game.placement_target_m, in.target.pos_m,
+                                             robot.pose.pos_m, keep);
         if (moved != in.target.pos_m) {
           in.target.pos_m = moved;
           in.target_vel_mps = Vec2::Zero();

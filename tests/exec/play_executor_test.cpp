@@ -693,8 +693,7 @@ TEST(PlayExecutor, OurPlacementHasTheNearestFieldRobotPlaceTheBallAndNobodyHeld)
       EXPECT_EQ(o.intent.dribbler, 0.0) << o.robot_id;
       EXPECT_EQ(o.intent.kick_speed_mps, 0.0) << o.robot_id;
       if (o.intent.mode == tactics::Intent::Mode::kPosition && o.job != Job::kGoalie) {
-        EXPECT_GE((o.intent.target.pos_m - w.ball.pos_m).norm(),
-                  tcfg.common.stop_ball_clearance_m)
+        EXPECT_GE((o.intent.target.pos_m - w.ball.pos_m).norm(), tcfg.common.stop_ball_clearance_m)
             << o.robot_id;
         EXPECT_LE(o.intent.max_speed_mps, tcfg.common.stop_max_speed_mps) << o.robot_id;
       }

@@ -164,10 +164,10 @@ TEST(RefereeCodec, RoundTripsMaxAllowedBotsAndLeavesThemUnsetWhenAbsent) {
   // A count no team has is dropped, not trusted.
   packet.mutable_yellow()->set_max_allowed_bots(1000);
   const std::string bytes = packet.SerializeAsString();
-  const auto bad = decode_referee(
-      std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                                    bytes.size()),
-      1.0, &error);
+  const auto bad =
+      decode_referee(std::span<const std::uint8_t>(
+                         reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
+                     1.0, &error);
   ASSERT_TRUE(bad) << error;
   EXPECT_FALSE(bad->max_allowed_yellow);
 }

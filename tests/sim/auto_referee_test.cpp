@@ -460,7 +460,8 @@ TEST(AutoReferee, RobotsPlacementSucceedsWhenTheBallIsLeftAtTheTarget) {
   EXPECT_EQ(h.messages.back().command, C::kDirectFreeYellow);
   EXPECT_EQ(h.referee.placement_stats().yellow.succeeded, 1);
   EXPECT_EQ(h.referee.placement_stats().yellow.failed, 0);
-  EXPECT_NEAR(h.referee.placement_stats().yellow.succeeded_time_max_s, 2.6, 0.05);  // 0.1 s of run_until
+  EXPECT_NEAR(h.referee.placement_stats().yellow.succeeded_time_max_s, 2.6,
+              0.05);  // 0.1 s of run_until
   EXPECT_TRUE(h.placements.empty());
 }
 

@@ -2,7 +2,8 @@
 // Who may move this frame (play-language-facts.md §1.8): nobody in Halt or Timeout; on our restart
 // only the highest-priority role (and the goalie) until the kick; the goalie not on a neutral
 // restart when configured so. Our ball placement holds nobody: the placer places the ball and
-// the others keep STOP's rules (tactics' apply_rules). A pure function of the referee state; the executor holds the rest.
+// the others keep STOP's rules (tactics' apply_rules). A pure function of the referee state; the
+// executor holds the rest.
 
 #include "playmaker/world/world.h"
 
