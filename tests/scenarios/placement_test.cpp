@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -40,6 +41,13 @@ std::optional<double> placed_by(app::Harness& loop, TeamColor team, const Vec2& 
   double ok_since = -1.0;
   while (loop.sim().time_s() - start_s < limit_s) {
     loop.step();
+    if (std::getenv("PLACEMENT_DEBUG") && loop.sim().frame_number() % 60 == 0) {
+      const auto& w = loop.world(team);
+      std::printf("t %.1f ball %.2f %.2f phase %d owner %d us %zu\n", loop.sim().time_s(),
+                  loop.sim().ball().pos_m.x(), loop.sim().ball().pos_m.y(),
+                  static_cast<int>(w.game.phase), static_cast<int>(w.game.restart_owner),
+                  w.us.size());
+    }
     const sim::TruthState t = loop.sim().truth();
     bool ok = (t.ball.pos_m - target).norm() <= 0.15 && t.ball.vel_mps.norm() < 0.1;
     for (const auto& r : t.robots)
@@ -77,6 +85,9 @@ int corner_placements(const app::AppConfig& config, const char* name, int seeds)
     loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0, 1, 2}}, {});
     loop.sim().place_ball(ball);
     loop.step();
+    // The harness's own FORCE_START without a referee is command 1: the referee's first is
+    // taken for a repeat of it.
+    EXPECT_TRUE(loop.sim().issue_referee_command(RefereeCommand::kStop));
     EXPECT_TRUE(loop.sim().issue_referee_command(RefereeCommand::kBallPlacementBlue, target));
     const auto took = placed_by(loop, TeamColor::kBlue, target);
     if (took) {
@@ -122,6 +133,7 @@ TEST(PlacementScenario, DuringTheirPlacementOurRobotsKeepHalfAMetreFromTheBallTa
     loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0, 1, 2, 3, 4, 5}, .goalie_id = 5}, {});
     loop.sim().place_ball(ball);
     loop.step();
+    ASSERT_TRUE(loop.sim().issue_referee_command(RefereeCommand::kStop));  // as above
     ASSERT_TRUE(loop.sim().issue_referee_command(RefereeCommand::kBallPlacementYellow, target));
     for (int i = 0; i < static_cast<int>(5.0 / kFrame_s); ++i) {
       loop.step();
