@@ -216,13 +216,15 @@ std::string rules_line(const sim::TeamRulesReport& t) {
                        t[rule].episodes, t[rule].frames);
   }
   return out.empty() ? "none" : out;
-  nlohmann::json placement_json(const sim::TeamPlacementStats& p) {
-    return {{"issued", p.issued},
-            {"succeeded", p.succeeded},
-            {"failed", p.failed},
-            {"succeeded_time_sum_s", p.succeeded_time_sum_s},
-            {"succeeded_time_max_s", p.succeeded_time_max_s}};
-  }
+}
+
+nlohmann::json placement_json(const sim::TeamPlacementStats& p) {
+  return {{"issued", p.issued},
+          {"succeeded", p.succeeded},
+          {"failed", p.failed},
+          {"succeeded_time_sum_s", p.succeeded_time_sum_s},
+          {"succeeded_time_max_s", p.succeeded_time_max_s}};
+}
 
 }  // namespace
 
