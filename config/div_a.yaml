@@ -29,4 +29,7 @@ strategy:
       - "position {(-0.15 hl) 0}"
       - "position {(0.35 hl) (0.3 hw)}"
       - "position {(0.35 hl) (-0.3 hw)}"
+tactics_overrides:
+  common:
+    kickoff_keep_own_half: true  # today's rule: the whole body in our half until the kick
 playbook: ../plays/divisions/main.plb

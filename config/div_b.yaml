@@ -24,4 +24,7 @@ strategy:
       - "block (dd + 200) (dd + 700) -1"
       - "position {(-0.45 hl) (0.45 hw)}"
       - "position {(-0.45 hl) (-0.45 hw)}"
+tactics_overrides:
+  common:
+    kickoff_keep_own_half: true  # today's rule: the whole body in our half until the kick
 playbook: ../plays/divisions/main.plb

@@ -205,14 +205,18 @@ void RulesMonitor::check_robot(const RobotTruth& r, const Vec2& ball_m, bool pos
       ball_m_away < near_m)
     note(Rule::kFreeKickDistance, fmt::format("{:.3f} m from the ball", ball_m_away));
 
+  // Judged from NORMAL_START, when the kick may be taken, until the ball is in play: the
+  // preparation is the time the rules give the teams to get there.
   const bool kickoff_prepare = kickoff_team(command_).has_value();
-  if (restart_.kickoff && (kickoff_prepare || !restart_.taken)) {
+  if (restart_.kickoff && !kickoff_prepare && !restart_.taken) {
     // How far the body reaches into the other half (the own half is x > 0 for a team at +x).
     const double over_m = (positive ? -p.x() : p.x()) + robot_radius_m_;
     const bool defending = *restart_.kickoff != r.team;
     const double circle_m =
         field_.center_circle_radius_m + robot_radius_m_ - config_.kickoff_tolerance_m;
-    if (over_m > config_.kickoff_tolerance_m)
+    // The kicker at the ball may reach over the line to kick it (its body touches the ball).
+    const bool kicker = !defending && (p - ball_m).norm() < robot_radius_m_ + 0.05;
+    if (over_m > config_.kickoff_tolerance_m && !kicker)
       note(Rule::kKickoffPosition, "outside its own half");
     else if (defending && p.norm() < circle_m)
       note(Rule::kKickoffPosition, "in the centre circle");

@@ -11,3 +11,4 @@ kick_detect_speed_mps: 0.8      # a ball faster than this leaving an armed kicke
 kick_detect_window_s: 0.3         # ... within this long after arming it
 ball_still_speed_mps: 0.1       # below this the ball lies still
 wall_clearance_m: 0.01          # robot centres stay radius + this from the walls (nav boundary margin 0.005 + tracking)
+kickoff_keep_own_half: false    # today's rule for the body at a kickoff (on in config/div_*.yaml; the 2002 matches were measured without it)

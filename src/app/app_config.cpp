@@ -1,6 +1,8 @@
 #include "app_config.h"
 #include "playmaker/source_tree.h"
 
+#include <vector>
+
 namespace playmaker::app {
 
 void read(config::Node& n, LoopConfig& loop) {
@@ -25,8 +27,10 @@ namespace {
 // `base:` chains deeper than this are a loop (a division file on the main one is two).
 constexpr int kMaxBaseDepth = 8;
 
-AppConfig read_app_config(config::Node& root, int depth) {
-  AppConfig c;
+// One file of a `base:` chain read over `c`; its `tactics_overrides` (base first) are collected
+// in `overrides`, for the tactics loaded once the whole chain is read.
+void read_app_config(config::Node& root, int depth, AppConfig& c,
+                     std::vector<config::Node>& overrides) {
   // `base: FILE`: another top-level configuration read first; this file's sections are read over
   // it, key by key (a division's file changes the field, the robot, the team and a few numbers
   // and keeps everything else of config/playmaker.yaml).
@@ -38,7 +42,7 @@ AppConfig read_app_config(config::Node& root, int depth) {
                                    " nested base files: does a base name itself?");
     }
     config::Node base_root = config::Node::load_file(root.folder() / base);
-    c = read_app_config(base_root, depth + 1);
+    read_app_config(base_root, depth + 1, c, overrides);
   }
   c.source_file = root.file();
   if (auto n = root.child("field")) read(*n, c.field);
@@ -56,21 +60,26 @@ AppConfig read_app_config(config::Node& root, int depth) {
     root.get("tactics", tactics);
     c.tactics_folder = root.folder() / tactics;
   }
-  // Always again: the tactics' defaults depend on the robot model.
-  c.tactics = tactics::load_tactics_config(c.tactics_folder, c.robot);
+  // Tactic tunables over the folder's files, key by key (a division's kickoff rule).
+  if (auto n = root.child("tactics_overrides")) overrides.push_back(std::move(*n));
   if (base.empty() || root.has("playbook")) {
     std::string playbook = "../plays/main.plb";
     root.get("playbook", playbook);
     c.playbook = root.folder() / playbook;
   }
   root.finish();
-  return c;
 }
 
 }  // namespace
 
 AppConfig read_app_config(config::Node& root) {
-  return read_app_config(root, 0);
+  AppConfig c;
+  std::vector<config::Node> overrides;
+  read_app_config(root, 0, c, overrides);
+  // Once, with the chain's last robot model: the tactics' defaults depend on it.
+  c.tactics = tactics::load_tactics_config(c.tactics_folder, c.robot);
+  for (config::Node& n : overrides) tactics::read_overrides(n, c.tactics);
+  return c;
 }
 
 std::filesystem::path default_config_path() {

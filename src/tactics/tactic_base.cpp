@@ -126,6 +126,17 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
       }
     }
   }
+  // A kickoff until the ball is in play: every robot in its own half, its body too (the rules;
+  // the defenders' 0.5 m from the ball above keeps them out of the centre circle). The kicker
+  // kicks in ball mode, which this leaves alone.
+  if (cfg.common.kickoff_keep_own_half && game.phase == world::GamePhase::kKickoff &&
+      in.mode == Intent::Mode::kPosition) {
+    const double max_x = -(cfg.robot.radius_m + cfg.common.defense_area_margin_m);
+    if (in.target.pos_m.x() > max_x) {
+      in.target.pos_m.x() = max_x;
+      in.target_vel_mps = Vec2::Zero();
+    }
+  }
   if (stop || their_placement) {
     in.max_speed_mps = in.max_speed_mps > 0.0
                            ? std::min(in.max_speed_mps, cfg.common.stop_max_speed_mps)

@@ -20,6 +20,7 @@ void read(config::Node& n, CommonConfig& c) {
   n.get("kick_detect_window_s", c.kick_detect_window_s, 0.0, 5.0);
   n.get("ball_still_speed_mps", c.ball_still_speed_mps, 0.0, 2.0);
   n.get("wall_clearance_m", c.wall_clearance_m, 0.0, 1.0);
+  n.get("kickoff_keep_own_half", c.kickoff_keep_own_half);
   n.finish();
 }
 
@@ -204,6 +205,24 @@ TacticsConfig load_tactics_config(const std::filesystem::path& folder, const Rob
   read_file_if_present(folder, "mark", c.mark);
   read_file_if_present(folder, "position", c.position);
   return c;
+}
+
+void read_overrides(config::Node& node, TacticsConfig& c) {
+  const auto family = [&](std::string_view name, auto& out) {
+    if (auto n = node.child(name)) read(*n, out);
+  };
+  family("common", c.common);
+  family("shoot", c.shoot);
+  family("pass", c.pass);
+  family("receive", c.receive);
+  family("clear", c.clear);
+  family("capture", c.capture);
+  family("dribble", c.dribble);
+  family("goalie", c.goalie);
+  family("defend", c.defend);
+  family("mark", c.mark);
+  family("position", c.position);
+  node.finish();
 }
 
 std::filesystem::path default_tactics_folder() {

@@ -45,6 +45,10 @@ TEST(DivisionConfig, EachDivisionPicksFieldTeamRobotAndPlaybook) {
   EXPECT_EQ(b.world.latency_s, base.world.latency_s);
   EXPECT_EQ(b.loop.frame_period_s, base.loop.frame_period_s);
   EXPECT_EQ(b.strategy.adaptation.rule, base.strategy.adaptation.rule);
+  // Today's kickoff rule, through tactics_overrides; the 2002 configuration keeps it off.
+  EXPECT_TRUE(b.tactics.common.kickoff_keep_own_half);
+  EXPECT_FALSE(base.tactics.common.kickoff_keep_own_half);
+  EXPECT_EQ(b.tactics.dribble.max_speed_mps, base.tactics.dribble.max_speed_mps);
 
   const AppConfig a = load_app_config(*division_config_path("a"));
   EXPECT_EQ(a.field.name, "ssl-div-a");
@@ -70,6 +74,26 @@ TEST(DivisionConfig, BaseIsReadFirstAndOverriddenKeyByKey) {
   EXPECT_EQ(c.playbook, base.playbook);
   EXPECT_EQ(c.tactics_folder, base.tactics_folder);
   EXPECT_EQ(c.source_file, p.string());
+}
+
+TEST(DivisionConfig, TacticsOverridesAreReadOverTheFolderAlongTheBaseChain) {
+  const fs::path lower =
+      write_temp("lower.yaml", "base: " + default_config_path().string() +
+                                   "\ntactics_overrides:\n  dribble:\n    max_speed_mps: 1.1\n");
+  const fs::path upper =
+      write_temp("upper.yaml",
+                 "base: lower.yaml\ntactics_overrides:\n  common:\n    stop_max_speed_mps: 1.2\n");
+  const AppConfig c = load_app_config(upper);
+  EXPECT_DOUBLE_EQ(c.tactics.dribble.max_speed_mps, 1.1);
+  EXPECT_DOUBLE_EQ(c.tactics.common.stop_max_speed_mps, 1.2);
+  const fs::path bad = write_temp("bad.yaml", "base: " + default_config_path().string() +
+                                                  "\ntactics_overrides:\n  dribbel: {}\n");
+  try {
+    (void)load_app_config(bad);
+    FAIL() << "expected a ConfigError";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("dribbel"), std::string::npos) << e.what();
+  }
 }
 
 TEST(DivisionConfig, ABaseThatNamesItselfIsAnErrorAtItsKey) {

@@ -205,7 +205,11 @@ TEST(RulesMonitor, KickoffPositions) {
       with({robot(TeamColor::kBlue, 0, {-0.12, 0.0}), robot(TeamColor::kBlue, 1, {0.05, 1.0}),
             robot(TeamColor::kYellow, 0, {0.4, 0.0}), robot(TeamColor::kYellow, 1, {0.7, 0.0})},
            0.0);
+  // The preparation is the time to get there: not judged.
   m.observe(t, referee(RefereeCommand::kPrepareKickoffBlue, 1));
+  EXPECT_EQ(m.report().violations(), 0u);
+  // From NORMAL_START until the ball is in play.
+  m.observe(t, referee(RefereeCommand::kNormalStart, 2));
   m.observe(t, referee(RefereeCommand::kNormalStart, 2));
   EXPECT_EQ(m.report().blue[Rule::kKickoffPosition].frames, 2u);
   EXPECT_EQ(m.report().blue[Rule::kKickoffPosition].episodes, 1u);

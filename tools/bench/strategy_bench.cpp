@@ -106,14 +106,20 @@ void BM_Strategy(benchmark::State& state) {
 
 // Eleven a side on the 12 x 9 m field with config/div_a.yaml's strategy (the Hungarian
 // assignment, its extra robots' tactics) and the division plays (plays/divisions/).
-void BM_Strategy11(benchmark::State& state) {
-  const app::AppConfig c = app::load_app_config(*app::division_config_path("a"));
+// /greedy: the same with the paper's prioritised greedy assignment, for the Hungarian method's
+// cost beside it.
+void BM_Strategy11(benchmark::State& state, exec::AssignmentMethod method) {
+  app::AppConfig c = app::load_app_config(*app::division_config_path("a"));
+  c.strategy.executor.assignment = method;
   run_strategy(state, playbook_from(c.playbook.parent_path()), c.strategy, c.tactics,
                static_cast<int>(c.team.robot_ids.size()), c.field);
 }
 
 const auto* const kStrategy5v5 = benchmark::RegisterBenchmark("BM_Strategy/5v5", BM_Strategy);
-const auto* const kStrategy11v11 = benchmark::RegisterBenchmark("BM_Strategy/11v11", BM_Strategy11);
+const auto* const kStrategy11v11 = benchmark::RegisterBenchmark("BM_Strategy/11v11", BM_Strategy11,
+                                                                exec::AssignmentMethod::kOptimal);
+const auto* const kStrategy11v11Greedy = benchmark::RegisterBenchmark(
+    "BM_Strategy/11v11/greedy", BM_Strategy11, exec::AssignmentMethod::kGreedy);
 
 }  // namespace
 }  // namespace playmaker

@@ -33,9 +33,10 @@ namespace playmaker::sim {
 // The limits and tolerances, from the SSL rules of 2024 (robocup-ssl.github.io/ssl-rules).
 struct RulesConfig {
   // Defense area ("a robot touches the defense area with any part of its body"): a robot counts
-  // when its centre is within its radius plus this of the area's rectangle; the margin is the
-  // area's line, which belongs to the area.
-  double defense_area_margin_m = 0.01;
+  // when its centre is within its radius plus this of the area's rectangle. The field files'
+  // sizes are to the lines' outer edges (the line belongs to the area it bounds), so the
+  // rectangle already holds the line: a body that overlaps it touches the area.
+  double defense_area_margin_m = 0.0;
   // STOP: robots slow to 1.5 m/s; the rules give a robot 2 s after the command to do so (and to
   // get 0.5 m from the ball), so neither is counted within stop_grace_s of the STOP. The speed
   // tolerance is the rules' 0.1 m/s ("robots ... exceed the limit by more than 0.1 m/s").

@@ -39,6 +39,11 @@ struct CommonConfig {
   // Navigation keeps a robot's centre its radius plus this from the walls (nav.yaml's
   // boundary_margin_m and a little tracking error): a ball skill only lines up where it can get.
   double wall_clearance_m = 0.01;
+  // Today's kickoff rule for the body, not only the centre: until the ball is in play every
+  // robot's target keeps its whole body in our half (the radius plus defense_area_margin_m from
+  // the halfway line). Off in the 2002 configuration, whose seeded matches were measured without
+  // it; on in the divisions' (config/div_a.yaml, div_b.yaml).
+  bool kickoff_keep_own_half = false;
 
   bool operator==(const CommonConfig&) const = default;
 };
@@ -304,6 +309,10 @@ void read(config::Node& node, PositionConfig& c);
 // *.yaml in the folder, an unknown key or a value out of range throws config::ConfigError naming
 // the file, line and column. `robot` is copied into the result. A caller reloading between games
 // keeps its last good config when this throws.
+// Reads a mapping of tactic families (`common:`, `dribble:`, ... as the folder's file names) over
+// `c`, key by key: a configuration's `tactics_overrides` section.
+void read_overrides(config::Node& node, TacticsConfig& c);
+
 [[nodiscard]] TacticsConfig load_tactics_config(const std::filesystem::path& folder,
                                                 const RobotModel& robot = {});
 

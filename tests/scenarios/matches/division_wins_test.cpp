@@ -13,7 +13,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +33,8 @@ namespace {
 struct Tally {
   int ours = 0, theirs = 0, won = 0, lost = 0, area_frames = 0;
   std::uint64_t safety_violations = 0;
+  std::array<sim::RuleCount, sim::kRuleCount> rules{};  // both teams, every match
+  std::vector<std::string> first_episodes;              // a few, for the log
 };
 
 Tally play_division(const char* division, int default_matches) {
@@ -64,6 +69,16 @@ Tally play_division(const char* division, int default_matches) {
     t.won += ours > theirs ? 1 : 0;
     t.area_frames += m.field_in_own_area_frames_blue + m.field_in_own_area_frames_yellow;
     t.safety_violations += m.safety.violations();
+    for (const TeamColor c : {TeamColor::kBlue, TeamColor::kYellow}) {
+      for (int k = 0; k < sim::kRuleCount; ++k) {
+        t.rules[static_cast<std::size_t>(k)].frames +=
+            m.rules.team(c).rules[static_cast<std::size_t>(k)].frames;
+        t.rules[static_cast<std::size_t>(k)].episodes +=
+            m.rules.team(c).rules[static_cast<std::size_t>(k)].episodes;
+      }
+    }
+    for (const auto& e : m.rules.first_episodes)
+      if (t.first_episodes.size() < 6) t.first_episodes.push_back(e.what);
     std::printf("division %s match %2d (seed %2d, ours %s): main %d - %d naive  [%.0f s]%s%s%s%s\n",
                 division, i + 1, i + 1, ours_blue ? "blue" : "yellow", ours, theirs, m.sim_seconds,
                 m.first_violation.empty() ? "" : "  first defense-area violation: ",
@@ -76,6 +91,28 @@ Tally play_division(const char* division, int default_matches) {
       "%llu safety violations\n",
       division, t.ours, t.theirs, t.won, t.lost, matches, t.area_frames,
       static_cast<unsigned long long>(t.safety_violations));
+  std::string rules;
+  for (int k = 0; k < sim::kRuleCount; ++k) {
+    const sim::RuleCount& r = t.rules[static_cast<std::size_t>(k)];
+    rules += fmt::format("{}{} {} ({} robot-frames)", rules.empty() ? "" : ", ",
+                         sim::to_string(static_cast<sim::Rule>(k)), r.episodes, r.frames);
+  }
+  std::printf("division %s rules, both teams: %s\n", division, rules.c_str());
+  for (const auto& e : t.first_episodes) std::printf("  e.g. %s\n", e.c_str());
+  // Zero of these: the teams keep their size, no kick is over 6.5 m/s, nobody is fast or near
+  // the ball in a STOP after its 2 s. The others are counted and printed, and are what is left
+  // to fix in the tactics (judged on the exact truth, the body against the area's lines):
+  // own_defense_area, a body that touches the line of its own area (a centre 0.085-0.099 m
+  // from it: the tactics' targets keep 0.14 m, tracking lag and pushing close the rest; a centre
+  // inside is counted above as defense-area frames and is zero); opponent_defense_area, the same
+  // at their area, mostly a robot going for a ball beside it; free_kick_distance, a robot
+  // 0.42-0.45 m from the ball at the other team's free kick while it walks round it;
+  // kickoff_position, a defender drifting into the centre circle before the kick is taken.
+  const auto episodes = [&](sim::Rule r) { return t.rules[static_cast<std::size_t>(r)].episodes; };
+  EXPECT_EQ(episodes(sim::Rule::kTooManyRobots), 0u) << "division " << division;
+  EXPECT_EQ(episodes(sim::Rule::kBallSpeed), 0u) << "division " << division;
+  EXPECT_EQ(episodes(sim::Rule::kStopSpeed), 0u) << "division " << division;
+  EXPECT_EQ(episodes(sim::Rule::kStopDistance), 0u) << "division " << division;
   EXPECT_GT(t.ours, t.theirs) << "division " << division;
   EXPECT_LE(t.lost * 4, matches) << "division " << division;
   EXPECT_EQ(t.area_frames, 0) << "division " << division;

@@ -70,6 +70,7 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
   m.score_yellow = sim.referee().score_yellow;
   m.sim_seconds = sim.time_s();
   m.safety = h.safety();
+  m.rules = h.rules();
   m.lost_commands = sim.lost_commands();
   return m;
 }

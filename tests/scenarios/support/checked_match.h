@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app_config.h"
+#include "playmaker/sim/rules_monitor.h"
 #include "playmaker/sim/safety_monitor.h"
 
 namespace playmaker::scenarios {
@@ -23,6 +24,7 @@ struct CheckedMatch {
   int goalie_outside_frames_yellow = 0;
   std::string first_violation;  // when and who, for the test's message
   sim::SafetyReport safety;     // both teams' commands and every robot's motion
+  sim::RulesReport rules;       // today's SSL rules, as the harness's monitor counts them
   std::uint64_t lost_commands = 0;
 };
 
