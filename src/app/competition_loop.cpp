@@ -188,6 +188,12 @@ CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts
   if (reloader_.current() == nullptr)
     throw std::runtime_error(fmt::format("{}: no playbook could be loaded ({} errors)",
                                          app_.playbook.string(), first.diagnostics.size()));
+  if (!reloader_.current()->fits_team(static_cast<int>(app_.team.robot_ids.size()))) {
+    log_.warn("run",
+              "{}: its plays are for {}-{} robots (its `robots` line), team.robot_ids has {}",
+              app_.playbook.string(), reloader_.current()->min_robots,
+              reloader_.current()->max_robots, app_.team.robot_ids.size());
+  }
   // The Strategy loads the weights at start; its saves on Stop/Halt go to the writer thread.
   if (!settings_.weights_path.empty()) app_.strategy.weights_path = settings_.weights_path.string();
   controller_ = std::make_unique<Controller>(app_, *reloader_.current(), log_, settings_.seed);

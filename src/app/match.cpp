@@ -45,6 +45,8 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
             log);
   const int robots =
       s.robots_per_team > 0 ? s.robots_per_team : static_cast<int>(s.config.team.robot_ids.size());
+  warn_unless_fits_team(blue_book, robots, log);
+  warn_unless_fits_team(yellow_book, robots, log);
   place_match_formation(h, robots);
   h.add_team(match_team(h, TeamColor::kBlue, robots), std::move(blue_book));
   h.add_team(match_team(h, TeamColor::kYellow, robots), std::move(yellow_book));
@@ -110,6 +112,12 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
     r.tick_max_s = *std::max_element(tick_s.begin(), tick_s.end());
   }
   return r;
+}
+
+void warn_unless_fits_team(const play::Playbook& book, int robots, const Logger& log) {
+  if (book.fits_team(robots)) return;
+  log.warn("match", "{}: its plays are for {}-{} robots (its `robots` line), this team has {}",
+           book.file, book.min_robots, book.max_robots, robots);
 }
 
 play::Playbook load_playbook_or_throw(const std::filesystem::path& path, const Logger& log) {

@@ -94,6 +94,10 @@ struct MatchReport {
 [[nodiscard]] play::Playbook load_playbook_or_throw(const std::filesystem::path& path,
                                                     const Logger& log);
 
+// A warning naming the playbook when its `robots` line does not include a team of `robots`
+// (the match is played all the same: somebody may be trying it on another field).
+void warn_unless_fits_team(const play::Playbook& book, int robots, const Logger& log);
+
 // config/sim_realistic.yaml of the source tree: the realistic simulation preset (`playmaker sim
 // --realism`), read over a configuration's sim section with sim::load_sim_config(path, base).
 [[nodiscard]] std::filesystem::path realistic_sim_config_path();

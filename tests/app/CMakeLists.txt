@@ -32,3 +32,9 @@ set_tests_properties(calibrate_colors.cli PROPERTIES TIMEOUT 120)
 add_test(NAME check.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.py
                                 $<TARGET_FILE:playmaker> ${PROJECT_SOURCE_DIR})
 set_tests_properties(check.cli PROPERTIES TIMEOUT 120)
+
+# `playmaker sim --division` and `--robots` from outside: the team size each gives, the playbook's
+# `robots` line checked, a wrong division refused.
+add_test(NAME sim.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli_test.py
+                              $<TARGET_FILE:playmaker>)
+set_tests_properties(sim.cli PROPERTIES TIMEOUT 300)

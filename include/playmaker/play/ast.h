@@ -179,6 +179,10 @@ struct Playbook {
   std::vector<PlaybookEntry> entries;
   int min_robots = 1;
   int max_robots = kMaxTeamRobots;
+  // Whether a team of `robots` is one the playbook says it is for.
+  [[nodiscard]] bool fits_team(int robots) const {
+    return robots >= min_robots && robots <= max_robots;
+  }
   bool operator==(const Playbook&) const = default;
 };
 
