@@ -38,3 +38,20 @@ set_tests_properties(check.cli PROPERTIES TIMEOUT 120)
 add_test(NAME sim.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli_test.py
                               $<TARGET_FILE:playmaker>)
 set_tests_properties(sim.cli PROPERTIES TIMEOUT 300)
+
+# Every play of the division playbook lints clean on each division's field, and the 2002 plays
+# on theirs (`playmaker check --field`: nothing off the field or in a defense area its tactic
+# may not enter).
+foreach(field div_b div_a)
+  add_test(NAME check.field.${field}
+           COMMAND playmaker check --field ${PROJECT_SOURCE_DIR}/config/fields/${field}.yaml
+                   ${PROJECT_SOURCE_DIR}/plays/divisions)
+  set_tests_properties(check.field.${field} PROPERTIES PASS_REGULAR_EXPRESSION
+                                                       "no errors on ssl-[a-z-]+: 0 warnings")
+endforeach()
+add_test(NAME check.field.f180_2002
+         COMMAND playmaker check --field ${PROJECT_SOURCE_DIR}/config/fields/f180_2002.yaml
+                 ${PROJECT_SOURCE_DIR}/plays/main.plb ${PROJECT_SOURCE_DIR}/plays/extended.plb
+                 ${PROJECT_SOURCE_DIR}/plays/naive.plb)
+set_tests_properties(check.field.f180_2002 PROPERTIES PASS_REGULAR_EXPRESSION
+                                                      "no errors on f180-2002: 0 warnings")
