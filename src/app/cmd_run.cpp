@@ -1,4 +1,4 @@
-// playmaker run [--config FILE] [--dry-run] [--grsim] [--link radio|grsim|none]
+// playmaker run [--config FILE] [--division a|b|2002] [--dry-run] [--grsim] [--link radio|grsim|none]
 //               [--vision ssl_vision|camera] [--vision-port N] [--duration S]
 //               [--frame-log FILE] [--log FILE] [--weights FILE] [--no-console]
 //               [--log-level LEVEL] [--view [PORT]] [--view-address ADDR]
@@ -51,6 +51,7 @@ extern "C" void on_reload_signal(int /*signal*/) {
 
 struct RunOptions {
   std::string config_path;
+  std::string division;  // empty: the competition file's controller configuration
   bool dry_run = false;
   bool grsim = false;
   std::string link;
@@ -112,6 +113,15 @@ int run_command(const RunOptions& o) {
     if (!o.frame_log.empty()) c.frame_log = o.frame_log;
     if (!o.weights.empty()) c.weights_path = o.weights;
     if (o.no_console) c.console_referee = false;
+    if (!o.division.empty()) {
+      const auto division = division_config_path(o.division);
+      if (!division) {
+        fmt::print(stderr, "playmaker run: --division: expected a, b or 2002, saw '{}'\n",
+                   o.division);
+        return 2;
+      }
+      c.controller_config = *division;
+    }
 
     const AppConfig app = load_app_config(c.controller_config);
     // Before the sockets and the radio: a port that is taken stops the run before it starts.
@@ -159,6 +169,9 @@ void add_run_command(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "run", "The competition loop: vision and referee in, robot commands out, in real time");
   cmd->add_option("--config", opts->config_path, "Competition file (config/competition.yaml)");
+  cmd->add_option("--division", opts->division,
+                  "a, b or 2002: the controller's configuration (config/div_a.yaml, "
+                  "config/div_b.yaml, config/playmaker.yaml) instead of the competition file's");
   cmd->add_flag("--dry-run", opts->dry_run, "Send no commands (a null link)");
   cmd->add_flag("--grsim", opts->grsim,
                 "Play in grSim: commands to its port 20011, vision from 224.5.23.2:10020");
