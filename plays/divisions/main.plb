@@ -1,12 +1,37 @@
 # Playmaker's main playbook for Divisions A and B (6 robots on 9 x 6 m, 11 on 12 x 9 m; we
 # attack +x): main.plb's plays in field lengths (plays/README.md), so that one playbook plays
-# both fields. The plays have four roles; the robots beyond them (one in Division B, six in A)
-# run the division configuration's extra_robot_tactics (config/div_b.yaml, config/div_a.yaml).
+# both fields, and o_deflect_five, the five-role deflection across their defense area with three
+# at home. The four-role plays leave the robots beyond them (one in Division B, six in A) to the
+# division configuration's extra_robot_tactics (config/div_b.yaml, config/div_a.yaml); the
+# five-role one fills all of Division B's field robots.
+#
+# Against plays/divisions/naive.plb (ours blue in odd seeds, yellow in even):
+#   Division B, 20 matches: main 13 - 12 naive; won 5, lost 5; 17 defense-area frames (seed 3, an
+#     active_def robot routed through our area's edge under STOP), 0 safety violations.
+#   Division A, 10 matches: main 4 - 4 naive; won 2, lost 1; 0 defense-area frames, 0 safety.
+#   build-test/tests/scenarios/test_scenario_divisions --gtest_filter='*DivisionB*'  (and '*DivisionA*')
+# Not yet the issue's bar: Division A's goals are level, and Division B's area frames are not 0.
+# Goals are about one a match and a seed's result swings by a goal with any change, so a
+# difference of three or four goals over 20 matches is within the noise.
+#
+# Variants tried over the same seeds (B: 20 matches, A: 10):
+#   without o_deflect_five (the playbook before): B 9 - 12, won 4 lost 7; A 5 - 8, won 2 lost 2.
+#   + s_our_freekick_deflect (the free kick in their half passed to a deflector): B 11 - 12, won
+#     4 lost 5.
+#   the same with o_deflect_five at weight 2: B 9 - 17, won 3 lost 8.
+#   d_block_point (five-role defense: a point defender and a follower for the third blocker)
+#     instead of d_block_three: B 11 - 12, won 6 lost 6; A 5 - 8, won 2 lost 4.
+#   o_deflect_five with a follower for its third blocker, + the free-kick deflection: B 11 - 14,
+#     won 4 lost 6.
+#   (before this work) dribble_to_shoot spot at their_defense - 200: B 8 - 9; at - 1300: 4 - 10;
+#     at - 2200: 3 - 6; a far-post attacker for a blocker: 4 - 8 and 9 - 9; a deflection play with
+#     one blocker at home: 18 - 16, won 6 lost 10.
 robots 6-11
 
 # General plays
 1	o_shoot_support
 1	o_dribble_shoot
+1	o_deflect_five
 1	d_block_three
 
 # Special plays
