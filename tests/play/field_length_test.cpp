@@ -297,10 +297,14 @@ TEST_P(BadFieldLength, ReportsTheExactPlaceAndMessage) {
 INSTANTIATE_TEST_SUITE_P(Table, BadFieldLength, ::testing::ValuesIn(kBadLengths));
 
 // Nothing the 2002 plays or the CMDragons files write is field-relative: they read as before.
-TEST(FieldLengthForms, TheShippedPlaysHaveNoFieldRelativeLength) {
+// The 2002 plays (all but plays/divisions/, which is written in field lengths for Divisions A
+// and B) are as they were: millimetres of the 2002 field.
+TEST(FieldLengthForms, The2002PlaysHaveNoFieldRelativeLength) {
   int plays = 0;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(PLAYMAKER_SOURCE_DIR) / "plays")) {
+  const fs::path root = fs::path(PLAYMAKER_SOURCE_DIR) / "plays";
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
     if (e.path().extension() != ".ply") continue;
+    if (e.path().parent_path() == root / "divisions") continue;
     const auto r = load_play(e.path());
     if (!r.value) continue;  // the linter tests own that
     ++plays;
