@@ -5,14 +5,19 @@
 # division configuration's extra_robot_tactics (config/div_b.yaml, config/div_a.yaml); the
 # five-role one fills all of Division B's field robots.
 #
-# Against plays/divisions/naive.plb (ours blue in odd seeds, yellow in even):
-#   Division B, 20 matches: main 13 - 12 naive; won 5, lost 5; 17 defense-area frames (seed 3, an
-#     active_def robot routed through our area's edge under STOP), 0 safety violations.
-#   Division A, 10 matches: main 4 - 4 naive; won 2, lost 1; 0 defense-area frames, 0 safety.
-#   build-test/tests/scenarios/test_scenario_divisions --gtest_filter='*DivisionB*'  (and '*DivisionA*')
-# Not yet the issue's bar: Division A's goals are level, and Division B's area frames are not 0.
+# Against plays/divisions/naive.plb (ours blue in odd seeds, yellow in even), with today's kickoff
+# rule and the rules monitor in (the commit after the one that measured the numbers below):
+#   Division B, 20 matches: main 10 - 7 naive; won 7, lost 5; 0 defense-area frames, 0 safety
+#     violations (the issue's bar: more goals, at most a quarter lost).
+#   Division A, 10 matches: main 4 - 6 naive; won 1, lost 3: not yet the bar.
+#   ctest --test-dir build-test -L divisions  (tests/scenarios/matches/division_wins_test.cpp)
 # Goals are about one a match and a seed's result swings by a goal with any change, so a
-# difference of three or four goals over 20 matches is within the noise.
+# difference of three or four goals over 20 matches is within the noise: in the tree before the
+# kickoff rule the same playbook went B 13 - 12 (won 5, lost 5, 17 defense-area frames in seed 3,
+# an active_def robot routed through our area's edge under STOP) and A 4 - 4 (won 2, lost 1).
+# Ten-role versions of the general plays for Division A (roles 6-10: a second attacker, a second
+# follower, a sweeper, a third blocker, a far-side wing; in defense two markers for the first
+# two) did worse: B 9 - 11 (won 4, lost 8), A 6 - 11 (won 2, lost 5).
 #
 # Variants tried over the same seeds (B: 20 matches, A: 10):
 #   without o_deflect_five (the playbook before): B 9 - 12, won 4 lost 7; A 5 - 8, won 2 lost 2.
