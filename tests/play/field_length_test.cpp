@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "playmaker/core/field.h"
 #include "playmaker/play/conditions.h"
 #include "playmaker/play/coordinates.h"
 #include "playmaker/play/parser.h"
@@ -22,19 +23,9 @@ constexpr auto kDd = static_cast<std::size_t>(FieldSize::kDefenseDepth);
 constexpr auto kDw = static_cast<std::size_t>(FieldSize::kDefenseHalfWidth);
 constexpr auto kPm = static_cast<std::size_t>(FieldSize::kPenaltyMark);
 
-// config/fields/div_b.yaml.
+// The Division B field, as config/fields/div_b.yaml has it.
 FieldGeometry div_b() {
-  FieldGeometry f;
-  f.name = "ssl-div-b";
-  f.length_m = 9.0;
-  f.width_m = 6.0;
-  f.goal_width_m = 1.0;
-  f.defense_depth_m = 1.0;
-  f.defense_width_m = 2.0;
-  f.boundary_width_m = 0.3;
-  f.center_circle_radius_m = 0.5;
-  f.penalty_mark_distance_m = 6.0;
-  return f;
+  return load_field(std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config/fields/div_b.yaml");
 }
 
 world::World on_field(const FieldGeometry& f, Vec2 ball_m = {0.0, 0.0}) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "playmaker/core/config.h"
+#include "playmaker/core/field.h"
 #include "playmaker/sim/formation.h"
 #include "playmaker/source_tree.h"
 
@@ -21,17 +22,9 @@ namespace {
 constexpr double kRadius = 0.09;
 constexpr double kDt = 1.0 / 60.0;
 
+// The Division B field, as config/fields/div_b.yaml has it.
 FieldGeometry div_b() {
-  FieldGeometry f;
-  f.name = "div-b";
-  f.length_m = 9.0;
-  f.width_m = 6.0;
-  f.goal_width_m = 1.0;
-  f.defense_depth_m = 1.0;
-  f.defense_width_m = 2.0;
-  f.boundary_width_m = 0.3;
-  f.center_circle_radius_m = 0.5;
-  return f;
+  return load_field(std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config/fields/div_b.yaml");
 }
 
 RobotTruth robot(TeamColor team, int id, Vec2 pos_m, Vec2 vel_mps = {0.0, 0.0}) {

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "playmaker/core/field.h"
+#include "playmaker/source_tree.h"
+
 #include "playmaker/play/parser.h"
 #include "playmaker/tactics/tactic.h"
 #include "test_world.h"
@@ -14,17 +19,9 @@ using testing::Ctx;
 using testing::robot_at;
 using testing::running_world;
 
+// The Division B field, as config/fields/div_b.yaml has it.
 FieldGeometry div_b() {
-  FieldGeometry f;
-  f.length_m = 9.0;
-  f.width_m = 6.0;
-  f.goal_width_m = 1.0;
-  f.defense_depth_m = 1.0;
-  f.defense_width_m = 2.0;
-  f.boundary_width_m = 0.3;
-  f.center_circle_radius_m = 0.5;
-  f.penalty_mark_distance_m = 6.0;
-  return f;
+  return load_field(std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "config/fields/div_b.yaml");
 }
 
 play::TacticCall parsed(const std::string& line) {

@@ -17,11 +17,9 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "app_config.h"
@@ -45,25 +43,14 @@ Tally play_division(const char* division, int default_matches, bool gate) {
   const std::string naive_book = "plays/divisions/naive.plb";
   const char* n_env = std::getenv("PLAYMAKER_MATCHES");
   const int matches = n_env ? std::max(1, std::atoi(n_env)) : default_matches;
-  std::vector<CheckedMatch> results(static_cast<std::size_t>(matches));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < matches; i = next++) {
-      const bool ours_blue = i % 2 == 0;
-      results[static_cast<std::size_t>(i)] =
-          run_checked_match(config, ours_blue ? ours_book : naive_book,
-                            ours_blue ? naive_book : ours_book, static_cast<std::uint64_t>(i + 1));
-    }
-  };
-  std::thread second(worker);
-  worker();
-  second.join();
+  const std::vector<CheckedMatch> results =
+      run_checked_matches(config, ours_book, naive_book, matches);
   Tally t;
   for (int i = 0; i < matches; ++i) {
     const CheckedMatch& m = results[static_cast<std::size_t>(i)];
     const bool ours_blue = i % 2 == 0;
-    const int ours = ours_blue ? m.score_blue : m.score_yellow;
-    const int theirs = ours_blue ? m.score_yellow : m.score_blue;
+    const int ours = ours_goals(m, i);
+    const int theirs = theirs_goals(m, i);
     t.ours += ours;
     t.theirs += theirs;
     t.lost += ours < theirs ? 1 : 0;

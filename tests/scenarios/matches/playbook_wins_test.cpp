@@ -8,11 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "support/checked_match.h"
@@ -46,29 +44,16 @@ TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
   const std::string ours_book = book_env ? book_env : "plays/main.plb";
   const char* n_env = std::getenv("PLAYMAKER_MATCHES");
   const int kMatches = n_env ? std::max(1, std::atoi(n_env)) : 20;
-  std::vector<CheckedMatch> results(static_cast<std::size_t>(kMatches));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < kMatches; i = next++) {
-      // Ours plays blue in even matches and yellow in odd ones, so both ends and both first
-      // kickoffs are played.
-      const bool ours_blue = i % 2 == 0;
-      results[static_cast<std::size_t>(i)] = run_checked_match(
-          config, ours_blue ? ours_book : "plays/naive.plb",
-          ours_blue ? "plays/naive.plb" : ours_book, static_cast<std::uint64_t>(i + 1));
-    }
-  };
-  std::thread second(worker);
-  worker();
-  second.join();
+  const std::vector<CheckedMatch> results =
+      run_checked_matches(config, ours_book, "plays/naive.plb", kMatches);
 
   int ours_total = 0, theirs_total = 0, lost = 0, won = 0, area_frames = 0, goalie_frames = 0;
   std::uint64_t safety_violations = 0;
   for (int i = 0; i < kMatches; ++i) {
     const CheckedMatch& m = results[static_cast<std::size_t>(i)];
     const bool ours_blue = i % 2 == 0;
-    const int ours = ours_blue ? m.score_blue : m.score_yellow;
-    const int theirs = ours_blue ? m.score_yellow : m.score_blue;
+    const int ours = ours_goals(m, i);
+    const int theirs = theirs_goals(m, i);
     ours_total += ours;
     theirs_total += theirs;
     lost += ours < theirs ? 1 : 0;

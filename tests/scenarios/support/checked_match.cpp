@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 
 #include "harness.h"
 #include "support/scenario_setup.h"
@@ -73,6 +75,24 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
   m.rules = h.rules();
   m.lost_commands = sim.lost_commands();
   return m;
+}
+
+std::vector<CheckedMatch> run_checked_matches(const app::AppConfig& config, const std::string& ours,
+                                              const std::string& theirs, int matches) {
+  std::vector<CheckedMatch> results(static_cast<std::size_t>(matches));
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i = next++; i < matches; i = next++) {
+      const bool ours_blue = i % 2 == 0;
+      results[static_cast<std::size_t>(i)] =
+          run_checked_match(config, ours_blue ? ours : theirs, ours_blue ? theirs : ours,
+                            static_cast<std::uint64_t>(i + 1));
+    }
+  };
+  std::thread second(worker);
+  worker();
+  second.join();
+  return results;
 }
 
 }  // namespace playmaker::scenarios

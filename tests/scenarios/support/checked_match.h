@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "app_config.h"
 #include "playmaker/sim/rules_monitor.h"
@@ -34,5 +35,20 @@ struct CheckedMatch {
                                              const std::string& blue_playbook,
                                              const std::string& yellow_playbook, std::uint64_t seed,
                                              double duration_s = 0.0);
+
+// Matches 1..`matches` (seed = number) of `ours` against `theirs`, on two threads (each match is
+// independent and deterministic by seed): ours plays blue in odd-numbered matches and yellow in
+// even ones, so that both ends and both first kickoffs are played. Results in match order.
+[[nodiscard]] std::vector<CheckedMatch> run_checked_matches(const app::AppConfig& config,
+                                                            const std::string& ours,
+                                                            const std::string& theirs, int matches);
+
+// Ours's goals and the opponent's in match `i` (0-based) of run_checked_matches.
+[[nodiscard]] inline int ours_goals(const CheckedMatch& m, int i) {
+  return i % 2 == 0 ? m.score_blue : m.score_yellow;
+}
+[[nodiscard]] inline int theirs_goals(const CheckedMatch& m, int i) {
+  return i % 2 == 0 ? m.score_yellow : m.score_blue;
+}
 
 }  // namespace playmaker::scenarios
