@@ -136,6 +136,9 @@ void RulesMonitor::observe(const TruthState& truth, const RefereeMessage& refere
   // HALT: nobody moves and nothing is judged; the episodes going on end.
   if (referee.command == RefereeCommand::kHalt) return;
 
+  // The game controller's limit after a yellow card (TeamInfo.max_allowed_bots), when it sends one.
+  if (referee.max_allowed_blue) set_max_allowed(TeamColor::kBlue, *referee.max_allowed_blue);
+  if (referee.max_allowed_yellow) set_max_allowed(TeamColor::kYellow, *referee.max_allowed_yellow);
   const bool blue_positive = referee.blue_on_positive_half.value_or(teams_[0].defends_positive_x);
   std::array<int, 2> on_field{0, 0};
   const Rect walls = field_.walled_area();

@@ -247,6 +247,19 @@ TEST(RulesMonitor, KickoffFormationBreaksNoRule) {
   }
 }
 
+TEST(RulesMonitor, TheRefereesMaxAllowedBotsLowersTheLimit) {
+  RulesMonitor m = six_a_side();
+  std::vector<RobotTruth> robots;
+  for (int i = 0; i < 6; ++i) robots.push_back(robot(TeamColor::kBlue, i, {-2.0, -2.0 + 0.5 * i}));
+  RefereeMessage carded = referee(RefereeCommand::kForceStart);
+  carded.max_allowed_blue = 5;  // a yellow card: one robot must leave
+  m.observe(with(robots), carded);
+  EXPECT_EQ(m.report().blue[Rule::kTooManyRobots].episodes, 1u);
+  robots.pop_back();
+  m.observe(with(robots), carded);
+  EXPECT_EQ(m.report().blue[Rule::kTooManyRobots].frames, 1u);
+}
+
 TEST(RulesMonitor, SevenRobotsOfASixRobotTeamCount) {
   RulesMonitor m = six_a_side();
   std::vector<RobotTruth> robots;
