@@ -23,6 +23,7 @@ void add_check_command(CLI::App& app, int* exit_code);
 void add_sim_command(CLI::App& app, int* exit_code);
 void add_run_command(CLI::App& app, int* exit_code);
 void add_experiment_command(CLI::App& app, int* exit_code);
+void add_league_command(CLI::App& app, int* exit_code);
 void add_log_command(CLI::App& app, int* exit_code);
 void add_render_command(CLI::App& app, int* exit_code);
 void add_report_command(CLI::App& app, int* exit_code);

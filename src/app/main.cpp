@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   playmaker::app::add_sim_command(app, &exit_code);
   playmaker::app::add_run_command(app, &exit_code);
   playmaker::app::add_experiment_command(app, &exit_code);
+  playmaker::app::add_league_command(app, &exit_code);
   playmaker::app::add_log_command(app, &exit_code);
   playmaker::app::add_render_command(app, &exit_code);
   playmaker::app::add_report_command(app, &exit_code);

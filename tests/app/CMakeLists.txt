@@ -11,6 +11,12 @@ add_test(NAME experiment.cli COMMAND Python3::Interpreter
                                      $<TARGET_FILE:playmaker>)
 set_tests_properties(experiment.cli PROPERTIES TIMEOUT 600)
 
+# `playmaker league` from outside: its three files agree, shards merge into the whole league, the
+# number of jobs changes nothing, bad input exits 2. Run from the source tree (plays/ by name).
+add_test(NAME league.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/league_cli_test.py
+                                 $<TARGET_FILE:playmaker> ${PROJECT_SOURCE_DIR})
+set_tests_properties(league.cli PROPERTIES TIMEOUT 300)
+
 # `playmaker sim --log` and `playmaker log info` from outside: the container by its layout.
 add_test(NAME log.cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/log_cli_test.py
                               $<TARGET_FILE:playmaker>)
