@@ -172,10 +172,11 @@ int run_league_command(const LeagueOptions& o) {
                          .score_yellow = report.score_yellow,
                          .sim_s = report.sim_seconds};
     };
-    ProgressBar bar("matches");
-    const LeagueResult r =
-        run_league(runner, settings, *shard, o.jobs,
-                   [&](std::size_t done, std::size_t total) { bar.update(done, total); });
+    const LeagueResult r = [&] {
+      ProgressBar bar("matches");  // its line ended before the table is printed
+      return run_league(runner, settings, *shard, o.jobs,
+                        [&](std::size_t done, std::size_t total) { bar.update(done, total); });
+    }();
     write_outputs(o, r);
     return 0;
   });
