@@ -1,5 +1,6 @@
 // playmaker run [--config FILE] [--division a|b|2002] [--dry-run] [--grsim]
-//               [--link radio|grsim|none] [--vision ssl_vision|camera] [--vision-port N] [--duration S]
+//               [--link radio|grsim|none] [--vision ssl_vision|camera] [--vision-port N]
+//               [--duration S]
 //               [--frame-log FILE] [--log FILE] [--weights FILE] [--no-console]
 //               [--log-level LEVEL] [--view [PORT]] [--view-address ADDR]
 //   the competition loop (DESIGN.md §7): vision and referee in, commands out over the radio (or
