@@ -28,6 +28,36 @@
 #     instead of d_block_three: B 11 - 12, won 6 lost 6; A 5 - 8, won 2 lost 4.
 #   o_deflect_five with a follower for its third blocker, + the free-kick deflection: B 11 - 14,
 #     won 4 lost 6.
+#   Division A only (10 matches, PLAYMAKER_MATCH_PLAYBOOK=<variant> on the DISABLED_ gate, each a
+#   separate playbook of main.plb's plays with the one change; none met the bar, so the playbook
+#   stays as it is and the variants are not kept):
+#   o_shoot_support and o_dribble_shoot with ROLES 5-6 waiting for the rebound at the corners of
+#     their defense area (ball side, far side), in place of the midfield wings of extra_robot_
+#     tactics: 5 - 7, won 3 lost 5.
+#   the same with ROLES 7-10 the extras' two blockers and two midfield wings (ten roles, the two
+#     deep wings become the rebounders): 4 - 3, won 3 lost 2, but 2 defense-area frames (a naive
+#     blocker cutting our area's corner under STOP), so not the bar; over 20 matches
+#     (PLAYMAKER_MATCHES=20) 5 - 14, won 3 lost 9, 16 defense-area frames, where this playbook
+#     goes 8 - 12, won 2 lost 7, 3 defense-area frames (seeds 11-20: 4 - 6 against 1 - 11): the
+#     4 - 3 was the seeds. With config/div_a.yaml's nav obstacles.defense_area_margin_m at 0.06
+#     (0.02 in nav.yaml; both teams) the ten-role playbook went 10 - 10, won 3 lost 3, 0 frames;
+#     at 0.04, 5 - 13, won 1 lost 5; this playbook at 0.06, 5 - 13, won 1 lost 7.
+#   s_their_freekick + a third blocker on the ball's line (dd + 600 to dd + 1400) and a marker on
+#     the opponent closest to our shot line: 1 - 12, won 1 lost 8.
+#   d_block_three + a second follower on the ball's inner side and a marker on the opponent
+#     closest to our shot line: 1 - 11, won 0 lost 6 (21 defense-area frames).
+#   + s_our_freekick_deflect: 2 - 7, won 1 lost 5 (15 defense-area frames).
+#   d_block_three with the six others upfield as outlets (ten roles: two blockers at our goal, not
+#     four): 2 - 12, won 1 lost 8; with their free kick the same way as well: 6 - 17, won 2 lost 5.
+#   What these say: the goals rendered (seeds 2-4, 8-10) came from scrambles at the corners of
+#   the defense areas, with about 60 free kicks a match between them; moving any robot from where
+#   the four-role plays and the extras put it let in more, in attack as in defense, and the ten-
+#   role defense (fewer at our goal) as much as the six-role one (more there). But ten matches
+#   are few here: this playbook's 4 - 6 over seeds 1-10 is 4 - 6 again over seeds 11-20, the
+#   ten-role attack's 4 - 3 became 1 - 11, so a variant that passes on the ten seeds needs the
+#   twenty (PLAYMAKER_MATCHES=20) before it is believed. The defense-area frames in A are either
+#   team's robots cutting the corner of their own area on the way to a target beside it (naive's
+#   defend_point in seed 16 of the twenty); that is the tactics' and the planner's, not the plays'.
 #   (before this work) dribble_to_shoot spot at their_defense - 200: B 8 - 9; at - 1300: 4 - 10;
 #     at - 2200: 3 - 6; a far-post attacker for a blocker: 4 - 8 and 9 - 9; a deflection play with
 #     one blocker at home: 18 - 16, won 6 lost 10.

@@ -9,7 +9,8 @@
 // Its own executable and CTest label (`ctest -L divisions`). PLAYMAKER_MATCHES sets how many
 // matches each division plays (default: DivisionB 20, DivisionA 10 in the default suite: an
 // eleven-a-side match costs about three of the 2002 ones); PLAYMAKER_MATCH_PLAYBOOK tries another
-// playbook against the same opponent.
+// playbook against the same opponent (without it, ours is the division configuration's
+// `playbook:`).
 
 #include <gtest/gtest.h>
 
@@ -39,7 +40,9 @@ struct Tally {
 Tally play_division(const char* division, int default_matches, bool gate) {
   const app::AppConfig config = app::load_app_config(*app::division_config_path(division));
   const char* book_env = std::getenv("PLAYMAKER_MATCH_PLAYBOOK");
-  const std::string ours_book = book_env ? book_env : "plays/divisions/main.plb";
+  // The division configuration's `playbook:` (both say plays/divisions/main.plb today), so that a
+  // division may have its own; PLAYMAKER_MATCH_PLAYBOOK overrides it.
+  const std::string ours_book = book_env ? book_env : config.playbook.string();
   const std::string naive_book = "plays/divisions/naive.plb";
   const char* n_env = std::getenv("PLAYMAKER_MATCHES");
   const int matches = n_env ? std::max(1, std::atoi(n_env)) : default_matches;
