@@ -14,6 +14,7 @@
 #include <string_view>
 #include <thread>
 
+#include "match.h"
 #include "playmaker/io/console_referee.h"
 #include "playmaker/io/null_link.h"
 #include "playmaker/io/serial_radio.h"
@@ -188,12 +189,7 @@ CompetitionLoop::CompetitionLoop(AppConfig app, LoopSettings settings, LoopParts
   if (reloader_.current() == nullptr)
     throw std::runtime_error(fmt::format("{}: no playbook could be loaded ({} errors)",
                                          app_.playbook.string(), first.diagnostics.size()));
-  if (!reloader_.current()->fits_team(static_cast<int>(app_.team.robot_ids.size()))) {
-    log_.warn("run",
-              "{}: its plays are for {}-{} robots (its `robots` line), team.robot_ids has {}",
-              app_.playbook.string(), reloader_.current()->min_robots,
-              reloader_.current()->max_robots, app_.team.robot_ids.size());
-  }
+  warn_unless_fits_team(*reloader_.current(), static_cast<int>(app_.team.robot_ids.size()), log_);
   // The Strategy loads the weights at start; its saves on Stop/Halt go to the writer thread.
   if (!settings_.weights_path.empty()) app_.strategy.weights_path = settings_.weights_path.string();
   controller_ = std::make_unique<Controller>(app_, *reloader_.current(), log_, settings_.seed);

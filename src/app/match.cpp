@@ -28,6 +28,34 @@ TeamReport report_for(const Controller& c, const std::filesystem::path& playbook
   return r;
 }
 
+// Steps the match until the referee ends it or `duration_s` has passed, paced at `speed_x`.
+void play_to_the_end(Harness& h, const MatchSettings& s) {
+  const sim::Simulator& sim = h.sim();
+  const auto pace_start = std::chrono::steady_clock::now();
+  const double pace_start_s = sim.time_s();
+  while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) {
+    h.step();
+    if (s.on_step) s.on_step(h);
+    if (s.speed_x > 0.0) {
+      // Against the start, not the last frame: a slow frame is caught up, not carried forward.
+      std::this_thread::sleep_until(
+          pace_start +
+          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+              std::chrono::duration<double>((sim.time_s() - pace_start_s) / s.speed_x)));
+    }
+  }
+}
+
+// The worst and the 99th percentile of the ticks' wall-clock times (reorders them).
+void note_tick_times(std::span<double> tick_s, MatchReport& r) {
+  if (tick_s.empty()) return;
+  const auto p99 =
+      tick_s.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(tick_s.size() - 1));
+  std::nth_element(tick_s.begin(), p99, tick_s.end());
+  r.tick_p99_s = *p99;
+  r.tick_max_s = *std::max_element(tick_s.begin(), tick_s.end());
+}
+
 }  // namespace
 
 MatchReport run_match(const MatchSettings& s, const Logger& log) {
@@ -63,19 +91,7 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
     h.record_to(&*recorder);
   }
   const sim::Simulator& sim = h.sim();
-  const auto pace_start = std::chrono::steady_clock::now();
-  const double pace_start_s = sim.time_s();
-  while (!sim.match_over() && (s.duration_s <= 0.0 || sim.time_s() < s.duration_s)) {
-    h.step();
-    if (s.on_step) s.on_step(h);
-    if (s.speed_x > 0.0) {
-      // Against the start, not the last frame: a slow frame is caught up, not carried forward.
-      std::this_thread::sleep_until(
-          pace_start +
-          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-              std::chrono::duration<double>((sim.time_s() - pace_start_s) / s.speed_x)));
-    }
-  }
+  play_to_the_end(h, s);
   if (recorder) {
     recorder->sync();
     r_log_records = recorder->written();
@@ -103,14 +119,7 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
     r.log_dropped = recorder->dropped();
     r.log_error = recorder->error();
   }
-  const std::span<double> tick_s = h.tick_times_s();
-  if (!tick_s.empty()) {
-    const auto p99 =
-        tick_s.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(tick_s.size() - 1));
-    std::nth_element(tick_s.begin(), p99, tick_s.end());
-    r.tick_p99_s = *p99;
-    r.tick_max_s = *std::max_element(tick_s.begin(), tick_s.end());
-  }
+  note_tick_times(h.tick_times_s(), r);
   return r;
 }
 

@@ -71,6 +71,74 @@ int Lexer::end_column() const {
   return static_cast<int>(e) + 1;
 }
 
+Token Lexer::lex_field_length(Token t) {
+  // To the matching ')': field lengths do not nest, so the first ')' closes it; a '(' or a
+  // comment before it is left to the parser's reading of the inside to report.
+  const std::size_t close = s_.find_first_of(")#", pos_ + 1);
+  if (close == std::string_view::npos || s_[close] == '#') {
+    t.kind = Token::Kind::kBad;
+    t.text = s_.substr(pos_, 1);
+    t.problem =
+        "unbalanced '(': expected ')' to close the field length before the end of "
+        "the line";
+    pos_ = s_.size();
+    return t;
+  }
+  t.kind = Token::Kind::kParen;
+  t.text = s_.substr(pos_, close + 1 - pos_);
+  pos_ = close + 1;
+  return t;
+}
+
+Token Lexer::lex_number(Token t, std::size_t body) {
+  const std::size_t start = pos_;
+  const auto digit_at = [&](std::size_t i) { return i < s_.size() && is_digit(s_[i]); };
+  std::size_t i = body;
+  bool integral = true;
+  while (digit_at(i)) ++i;
+  if (i < s_.size() && s_[i] == '.') {
+    integral = false;
+    ++i;
+    while (digit_at(i)) ++i;
+  }
+  if (i < s_.size() && (s_[i] == 'e' || s_[i] == 'E')) {
+    std::size_t j = i + 1;
+    if (j < s_.size() && (s_[j] == '+' || s_[j] == '-')) ++j;
+    if (digit_at(j)) {
+      integral = false;
+      i = j;
+      while (digit_at(i)) ++i;
+    }
+  }
+  // A number runs into a letter or another dot: "12ab", "1.2.3" are one malformed token.
+  bool malformed = false;
+  while (i < s_.size() && (is_word_char(s_[i]) || s_[i] == '.')) {
+    malformed = true;
+    ++i;
+  }
+  pos_ = i;
+  t.text = s_.substr(start, i - start);
+  if (malformed) {
+    t.kind = Token::Kind::kBad;
+    t.problem = "malformed number " + describe(t);
+    return t;
+  }
+  // from_chars takes no leading '+'.
+  std::string_view digits = t.text;
+  if (digits.front() == '+') digits.remove_prefix(1);
+  double v = 0.0;
+  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (r.ec != std::errc() || r.ptr != digits.data() + digits.size() || !std::isfinite(v)) {
+    t.kind = Token::Kind::kBad;
+    t.problem = "number " + describe(t) + " is out of range";
+    return t;
+  }
+  t.kind = Token::Kind::kNumber;
+  t.number = v;
+  t.integral = integral;
+  return t;
+}
+
 Token Lexer::lex() {
   while (pos_ < s_.size() && is_space(s_[pos_])) ++pos_;
   Token t;
@@ -97,24 +165,8 @@ Token Lexer::lex() {
       return single(Token::Kind::kBang);
     case ':':
       return single(Token::Kind::kColon);
-    case '(': {
-      // To the matching ')': field lengths do not nest, so the first ')' closes it; a '(' or a
-      // comment before it is left to the parser's reading of the inside to report.
-      const std::size_t close = s_.find_first_of(")#", pos_ + 1);
-      if (close == std::string_view::npos || s_[close] == '#') {
-        t.kind = Token::Kind::kBad;
-        t.text = s_.substr(pos_, 1);
-        t.problem =
-            "unbalanced '(': expected ')' to close the field length before the end of "
-            "the line";
-        pos_ = s_.size();
-        return t;
-      }
-      t.kind = Token::Kind::kParen;
-      t.text = s_.substr(pos_, close + 1 - pos_);
-      pos_ = close + 1;
-      return t;
-    }
+    case '(':
+      return lex_field_length(t);
     case ')':
       t.kind = Token::Kind::kBad;
       t.text = s_.substr(pos_++, 1);
@@ -129,55 +181,11 @@ Token Lexer::lex() {
     t.text = s_.substr(start, pos_ - start);
     return t;
   }
-  const auto digit_at = [&](std::size_t i) { return i < s_.size() && is_digit(s_[i]); };
   const bool signed_start = (c == '-' || c == '+');
   const std::size_t body = signed_start ? pos_ + 1 : pos_;
-  if (digit_at(body) || (body < s_.size() && s_[body] == '.' && digit_at(body + 1))) {
-    std::size_t i = body;
-    bool integral = true;
-    while (digit_at(i)) ++i;
-    if (i < s_.size() && s_[i] == '.') {
-      integral = false;
-      ++i;
-      while (digit_at(i)) ++i;
-    }
-    if (i < s_.size() && (s_[i] == 'e' || s_[i] == 'E')) {
-      std::size_t j = i + 1;
-      if (j < s_.size() && (s_[j] == '+' || s_[j] == '-')) ++j;
-      if (digit_at(j)) {
-        integral = false;
-        i = j;
-        while (digit_at(i)) ++i;
-      }
-    }
-    // A number runs into a letter or another dot: "12ab", "1.2.3" are one malformed token.
-    bool malformed = false;
-    while (i < s_.size() && (is_word_char(s_[i]) || s_[i] == '.')) {
-      malformed = true;
-      ++i;
-    }
-    pos_ = i;
-    t.text = s_.substr(start, i - start);
-    if (malformed) {
-      t.kind = Token::Kind::kBad;
-      t.problem = "malformed number " + describe(t);
-      return t;
-    }
-    // from_chars takes no leading '+'.
-    std::string_view digits = t.text;
-    if (digits.front() == '+') digits.remove_prefix(1);
-    double v = 0.0;
-    const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-    if (r.ec != std::errc() || r.ptr != digits.data() + digits.size() || !std::isfinite(v)) {
-      t.kind = Token::Kind::kBad;
-      t.problem = "number " + describe(t) + " is out of range";
-      return t;
-    }
-    t.kind = Token::Kind::kNumber;
-    t.number = v;
-    t.integral = integral;
-    return t;
-  }
+  const auto digit_at = [&](std::size_t i) { return i < s_.size() && is_digit(s_[i]); };
+  if (digit_at(body) || (body < s_.size() && s_[body] == '.' && digit_at(body + 1)))
+    return lex_number(t, body);
   // Anything else is one bad character (one byte: a UTF-8 sequence shows as several \xNN).
   t.kind = Token::Kind::kBad;
   t.text = s_.substr(pos_++, 1);

@@ -39,6 +39,10 @@ class Lexer {
 
  private:
   [[nodiscard]] Token lex();
+  // `t` at a '(': the field length to its ')', as one token (kParen), or a kBad one.
+  [[nodiscard]] Token lex_field_length(Token t);
+  // `t` at a number whose digits (after any sign) start at `body`.
+  [[nodiscard]] Token lex_number(Token t, std::size_t body);
 
   std::string_view s_;
   std::size_t pos_ = 0;

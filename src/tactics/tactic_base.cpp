@@ -68,6 +68,67 @@ Vec2 away_from_segment(const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& 
   return q + d.normalized() * keep_m;
 }
 
+// A position target out of the circle the robot's body must keep clear of in a STOP or before
+// their restart (with the defense-area margin), and out of the band along their placement's
+// segment.
+void keep_target_clear_of_ball(const Context& ctx, const world::RobotState& robot,
+                               bool their_placement, Intent& in) {
+  const TacticsConfig& cfg = ctx.config;
+  const world::GameState& game = ctx.world.game;
+  const double keep =
+      cfg.common.stop_ball_clearance_m + cfg.robot.radius_m + cfg.common.defense_area_margin_m;
+  const Vec2 ball = ctx.world.ball.pos_m;
+  Vec2 d = in.target.pos_m - ball;
+  if (d.norm() < keep) {
+    if (d.norm() < 1e-6) d = robot.pose.pos_m - ball;
+    if (d.norm() < 1e-6) d = Vec2(-1.0, 0.0);
+    in.target.pos_m = ball + d.normalized() * keep;
+    in.target_vel_mps = Vec2::Zero();
+  }
+  if (their_placement && game.placement_target_m) {
+    const Vec2 moved =
+        away_from_segment(ball, *game.placement_target_m, in.target.pos_m, robot.pose.pos_m, keep);
+    if (moved != in.target.pos_m) {
+      in.target.pos_m = moved;
+      in.target_vel_mps = Vec2::Zero();
+    }
+  }
+}
+
+// The goalie's target inside our defense area and off the solid goal; everybody else's outside
+// both areas.
+void keep_area_rule(const Context& ctx, AreaRule rule, Intent& in) {
+  const TacticsConfig& cfg = ctx.config;
+  if (rule == AreaRule::kGoalie) {
+    in.may_enter_our_defense_area = true;
+    if (in.mode == Intent::Mode::kPosition) {
+      const Vec2 clamped = inside_our_defense_area(ctx.world.field, in.target.pos_m,
+                                                   cfg.common.goalie_area_margin_m);
+      in.target.pos_m = clamped;
+      // The goal behind the line is solid (navigation's goal box, grown by the body): a centre
+      // nearer the goal line than a body radius is unreachable, and the planner's fallback for
+      // an unreachable goal walked the goalie out of its area, as far as midfield (seeded
+      // matches, STOP near our goal: targets at x = line + 0.02 m).
+      const double min_x =
+          -ctx.world.field.half_length_m() + cfg.robot.radius_m + cfg.common.goalie_area_margin_m;
+      if (in.target.pos_m.x() < min_x) in.target.pos_m.x() = min_x;
+      // Never arrive at speed: a kick run near the area's edge would carry the goalie out.
+      in.target_vel_mps = Vec2::Zero();
+    }
+  } else {
+    in.may_enter_our_defense_area = false;
+    if (in.mode == Intent::Mode::kPosition) {
+      const Vec2 moved = outside_defense_areas(
+          ctx.world.field, in.target.pos_m, cfg.robot.radius_m + cfg.common.defense_area_margin_m);
+      if (moved != in.target.pos_m) {
+        in.target.pos_m = moved;
+        in.target_vel_mps = Vec2::Zero();
+        in.kick_speed_mps = 0.0;  // it cannot reach the ball there
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Vec2 outside_defense_areas(const FieldGeometry& field, const Vec2& p, double grow_m) {
@@ -104,27 +165,8 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
   if ((stop || their_restart_pending(game)) && ctx.world.ball.valid) {
     in.ball_clearance_m = std::max(in.ball_clearance_m, cfg.common.stop_ball_clearance_m);
     in.avoid_ball = true;  // kicker and dribbler are off above: we may not touch the ball
-    if (in.mode == Intent::Mode::kPosition) {
-      // Out of the circle the robot's body must keep clear of, with the defense-area margin.
-      const double keep =
-          cfg.common.stop_ball_clearance_m + cfg.robot.radius_m + cfg.common.defense_area_margin_m;
-      const Vec2 ball = ctx.world.ball.pos_m;
-      Vec2 d = in.target.pos_m - ball;
-      if (d.norm() < keep) {
-        if (d.norm() < 1e-6) d = robot.pose.pos_m - ball;
-        if (d.norm() < 1e-6) d = Vec2(-1.0, 0.0);
-        in.target.pos_m = ball + d.normalized() * keep;
-        in.target_vel_mps = Vec2::Zero();
-      }
-      if (their_placement && game.placement_target_m) {
-        const Vec2 moved = away_from_segment(ball, *game.placement_target_m, in.target.pos_m,
-                                             robot.pose.pos_m, keep);
-        if (moved != in.target.pos_m) {
-          in.target.pos_m = moved;
-          in.target_vel_mps = Vec2::Zero();
-        }
-      }
-    }
+    if (in.mode == Intent::Mode::kPosition)
+      keep_target_clear_of_ball(ctx, robot, their_placement, in);
   }
   // A kickoff until the ball is in play: every robot in its own half, its body too (the rules;
   // the defenders' 0.5 m from the ball above keeps them out of the centre circle). The kicker
@@ -144,34 +186,7 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
     if (in.mode == Intent::Mode::kVelocity && in.vel_mps.norm() > cfg.common.stop_max_speed_mps)
       in.vel_mps = in.vel_mps.normalized() * cfg.common.stop_max_speed_mps;
   }
-  if (rule == AreaRule::kGoalie) {
-    in.may_enter_our_defense_area = true;
-    if (in.mode == Intent::Mode::kPosition) {
-      const Vec2 clamped = inside_our_defense_area(ctx.world.field, in.target.pos_m,
-                                                   cfg.common.goalie_area_margin_m);
-      in.target.pos_m = clamped;
-      // The goal behind the line is solid (navigation's goal box, grown by the body): a centre
-      // nearer the goal line than a body radius is unreachable, and the planner's fallback for
-      // an unreachable goal walked the goalie out of its area, as far as midfield (seeded
-      // matches, STOP near our goal: targets at x = line + 0.02 m).
-      const double min_x =
-          -ctx.world.field.half_length_m() + cfg.robot.radius_m + cfg.common.goalie_area_margin_m;
-      if (in.target.pos_m.x() < min_x) in.target.pos_m.x() = min_x;
-      // Never arrive at speed: a kick run near the area's edge would carry the goalie out.
-      in.target_vel_mps = Vec2::Zero();
-    }
-  } else {
-    in.may_enter_our_defense_area = false;
-    if (in.mode == Intent::Mode::kPosition) {
-      const Vec2 moved = outside_defense_areas(
-          ctx.world.field, in.target.pos_m, cfg.robot.radius_m + cfg.common.defense_area_margin_m);
-      if (moved != in.target.pos_m) {
-        in.target.pos_m = moved;
-        in.target_vel_mps = Vec2::Zero();
-        in.kick_speed_mps = 0.0;  // it cannot reach the ball there
-      }
-    }
-  }
+  keep_area_rule(ctx, rule, in);
   return r;
 }
 

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "experiment/result_json.h"
+
 namespace playmaker::app::experiment {
 namespace {
 
@@ -349,15 +351,8 @@ LeagueResult league_from_json(std::string_view text, std::string_view source) {
   const auto fail = [&](const std::string& what) {
     return std::invalid_argument(fmt::format("{}: {}", source, what));
   };
-  nlohmann::json j;
+  const nlohmann::json j = parse_result_json(text, source, "league", "playmaker league");
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw fail(fmt::format("not JSON: {}", e.what()));
-  }
-  try {
-    if (!j.is_object() || j.value("experiment", "") != "league")
-      throw fail("not the JSON of `playmaker league` (no \"experiment\": \"league\")");
     LeagueResult r;
     r.settings.teams = j.at("teams").get<std::vector<std::string>>();
     r.settings.matches_per_pairing = j.at("matches_per_pairing").get<int>();

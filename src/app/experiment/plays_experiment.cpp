@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "experiment/result_json.h"
+
 #include "playmaker/core/random.h"
 
 namespace playmaker::app::experiment {
@@ -258,15 +260,8 @@ PlaysResult plays_result_from_json(std::string_view text, std::string_view sourc
   const auto fail = [&](const std::string& what) {
     return std::invalid_argument(fmt::format("{}: {}", source, what));
   };
-  nlohmann::json j;
+  const nlohmann::json j = parse_result_json(text, source, "plays", "playmaker experiment plays");
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw fail(fmt::format("not JSON: {}", e.what()));
-  }
-  try {
-    if (j.value("experiment", "") != "plays")
-      throw fail("not the JSON of `playmaker experiment plays` (no \"experiment\": \"plays\")");
     PlaysResult r;
     r.seed = j.at("seed").get<std::uint64_t>();
     r.trials_per_pair = j.at("trials_per_pair").get<int>();
