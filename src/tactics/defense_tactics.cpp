@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "factories.h"
 #include "param_values.h"
@@ -180,7 +181,8 @@ class Mark final : public TacticWith<Mark, MarkParams> {
 
 // goalie: on the goalie line (goalie.depth_m in front of our goal line). A ball coming at the
 // goal is met where it will cross that line; otherwise the goalie stands on the line from the
-// goal's centre to the ball. A ball lying still in our defense area is cleared upfield.
+// goal's centre to the ball. A ball lying still in our defense area is cleared upfield, through
+// the widest gap between the robots (goalie.clear_aim).
 class Goalie final : public TacticWith<Goalie, NoParams> {
  public:
   using TacticWith::TacticWith;
@@ -203,12 +205,11 @@ class Goalie final : public TacticWith<Goalie, NoParams> {
                             .abort_lateral_m = 3.0 * cfg.clear.lateral_tolerance_m,
                             .approach_distance_m = cfg.shoot.approach_distance_m,
                             .run_speed_mps = cfg.shoot.kick_run_speed_mps};
-      // Away from the goal: straight out along the ball's line from the goal centre.
-      const Vec2 out = w.ball.pos_m + (w.ball.pos_m - w.field.our_goal_center()).normalized();
-      auto k = clear_.run(ctx, robot, out, order);
+      auto k = clear_.run(ctx, robot, clear_aim(ctx, robot), order);
       return apply_rules(ctx, robot, Result{k.intent, Status::kInProgress}, AreaRule::kGoalie);
     }
     clear_.reset();
+    clear_aim_.reset();
     Intent in = go_to_pose(target(ctx));
     in.avoid_ball = false;  // the goalie blocks the ball with its body
     return apply_rules(ctx, robot, Result{in, Status::kInProgress}, AreaRule::kGoalie);
@@ -242,7 +243,29 @@ class Goalie final : public TacticWith<Goalie, NoParams> {
     y = std::clamp(y, -lim, lim);
     return {{line_x, y}, facing({line_x, y}, ball)};
   }
+  // The clear's aim, chosen while the goalie approaches the ball and then kept, so that the line
+  // it lines up on does not move under it.
+  Vec2 clear_aim(const Context& ctx, const world::RobotState& robot) {
+    const world::World& w = ctx.world;
+    const Vec2 ball = w.ball.pos_m;
+    // Straight out along the ball's line from the goal centre.
+    const Vec2 straight = ball + (ball - w.field.our_goal_center()).normalized();
+    const auto& g = ctx.config.goalie;
+    if (g.clear_aim == GoalieConfig::ClearAim::kStraight) return straight;
+    if (clear_aim_ && clear_.phase() != BallSkill::Phase::kApproach) return *clear_aim_;
+    const FieldGeometry& f = w.field;
+    const double margin = ctx.config.clear.end_line_margin_m;
+    const Segment far{{f.half_length_m(), -f.half_width_m() + margin},
+                      {f.half_length_m(), f.half_width_m() - margin}};
+    const Obstacles obs = robot_obstacles(
+        w, ctx.config.robot.radius_m + ctx.config.shoot.aim_obstacle_margin_m, robot.id);
+    const Aim a = best_aim(ball, far, obs.view());
+    clear_aim_ = a.open_angle_rad >= g.clear_min_open_angle_rad ? a.point_m : straight;
+    return *clear_aim_;
+  }
+
   BallSkill clear_;
+  std::optional<Vec2> clear_aim_;
 };
 
 }  // namespace

@@ -128,6 +128,10 @@ void read(config::Node& n, GoalieConfig& c) {
   n.get("shot_speed_mps", c.shot_speed_mps, 0.0, 10.0);
   n.get("post_margin_m", c.post_margin_m, -0.5, 0.5);
   n.get("clear_kick_speed_mps", c.clear_kick_speed_mps, 0.1, 10.0);
+  n.get_enum(
+      "clear_aim", c.clear_aim,
+      {{"open", GoalieConfig::ClearAim::kOpen}, {"straight", GoalieConfig::ClearAim::kStraight}});
+  n.get("clear_min_open_angle_rad", c.clear_min_open_angle_rad, 0.0, 3.2);
   n.finish();
 }
 

@@ -221,6 +221,14 @@ struct GoalieConfig {
   double post_margin_m = 0.0;
   // A ball lying still inside our defense area is cleared by the goalie.
   double clear_kick_speed_mps = 4.0;
+  // Where that clear goes. kOpen: the centre of the widest gap between the robots (both teams)
+  // on the far end line, as the clear tactic aims, so that it does not go straight into an
+  // attacker waiting outside the area; straight out when no gap is wider than
+  // clear_min_open_angle_rad. kStraight: straight out along the goal centre -> ball line (the
+  // behaviour before; kept for comparison in tests).
+  enum class ClearAim { kOpen, kStraight };
+  ClearAim clear_aim = ClearAim::kOpen;
+  double clear_min_open_angle_rad = 0.05;
 
   bool operator==(const GoalieConfig&) const = default;
 };
