@@ -316,12 +316,15 @@ class ReceivePass final : public TacticWith<ReceivePass, NoParams> {
                          AreaRule::kFieldRobot);
     }
     collect_.reset();
-    wait_at_ = rec.intent.target.pos_m;
     return apply_rules(ctx, robot, Result{rec.intent, Status::kInProgress}, AreaRule::kFieldRobot);
   }
 
  private:
   BallSkill collect_;
+  // Where it waits for the kick: where it stood when it first waited. (It used to follow the
+  // interception point of any ball seen coming, and a one-frame velocity spike of a ball just
+  // placed or touched, as the ball filter's first estimates give, moved it toward the ball for
+  // good: in the pass-under-pressure scenario it walked into the marker.)
   std::optional<Vec2> wait_at_;
 };
 

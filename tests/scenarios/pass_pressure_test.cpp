@@ -157,11 +157,12 @@ Trial pass_once(const app::AppConfig& config, std::uint64_t seed, bool verbose) 
   return {Outcome::kLost, kicked ? "kicked, nobody had it after 8 s" : "no kick in 8 s"};
 }
 
-// Today 50 of 100 received, 49 intercepted: the marker touched 32 passes (it marks from the
+// Today 58 of 100 received, 42 intercepted: the marker touched 25 passes (it marks from the
 // ball's side, on the direct line), the presser 14 (in the lane near the ball), and it took the
-// ball before 3 kicks.
+// ball before 3 kicks. (50 before receive_pass stopped following a spurious velocity of the
+// ball before the kick.)
 constexpr int kGoal = 80;
-constexpr int kFloor = 50;
+constexpr int kFloor = 55;
 
 TEST(PassUnderPressure, PassPastAPresserAndAMarkerIsReceived) {
   const app::AppConfig config = default_app_config();
