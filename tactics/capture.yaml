@@ -19,3 +19,6 @@ final_abort_slack_m: 0.15         # ... or this farther back than the approach p
 push_past_contact_m: 0.01       # unarmed: aim this past the contact point (onto the dribbler)
 kick_through_m: 0.05            # armed: aim this past the ball (the kicker fires on contact)
 on_front_tolerance_m: 0.03      # the ball within this of the front's middle is held
+corner_back_out_m: 0.3          # a ball deep in a corner: taken on the dribbler, the robot backs out with it (target this far behind)
+corner_back_out_speed_mps: 0.25 # ... at most this fast, so that the dribbler keeps it
+corner_back_out_s: 1.2          # ... for this long (the camera often loses the ball behind the robot there)

@@ -104,6 +104,22 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
   const Lineup l = line_up(ctx, robot, target_m, lim);
   phase_ = next_phase(phase_, l, lim, cfg.capture);
   Out out = command_for(phase_, l, lim, robot, cfg, kick);
+  const double now = ctx.world.t_s;
+  if (phase_ == Phase::kHolding && l.cornered && now >= backing_until_t_s_) {
+    backing_until_t_s_ = now + cfg.capture.corner_back_out_s;
+    back_dir_ = l.dir;
+  }
+  if (now < backing_until_t_s_) {
+    // Out of the corner with the ball, facing into it, slowly enough for the dribbler.
+    out = Out{};
+    out.holding = true;
+    out.intent = go_to_pose(
+        {robot.pose.pos_m - back_dir_ * cfg.capture.corner_back_out_m, angle_of(back_dir_)});
+    out.intent.avoid_ball = false;
+    out.intent.dribbler = cfg.capture.dribbler;
+    out.intent.max_speed_mps = cfg.capture.corner_back_out_speed_mps;
+    return out;
+  }
   if (out.committed) {
     kick_dir_ = l.dir;
     armed_until_t_s_ = ctx.world.t_s + cfg.common.kick_detect_window_s;
@@ -148,8 +164,11 @@ BallSkill::Lineup BallSkill::line_up(const Context& ctx, const world::RobotState
   }
   const Rect reachable =
       ctx.world.field.walled_area().grown(-(cfg.robot.radius_m + cfg.common.wall_clearance_m));
-  l.dir = reachable_dir(l.ball_m, unit_or(target_m - l.ball_m, unit_vector(robot.pose.theta_rad)),
-                        reachable, reach, lim.approach_m);
+  const Vec2 want = unit_or(target_m - l.ball_m, unit_vector(robot.pose.theta_rad));
+  l.cornered = (l.ball_m.x() > reachable.max.x() || l.ball_m.x() < reachable.min.x()) &&
+               (l.ball_m.y() > reachable.max.y() || l.ball_m.y() < reachable.min.y());
+  l.dir = l.cornered ? unit_or(l.ball_m - reachable.clamp(l.ball_m), want)
+                     : reachable_dir(l.ball_m, want, reachable, reach, lim.approach_m);
   l.dir_rad = angle_of(l.dir);
   l.contact_m = l.ball_m - l.dir * reach;
   const Vec2 rel = robot.pose.pos_m - l.ball_m;
@@ -204,7 +223,8 @@ BallSkill::Out BallSkill::command_for(Phase phase, const Lineup& l, const Limits
       break;
     }
     case Phase::kFinal: {
-      armed = kick.has_value() && l.heading_err_rad < aim_tol && l.lateral_m < lat_tol;
+      armed =
+          kick.has_value() && !l.cornered && l.heading_err_rad < aim_tol && l.lateral_m < lat_tol;
       if (armed) {
         // Through the ball: the kicker fires on contact.
         in = go_to_pose({l.ball_m + dir * cap.kick_through_m, dir_rad}, dir * kick->run_speed_mps);

@@ -104,6 +104,9 @@ void read(config::Node& n, CaptureConfig& c) {
   n.get("push_past_contact_m", c.push_past_contact_m, 0.0, 0.2);
   n.get("kick_through_m", c.kick_through_m, 0.0, 0.5);
   n.get("on_front_tolerance_m", c.on_front_tolerance_m, 0.0, 0.3);
+  n.get("corner_back_out_m", c.corner_back_out_m, 0.0, 2.0);
+  n.get("corner_back_out_speed_mps", c.corner_back_out_speed_mps, 0.05, 5.0);
+  n.get("corner_back_out_s", c.corner_back_out_s, 0.0, 5.0);
   n.finish();
   if (c.abort_lateral_m < c.lateral_tolerance_m)
     throw n.error("abort_lateral_m", "must be at least lateral_tolerance_m");

@@ -87,6 +87,11 @@ class BallSkill {
     double heading_err_rad = 0.0;  // |dir_rad - the robot's heading|
     bool holding = false;          // the ball is on the front
     bool may_touch = true;         // the referee lets us play the ball
+    // The ball deep in a corner, beyond where a centre can go on both axes: every line that can
+    // be reached kicks it into the corner, from where it comes straight back. Then dir points
+    // into the corner, the robot takes the ball on the dribbler without kicking and backs out
+    // with it until a line can be reached again.
+    bool cornered = false;
   };
 
   [[nodiscard]] Out run(const Context& ctx, const world::RobotState& robot, const Vec2& target_m,
@@ -126,6 +131,11 @@ class BallSkill {
   double armed_until_t_s_ = -1.0;  // kicks are detected until this world time after arming
   double kicked_t_s_ = 0.0;
   Vec2 kick_dir_{1.0, 0.0};
+  // Backing out of a corner with the ball (Lineup::cornered) until this world time, along
+  // -back_dir_: the camera often loses a ball behind the robot there, so the world cannot say
+  // whether it is still on the dribbler until it is out.
+  double backing_until_t_s_ = -1.0;
+  Vec2 back_dir_{1.0, 0.0};
 };
 
 // Dribbles a held ball to `target` facing `heading_rad` (slowly, dribbler on).

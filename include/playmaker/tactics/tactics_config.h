@@ -185,6 +185,12 @@ struct CaptureConfig {
   // The ball is on the front (holding) when the world says so or it lies within this of the
   // front's middle.
   double on_front_tolerance_m = 0.03;
+  // A ball deep in a corner (skills.h, Lineup::cornered) is taken on the dribbler and the robot
+  // backs out with it for corner_back_out_s: each frame its target is this far behind it, at
+  // most this fast.
+  double corner_back_out_m = 0.3;
+  double corner_back_out_speed_mps = 0.25;
+  double corner_back_out_s = 1.2;
 
   bool operator==(const CaptureConfig&) const = default;
 };
