@@ -36,8 +36,9 @@ adaptation:
   c_failed: 0.25
   normalized_factor: 2.0        # w*2/Pr on success, w*Pr/2 on failure
   min_probability: 1.0e-9
-  min_weight: 1.0e-4            # ours: the safe range (play/adaptation.h)
-  max_weight: 1.0e4
+  min_weight: 1.0e-4            # ours: the range of each group's best weight, kept by rescaling
+  max_weight: 1.0e4             #   the group by a power of two (play/adaptation.h); not a clamp
+  min_relative_weight: 1.0e-4   # ours: the floor at selection, relative to the best candidate
 
 # Learned weights (.plb), saved atomically on Stop/Halt and at exit, loaded at start. Empty: off.
 # The app sets one path per team.

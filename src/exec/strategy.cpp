@@ -29,11 +29,12 @@ Strategy::Strategy(const StrategyConfig& cfg, play::Playbook playbook,
       log_(log),
       rng_(seed),
       executor_(cfg.executor, tactics_config, log, default_factory(std::move(factory))) {
+  std::vector<double> weights;
   for (const auto& e : playbook_.entries) {
-    weights_.push_back(e.weight);
+    weights.push_back(e.weight);
     stats_.push_back(PlayStats{.name = e.name, .weight = e.weight});
   }
-  play::keep_in_range(cfg_.adaptation, weights_);
+  weights_ = play::PlayWeights(cfg_.adaptation, std::move(weights));
   if (!cfg_.weights_path.empty() && cfg_.load_weights_at_start) {
     std::error_code ec;
     if (std::filesystem::exists(cfg_.weights_path, ec)) load_weights(cfg_.weights_path);
@@ -45,7 +46,7 @@ Strategy& Strategy::operator=(Strategy&&) noexcept = default;
 
 Strategy::~Strategy() {
   // A moved-from Strategy has no weights left and saves nothing; with a sink its owner saves.
-  if (cfg_.weights_path.empty() || weights_.empty() || weights_sink_) return;
+  if (cfg_.weights_path.empty() || weights_.size() == 0 || weights_sink_) return;
   try {
     (void)save_weights(cfg_.weights_path);
   } catch (...) {
@@ -64,7 +65,10 @@ std::string Strategy::current_play() const {
 
 std::vector<PlayStats> Strategy::stats() const {
   std::vector<PlayStats> out = stats_;
-  for (std::size_t i = 0; i < out.size() && i < weights_.size(); ++i) out[i].weight = weights_[i];
+  for (std::size_t i = 0; i < out.size() && i < weights_.size(); ++i) {
+    out[i].weight = weights_[i];
+    out[i].floored = weights_.floored(i);
+  }
   return out;
 }
 
@@ -112,11 +116,10 @@ int Strategy::set_weights(const std::vector<play::WeightEntry>& weights) {
   for (const auto& w : weights) {
     for (std::size_t i = 0; i < playbook_.entries.size(); ++i) {
       if (playbook_.entries[i].name != w.name) continue;
-      weights_[i] = w.weight;
+      weights_.set(cfg_.adaptation, i, w.weight);
       ++taken;
     }
   }
-  play::keep_in_range(cfg_.adaptation, weights_);
   ++stats_version_;
   return taken;
 }
@@ -137,10 +140,10 @@ void Strategy::replace_playbook(play::Playbook playbook) {
   }
   if (current_) log_.info(kLog, "{}: dropped for a new playbook (no credit)", current_play());
   playbook_ = std::move(playbook);
-  weights_ = std::move(weights);
+  // The groups start afresh (play/adaptation.h): the plays' weights keep their ratios.
+  weights_ = play::PlayWeights(cfg_.adaptation, std::move(weights));
   stats_ = std::move(stats);
   ++stats_version_;
-  play::keep_in_range(cfg_.adaptation, weights_);
   executor_.clear();
   current_.reset();
   last_.reset();
@@ -162,7 +165,7 @@ void Strategy::credit(Run& run, play::Outcome outcome, const std::string& reason
     return;
   }
   const double before = weights_[run.entry];
-  play::adapt(cfg_.adaptation, weights_, run.entry, run.probability, outcome);
+  weights_.adapt(cfg_.adaptation, run.entry, run.probability, outcome);
   run.credited = true;
   switch (outcome) {
     case play::Outcome::kSucceeded:
@@ -263,7 +266,8 @@ void Strategy::select(const world::World& world) {
   applicable_.assign(playbook_.entries.size(), 0);
   for (std::size_t i = 0; i < playbook_.entries.size(); ++i)
     applicable_[i] = play::applicable(playbook_.entries[i].play, world) ? 1 : 0;
-  const play::Selection sel = play::select_play(weights_, applicable_, rng_);
+  weights_.prepare_selection(cfg_.adaptation, applicable_);
+  const play::Selection sel = play::select_play(weights_.values(), applicable_, rng_);
   if (!sel.chosen) {
     // In Stop and Halt a playbook without stoppage plays is normal (the defaults keep their
     // distance); in a running game it is worth a warning.

@@ -36,6 +36,7 @@
 #include "playmaker/core/random.h"
 #include "playmaker/exec/play_executor.h"
 #include "playmaker/exec/strategy_config.h"
+#include "playmaker/play/adaptation.h"
 #include "playmaker/play/ast.h"
 #include "playmaker/play/selection.h"
 #include "playmaker/play/weights.h"
@@ -65,6 +66,9 @@ struct PlayStats {
   int aborted = 0;
   int failed = 0;
   int uncredited = 0;  // ends that ran too briefly for credit, or were interrupted
+  // Selections at which its weight was raised to the floor (play::PlayWeights), since the
+  // playbook was loaded.
+  int floored = 0;
   double weight = 0.0;
   bool operator==(const PlayStats&) const = default;
 };
@@ -113,7 +117,7 @@ class Strategy {
   // Changes whenever stats() may have (a selection, a credit, an uncredited end, weights loaded or
   // a new playbook): a recorder compares it instead of the statistics every frame.
   [[nodiscard]] std::uint64_t stats_version() const { return stats_version_; }
-  [[nodiscard]] const std::vector<double>& weights() const { return weights_; }
+  [[nodiscard]] const std::vector<double>& weights() const { return weights_.values(); }
   [[nodiscard]] const play::Playbook& playbook() const { return playbook_; }
   [[nodiscard]] const PlayExecutor& executor() const { return executor_; }
 
@@ -139,7 +143,7 @@ class Strategy {
   Logger log_;
   Rng rng_;
   PlayExecutor executor_;
-  std::vector<double> weights_;   // per playbook entry
+  play::PlayWeights weights_;     // per playbook entry
   StrategyOutput out_;            // update()'s, rebuilt in place every frame
   std::vector<PlayStats> stats_;  // per playbook entry
   std::vector<std::uint8_t> applicable_;
