@@ -26,6 +26,8 @@ credit:
   credit_min_runtime_s: 1.0       # CREDIT_MIN_RUNTIME
   responsible_min_runtime_s: 2.0  # RESPONSIBLE_MIN_RUNTIME
   responsible_max_runtime_s: 4.0  # RESPONSIBLE_MAX_RUNTIME
+  shot_on_target_completes: true  # ours (2002: false): an abort after a shot on target is completed (plays/README.md, Outcomes)
+  shot_min_speed_mps: 1.0         # a slower ball is no shot
 
 adaptation:
   enabled: true                 # PLAYBOOK_ADAPT_WEIGHTS

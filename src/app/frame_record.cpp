@@ -193,6 +193,7 @@ void set_stats(pb::PlayStats* out, const exec::PlayStats& s) {
   if (s.aborted != 0) out->set_aborted(s.aborted);
   if (s.failed != 0) out->set_failed(s.failed);
   if (s.uncredited != 0) out->set_uncredited(s.uncredited);
+  if (s.shots_on_target != 0) out->set_shots_on_target(s.shots_on_target);
   if (s.floored != 0) out->set_floored(s.floored);
   out->set_weight(s.weight);
 }
@@ -205,6 +206,7 @@ exec::PlayStats stats_from(const pb::PlayStats& s) {
           .aborted = s.aborted(),
           .failed = s.failed(),
           .uncredited = s.uncredited(),
+          .shots_on_target = s.shots_on_target(),
           .floored = s.floored(),
           .weight = s.weight()};
 }

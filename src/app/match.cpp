@@ -155,6 +155,7 @@ nlohmann::json team_json(const TeamReport& t) {
                        {"aborted", p.aborted},
                        {"failed", p.failed},
                        {"uncredited", p.uncredited}}},
+                     {"shots_on_target", p.shots_on_target},
                      {"floored", p.floored},
                      {"weight", p.weight}});
   }
@@ -314,11 +315,12 @@ std::string to_text(const MatchReport& r) {
   }
   for (const TeamReport* t : {&r.blue, &r.yellow}) {
     out += fmt::format("\n{} ({}): {} goals\n", to_string(t->color), t->playbook, t->goals);
-    out += fmt::format("  {:<34} {:>5} {:>5} {:>5} {:>5} {:>5} {:>10}\n", "play", "sel", "succ",
-                       "comp", "abrt", "fail", "weight");
+    out += fmt::format("  {:<34} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>10}\n", "play", "sel",
+                       "succ", "comp", "abrt", "fail", "shots", "weight");
     for (const auto& p : t->plays) {
-      out += fmt::format("  {:<34} {:>5} {:>5} {:>5} {:>5} {:>5} {:>10.4g}{}\n", p.name,
-                         p.selections, p.succeeded, p.completed, p.aborted, p.failed, p.weight,
+      out += fmt::format("  {:<34} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>10.4g}{}\n", p.name,
+                         p.selections, p.succeeded, p.completed, p.aborted, p.failed,
+                         p.shots_on_target, p.weight,
                          p.floored > 0 ? fmt::format("  (floored {}x)", p.floored) : "");
     }
   }

@@ -60,4 +60,10 @@ std::optional<PlayEnd> end_by_rules(const play::Play& play, const world::World& 
   return std::nullopt;
 }
 
+play::Outcome credited_outcome(play::Outcome outcome, bool shot_on_target, bool shot_completes) {
+  if (outcome == play::Outcome::kAborted && shot_on_target && shot_completes)
+    return play::Outcome::kCompleted;
+  return outcome;
+}
+
 }  // namespace playmaker::exec

@@ -152,10 +152,16 @@ void Strategy::replace_playbook(play::Playbook playbook) {
   log_.info(kLog, "playbook {} with {} plays", playbook_.file, playbook_.entries.size());
 }
 
-void Strategy::credit(Run& run, play::Outcome outcome, const std::string& reason,
+void Strategy::credit(Run& run, play::Outcome given, const std::string& given_reason,
                       double until_t_s) {
   if (run.entry >= playbook_.entries.size()) return;
   const std::string& name = playbook_.entries[run.entry].name;
+  const play::Outcome outcome =
+      credited_outcome(given, run.shot_on_target, cfg_.credit.shot_on_target_completes);
+  const std::string reason = outcome == given
+                                 ? given_reason
+                                 : fmt::format("{}, after a shot on target: credited as {}",
+                                               given_reason, play::to_string(outcome));
   const double ran_s = until_t_s - run.start_t_s;
   PlayStats& s = stats_[run.entry];
   ++stats_version_;
@@ -300,6 +306,14 @@ const StrategyOutput& Strategy::update_unguarded(const world::World& world) {
   if (g.running()) {
     last_running_t_s_ = world.t_s;
     stoppage_credit_pending_ = true;
+  }
+  // A shot on target is the current play's (opportunism included: it is part of the play).
+  if (shot_watch_.update(world, executor_.tactics_config(), cfg_.credit.shot_min_speed_mps) &&
+      current_ && !current_->shot_on_target) {
+    current_->shot_on_target = true;
+    ++stats_[current_->entry].shots_on_target;
+    ++stats_version_;
+    log_.info(kLog, "{}: a shot on target", playbook_.entries[current_->entry].name);
   }
   bool reselect = false;
   handle_referee(world, &reselect);

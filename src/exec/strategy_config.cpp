@@ -50,6 +50,8 @@ void read(config::Node& node, CreditConfig& cfg) {
   node.get("credit_min_runtime_s", cfg.credit_min_runtime_s, 0.0, 1e6);
   node.get("responsible_min_runtime_s", cfg.responsible_min_runtime_s, 0.0, 1e6);
   node.get("responsible_max_runtime_s", cfg.responsible_max_runtime_s, 0.0, 1e6);
+  node.get("shot_on_target_completes", cfg.shot_on_target_completes);
+  node.get("shot_min_speed_mps", cfg.shot_min_speed_mps, 0.0, 100.0);
   node.finish();
 }
 

@@ -99,5 +99,18 @@ TEST(EndByRules, DoneWinsOverTimeout) {
   EXPECT_EQ(end->outcome, play::Outcome::kFailed);
 }
 
+TEST(CreditedOutcome, AShotOnTargetTurnsAnAbortIntoACompletionAndNothingElse) {
+  using play::Outcome;
+  for (const Outcome o :
+       {Outcome::kSucceeded, Outcome::kCompleted, Outcome::kAborted, Outcome::kFailed}) {
+    EXPECT_EQ(credited_outcome(o, false, true), o);
+    EXPECT_EQ(credited_outcome(o, true, false), o) << "switched off: as 2002";
+  }
+  EXPECT_EQ(credited_outcome(Outcome::kAborted, true, true), Outcome::kCompleted);
+  EXPECT_EQ(credited_outcome(Outcome::kFailed, true, true), Outcome::kFailed);
+  EXPECT_EQ(credited_outcome(Outcome::kSucceeded, true, true), Outcome::kSucceeded);
+  EXPECT_EQ(credited_outcome(Outcome::kCompleted, true, true), Outcome::kCompleted);
+}
+
 }  // namespace
 }  // namespace playmaker::exec

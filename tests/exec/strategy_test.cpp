@@ -207,6 +207,80 @@ TEST(Strategy, RefereeRestartsCreditTheResponsiblePlay) {
   }
 }
 
+// Our robot 0 at the ball, then the ball rolling free at their goal at `vel`: a shot, on target
+// unless aimed wide.
+void shoot(Strategy& s, world::World& w, Vec2 vel_mps = {4.0, 0.0}) {
+  w.ball.pos_m = {0.6, 0.0};
+  testing::find(w, 0)->pose.pos_m = {0.5, 0.0};
+  frames(s, w, 1);
+  w.ball.pos_m = {0.75, 0.0};
+  w.ball.vel_mps = vel_mps;
+  frames(s, w, 1);
+  w.ball.vel_mps = {0.0, 0.0};
+}
+
+TEST(Strategy, AnAttackThatShotOnTargetBeforeLosingTheBallIsCreditedCompleted) {
+  for (const bool shots_count : {true, false}) {
+    StrategyConfig cfg = config();
+    cfg.credit.shot_on_target_completes = shots_count;
+    std::vector<LogRecord> records;
+    tactics::TacticsConfig tcfg;
+    Strategy s(cfg, two_plays(), tcfg, Logger::capture(&records), 1);
+    world::World w = running_world();
+    frames(s, w, 20);
+    ASSERT_EQ(s.current_play(), "a");
+    shoot(s, w);
+    EXPECT_EQ(stats(s, "a").shots_on_target, 1);
+    frames(s, w, 10);
+    w.high_level.situation = world::Situation::kDefense;  // A's DONE aborted defense
+    frames(s, w, 1);
+    EXPECT_EQ(s.current_play(), "b");
+    if (shots_count) {
+      EXPECT_DOUBLE_EQ(weight(s, "a"), 4.0 / 3.0);
+      EXPECT_EQ(stats(s, "a").completed, 1);
+      EXPECT_TRUE(logged(records, "after a shot on target: credited as completed"));
+    } else {
+      EXPECT_DOUBLE_EQ(weight(s, "a"), 0.75) << "2002: every lost ball aborts";
+    }
+  }
+}
+
+TEST(Strategy, AnAttackWithoutAShotOnTargetStillAbortsAndAShotWideIsNone) {
+  tactics::TacticsConfig tcfg;
+  Strategy s(config(), two_plays(), tcfg, Logger::null(), 1);
+  world::World w = running_world();
+  frames(s, w, 20);
+  shoot(s, w, {4.0, 4.0});  // wide of the posts
+  frames(s, w, 10);
+  w.high_level.situation = world::Situation::kDefense;
+  frames(s, w, 1);
+  EXPECT_DOUBLE_EQ(weight(s, "a"), 0.75);
+  EXPECT_EQ(stats(s, "a").shots_on_target, 0);
+}
+
+TEST(Strategy, AShotOnTargetTurnsTheirRestartIntoACompletionButNotTheirGoal) {
+  tactics::TacticsConfig tcfg;
+  Strategy restart(config(), two_plays(), tcfg, Logger::null(), 1);
+  world::World w = running_world();
+  frames(restart, w, 20);
+  shoot(restart, w);
+  w.game.phase = world::GamePhase::kStop;  // the goalie put it out: their goal kick
+  frames(restart, w, 5);
+  w.game.phase = world::GamePhase::kFreeKick;
+  w.game.restart_owner = world::Side::kThem;
+  frames(restart, w, 1);
+  EXPECT_DOUBLE_EQ(weight(restart, "a"), 4.0 / 3.0);
+
+  Strategy goal(config(), two_plays(), tcfg, Logger::null(), 1);
+  world::World w2 = running_world();
+  frames(goal, w2, 20);
+  shoot(goal, w2);
+  w2.game.phase = world::GamePhase::kStop;
+  w2.game.their_score = 1;
+  frames(goal, w2, 1);
+  EXPECT_DOUBLE_EQ(weight(goal, "a"), 0.25);
+}
+
 TEST(Strategy, AGoalAndTheKickoffAfterItAreCreditedOnce) {
   tactics::TacticsConfig tcfg;
   Strategy s(config(), two_plays(), tcfg, Logger::null(), 1);

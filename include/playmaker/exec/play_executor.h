@@ -128,6 +128,7 @@ class PlayExecutor {
   // Between games: tactics parameters (copied) for the tactics to come and running ones.
   void set_tactics_config(const tactics::TacticsConfig& tactics_config);
 
+  [[nodiscard]] const tactics::TacticsConfig& tactics_config() const { return tactics_config_; }
   [[nodiscard]] bool has_play() const { return play_.has_value(); }
   [[nodiscard]] const play::Play* play() const { return play_ ? &*play_ : nullptr; }
   [[nodiscard]] int step() const { return step_; }

@@ -7,6 +7,9 @@
 // - Termination: DONE conditions (Succeeded and Failed credited as Completed and Aborted when
 //   mapped, the 2002 rule), then TIMEOUT, counted only while the game runs.
 //
+// - Credit: a run during which we shot on target that ends Aborted is credited Completed
+//   (credited_outcome; the Strategy applies it to every credit, its own ends and the referee's).
+//
 // Goals and referee restarts are the Strategy's business (they need credit across plays).
 
 #include <optional>
@@ -46,5 +49,12 @@ void record_step_result(StepVerdict& verdict, int role_index, std::string_view t
 [[nodiscard]] std::optional<PlayEnd> end_by_rules(const play::Play& play, const world::World& world,
                                                   double running_time_s, double timeout_s,
                                                   bool sequence_completed, bool map_done_outcomes);
+
+// The outcome a run is credited with: Aborted becomes Completed when `shot_on_target` and
+// `shot_completes` (CreditConfig::shot_on_target_completes): the play got the ball to their
+// goalie, which is what an attack is chosen for. Every other outcome stands: a goal is still
+// Succeeded or Failed, and a shot does not excuse a goal against.
+[[nodiscard]] play::Outcome credited_outcome(play::Outcome outcome, bool shot_on_target,
+                                             bool shot_completes);
 
 }  // namespace playmaker::exec

@@ -12,7 +12,9 @@
 //    state (kickoff, free kick, penalty, placement) ends the current play and re-selects.
 // 2. The current play may end by itself (the end PlayExecutor::update finds before its robots
 //    run); it is credited with its outcome.
-// 3. Credit changes weights only for a run longer than credit_min_runtime_s (1 s).
+// 3. Credit changes weights only for a run longer than credit_min_runtime_s (1 s). A run during
+//    which we shot on target (exec/shot_watch.h) and that ends Aborted is credited Completed
+//    (CreditConfig::shot_on_target_completes; plays/README.md, "Outcomes").
 // 4. Selection when there is no play, after the events of 1, or when the play ended and the game
 //    is not stopped (in Stop/Halt an ended play keeps running until the game goes on).
 // 5. The executor runs the play (2 to 4 happen inside its update(), between its end check and
@@ -35,6 +37,7 @@
 #include "playmaker/core/log.h"
 #include "playmaker/core/random.h"
 #include "playmaker/exec/play_executor.h"
+#include "playmaker/exec/shot_watch.h"
 #include "playmaker/exec/strategy_config.h"
 #include "playmaker/play/adaptation.h"
 #include "playmaker/play/ast.h"
@@ -65,7 +68,8 @@ struct PlayStats {
   int completed = 0;
   int aborted = 0;
   int failed = 0;
-  int uncredited = 0;  // ends that ran too briefly for credit, or were interrupted
+  int uncredited = 0;       // ends that ran too briefly for credit, or were interrupted
+  int shots_on_target = 0;  // runs with a shot on target (credited or not)
   // Selections at which its weight was raised to the floor (play::PlayWeights), since the
   // playbook was loaded.
   int floored = 0;
@@ -128,6 +132,7 @@ class Strategy {
     double probability = 1.0;  // with which it was selected
     std::optional<double> end_t_s;
     bool credited = false;
+    bool shot_on_target = false;  // we shot on target while it ran
   };
 
   const StrategyOutput& update_unguarded(const world::World& world);
@@ -143,7 +148,8 @@ class Strategy {
   Logger log_;
   Rng rng_;
   PlayExecutor executor_;
-  play::PlayWeights weights_;     // per playbook entry
+  play::PlayWeights weights_;  // per playbook entry
+  ShotWatch shot_watch_;
   StrategyOutput out_;            // update()'s, rebuilt in place every frame
   std::vector<PlayStats> stats_;  // per playbook entry
   std::vector<std::uint8_t> applicable_;

@@ -73,6 +73,14 @@ struct CreditConfig {
                                            // responsible for a stoppage if it ran this long
   double responsible_max_runtime_s = 4.0;  // RESPONSIBLE_MAX_RUNTIME: else the last play, if
                                            // it ended less than this before the stoppage
+  // Ours (false: 2002). A play during which we shot on target (exec/shot_watch.h) and that then
+  // ends Aborted (the ball lost, a restart for them) is credited Completed: it did what an attack
+  // is chosen for, and the goalie saved it. Without this every attack that does not score ends
+  // Aborted, however well it played (plays/README.md, "Outcomes").
+  bool shot_on_target_completes = true;
+  // A ball slower than this is no shot. The shoot tactics kick at 5.5 m/s; a clear or pass that
+  // happens to roll on target at 1 m/s is a shot too.
+  double shot_min_speed_mps = 1.0;
   bool operator==(const CreditConfig&) const = default;
 };
 
