@@ -13,6 +13,12 @@ world:
     opponents_our_side_x_m: 1.3
     ball_dead_band_m: 0.15
 strategy:
+  credit:
+    # 2002's credit for now (plays/README.md, Outcomes): here our attacks shoot on target about
+    # once a match, and the shot credit reshuffled Division B's 20 seeded matches from 10 - 7
+    # (won 7, lost 5) to 9 - 12 (won 5, lost 7), within the few goals of noise but under the
+    # gate. To be measured over more matches with the league.
+    shot_on_target_completes: false
   executor:
     # The prioritised greedy order is the paper's for five robots; with more, the Hungarian method
     # within priority tiers (role 1 alone, then the rest) gives the least total time.
