@@ -1,0 +1,30 @@
+# Opponent: the passing team. Every attack is a pass and a shot: from our half a pass upfield to
+# a receiver who carries it on and shoots (passing_build); in their half the carrier draws the
+# defense toward the shooting spot and passes across to the far side for the shot
+# (passing_finish); its free kick is the project's pass (../s_our_freekick_pass). Its defense is
+# the project's general one (../d_block_three), the other restarts the project's.
+#
+# Against plays/naive.plb over 20 seeded matches (ends changed at half time):
+#   playmaker league --teams plays/opponents/passing.plb plays/naive.plb --matches 20 --jobs 2
+#   passing 60 - 42 naive; won 12, drawn 6, lost 2.
+# Tried (10 seeds unless said): the first form passed from anywhere to a receiver on the far
+# side, who shot at once, with ../o_corner_pass: 18 - 46 over 20 (2 won, 16 lost; 4 goals in
+# 1614 selections of the pass). The receiver dribbling to shoot after the pass: 9 - 28. The build
+# from the back with a dribble to the wing and a cross: 17 - 24; the receiver of the cross
+# dribbling on, with o_corner_pass: 19 - 24; a follower for a blocker: 24 - 19. With
+# ../o_dribble_shoot in the playbook: 47 - 19, but the dribble scored 36 of the 47 and
+# adaptation chose it: not a passing team. Draw and pass across as here: 33 - 27; with two
+# blockers for its follower: 25 - 30.
+robots 5
+
+1	passing_build
+1	passing_finish
+1	../d_block_three
+
+# Restarts: the project's; the free kick as a pass.
+1	../s_our_kickoff
+1	../s_their_kickoff
+1	../s_our_freekick_pass
+1	../s_their_freekick
+1	../s_our_penalty
+1	../s_their_penalty
