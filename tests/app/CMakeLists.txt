@@ -58,6 +58,14 @@ endforeach()
 add_test(NAME check.field.f180_2002
          COMMAND playmaker check --field ${PROJECT_SOURCE_DIR}/config/fields/f180_2002.yaml
                  ${PROJECT_SOURCE_DIR}/plays/main.plb ${PROJECT_SOURCE_DIR}/plays/extended.plb
-                 ${PROJECT_SOURCE_DIR}/plays/naive.plb)
+                 ${PROJECT_SOURCE_DIR}/plays/naive.plb ${PROJECT_SOURCE_DIR}/plays/opponents)
 set_tests_properties(check.field.f180_2002 PROPERTIES PASS_REGULAR_EXPRESSION
                                                       "no errors on f180-2002: 0 warnings")
+
+# Issue 17: each benchmark opponent (plays/opponents/) beats naive.plb over 20 seeded matches of
+# `playmaker league`: about 80 full matches, 3-6 minutes on two cores. Label `league`, which
+# tools/test leaves out of the default suite: `ctest -L league`.
+add_test(NAME opponents.beat_naive
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/opponents_league_test.py
+                 $<TARGET_FILE:playmaker> ${PROJECT_SOURCE_DIR})
+set_tests_properties(opponents.beat_naive PROPERTIES TIMEOUT 3600 LABELS league)

@@ -1,4 +1,5 @@
-// The team's own plays and playbooks (plays/, plays/experiments/) lint clean.
+// The team's own plays and playbooks (plays/, plays/experiments/) and the benchmark opponents
+// (plays/opponents/) lint clean.
 
 #include <gtest/gtest.h>
 
@@ -44,6 +45,39 @@ TEST(OwnPlays, TeamPlaysAndPlaybooksLintClean) {
 
 TEST(OwnPlays, ExperimentPlaysAndPlaybooksLintClean) {
   expect_folder_clean(kPlays / "experiments", 7, 0);
+}
+
+// Issue 17: at least five opponents, each a playbook of its own that loads with every play it
+// names (its own beside it, the project's by relative path), and covers every situation a match
+// has, so that no opponent stands still in one.
+TEST(OwnPlays, OpponentPlaybooksLoadAndCoverEverySituation) {
+  int playbooks = 0;
+  for (const auto& entry : fs::directory_iterator(kPlays / "opponents")) {
+    if (entry.path().extension() == ".ply") {
+      const auto r = load_play(entry.path());
+      EXPECT_TRUE(r.ok()) << joined(r.diagnostics);
+      if (r.value) {
+        EXPECT_EQ(r.value->roles.size(), 4u) << entry.path();
+      }
+      continue;
+    }
+    if (entry.path().extension() != ".plb") continue;
+    ++playbooks;
+    const auto r = load_playbook(entry.path());
+    ASSERT_TRUE(r.ok()) << joined(r.diagnostics);
+    EXPECT_GE(r.value->entries.size(), 2u) << entry.path();
+    for (world::Predicate p : {world::Predicate::kOffense, world::Predicate::kDefense,
+                               world::Predicate::kOurKickoff, world::Predicate::kTheirKickoff,
+                               world::Predicate::kOurFreekick, world::Predicate::kTheirFreekick,
+                               world::Predicate::kOurPenalty, world::Predicate::kTheirPenalty}) {
+      bool found = false;
+      for (const auto& e : r.value->entries)
+        for (const auto& conj : e.play.applicable)
+          for (const auto& t : conj) found |= t.predicate == p && !t.negated;
+      EXPECT_TRUE(found) << entry.path() << ": " << world::to_string(p);
+    }
+  }
+  EXPECT_GE(playbooks, 5);
 }
 
 TEST(OwnPlays, MainPlaybookCoversEverySituation) {
