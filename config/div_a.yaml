@@ -38,4 +38,8 @@ strategy:
 tactics_overrides:
   common:
     kickoff_keep_own_half: true  # today's rule: the whole body in our half until the kick
+    # Targets 0.12 m beyond the body outside a defense area (0.05 on the smaller fields): eleven
+    # robots crowd the area's edge at restarts, and the ones pushed or cutting its corner there
+    # put a centre inside it at 0.05 (seeds 5 and 10 of the division matches).
+    defense_area_margin_m: 0.12
 playbook: ../plays/divisions/main.plb

@@ -9,10 +9,11 @@
 # deflection tactics they lose to the simple plays.
 #
 # Seeded main-vs-naive matches of 2 x 5 min with the teams changing ends at half time, goals
-# for-against (tests/scenarios/matches runs the first 20). Today: 77-28 over those 20 (15 won,
-# 3 lost), with issue 17's credit of shots on target (plays/README.md, Outcomes); 74-41 (15 won,
-# 4 lost) before it, with 2002's credit. Earlier, before the controllers read their detections as sent
-# (issue 15), this playbook: 109-35 over those 20
+# for-against (tests/scenarios/matches runs the first 20). Today: 104-40 over those 20 (15 won,
+# 2 lost), with issue 17's goalie clear through the widest gap, the ball got out of a corner and
+# the credit of shots on target (plays/README.md, Outcomes); with the credit alone 77-28 (15 won,
+# 3 lost); 74-41 (15 won, 4 lost) before all three. Earlier, before the controllers read their
+# detections as sent (issue 15), this playbook: 109-35 over those 20
 # (17 won, none lost), 205-72 over 40 (32 won, 5 lost); with o_dribble_shoot's region wider,
 # to the corners of their defense area, 92-37 (3 lost) and 187-83 (6 lost). Without o_dribble_shoot: 48-39 (8 won,
 # 7 lost), 98-87 over 40 (16 won, 16 lost); 95 % of o_shoot_support's shots met a closed goal.

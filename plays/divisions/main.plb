@@ -5,14 +5,16 @@
 # division configuration's extra_robot_tactics (config/div_b.yaml, config/div_a.yaml); the
 # five-role one fills all of Division B's field robots.
 #
-# Against plays/divisions/naive.plb (ours blue in odd seeds, yellow in even), with the goalie
-# clearing through the widest gap (tactics/goalie.yaml clear_aim: open):
-#   Division B, 20 matches: main 14 - 5 naive; won 9, lost 3; 0 defense-area frames, 0 safety
+# Against plays/divisions/naive.plb (ours blue in odd seeds, yellow in even), with issue 17's
+# goalie clear through the widest gap (tactics/goalie.yaml clear_aim: open), the ball got out of a
+# corner on the dribbler, and in Division A targets 0.12 m off the defense areas
+# (config/div_a.yaml: at 0.05 two of the ten matches had a robot's centre inside its own area):
+#   Division B, 20 matches: main 13 - 9 naive; won 6, lost 4; 0 defense-area frames, 0 safety
 #     violations (the issue's bar: more goals, at most a quarter lost).
-#   Division A, 10 matches: main 2 - 7 naive; won 0, lost 5 (20 matches: 5 - 13, won 1, lost 8):
-#     not the bar.
-# Before that clear (straight out from the goal centre), with today's kickoff rule and the rules
-# monitor in: B 10 - 7, won 7, lost 5; A 4 - 6 (20 matches 8 - 12), won 1, lost 3.
+#   Division A, 10 matches (the suite): 4 - 2 naive, won 3, lost 1; seeds 1-20: 7 - 3, won 5,
+#     lost 2, 0 defense-area frames; but seeds 21-40 (playmaker league --division a --seed 21
+#     --matches 20): 3 - 12, won 2, lost 9. Not the bar: the seeds' luck, not an edge.
+# Before those three: B 10 - 7, won 7, lost 5; A 4 - 6 (20 matches 8 - 12), won 1, lost 3.
 #   ctest --test-dir build-test -L divisions  (tests/scenarios/matches/division_wins_test.cpp)
 # Goals are about one a match and a seed's result swings by a goal with any change, so a
 # difference of three or four goals over 20 matches is within the noise: in the tree before the
