@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 
 #include "playmaker/play/parser.h"
 #include "playmaker/source_tree.h"
@@ -39,6 +40,20 @@ void expect_folder_clean(const fs::path& dir, int min_plays, std::size_t roles) 
   EXPECT_GE(plays, min_plays);
 }
 
+// Each situation predicate appears, not negated, in some play's APPLICABLE line of `book`.
+void expect_covers_every_situation(const play::Playbook& book, const std::string& what) {
+  for (world::Predicate p : {world::Predicate::kOffense, world::Predicate::kDefense,
+                             world::Predicate::kOurKickoff, world::Predicate::kTheirKickoff,
+                             world::Predicate::kOurFreekick, world::Predicate::kTheirFreekick,
+                             world::Predicate::kOurPenalty, world::Predicate::kTheirPenalty}) {
+    bool found = false;
+    for (const auto& e : book.entries)
+      for (const auto& conj : e.play.applicable)
+        for (const auto& t : conj) found |= t.predicate == p && !t.negated;
+    EXPECT_TRUE(found) << what << ": " << world::to_string(p);
+  }
+}
+
 TEST(OwnPlays, TeamPlaysAndPlaybooksLintClean) {
   expect_folder_clean(kPlays, 20, 4);
 }
@@ -66,16 +81,7 @@ TEST(OwnPlays, OpponentPlaybooksLoadAndCoverEverySituation) {
     const auto r = load_playbook(entry.path());
     ASSERT_TRUE(r.ok()) << joined(r.diagnostics);
     EXPECT_GE(r.value->entries.size(), 2u) << entry.path();
-    for (world::Predicate p : {world::Predicate::kOffense, world::Predicate::kDefense,
-                               world::Predicate::kOurKickoff, world::Predicate::kTheirKickoff,
-                               world::Predicate::kOurFreekick, world::Predicate::kTheirFreekick,
-                               world::Predicate::kOurPenalty, world::Predicate::kTheirPenalty}) {
-      bool found = false;
-      for (const auto& e : r.value->entries)
-        for (const auto& conj : e.play.applicable)
-          for (const auto& t : conj) found |= t.predicate == p && !t.negated;
-      EXPECT_TRUE(found) << entry.path() << ": " << world::to_string(p);
-    }
+    expect_covers_every_situation(*r.value, entry.path().string());
   }
   EXPECT_GE(playbooks, 5);
 }
@@ -83,17 +89,7 @@ TEST(OwnPlays, OpponentPlaybooksLoadAndCoverEverySituation) {
 TEST(OwnPlays, MainPlaybookCoversEverySituation) {
   const auto r = load_playbook(kPlays / "main.plb");
   ASSERT_TRUE(r.ok()) << joined(r.diagnostics);
-  // Each situation predicate appears in some play's APPLICABLE line.
-  for (world::Predicate p : {world::Predicate::kOffense, world::Predicate::kDefense,
-                             world::Predicate::kOurKickoff, world::Predicate::kTheirKickoff,
-                             world::Predicate::kOurFreekick, world::Predicate::kTheirFreekick,
-                             world::Predicate::kOurPenalty, world::Predicate::kTheirPenalty}) {
-    bool found = false;
-    for (const auto& e : r.value->entries)
-      for (const auto& conj : e.play.applicable)
-        for (const auto& t : conj) found |= t.predicate == p && !t.negated;
-    EXPECT_TRUE(found) << world::to_string(p);
-  }
+  expect_covers_every_situation(*r.value, "main.plb");
 }
 
 TEST(OwnPlays, ExperimentPlaysHaveTheirTeamSizes) {

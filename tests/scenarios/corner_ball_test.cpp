@@ -20,16 +20,6 @@
 namespace playmaker::scenarios {
 namespace {
 
-std::unique_ptr<tactics::Tactic> make_shoot() {
-  play::TacticCall call;
-  call.name = "shoot";
-  play::Param a;
-  a.kind = play::Param::Kind::kKeyword;
-  a.keyword = "A";
-  call.params.push_back(a);
-  return tactics::make_tactic(call);
-}
-
 TEST(CornerBallScenario, ABallDeepInACornerIsGotOut) {
   const app::AppConfig config = default_app_config();
   const FieldGeometry& field = config.field;
@@ -45,7 +35,7 @@ TEST(CornerBallScenario, ABallDeepInACornerIsGotOut) {
     const Vec2 robot = corner - Vec2(sx, sy).normalized() * rng.uniform(0.5, 1.0);
     loop.sim().add_robot(TeamColor::kBlue, 0, {robot, rng.uniform(-kPi, kPi)});
     loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0}}, {});
-    loop.run_tactic(TeamColor::kBlue, 0, make_shoot(), 0);
+    loop.run_tactic(TeamColor::kBlue, 0, make_tactic("shoot", {keyword_param("A")}), 0);
     loop.sim().place_ball(ball);
     for (int i = 0; i < 8 * 60; ++i) {
       loop.step();

@@ -21,12 +21,6 @@
 namespace playmaker::scenarios {
 namespace {
 
-std::unique_ptr<tactics::Tactic> make_goalie() {
-  play::TacticCall call;
-  call.name = "goalie";
-  return tactics::make_tactic(call);
-}
-
 struct Clears {
   int good = 0, intercepted = 0, not_kicked = 0;
 };
@@ -55,7 +49,7 @@ Clears clear_trials(tactics::GoalieConfig::ClearAim aim) {
     loop.sim().add_robot(TeamColor::kYellow, 0, {first, kPi});
     loop.sim().add_robot(TeamColor::kYellow, 1, {second, kPi});
     loop.add_team({.color = TeamColor::kBlue, .robot_ids = {5}, .goalie_id = 5}, {});
-    loop.run_tactic(TeamColor::kBlue, 5, make_goalie(), /*role_index=*/-1);
+    loop.run_tactic(TeamColor::kBlue, 5, make_tactic("goalie"), /*role_index=*/-1);
     loop.sim().place_ball(ball);
     bool done = false;
     for (int i = 0; i < 8 * 60 && !done; ++i) {

@@ -37,22 +37,6 @@ const char* kPressAndMarkPlay =
     "ROLE 1\n\tactive_def\n\tnone\n"
     "ROLE 2\n\tmark 1 from_ball\n\tnone\n";
 
-std::unique_ptr<tactics::Tactic> make_pass(int role) {
-  play::TacticCall call;
-  call.name = "pass";
-  play::Param p;
-  p.kind = play::Param::Kind::kRole;
-  p.integer = role;
-  call.params.push_back(p);
-  return tactics::make_tactic(call);
-}
-
-std::unique_ptr<tactics::Tactic> make(const std::string& name) {
-  play::TacticCall call;
-  call.name = name;
-  return tactics::make_tactic(call);
-}
-
 enum class Outcome { kReceived, kIntercepted, kLost };
 
 struct Trial {
@@ -120,8 +104,8 @@ Trial pass_once(const app::AppConfig& config, std::uint64_t seed, bool verbose) 
   loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0, 1}}, {});
   loop.add_team({.color = TeamColor::kYellow, .robot_ids = {0, 1}, .defends_positive_x = true},
                 playbook_from_text({kPressAndMarkPlay}));
-  loop.run_tactic(TeamColor::kBlue, 0, make_pass(1), 0);
-  loop.run_tactic(TeamColor::kBlue, 1, make("receive_pass"), 1);
+  loop.run_tactic(TeamColor::kBlue, 0, make_tactic("pass", {role_param(1)}), 0);
+  loop.run_tactic(TeamColor::kBlue, 1, make_tactic("receive_pass"), 1);
   loop.sim().place_ball(ball);
   bool kicked = false;
   for (int i = 0; i < 8 * 60; ++i) {

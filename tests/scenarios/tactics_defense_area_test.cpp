@@ -17,20 +17,6 @@
 namespace playmaker::scenarios {
 namespace {
 
-play::Param length(double m) {
-  play::Param p;
-  p.kind = play::Param::Kind::kLength;
-  p.number = m;
-  return p;
-}
-
-std::unique_ptr<tactics::Tactic> make(const std::string& name, std::vector<play::Param> ps = {}) {
-  play::TacticCall call;
-  call.name = name;
-  call.params = std::move(ps);
-  return tactics::make_tactic(call);
-}
-
 TEST(DefenseAreaScenario, FieldRobotsStayOutAndTheGoalieStaysIn) {
   const app::AppConfig config = default_app_config();
   const FieldGeometry& field = config.field;
@@ -41,14 +27,12 @@ TEST(DefenseAreaScenario, FieldRobotsStayOutAndTheGoalieStaysIn) {
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {
     app::Harness loop(config, {.seed = seed, .referee = false});
     Rng rng(seed);
-    play::Param side;
-    side.kind = play::Param::Kind::kInteger;
-    side.integer = 1;
     loop.sim().add_robot(TeamColor::kBlue, 0, {{-0.6, 0.5}, 0.0});
     loop.sim().add_robot(TeamColor::kBlue, 4, {{-1.3, 0.0}, 0.0});
     loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0, 4}, .goalie_id = 4}, {});
-    loop.run_tactic(TeamColor::kBlue, 0, make("block", {length(0.0), length(0.5), side}));
-    loop.run_tactic(TeamColor::kBlue, 4, make("goalie"), /*role_index=*/-1);
+    loop.run_tactic(TeamColor::kBlue, 0,
+                    make_tactic("block", {length_param(0.0), length_param(0.5), integer_param(1)}));
+    loop.run_tactic(TeamColor::kBlue, 4, make_tactic("goalie"), /*role_index=*/-1);
     const Vec2 from{rng.uniform(-0.6, 0.6), rng.uniform(-1.0, 1.0)};
     const Vec2 at{-field.half_length_m(), rng.uniform(-0.5, 0.5)};
     loop.sim().place_ball(from, (at - from).normalized() * rng.uniform(1.0, 3.0));

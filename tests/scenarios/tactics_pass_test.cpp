@@ -13,22 +13,6 @@
 namespace playmaker::scenarios {
 namespace {
 
-std::unique_ptr<tactics::Tactic> make_pass(int role) {
-  play::TacticCall call;
-  call.name = "pass";
-  play::Param p;
-  p.kind = play::Param::Kind::kRole;
-  p.integer = role;
-  call.params.push_back(p);
-  return tactics::make_tactic(call);
-}
-
-std::unique_ptr<tactics::Tactic> make(const std::string& name) {
-  play::TacticCall call;
-  call.name = name;
-  return tactics::make_tactic(call);
-}
-
 TEST(PassScenario, PassBetweenRobotsOneAndAHalfMetresApartIsReceivedInAtLeast80Of100Seeds) {
   const app::AppConfig config = default_app_config();
   int received = 0, completed = 0;
@@ -43,8 +27,8 @@ TEST(PassScenario, PassBetweenRobotsOneAndAHalfMetresApartIsReceivedInAtLeast80O
     loop.sim().add_robot(TeamColor::kBlue, 0, {passer, a + rng.uniform(-1.0, 1.0)});
     loop.sim().add_robot(TeamColor::kBlue, 1, {receiver, a + kPi + rng.uniform(-0.5, 0.5)});
     loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0, 1}}, {});
-    loop.run_tactic(TeamColor::kBlue, 0, make_pass(1), 0);
-    loop.run_tactic(TeamColor::kBlue, 1, make("receive_pass"), 1);
+    loop.run_tactic(TeamColor::kBlue, 0, make_tactic("pass", {role_param(1)}), 0);
+    loop.run_tactic(TeamColor::kBlue, 1, make_tactic("receive_pass"), 1);
     // The ball near the passer, somewhere around it.
     loop.sim().place_ball(passer + unit_vector(a + rng.uniform(-1.5, 1.5)) * 0.2);
     bool got = false;

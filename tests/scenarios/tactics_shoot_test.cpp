@@ -15,18 +15,6 @@
 namespace playmaker::scenarios {
 namespace {
 
-std::unique_ptr<tactics::Tactic> make(const std::string& name, const std::string& keyword = "") {
-  play::TacticCall call;
-  call.name = name;
-  if (!keyword.empty()) {
-    play::Param p;
-    p.kind = play::Param::Kind::kKeyword;
-    p.keyword = keyword;
-    call.params.push_back(p);
-  }
-  return tactics::make_tactic(call);
-}
-
 bool blue_scored(const sim::Simulator& s) {
   for (const auto& g : s.goals())
     if (g.scored_by == TeamColor::kBlue && g.in_positive_x_goal) return true;
@@ -43,14 +31,14 @@ bool shoot_once(const app::AppConfig& config, std::uint64_t seed, const std::str
   const Vec2 start = ball + unit_vector(kPi + around) * dist;
   loop.sim().add_robot(TeamColor::kBlue, 0, {start, rng.uniform(-kPi, kPi)});
   loop.add_team({.color = TeamColor::kBlue, .robot_ids = {0}}, {});
-  loop.run_tactic(TeamColor::kBlue, 0, make("shoot", mode));
+  loop.run_tactic(TeamColor::kBlue, 0, make_tactic("shoot", {keyword_param(mode)}));
   if (goalie) {
     // Their goalie (yellow defends +x), running our goalie tactic in its own attack frame.
     loop.sim().add_robot(TeamColor::kYellow, 0, {{config.field.half_length_m() - 0.1, 0.0}, kPi});
     loop.add_team(
         {.color = TeamColor::kYellow, .robot_ids = {0}, .goalie_id = 0, .defends_positive_x = true},
         {});
-    loop.run_tactic(TeamColor::kYellow, 0, make("goalie"), /*role_index=*/-1);
+    loop.run_tactic(TeamColor::kYellow, 0, make_tactic("goalie"), /*role_index=*/-1);
   }
   loop.sim().place_ball(ball);
   for (int i = 0; i < 8 * 60 && !blue_scored(loop.sim()); ++i) loop.step();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <utility>
 
 #include "match.h"
 #include "playmaker/play/parser.h"
@@ -46,6 +47,42 @@ int goals(const sim::Simulator& sim, TeamColor team, bool positive_x_goal) {
   for (const auto& g : sim.goals())
     if (g.scored_by == team && g.in_positive_x_goal == positive_x_goal) ++n;
   return n;
+}
+
+std::unique_ptr<tactics::Tactic> make_tactic(const std::string& name,
+                                             std::vector<play::Param> params) {
+  play::TacticCall call;
+  call.name = name;
+  call.params = std::move(params);
+  return tactics::make_tactic(call);
+}
+
+play::Param role_param(int role_index) {
+  play::Param p;
+  p.kind = play::Param::Kind::kRole;
+  p.integer = role_index;
+  return p;
+}
+
+play::Param keyword_param(std::string word) {
+  play::Param p;
+  p.kind = play::Param::Kind::kKeyword;
+  p.keyword = std::move(word);
+  return p;
+}
+
+play::Param length_param(double m) {
+  play::Param p;
+  p.kind = play::Param::Kind::kLength;
+  p.number = m;
+  return p;
+}
+
+play::Param integer_param(int value) {
+  play::Param p;
+  p.kind = play::Param::Kind::kInteger;
+  p.integer = value;
+  return p;
 }
 
 }  // namespace playmaker::scenarios
