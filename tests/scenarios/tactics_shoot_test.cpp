@@ -73,5 +73,26 @@ TEST(ShootScenario, AgainstABlockingGoalieAimingBeatsNotAiming) {
   EXPECT_GT(aimed, straight);
 }
 
+// Issue 17's weak spot, shots from sharp angles: the ball beside the corner of their defense
+// area (0.05-0.25 m outside its side, up to its depth in front of the goal line), the goal seen
+// steeply, against their goalie; 100 seeds, aimed shots. Today 16 of 100 go in (from 1 m in front,
+// above, 100): the weak spot stands, and this holds the rate until the shooting gets there (the
+// goal is at least half).
+TEST(ShootScenario, FromASharpAngleBesideTheirDefenseAreaAgainstTheGoalie) {
+  const app::AppConfig config = default_app_config();
+  const FieldGeometry& f = config.field;
+  int goals = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    Rng rng(seed * 15485863);
+    const double side = rng.uniform(-1.0, 1.0) < 0.0 ? -1.0 : 1.0;
+    const Vec2 ball{f.half_length_m() - rng.uniform(0.05, 1.0) * f.defense_depth_m,
+                    side * (0.5 * f.defense_width_m + rng.uniform(0.05, 0.25))};
+    goals += shoot_once(config, seed, "A", true, ball) ? 1 : 0;
+  }
+  std::printf("sharp angle beside their area, against a goalie: %d / 100\n", goals);
+  RecordProperty("goals_of_100", goals);
+  EXPECT_GE(goals, 12);
+}
+
 }  // namespace
 }  // namespace playmaker::scenarios
