@@ -4,10 +4,11 @@
 #
 # Against plays/naive.plb over 20 seeded matches (ends changed at half time):
 #   playmaker league --teams plays/opponents/counter.plb plays/naive.plb --matches 20 --jobs 2
-#   counter 88 - 54 naive; won 14, drawn 2, lost 4.
+#   counter 88 - 54 naive; won 14, drawn 2, lost 4 (with issue 17's tactics: 92 - 77; 11, 1, 8).
 # plays/main.plb against it over 40 (README.md beside this file):
 #   playmaker league --teams plays/main.plb plays/opponents/counter.plb --matches 40 --jobs 2
-#   main 278 - 188 counter; main won 32, drawn 1, lost 7.
+#   main 278 - 188 counter; main won 32, drawn 1, lost 7 (with issue 17's tactics: 302 - 193;
+#   30, 2, 8).
 # Tried (10 seeds unless said): the first form's attack had the forwards at the far post and in
 # front of the goal with one blocker home: 55 - 83 over 20 (5 won, 12 lost). Its blocker
 # centred, the attack with a far-post rebounder and two blockers: 29 - 31. Two blockers and two

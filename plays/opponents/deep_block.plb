@@ -5,10 +5,12 @@
 #
 # Against plays/naive.plb over 20 seeded matches (ends changed at half time):
 #   playmaker league --teams plays/opponents/deep_block.plb plays/naive.plb --matches 20 --jobs 2
-#   deep_block 81 - 42 naive; won 12, drawn 4, lost 4. (Its first form; not changed.)
+#   deep_block 81 - 42 naive; won 12, drawn 4, lost 4. (Its first form; not changed.) With issue
+#   17's tactics: 84 - 61; 11, 2, 7.
 # plays/main.plb against it over 40 (README.md beside this file):
 #   playmaker league --teams plays/main.plb plays/opponents/deep_block.plb --matches 40 --jobs 2
-#   main 223 - 138 deep_block; main won 29, drawn 3, lost 8.
+#   main 223 - 138 deep_block; main won 29, drawn 3, lost 8 (with issue 17's tactics: 231 - 142;
+#   28, 5, 7).
 robots 5
 
 1	deep_block_defense

@@ -6,10 +6,11 @@
 #
 # Against plays/naive.plb over 20 seeded matches (ends changed at half time):
 #   playmaker league --teams plays/opponents/passing.plb plays/naive.plb --matches 20 --jobs 2
-#   passing 60 - 42 naive; won 12, drawn 6, lost 2.
+#   passing 60 - 42 naive; won 12, drawn 6, lost 2 (with issue 17's tactics: 60 - 53; 9, 5, 6).
 # plays/main.plb against it over 40 (README.md beside this file):
 #   playmaker league --teams plays/main.plb plays/opponents/passing.plb --matches 40 --jobs 2
-#   main 220 - 95 passing; main won 32, drawn 3, lost 5.
+#   main 220 - 95 passing; main won 32, drawn 3, lost 5 (with issue 17's tactics: 252 - 111;
+#   33, 2, 5).
 # Tried (10 seeds unless said): the first form passed from anywhere to a receiver on the far
 # side, who shot at once, with ../o_corner_pass: 18 - 46 over 20 (2 won, 16 lost; 4 goals in
 # 1614 selections of the pass). The receiver dribbling to shoot after the pass: 9 - 28. The build

@@ -7,10 +7,11 @@
 #
 # Against plays/naive.plb over 20 seeded matches (ends changed at half time):
 #   playmaker league --teams plays/opponents/press.plb plays/naive.plb --matches 20 --jobs 2
-#   press 115 - 52 naive; won 18, drawn 2, lost 0.
+#   press 115 - 52 naive; won 18, drawn 2, lost 0 (with issue 17's tactics: 136 - 64; 18, 0, 2).
 # plays/main.plb against it over 40 (README.md beside this file):
 #   playmaker league --teams plays/main.plb plays/opponents/press.plb --matches 40 --jobs 2
-#   main 90 - 207 press; main won 5, drawn 2, lost 33.
+#   main 90 - 207 press; main won 5, drawn 2, lost 33 (with issue 17's tactics: 118 - 202;
+#   6, 3, 31).
 # Tried (10 seeds unless said): the first form marked every robot: the three opponents beside
 # the one at the ball each marked ball-side, nobody at home but the goalie, everywhere on the
 # field, with an attack of a dribbler, a follower, a far-post rebounder and one blocker: 47 - 89
