@@ -36,11 +36,6 @@ bool ray_open(const Vec2& from, const Vec2& to, std::span<const Circle> obs) {
   return pass_lane_clearance_m(from, to, obs) > 0.0;
 }
 
-Obstacles aim_obstacles(const Context& ctx, const world::RobotState& robot) {
-  return robot_obstacles(
-      ctx.world, ctx.config.robot.radius_m + ctx.config.shoot.aim_obstacle_margin_m, robot.id);
-}
-
 Status kick_status(const BallSkill::Out& k, Status on_kick) {
   if (k.kicked) return on_kick;
   return k.committed ? Status::kBusy : Status::kInProgress;
@@ -186,15 +181,8 @@ class Clear final : public TacticWith<Clear, NoParams> {
   static BallSkill::Out step(const Context& ctx, const world::RobotState& robot, BallSkill& skill,
                              std::optional<Vec2>& aim) {
     const TacticsConfig& cfg = ctx.config;
-    const FieldGeometry& f = ctx.world.field;
-    const Vec2 ball = ctx.world.ball.pos_m;
-    if (!aim || skill.phase() == BallSkill::Phase::kApproach) {
-      const double margin = cfg.clear.end_line_margin_m;
-      const Segment far{{f.half_length_m(), -f.half_width_m() + margin},
-                        {f.half_length_m(), f.half_width_m() - margin}};
-      const Obstacles obs = aim_obstacles(ctx, robot);
-      aim = best_aim(ball, far, obs.view()).point_m;
-    }
+    if (!aim || skill.phase() == BallSkill::Phase::kApproach)
+      aim = far_end_line_aim(ctx, robot).point_m;
     KickOrder order = shoot_order(cfg, cfg.clear.kick_speed_mps);
     order.aim_tolerance_rad = cfg.clear.aim_tolerance_rad;
     order.lateral_tolerance_m = cfg.clear.lateral_tolerance_m;

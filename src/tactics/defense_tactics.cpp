@@ -253,13 +253,7 @@ class Goalie final : public TacticWith<Goalie, NoParams> {
     const auto& g = ctx.config.goalie;
     if (g.clear_aim == GoalieConfig::ClearAim::kStraight) return straight;
     if (clear_aim_ && clear_.phase() != BallSkill::Phase::kApproach) return *clear_aim_;
-    const FieldGeometry& f = w.field;
-    const double margin = ctx.config.clear.end_line_margin_m;
-    const Segment far{{f.half_length_m(), -f.half_width_m() + margin},
-                      {f.half_length_m(), f.half_width_m() - margin}};
-    const Obstacles obs = robot_obstacles(
-        w, ctx.config.robot.radius_m + ctx.config.shoot.aim_obstacle_margin_m, robot.id);
-    const Aim a = best_aim(ball, far, obs.view());
+    const Aim a = far_end_line_aim(ctx, robot);
     clear_aim_ = a.open_angle_rad >= g.clear_min_open_angle_rad ? a.point_m : straight;
     return *clear_aim_;
   }

@@ -206,4 +206,18 @@ Segment their_goal_target(const Context& ctx) {
   return their_goal_target(ctx.world.field, ctx.config.common.ball_radius_m);
 }
 
+Obstacles aim_obstacles(const Context& ctx, const world::RobotState& robot) {
+  return robot_obstacles(
+      ctx.world, ctx.config.robot.radius_m + ctx.config.shoot.aim_obstacle_margin_m, robot.id);
+}
+
+Aim far_end_line_aim(const Context& ctx, const world::RobotState& robot) {
+  const FieldGeometry& f = ctx.world.field;
+  const double margin = ctx.config.clear.end_line_margin_m;
+  const Segment far{{f.half_length_m(), -f.half_width_m() + margin},
+                    {f.half_length_m(), f.half_width_m() - margin}};
+  const Obstacles obs = aim_obstacles(ctx, robot);
+  return best_aim(ctx.world.ball.pos_m, far, obs.view());
+}
+
 }  // namespace playmaker::tactics

@@ -45,6 +45,12 @@ enum class AreaRule { kFieldRobot, kGoalie, kPlacer };
 // evaluation.h's their_goal_target on the context's field and ball.
 [[nodiscard]] Segment their_goal_target(const Context& ctx);
 
+// Every robot but `robot` as a disc an aimed kick must miss (radius + shoot.aim_obstacle_margin_m).
+[[nodiscard]] Obstacles aim_obstacles(const Context& ctx, const world::RobotState& robot);
+// A clear's aim from the ball: the widest gap between the robots on the far end line (less
+// clear.end_line_margin_m at each end).
+[[nodiscard]] Aim far_end_line_aim(const Context& ctx, const world::RobotState& robot);
+
 // clone() from the parameters: each tactic keeps its parameters in `P` and its per-run state in
 // members of its own, so a clone starts fresh (Tactic's contract).
 template <typename Derived, typename P>
