@@ -1,10 +1,13 @@
 // playmaker league [--teams PLB...] [--matches N] [--seed S] [--jobs J] [--duration S]
-//                  [--division a|b|2002] [--shard K/N] [--json] [--out DIR] [--log-level LEVEL]
+//                  [--division a|b|2002] [--realism] [--shard K/N] [--json] [--out DIR]
+//                  [--log-level LEVEL]
 //   a round robin of playbooks (experiment/league.h): every pair of teams plays N full simulated
 //   matches (seeds S..S+N-1, each team blue in every other one), and the table by points with
 //   goals and a 95 % interval on the goal difference per match, and each pairing's record.
 //   Default teams: plays/main.plb, extended.plb and naive.plb, and every .plb in plays/opponents/
-//   if there is one. Files: league.md, league.csv (a row per match) and league.json in --out.
+//   if there is one. A team named FILE:fixed is that playbook at fixed uniform weights with
+//   adaptation off (the control for what adaptation is worth). --realism plays every match under
+//   the simulator's realistic preset, as `sim --realism`. Files: league.md, league.csv (a row per match) and league.json in --out.
 // playmaker league merge DIR|FILE.json... [--json] [--out DIR]
 //   combines the league.json of the shards of one `league --shard K/N` run into the whole table.
 //
@@ -31,6 +34,7 @@
 #include "match.h"
 #include "playmaker/core/log.h"
 #include "playmaker/play/parser.h"
+#include "playmaker/sim/sim_config.h"
 #include "playmaker/source_tree.h"
 
 namespace playmaker::app {
@@ -45,6 +49,7 @@ struct LeagueOptions {
   int jobs = 0;
   double duration_s = 0.0;
   std::string division = "2002";
+  bool realism = false;
   std::string shard = "1/1";
   bool json = false;
   std::string out;  // empty: no files (a shard needs one)
@@ -52,10 +57,12 @@ struct LeagueOptions {
   std::vector<std::string> inputs;  // merge
 };
 
-// A team: the name the tables show and the file it is read from.
+// A team: the name the tables show, the file it is read from, and whether it plays at fixed
+// uniform weights (a name ending ":fixed").
 struct Team {
   std::string name;
   std::filesystem::path path;
+  bool fixed_weights = false;
 };
 
 // plays/main.plb, extended.plb and naive.plb of the source tree, and plays/opponents/*.plb (in
@@ -143,12 +150,16 @@ int run_league_command(const LeagueOptions& o) {
   if (o.teams.empty()) {
     teams = default_teams();
   } else {
-    for (const std::string& t : o.teams) teams.push_back({t, t});
+    for (const std::string& t : o.teams) {
+      const TeamSpec spec = parse_team_spec(t);
+      teams.push_back({t, spec.playbook, spec.fixed_weights});
+    }
   }
   LeagueSettings settings{.matches_per_pairing = o.matches,
                           .seed = o.seed,
                           .division = o.division,
-                          .duration_s = o.duration_s};
+                          .duration_s = o.duration_s,
+                          .realism = o.realism};
   for (const Team& t : teams) settings.teams.push_back(t.name);
   try {
     check_league_settings(settings, *shard, o.jobs);
@@ -159,12 +170,17 @@ int run_league_command(const LeagueOptions& o) {
   if (!playbooks_load(teams)) return 2;
   const Logger log(level);
   return guarded("league", [&] {
-    const AppConfig config = load_app_config(*config_path);
+    AppConfig config = load_app_config(*config_path);
+    if (o.realism) config.sim = sim::load_sim_config(realistic_sim_config_path(), config.sim);
     const MatchRunner runner = [&](const ScheduledMatch& m, const LeagueSettings& s) {
       MatchSettings ms;
       ms.config = config;
-      ms.blue_playbook = teams[static_cast<std::size_t>(m.blue)].path;
-      ms.yellow_playbook = teams[static_cast<std::size_t>(m.yellow)].path;
+      const Team& blue = teams[static_cast<std::size_t>(m.blue)];
+      const Team& yellow = teams[static_cast<std::size_t>(m.yellow)];
+      ms.blue_playbook = blue.path;
+      ms.blue_fixed_weights = blue.fixed_weights;
+      ms.yellow_playbook = yellow.path;
+      ms.yellow_fixed_weights = yellow.fixed_weights;
       ms.seed = m.seed;
       ms.duration_s = s.duration_s;
       const MatchReport report = run_match(ms, log);
@@ -208,7 +224,7 @@ void add_league_command(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<LeagueOptions>();
   cmd->add_option("--teams", o->teams,
                   "the playbooks (default: plays/main.plb, extended.plb, naive.plb and "
-                  "plays/opponents/*.plb)");
+                  "plays/opponents/*.plb); FILE:fixed plays FILE at fixed uniform weights");
   cmd->add_option("--matches", o->matches, "matches a pairing (default 10)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "the first match's seed (default 1)");
@@ -219,6 +235,8 @@ void add_league_command(CLI::App& app, int* exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--division", o->division,
                   "a, b or 2002 (default): the configuration the matches are played in");
+  cmd->add_flag("--realism", o->realism,
+                "the simulator's realistic preset (config/sim_realistic.yaml) in every match");
   cmd->add_option("--shard", o->shard, "run the K-th of N disjoint slices of the matches (K/N)");
   cmd->add_flag("--json", o->json, "print one JSON object instead of the table");
   cmd->add_option("--out", o->out, "write league.md, league.csv and league.json here");

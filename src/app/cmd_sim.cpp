@@ -143,8 +143,12 @@ int run_match_command(const SimOptions& o) {
           o.placement == "robots" ? sim::PlacementMode::kRobots : sim::PlacementMode::kTeleport;
     s.seed = o.seed_given ? o.seed : 1;
     s.duration_s = o.duration_s;
-    s.blue_playbook = o.blue_playbook;
-    s.yellow_playbook = o.yellow_playbook;
+    const TeamSpec blue = parse_team_spec(o.blue_playbook);
+    const TeamSpec yellow = parse_team_spec(o.yellow_playbook);
+    s.blue_playbook = blue.playbook;
+    s.blue_fixed_weights = blue.fixed_weights;
+    s.yellow_playbook = yellow.playbook;
+    s.yellow_fixed_weights = yellow.fixed_weights;
     s.camera_vision = o.vision == "camera";
     s.vision_config = o.vision_config;
     s.log_path = o.log_path;
@@ -223,8 +227,10 @@ void add_sim_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(1, 11));
   cmd->add_option("--duration", o->duration_s,
                   "simulated seconds to play (default: two halves, as the referee says)");
-  cmd->add_option("--blue", o->blue_playbook, "blue's playbook (default: the config's)");
-  cmd->add_option("--yellow", o->yellow_playbook, "yellow's playbook (default: the config's)");
+  cmd->add_option("--blue", o->blue_playbook,
+                  "blue's playbook (default: the config's); FILE:fixed at fixed uniform weights");
+  cmd->add_option("--yellow", o->yellow_playbook,
+                  "yellow's playbook (default: the config's); FILE:fixed at fixed uniform weights");
   cmd->add_flag("--realism", o->realism,
                 "the realistic simulation preset: config/sim_realistic.yaml over the sim section "
                 "(35 ms latency, missed detections, two cameras, lost commands, kick spread)");

@@ -33,6 +33,7 @@ AppConfig sim_team_config(const AppConfig& config, const SimTeam& team) {
   c.team.goalie_id = team.goalie_id;
   // Learned weights are not persisted in a simulated game: the two teams would share the file.
   c.strategy.weights_path.clear();
+  if (team.fixed_weights) c.strategy.adaptation.enabled = false;
   // The simulator's camera latency plus the frame the command needs to act (the commands of a
   // tick drive the robots during the next physics frame).
   c.world.latency_s = config.sim.camera.latency_s + config.sim.physics.frame_dt_s;
@@ -63,6 +64,8 @@ Controller& Harness::add_team(const SimTeam& team, play::Playbook playbook) {
                                .goalie_id = team.goalie_id,
                                .defends_positive_x = team.defends_positive_x});
   const std::uint64_t stream = settings_.seed * 2 + (team.color == TeamColor::kBlue ? 1 : 2);
+  if (team.fixed_weights)
+    for (play::PlaybookEntry& entry : playbook.entries) entry.weight = 1.0;
   controllers_.push_back(std::make_unique<Controller>(
       sim_team_config(config_, team), std::move(playbook),
       log_.prefixed(team.color == TeamColor::kBlue ? "blue" : "yellow"), stream));

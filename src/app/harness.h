@@ -50,6 +50,9 @@ struct SimTeam {
   std::vector<int> robot_ids{};  // the robots (in the simulator) this team's controller commands
   int goalie_id = -1;            // -1: no goalie
   bool defends_positive_x = false;
+  // true: the controller plays its playbook at fixed uniform weights (every weight 1, adaptation
+  // off): the control that shows what adaptation is worth in games (`league --teams FILE:fixed`).
+  bool fixed_weights = false;
 
   bool operator==(const SimTeam&) const = default;
 };

@@ -19,10 +19,11 @@
 namespace playmaker::app {
 namespace {
 
-TeamReport report_for(const Controller& c, const std::filesystem::path& playbook, int goals) {
+TeamReport report_for(const Controller& c, const std::filesystem::path& playbook,
+                      bool fixed_weights, int goals) {
   TeamReport r;
   r.color = c.color();
-  r.playbook = playbook.filename().string();
+  r.playbook = playbook.filename().string() + (fixed_weights ? ":fixed" : "");
   r.goals = goals;
   r.plays = c.strategy().stats();
   return r;
@@ -58,6 +59,13 @@ void note_tick_times(std::span<double> tick_s, MatchReport& r) {
 
 }  // namespace
 
+TeamSpec parse_team_spec(const std::string& spec) {
+  constexpr std::string_view kFixed = ":fixed";
+  if (spec.size() > kFixed.size() && spec.ends_with(kFixed))
+    return {.playbook = spec.substr(0, spec.size() - kFixed.size()), .fixed_weights = true};
+  return {.playbook = spec};
+}
+
 MatchReport run_match(const MatchSettings& s, const Logger& log) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto blue_path = s.blue_playbook.empty() ? s.config.playbook : s.blue_playbook;
@@ -76,8 +84,12 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   warn_unless_fits_team(blue_book, robots, log);
   warn_unless_fits_team(yellow_book, robots, log);
   place_match_formation(h, robots);
-  h.add_team(match_team(h, TeamColor::kBlue, robots), std::move(blue_book));
-  h.add_team(match_team(h, TeamColor::kYellow, robots), std::move(yellow_book));
+  SimTeam blue = match_team(h, TeamColor::kBlue, robots);
+  blue.fixed_weights = s.blue_fixed_weights;
+  SimTeam yellow = match_team(h, TeamColor::kYellow, robots);
+  yellow.fixed_weights = s.yellow_fixed_weights;
+  h.add_team(blue, std::move(blue_book));
+  h.add_team(yellow, std::move(yellow_book));
   const sim::SimConfig& sim_config = h.sim().config();
   // Every tick's wall-clock time, for the report's max and p99: two a frame.
   h.reserve_tick_times(
@@ -105,8 +117,10 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.goals = sim.goals();
   r.score_blue = sim.referee().score_blue;
   r.score_yellow = sim.referee().score_yellow;
-  r.blue = report_for(h.controller(TeamColor::kBlue), blue_path, r.score_blue);
-  r.yellow = report_for(h.controller(TeamColor::kYellow), yellow_path, r.score_yellow);
+  r.blue = report_for(h.controller(TeamColor::kBlue), blue_path, s.blue_fixed_weights,
+                      r.score_blue);
+  r.yellow = report_for(h.controller(TeamColor::kYellow), yellow_path, s.yellow_fixed_weights,
+                        r.score_yellow);
   r.safety = h.safety();
   r.rules = h.rules();
   r.robot = s.config.robot;

@@ -4,7 +4,9 @@
 Usage: league_cli_test.py PLAYMAKER_BINARY SOURCE_DIR
 Plays a small league (main against naive, two 20-second matches) from the source tree, and checks
 that the three files agree (the CSV's rows and sums are the table's), that its two shards merge
-into the same table, that one job gives what two do, and that bad input exits 2 saying what.
+into the same table, that one job gives what two do, that a FILE:fixed team and --realism are
+recorded (and a realistic shard is not merged with an ideal one), and that bad input exits 2
+saying what.
 """
 import csv
 import json
@@ -92,6 +94,20 @@ with tempfile.TemporaryDirectory() as tmp:
     one = run(*SMALL, "--jobs", "1", "--out", str(out / "one"))
     check((out / "one" / "league.csv").read_text() == (out / "whole" / "league.csv").read_text(),
           "--jobs 1 and --jobs 2 give different matches")
+
+    # A team at fixed uniform weights and the realistic simulation: named so in the tables and the
+    # JSON, and a realistic shard does not merge with an ideal one.
+    fixed = run("--teams", "plays/main.plb:fixed", "plays/naive.plb", "--matches", "2",
+                "--duration", "20", "--realism", "--shard", "2/2", "--out", str(out / "fixed"))
+    fj = json.loads((out / "fixed" / "league.json").read_text())
+    check(fj["realism"] is True and fj["teams"][0] == "plays/main.plb:fixed",
+          f"--realism, :fixed: {fj['realism']}, {fj['teams']}")
+    check("realistic simulation" in fixed.stdout, f"--realism is not in the table's line:\n{fixed.stdout}")
+    check(json.loads((out / "shard1" / "league.json").read_text())["realism"] is False,
+          "an ideal league says realism")
+    run(*SMALL, "--realism", "--shard", "2/2", "--out", str(out / "realistic"))
+    mixed = run("merge", str(out / "shard1"), str(out / "realistic"), expect=1)
+    check("realistic" in mixed.stderr, f"merge: ideal with realistic is not refused: {mixed.stderr}")
 
     missing = run("--teams", "plays/main.plb", "plays/no_such_team.plb", "--duration", "1",
                   expect=2)

@@ -191,9 +191,14 @@ TEST(League, TheJsonReadsBackAsTheSameResult) {
                          .matches_per_pairing = 2,
                          .seed = 5,
                          .division = "b",
-                         .duration_s = 20.0};
+                         .duration_s = 20.0,
+                         .realism = true};
   const LeagueResult r = run_league(fake_match, s, {2, 2}, 2);
   EXPECT_EQ(league_from_json(league_json(r), "r.json"), r);
+  LeagueSettings ideal = s;
+  ideal.realism = false;
+  const LeagueResult i = run_league(fake_match, ideal, {2, 2}, 2);
+  EXPECT_EQ(league_from_json(league_json(i), "i.json"), i);
   const std::string csv = league_csv(r);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "match,seed,blue,yellow,score_blue,score_yellow,sim_s");
   EXPECT_THROW((void)league_from_json("{\"experiment\": \"plays\"}", "x.json"),

@@ -32,10 +32,11 @@ std::string interval(const Standing& s) {
 std::string settings_line(const LeagueResult& r) {
   const LeagueSettings& s = r.settings;
   return fmt::format(
-      "{} teams, {} matches a pairing ({} in all), seeds {}..{}, division {}, {}{}", s.teams.size(),
-      s.matches_per_pairing, match_count(s), s.seed,
+      "{} teams, {} matches a pairing ({} in all), seeds {}..{}, division {}, {}{}{}",
+      s.teams.size(), s.matches_per_pairing, match_count(s), s.seed,
       s.seed + static_cast<std::uint64_t>(s.matches_per_pairing) - 1, s.division,
       s.duration_s > 0.0 ? fmt::format("{:g} s a match", s.duration_s) : "full matches",
+      s.realism ? ", realistic simulation" : "",
       r.complete()
           ? ""
           : fmt::format(" (shards {} of {} only)", fmt::join(r.shards_in, ","), r.shard_count));
@@ -222,6 +223,10 @@ LeagueResult merge_league(std::span<const LeagueResult> shards) {
       throw differs("duration", fmt::format("{:g} s", s.duration_s),
                     fmt::format("{:g} s", first.duration_s));
     }
+    if (s.realism != first.realism) {
+      const auto name = [](bool realism) { return realism ? "realistic" : "ideal"; };
+      throw differs("simulation", name(s.realism), name(first.realism));
+    }
     if (r.shard_count != m.shard_count) {
       throw differs("shard count", std::to_string(r.shard_count), std::to_string(m.shard_count));
     }
@@ -303,6 +308,7 @@ std::string league_json(const LeagueResult& r) {
   j["seed"] = r.settings.seed;
   j["division"] = r.settings.division;
   j["duration_s"] = r.settings.duration_s;
+  j["realism"] = r.settings.realism;
   j["shard_count"] = r.shard_count;
   j["shards"] = r.shards_in;
   j["complete"] = r.complete();
@@ -359,6 +365,8 @@ LeagueResult league_from_json(std::string_view text, std::string_view source) {
     r.settings.seed = j.at("seed").get<std::uint64_t>();
     r.settings.division = j.at("division").get<std::string>();
     r.settings.duration_s = j.at("duration_s").get<double>();
+    // Absent in a league.json written before the option: those were all ideal.
+    r.settings.realism = j.value("realism", false);
     r.shard_count = j.at("shard_count").get<int>();
     r.shards_in = j.at("shards").get<std::vector<int>>();
     r.wall_s = j.value("wall_s", 0.0);

@@ -34,6 +34,9 @@ struct LeagueSettings {
   std::uint64_t seed = 1;
   std::string division = "2002";
   double duration_s = 0.0;  // simulated seconds a match; 0: the referee's two halves
+  // true: the simulator's realistic preset (config/sim_realistic.yaml: vision latency, missed
+  // detections, two cameras, lost commands), as `playmaker sim --realism`.
+  bool realism = false;
   bool operator==(const LeagueSettings&) const = default;
 };
 
