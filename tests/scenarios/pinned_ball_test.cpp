@@ -9,9 +9,11 @@
 // Measured, not fixed: 26 of 100 blue got out (in 3.2 s on average), yellow 29, and 45 were still
 // pinned after 8 s: the ball on the wall leaves each robot only kick lines with a component into
 // the wall (BallSkill's reachable_dir), the other robot stands on or beside that line's contact
-// point, and both hover 0.13-0.16 m from the ball, neither touching it. The corner's remedy (take
-// the ball on the dribbler facing the wall and back out, Lineup::cornered) is the way to try
-// next; the test holds today's rates until then.
+// point, and both hover 0.13-0.16 m from the ball, neither touching it. Tried and not kept: the
+// corner's remedy (take the ball on the dribbler facing the wall and back out, Lineup::cornered)
+// for a ball on one wall with an opponent's centre within 0.3 m: 71 pinned, blue 14. Yellow runs
+// the same tactics, so both robots went at the ball facing the wall side by side and pushed it
+// along the wall into the next pin. The test holds today's rates until the pin is fixed.
 //
 // Run one seed with PLAYMAKER_PINNED_SEED=N (PLAYMAKER_SCENARIO_VERBOSE=1 prints every tenth of a
 // second of it).
