@@ -455,7 +455,7 @@ void PlayExecutor::prepare_robots(const world::World& world, const MovePermissio
   memo_robots_ = -1;  // no estimates yet this frame
   if (play_) {
     if (!opponent_selectors_.empty())
-      opponent_ids_ = world::assign_opponent_roles(world, opponent_selectors_);
+      world::assign_opponent_roles(world, opponent_selectors_, opponent_ids_);
     assign_roles(world, field_);
   }
   const bool ball_in_play = world.game.running() && world.ball.valid;

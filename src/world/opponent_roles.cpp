@@ -1,6 +1,8 @@
 #include "playmaker/world/opponent_roles.h"
 
+#include <algorithm>
 #include <array>
+#include <bitset>
 #include <limits>
 
 #include "open_angle.h"
@@ -27,6 +29,11 @@ constexpr double kBestPassMinOpenAngleRad = 0.2442;
 // Obstacle radius for the open-angle evaluation: a robot's radius plus the ball's (the ball's
 // centre must pass this far from a robot's centre).
 constexpr double kShotObstacleRadiusM = 0.09 + 0.0215;
+// The opponents already picked, by index into world.them: a fixed set so that a frame's
+// assignment allocates nothing. Opponents past the first kMaxOpponents are not candidates (the
+// SSL's ids are 0-15).
+constexpr std::size_t kMaxOpponents = 64;
+using Taken = std::bitset<kMaxOpponents>;
 
 // Index into world.them of their goalie: the referee's goalie id when that robot is tracked,
 // else (no referee id) the opponent inside their defense area nearest their goal, as CMDragons'
@@ -67,10 +74,10 @@ double shot_angle(const World& w, const Vec2& from) {
 
 // Picks the candidate minimising `cost` (infinite cost = not eligible); -1 when none.
 template <typename Cost>
-int pick_min(const World& w, const std::vector<bool>& taken, Cost cost) {
+int pick_min(const World& w, const Taken& taken, Cost cost) {
   int best = -1;
   double best_c = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < w.them.size(); ++i) {
+  for (std::size_t i = 0; i < std::min(w.them.size(), kMaxOpponents); ++i) {
     if (taken[i]) continue;
     const double c = cost(w.them[i]);
     if (c < best_c) {
@@ -81,7 +88,7 @@ int pick_min(const World& w, const std::vector<bool>& taken, Cost cost) {
   return best;
 }
 
-int select(const World& w, OpponentSelector s, const std::vector<bool>& taken) {
+int select(const World& w, OpponentSelector s, const Taken& taken) {
   const Vec2& ball = w.ball.pos_m;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   switch (s) {
@@ -114,18 +121,19 @@ int select(const World& w, OpponentSelector s, const std::vector<bool>& taken) {
 
 }  // namespace
 
-std::vector<int> assign_opponent_roles(const World& w,
-                                       std::span<const OpponentSelector> selectors) {
-  std::vector<int> out(selectors.size(), -1);
-  std::vector<bool> taken(w.them.size(), false);
-  const int goalie = their_goalie_index(w);
+void assign_opponent_roles(const World& w, std::span<const OpponentSelector> selectors,
+                           std::vector<int>& out) {
+  out.assign(selectors.size(), -1);
+  Taken taken;
+  int goalie = their_goalie_index(w);
+  if (goalie >= static_cast<int>(kMaxOpponents)) goalie = -1;
   for (std::size_t k = 0; k < selectors.size(); ++k) {
     int index = -1;
     if (selectors[k] == OpponentSelector::kGoalie) {
       if (goalie >= 0 && !taken[static_cast<std::size_t>(goalie)]) index = goalie;
     } else {
       // The goalie is hidden from every other selector, whether or not a goalie role took it.
-      std::vector<bool> mask = taken;
+      Taken mask = taken;
       if (goalie >= 0) mask[static_cast<std::size_t>(goalie)] = true;
       index = select(w, selectors[k], mask);
     }
@@ -134,6 +142,12 @@ std::vector<int> assign_opponent_roles(const World& w,
       out[k] = w.them[static_cast<std::size_t>(index)].id;
     }
   }
+}
+
+std::vector<int> assign_opponent_roles(const World& w,
+                                       std::span<const OpponentSelector> selectors) {
+  std::vector<int> out;
+  assign_opponent_roles(w, selectors, out);
   return out;
 }
 

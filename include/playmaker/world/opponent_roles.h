@@ -44,5 +44,9 @@ inline constexpr std::array<OpponentSelectorInfo, 7> kOpponentSelectors{{
 // For each selector in order, the id of the opponent robot it picked, or -1 when none is left.
 [[nodiscard]] std::vector<int> assign_opponent_roles(const World& world,
                                                      std::span<const OpponentSelector> selectors);
+// The same into `out` (its size set to the selectors'), allocating nothing once `out` has held
+// as many: the play executor's every frame.
+void assign_opponent_roles(const World& world, std::span<const OpponentSelector> selectors,
+                           std::vector<int>& out);
 
 }  // namespace playmaker::world
