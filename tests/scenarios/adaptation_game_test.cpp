@@ -43,19 +43,21 @@ TEST(AdaptationInAGame, AfterTwentyMinutesNoWeightIsAtABoundAndTheAttacksStillDi
       EXPECT_LT(p.weight, a.max_weight) << p.name;
       EXPECT_NE(p.weight, a.min_weight) << p.name;
     }
-    const exec::PlayStats* quick = find(*t, "o_shoot_support");
-    const exec::PlayStats* patient = find(*t, "o_dribble_shoot");
-    ASSERT_TRUE(quick && patient);
-    EXPECT_GT(quick->selections + patient->selections, 50);
+    const exec::PlayStats* screen = find(*t, "o_dribble_screen");
+    const exec::PlayStats* follow = find(*t, "o_dribble_shoot");
+    ASSERT_TRUE(screen && follow);
+    EXPECT_GT(screen->selections + follow->selections, 50);
     // Neither attack is down at the floor below the other...
-    const double low = std::min(quick->weight, patient->weight);
-    const double high = std::max(quick->weight, patient->weight);
+    const double low = std::min(screen->weight, follow->weight);
+    const double high = std::max(screen->weight, follow->weight);
     EXPECT_GT(low, a.min_relative_weight * high);
     // ... and they differ by what was learned, not a tie at a clamp: a tenth apart at least.
-    const double ratio = patient->weight / quick->weight;
-    EXPECT_TRUE(ratio > 1.1 || ratio < 1.0 / 1.1) << patient->weight << " vs " << quick->weight;
-    // The attacks' shots on target are credited: some of their runs completed.
-    EXPECT_GT(quick->completed + patient->completed, 0);
+    const double ratio = follow->weight / screen->weight;
+    EXPECT_TRUE(ratio > 1.1 || ratio < 1.0 / 1.1) << follow->weight << " vs " << screen->weight;
+    // The attacks shot on target, and those runs were credited as goals (succeeded) or, saved,
+    // as completed (exec/shot_watch.h; in this game every shot on target of main.plb went in).
+    EXPECT_GT(screen->shots_on_target + follow->shots_on_target, 0);
+    EXPECT_GT(screen->succeeded + screen->completed + follow->succeeded + follow->completed, 0);
   }
 }
 

@@ -56,14 +56,17 @@ TEST_F(SnapshotOfAMatch, HoldsEveryRobotAndBothTeamsInTheVisionFrame) {
         return r.team == team.color && r.id == plan.id;
       });
       ASSERT_NE(robot, s.robots.end());
-      // The path starts next to the robot in the vision frame (its attack frame turned back):
-      // nearer the robot than the robot's mirror image, and within a frame or two of travel.
+      // The path's first waypoint after the robot is in the vision frame (its attack frame
+      // turned back): nearer the robot than the robot's mirror image, and no farther from it
+      // than its target is (a straight path's first waypoint is the target), give or take a
+      // detour round an obstacle.
       const Vec2 first = plan.path_m.front();
       const Vec2 at = robot->pose.pos_m;
       if (at.norm() > 0.3) {
         EXPECT_LT((first - at).norm(), (first + at).norm());
       }
-      EXPECT_LT((first - at).norm(), 0.5) << to_string(team.color) << " " << plan.id;
+      const double to_target = plan.target_m ? (*plan.target_m - at).norm() : 0.0;
+      EXPECT_LT((first - at).norm(), to_target + 0.5) << to_string(team.color) << " " << plan.id;
       ++paths;
     }
   }
