@@ -16,9 +16,10 @@
 # the tables and the commands; issue 17) this playbook wins more than it loses and scores more
 # than it concedes against every one: naive 214-112 (29 won, 5 lost), press 118-99 (20 won,
 # 11 lost; +0.47 ± 0.66 a match, an interval that still reaches below zero), deep_block 255-184
-# (25 won, 10 lost), counter 172-60 (37 won, 2 lost), passing 196-91 (33 won, 2 lost). The earlier playbook
-# (o_shoot_support, o_dribble_shoot, d_block_three) lost to the press 118-202 (6 won, 31 lost)
-# and did better against naive (207-80), deep_block (231-142) and passing (252-111).
+# (25 won, 10 lost), counter 172-60 (37 won, 2 lost), passing 196-91 (33 won, 2 lost). The
+# earlier playbook (o_shoot_support, o_dribble_shoot, d_block_three) lost to the press 118-202
+# (6 won, 31 lost) and did better against naive (207-80), deep_block (231-142) and passing
+# (252-111).
 # Seeded main-vs-naive matches of 2 x 5 min with the teams changing ends at half time, goals
 # for-against (tests/scenarios/matches runs the first 20): 115-53 over those 20 (16 won, 1 lost);
 # the earlier playbook 104-40 (15 won, 2 lost) with issue 17's goalie clear, corner ball and
