@@ -7,7 +7,8 @@
 //   Default teams: plays/main.plb, extended.plb and naive.plb, and every .plb in plays/opponents/
 //   if there is one. A team named FILE:fixed is that playbook at fixed uniform weights with
 //   adaptation off (the control for what adaptation is worth). --realism plays every match under
-//   the simulator's realistic preset, as `sim --realism`. Files: league.md, league.csv (a row per match) and league.json in --out.
+//   the simulator's realistic preset, as `sim --realism`. Files: league.md, league.csv (a row per
+//   match) and league.json in --out.
 // playmaker league merge DIR|FILE.json... [--json] [--out DIR]
 //   combines the league.json of the shards of one `league --shard K/N` run into the whole table.
 //

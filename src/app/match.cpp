@@ -117,8 +117,8 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.goals = sim.goals();
   r.score_blue = sim.referee().score_blue;
   r.score_yellow = sim.referee().score_yellow;
-  r.blue = report_for(h.controller(TeamColor::kBlue), blue_path, s.blue_fixed_weights,
-                      r.score_blue);
+  r.blue =
+      report_for(h.controller(TeamColor::kBlue), blue_path, s.blue_fixed_weights, r.score_blue);
   r.yellow = report_for(h.controller(TeamColor::kYellow), yellow_path, s.yellow_fixed_weights,
                         r.score_yellow);
   r.safety = h.safety();

@@ -58,7 +58,8 @@ endforeach()
 add_test(NAME check.field.f180_2002
          COMMAND playmaker check --field ${PROJECT_SOURCE_DIR}/config/fields/f180_2002.yaml
                  ${PROJECT_SOURCE_DIR}/plays/main.plb ${PROJECT_SOURCE_DIR}/plays/extended.plb
-                 ${PROJECT_SOURCE_DIR}/plays/naive.plb ${PROJECT_SOURCE_DIR}/plays/opponents)
+                 ${PROJECT_SOURCE_DIR}/plays/situational.plb ${PROJECT_SOURCE_DIR}/plays/naive.plb
+                 ${PROJECT_SOURCE_DIR}/plays/opponents)
 set_tests_properties(check.field.f180_2002 PROPERTIES PASS_REGULAR_EXPRESSION
                                                       "no errors on f180-2002: 0 warnings")
 

@@ -114,9 +114,10 @@ TEST(PinnedBallScenario, ABallTwoRobotsPinAgainstTheWallIsGotOut) {
   RecordProperty("blue_out_of_100", blue);
   RecordProperty("yellow_out_of_100", yellow);
   RecordProperty("pinned_of_100", pinned);
-  std::printf("a ball pinned against the wall: blue got it out %d (mean %.1f s), yellow %d, still "
-              "pinned after %.0f s %d / 100\n",
-              blue, blue > 0 ? blue_s / blue : 0.0, yellow, kTrialS, pinned);
+  std::printf(
+      "a ball pinned against the wall: blue got it out %d (mean %.1f s), yellow %d, still "
+      "pinned after %.0f s %d / 100\n",
+      blue, blue > 0 ? blue_s / blue : 0.0, yellow, kTrialS, pinned);
   EXPECT_GE(blue, 20);
   EXPECT_LE(pinned, 55);
 }

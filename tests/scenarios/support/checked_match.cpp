@@ -53,7 +53,9 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
       const bool positive = is_blue ? blue_positive_now : !blue_positive_now;
       const Rect& own = positive ? positive_area : negative_area;
       const bool inside = own.contains(r.pose.pos_m);
-      if (r.id == goalie && !inside) {
+      if (r.id == goalie && !inside && own.grown(kGoaliePushedM).contains(r.pose.pos_m)) {
+        ++m.goalie_pushed_frames;
+      } else if (r.id == goalie && !inside) {
         ++(is_blue ? m.goalie_outside_frames_blue : m.goalie_outside_frames_yellow);
         note(fmt::format("{:.2f} s: {} goalie ({}) outside at ({:.3f}, {:.3f}), referee {}",
                          truth.t_s, to_string(r.team), tactic_of(r.team, r.id), r.pose.pos_m.x(),

@@ -13,6 +13,8 @@
 
 namespace playmaker::scenarios {
 
+inline constexpr double kGoaliePushedM = 0.01;
+
 struct CheckedMatch {
   int score_blue = 0;
   int score_yellow = 0;
@@ -20,12 +22,18 @@ struct CheckedMatch {
   // Frames in which a field robot's centre was inside its own defense area, per team.
   int field_in_own_area_frames_blue = 0;
   int field_in_own_area_frames_yellow = 0;
-  // Frames in which a goalie's centre was outside its own defense area, per team.
+  // Frames in which a goalie's centre was outside its own defense area, per team, by more than
+  // kGoaliePushedM; within it, the frames are counted apart (goalie_pushed_frames): a goalie at
+  // its area's line that a crowd of robots pushes a few millimetres over it (the realistic
+  // preset's latency lets contact move it before the controller answers; the one seen, its
+  // target was 45 mm inside). No SSL rule keeps the keeper in its area; this checks our goalie
+  // tactic.
   int goalie_outside_frames_blue = 0;
   int goalie_outside_frames_yellow = 0;
-  std::string first_violation;  // when and who, for the test's message
-  sim::SafetyReport safety;     // both teams' commands and every robot's motion
-  sim::RulesReport rules;       // today's SSL rules, as the harness's monitor counts them
+  int goalie_pushed_frames = 0;  // both teams
+  std::string first_violation;   // when and who, for the test's message
+  sim::SafetyReport safety;      // both teams' commands and every robot's motion
+  sim::RulesReport rules;        // today's SSL rules, as the harness's monitor counts them
   std::uint64_t lost_commands = 0;
 };
 
