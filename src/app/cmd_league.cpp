@@ -58,12 +58,10 @@ struct LeagueOptions {
   std::vector<std::string> inputs;  // merge
 };
 
-// A team: the name the tables show, the file it is read from, and whether it plays at fixed
-// uniform weights (a name ending ":fixed").
+// A team: the name the tables show and what it plays (the name parsed: FILE or FILE:fixed).
 struct Team {
   std::string name;
-  std::filesystem::path path;
-  bool fixed_weights = false;
+  TeamSpec spec;
 };
 
 // plays/main.plb, extended.plb and naive.plb of the source tree, and plays/opponents/*.plb (in
@@ -72,7 +70,7 @@ std::vector<Team> default_teams() {
   const std::filesystem::path root(PLAYMAKER_SOURCE_DIR);
   std::vector<Team> teams;
   for (const char* name : {"plays/main.plb", "plays/extended.plb", "plays/naive.plb"})
-    teams.push_back({name, root / name});
+    teams.push_back({name, {.playbook = root / name}});
   const std::filesystem::path opponents = root / "plays" / "opponents";
   std::vector<std::string> extra;
   if (std::filesystem::is_directory(opponents)) {
@@ -81,7 +79,7 @@ std::vector<Team> default_teams() {
   }
   std::sort(extra.begin(), extra.end());
   for (const std::string& file : extra)
-    teams.push_back({"plays/opponents/" + file, opponents / file});
+    teams.push_back({"plays/opponents/" + file, {.playbook = opponents / file}});
   return teams;
 }
 
@@ -117,10 +115,11 @@ void write_outputs(const LeagueOptions& o, const LeagueResult& r) {
 bool playbooks_load(const std::vector<Team>& teams) {
   bool ok = true;
   for (const Team& t : teams) {
-    const auto result = play::load_playbook(t.path);
+    const auto result = play::load_playbook(t.spec.playbook);
     for (const auto& d : result.diagnostics) fmt::print(stderr, "{}\n", d.to_string());
     if (!result.ok() || result.value->entries.empty()) {
-      fmt::print(stderr, "playmaker league: {}: the playbook does not load{}\n", t.path.string(),
+      fmt::print(stderr, "playmaker league: {}: the playbook does not load{}\n",
+                 t.spec.playbook.string(),
                  result.diagnostics.empty() ? " (no plays)" : " (errors above)");
       ok = false;
     }
@@ -152,8 +151,7 @@ int run_league_command(const LeagueOptions& o) {
     teams = default_teams();
   } else {
     for (const std::string& t : o.teams) {
-      const TeamSpec spec = parse_team_spec(t);
-      teams.push_back({t, spec.playbook, spec.fixed_weights});
+      teams.push_back({t, parse_team_spec(t)});
     }
   }
   LeagueSettings settings{.matches_per_pairing = o.matches,
@@ -176,12 +174,8 @@ int run_league_command(const LeagueOptions& o) {
     const MatchRunner runner = [&](const ScheduledMatch& m, const LeagueSettings& s) {
       MatchSettings ms;
       ms.config = config;
-      const Team& blue = teams[static_cast<std::size_t>(m.blue)];
-      const Team& yellow = teams[static_cast<std::size_t>(m.yellow)];
-      ms.blue_playbook = blue.path;
-      ms.blue_fixed_weights = blue.fixed_weights;
-      ms.yellow_playbook = yellow.path;
-      ms.yellow_fixed_weights = yellow.fixed_weights;
+      ms.blue = teams[static_cast<std::size_t>(m.blue)].spec;
+      ms.yellow = teams[static_cast<std::size_t>(m.yellow)].spec;
       ms.seed = m.seed;
       ms.duration_s = s.duration_s;
       const MatchReport report = run_match(ms, log);

@@ -143,12 +143,8 @@ int run_match_command(const SimOptions& o) {
           o.placement == "robots" ? sim::PlacementMode::kRobots : sim::PlacementMode::kTeleport;
     s.seed = o.seed_given ? o.seed : 1;
     s.duration_s = o.duration_s;
-    const TeamSpec blue = parse_team_spec(o.blue_playbook);
-    const TeamSpec yellow = parse_team_spec(o.yellow_playbook);
-    s.blue_playbook = blue.playbook;
-    s.blue_fixed_weights = blue.fixed_weights;
-    s.yellow_playbook = yellow.playbook;
-    s.yellow_fixed_weights = yellow.fixed_weights;
+    s.blue = parse_team_spec(o.blue_playbook);
+    s.yellow = parse_team_spec(o.yellow_playbook);
     s.camera_vision = o.vision == "camera";
     s.vision_config = o.vision_config;
     s.log_path = o.log_path;

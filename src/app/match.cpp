@@ -68,8 +68,8 @@ TeamSpec parse_team_spec(const std::string& spec) {
 
 MatchReport run_match(const MatchSettings& s, const Logger& log) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const auto blue_path = s.blue_playbook.empty() ? s.config.playbook : s.blue_playbook;
-  const auto yellow_path = s.yellow_playbook.empty() ? s.config.playbook : s.yellow_playbook;
+  const auto blue_path = s.blue.playbook.empty() ? s.config.playbook : s.blue.playbook;
+  const auto yellow_path = s.yellow.playbook.empty() ? s.config.playbook : s.yellow.playbook;
   play::Playbook blue_book = load_playbook_or_throw(blue_path, log);
   play::Playbook yellow_book = load_playbook_or_throw(yellow_path, log);
 
@@ -85,9 +85,9 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   warn_unless_fits_team(yellow_book, robots, log);
   place_match_formation(h, robots);
   SimTeam blue = match_team(h, TeamColor::kBlue, robots);
-  blue.fixed_weights = s.blue_fixed_weights;
+  blue.fixed_weights = s.blue.fixed_weights;
   SimTeam yellow = match_team(h, TeamColor::kYellow, robots);
-  yellow.fixed_weights = s.yellow_fixed_weights;
+  yellow.fixed_weights = s.yellow.fixed_weights;
   h.add_team(blue, std::move(blue_book));
   h.add_team(yellow, std::move(yellow_book));
   const sim::SimConfig& sim_config = h.sim().config();
@@ -118,8 +118,8 @@ MatchReport run_match(const MatchSettings& s, const Logger& log) {
   r.score_blue = sim.referee().score_blue;
   r.score_yellow = sim.referee().score_yellow;
   r.blue =
-      report_for(h.controller(TeamColor::kBlue), blue_path, s.blue_fixed_weights, r.score_blue);
-  r.yellow = report_for(h.controller(TeamColor::kYellow), yellow_path, s.yellow_fixed_weights,
+      report_for(h.controller(TeamColor::kBlue), blue_path, s.blue.fixed_weights, r.score_blue);
+  r.yellow = report_for(h.controller(TeamColor::kYellow), yellow_path, s.yellow.fixed_weights,
                         r.score_yellow);
   r.safety = h.safety();
   r.rules = h.rules();

@@ -23,13 +23,19 @@ namespace playmaker::app {
 
 class Harness;
 
+// A team of a match: its playbook, and whether it plays it at fixed uniform weights with
+// adaptation off (SimTeam::fixed_weights). Commands name it as the playbook's path, with ":fixed"
+// after it for fixed weights (`plays/main.plb:fixed`), the control for adaptation's worth.
+struct TeamSpec {
+  std::filesystem::path playbook;  // empty: config.playbook
+  bool fixed_weights = false;
+};
+[[nodiscard]] TeamSpec parse_team_spec(const std::string& spec);
+
 struct MatchSettings {
-  AppConfig config;                       // field, robot, stages, sim; config.team is ignored
-  std::filesystem::path blue_playbook;    // empty: config.playbook
-  std::filesystem::path yellow_playbook;  // empty: config.playbook
-  // true: that team plays at fixed uniform weights, adaptation off (SimTeam::fixed_weights).
-  bool blue_fixed_weights = false;
-  bool yellow_fixed_weights = false;
+  AppConfig config;  // field, robot, stages, sim; config.team is ignored
+  TeamSpec blue;
+  TeamSpec yellow;
   std::uint64_t seed = 1;
   // Simulated seconds to play; 0: until the referee ends the match (two halves of
   // config.sim.referee.half_length_s).
@@ -92,14 +98,6 @@ struct MatchReport {
 // Plays the match. Throws config::ConfigError or std::runtime_error when a playbook cannot be
 // loaded (a load-time error, before the first frame).
 [[nodiscard]] MatchReport run_match(const MatchSettings& settings, const Logger& log);
-
-// How a command names a team: a playbook's path, with ":fixed" after it for the playbook at
-// fixed uniform weights (`plays/main.plb:fixed`), the control for adaptation's worth.
-struct TeamSpec {
-  std::filesystem::path playbook;
-  bool fixed_weights = false;
-};
-[[nodiscard]] TeamSpec parse_team_spec(const std::string& spec);
 
 // A playbook file, its diagnostics logged; throws std::runtime_error when no play of it loads.
 [[nodiscard]] play::Playbook load_playbook_or_throw(const std::filesystem::path& path,

@@ -20,8 +20,8 @@ app::MatchReport one_minute(std::uint64_t seed) {
   app::MatchSettings s;
   s.config = default_app_config();
   const auto main_plb = std::filesystem::path(PLAYMAKER_SOURCE_DIR) / "plays" / "main.plb";
-  s.blue_playbook = main_plb;
-  s.yellow_playbook = main_plb;
+  s.blue.playbook = main_plb;
+  s.yellow.playbook = main_plb;
   s.seed = seed;
   s.duration_s = 60.0;
   s.robots_per_team = 5;
