@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace playmaker::tactics {
 
@@ -95,9 +96,51 @@ void keep_target_clear_of_ball(const Context& ctx, const world::RobotState& robo
   }
 }
 
+// Where the segment from `from` (outside `r`) first enters `r`, as a fraction of its length
+// (Liang-Barsky); 1 when it stays out.
+double entry_fraction(const Vec2& from, const Vec2& to, const Rect& r) {
+  const Vec2 d = to - from;
+  double t0 = 0.0, t1 = 1.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double lo = r.min[axis] - from[axis], hi = r.max[axis] - from[axis];
+    if (std::abs(d[axis]) < 1e-12) {
+      if (lo > 0.0 || hi < 0.0) return 1.0;
+      continue;
+    }
+    const double a = std::min(lo / d[axis], hi / d[axis]);
+    const double b = std::max(lo / d[axis], hi / d[axis]);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return 1.0;
+  }
+  return t0;
+}
+
+// A kick run whose target through the ball lies in their defense area (a ball beside the area's
+// edge, the goal seen at a sharp angle): where the robot's straight run to it first meets the
+// area's keep-out, when the robot's front reaches the ball from there, so that the kicker still
+// fires on contact and the body stays out. nullopt: the run starts inside or stops short of the
+// ball, or the target is in our own area (a run at it would carry the body toward our area at
+// kick speed), and the kick is called off.
+std::optional<Vec2> kick_run_stop(const Context& ctx, const world::RobotState& robot,
+                                  const Vec2& target, double grow_m) {
+  if (!ctx.config.common.kick_at_area_edge) return std::nullopt;
+  const FieldGeometry& f = ctx.world.field;
+  const Rect theirs = f.their_defense_area().grown(grow_m);
+  const Vec2 from = robot.pose.pos_m;
+  if (f.our_defense_area().grown(grow_m).contains(target) || theirs.contains(from))
+    return std::nullopt;
+  const double enter = entry_fraction(from, target, theirs);
+  const Vec2 stop = from + (target - from) * std::max(0.0, enter - 1e-3);
+  const double reach = ctx.config.robot.front_distance_m + ctx.config.common.ball_radius_m;
+  if ((stop - ctx.world.ball.pos_m).norm() > reach + ctx.config.common.kick_run_edge_slack_m)
+    return std::nullopt;
+  return stop;
+}
+
 // The goalie's target inside our defense area and off the solid goal; everybody else's outside
 // both areas.
-void keep_area_rule(const Context& ctx, AreaRule rule, Intent& in) {
+void keep_area_rule(const Context& ctx, const world::RobotState& robot, AreaRule rule, Intent& in) {
   const TacticsConfig& cfg = ctx.config;
   if (rule == AreaRule::kGoalie) {
     in.may_enter_our_defense_area = true;
@@ -118,9 +161,16 @@ void keep_area_rule(const Context& ctx, AreaRule rule, Intent& in) {
   } else {
     in.may_enter_our_defense_area = false;
     if (in.mode == Intent::Mode::kPosition) {
-      const Vec2 moved = outside_defense_areas(
-          ctx.world.field, in.target.pos_m, cfg.robot.radius_m + cfg.common.defense_area_margin_m);
+      const double grow = cfg.robot.radius_m + cfg.common.defense_area_margin_m;
+      const Vec2 moved = outside_defense_areas(ctx.world.field, in.target.pos_m, grow);
       if (moved != in.target.pos_m) {
+        if (in.kick_speed_mps > 0.0) {
+          if (const auto edge = kick_run_stop(ctx, robot, in.target.pos_m, grow)) {
+            in.target.pos_m = *edge;
+            in.target_vel_mps = Vec2::Zero();
+            return;
+          }
+        }
         in.target.pos_m = moved;
         in.target_vel_mps = Vec2::Zero();
         in.kick_speed_mps = 0.0;  // it cannot reach the ball there
@@ -186,7 +236,7 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
     if (in.mode == Intent::Mode::kVelocity && in.vel_mps.norm() > cfg.common.stop_max_speed_mps)
       in.vel_mps = in.vel_mps.normalized() * cfg.common.stop_max_speed_mps;
   }
-  keep_area_rule(ctx, rule, in);
+  keep_area_rule(ctx, robot, rule, in);
   return r;
 }
 

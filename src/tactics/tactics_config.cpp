@@ -11,6 +11,8 @@ void read(config::Node& n, CommonConfig& c) {
   n.get("position_tolerance_m", c.position_tolerance_m, 0.001, 0.5);
   n.get("heading_tolerance_rad", c.heading_tolerance_rad, 0.001, kPi);
   n.get("defense_area_margin_m", c.defense_area_margin_m, 0.0, 1.0);
+  n.get("kick_at_area_edge", c.kick_at_area_edge);
+  n.get("kick_run_edge_slack_m", c.kick_run_edge_slack_m, 0.0, 0.5);
   n.get("goalie_area_margin_m", c.goalie_area_margin_m, 0.0, 0.5);
   n.get("stop_ball_clearance_m", c.stop_ball_clearance_m, 0.0, 2.0);
   n.get("stop_max_speed_mps", c.stop_max_speed_mps, 0.1, 10.0);

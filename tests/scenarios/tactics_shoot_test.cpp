@@ -75,9 +75,12 @@ TEST(ShootScenario, AgainstABlockingGoalieAimingBeatsNotAiming) {
 
 // Issue 17's weak spot, shots from sharp angles: the ball beside the corner of their defense
 // area (0.05-0.25 m outside its side, up to its depth in front of the goal line), the goal seen
-// steeply, against their goalie; 100 seeds, aimed shots. Today 16 of 100 go in (from 1 m in front,
-// above, 100): the weak spot stands, and this holds the rate until the shooting gets there (the
-// goal is at least half).
+// steeply, against their goalie; 100 seeds, aimed shots. 49 of 100 go in (from 1 m in front,
+// above, 100). It was 16: the kick run's target through the ball lay inside the area, the area
+// rule moved it out and called the kick off, and in 60 of the 100 the shooter pushed the ball
+// along the area's edge for the whole 8 s without kicking; now the run stops at the area's margin
+// with the kicker armed (tactic_base: kick_run_stop). Every trial now kicks; the misses are shots
+// the goalie stands in (from there the goal is narrower than its body), the goals mostly off it.
 TEST(ShootScenario, FromASharpAngleBesideTheirDefenseAreaAgainstTheGoalie) {
   const app::AppConfig config = default_app_config();
   const FieldGeometry& f = config.field;
@@ -91,7 +94,7 @@ TEST(ShootScenario, FromASharpAngleBesideTheirDefenseAreaAgainstTheGoalie) {
   }
   std::printf("sharp angle beside their area, against a goalie: %d / 100\n", goals);
   RecordProperty("goals_of_100", goals);
-  EXPECT_GE(goals, 12);
+  EXPECT_GE(goals, 42);
 }
 
 }  // namespace

@@ -646,3 +646,42 @@ TEST(AllTactics, RandomWorldsGiveFiniteLegalIntents) {
 
 }  // namespace
 }  // namespace playmaker::tactics
+
+namespace playmaker::tactics {
+namespace {
+
+// A ball beside their defense area's side, the goal seen at a sharp angle: the kick run through
+// the ball would take the body into the area, so the run stops at the area's margin with the
+// kicker still armed (the front meets the ball before it); it used to call the kick off there,
+// and the robot pushed the ball along the edge without ever shooting.
+TEST(Rules, AKickRunBesideTheirDefenseAreaStopsAtItsEdgeStillArmed) {
+  Ctx c;
+  const FieldGeometry f;
+  const Vec2 ball{1.27, 0.58};
+  c.world = running_world(ball);
+  const Vec2 dir = (f.their_goal_center() - ball).normalized();
+  const double reach = c.config.robot.front_distance_m + c.config.common.ball_radius_m;
+  world::RobotState r = robot_at(0, ball - dir * reach, angle_of(dir));
+  r.has_ball = true;
+  const Rect keep_out =
+      f.their_defense_area().grown(c.config.robot.radius_m + c.config.common.defense_area_margin_m);
+  ASSERT_FALSE(keep_out.contains(r.pose.pos_m));
+  ASSERT_TRUE(keep_out.contains(ball + dir * c.config.capture.kick_through_m));
+  auto shoot = make("shoot", {keyword("N")});
+  const Result res = shoot->run(c.get(), r);
+  ASSERT_EQ(res.intent.mode, Intent::Mode::kPosition);
+  EXPECT_GT(res.intent.kick_speed_mps, 0.0);
+  EXPECT_FALSE(keep_out.contains(res.intent.target.pos_m)) << res.intent.target.pos_m.transpose();
+  EXPECT_LE((res.intent.target.pos_m - ball).norm(),
+            reach + c.config.common.kick_run_edge_slack_m + 1e-9);
+
+  // Off (as in Division A): no kick, the body still out.
+  c.config.common.kick_at_area_edge = false;
+  auto again = make("shoot", {keyword("N")});
+  const Result off = again->run(c.get(), r);
+  EXPECT_EQ(off.intent.kick_speed_mps, 0.0);
+  EXPECT_FALSE(keep_out.grown(-1e-9).contains(off.intent.target.pos_m));  // on its edge
+}
+
+}  // namespace
+}  // namespace playmaker::tactics

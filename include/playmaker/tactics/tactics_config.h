@@ -21,6 +21,12 @@ struct CommonConfig {
   // Field robots' targets are moved this far outside a defense area (beyond their radius), so
   // that the body never touches it even with a little tracking error and overshoot.
   double defense_area_margin_m = 0.05;
+  // A kick run whose target through the ball lies in their defense area stops at the area's
+  // margin instead, with the kicker still armed, when the front reaches the ball from there
+  // (within kick_run_edge_slack_m); further off, or with kick_at_area_edge off, the kick is
+  // called off (tactic_base: kick_run_stop).
+  bool kick_at_area_edge = true;
+  double kick_run_edge_slack_m = 0.02;
   // The goalie's centre is clamped this far inside its defense area's boundary.
   double goalie_area_margin_m = 0.02;
   // STOP: distance to keep from the ball (SSL rule 0.5 m) and the speed limit (1.5 m/s).
