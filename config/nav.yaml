@@ -20,6 +20,7 @@ errt:
   quality_ratio: 1.25        # re-plan paths longer than this × the straight-line distance...
   quality_retries: 1         # ...up to this many times, keeping the shortest
   failure_retries: 1         # no path: this many more trees sampling along the obstacles
+  failed_goal_replan_frames: 6  # an unreachable goal: search again every this many frames, follow the partial path between
   own_speed_margin_s: 0.02   # our speed × this widens every circle obstacle...
   max_own_speed_margin_m: 0.04  # ...up to this
   # The retries' sampler (path_planner.h says how each was set): a sample that is not the goal is

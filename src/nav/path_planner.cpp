@@ -51,6 +51,8 @@ void read(config::Node& n, ErrtConfig& c) {
   n.get("quality_ratio", c.quality_ratio, 1.0, 100.0);
   n.get("quality_retries", c.quality_retries, 0, 100);
   n.get("failure_retries", c.failure_retries, 0, 100);
+  n.get("failed_goal_replan_frames", c.failed_goal_replan_frames, 1, 100000);
+  n.get("failed_goal_hold_m", c.failed_goal_hold_m, 0.0, 10.0);
   n.get("own_speed_margin_s", c.own_speed_margin_s, 0.0, 10.0);
   n.get("max_own_speed_margin_m", c.max_own_speed_margin_m, 0.0, 10.0);
   n.get("p_gap", c.p_gap, 0.0, 1.0);
@@ -83,7 +85,8 @@ PathPlanner::PathPlanner(const ErrtConfig& cfg, std::uint64_t seed) : cfg_(cfg),
   // A tree path has at most max_nodes + 1 points and one smoothing pass at most doubles a
   // path's corners: reserved for that, the path buffers never grow (they swap storage with each
   // other, so a smaller reserve moved around and grew again after warm-up).
-  for (auto* v : {&raw_, &tmp_, &best_, &work_, &previous_path_}) v->reserve(path_capacity());
+  for (auto* v : {&raw_, &tmp_, &best_, &work_, &previous_path_, &partial_path_})
+    v->reserve(path_capacity());
   for (auto* v : {&cx_, &cy_, &cr2_, &rx0_, &ry0_, &rx1_, &ry1_}) v->reserve(32);
   circle_blocks_.reserve(3 * 32);
 }
@@ -832,6 +835,25 @@ const std::vector<Vec2>* PathPlanner::choose_path(const Vec2& from, const Vec2& 
 
 const std::vector<Vec2>* PathPlanner::plan_new_path(const Vec2& from, const Vec2& goal, bool reused,
                                                     PlanResult& out) {
+  // No path: try again with samples along the obstacles (narrow gaps), unless the last frame
+  // already failed toward this goal (an unreachable goal must not cost this every frame); and
+  // not even one tree until failed_goal_replan_frames have passed.
+  const double moved_m = (goal - failed_goal_m_).norm();
+  const bool failed_before = has_failed_goal_ && moved_m <= cfg_.reuse_goal_tolerance_m;
+  if (has_failed_goal_ && moved_m <= cfg_.failed_goal_hold_m &&
+      ++frames_since_failure_ < cfg_.failed_goal_replan_frames) {
+    if (reused) {  // a path that still reaches the goal from here (it may have moved)
+      out.found = true;
+      out.status = PlanStatus::kReused;
+      return &tmp_;
+    }
+    if (try_follow_partial(from)) {
+      out.status = PlanStatus::kPartial;
+      return &tmp_;
+    }
+    return nullptr;
+  }
+  frames_since_failure_ = 0;
   int nodes = 0;
   bool found = run_errt(from, goal, Sampler::kErrt, kNoLimit, nodes);
   best_.assign(raw_.begin(), raw_.end());
@@ -840,10 +862,6 @@ const std::vector<Vec2>* PathPlanner::plan_new_path(const Vec2& from, const Vec2
   double best_len = path_length(best_);
   gaps_.clear();
   gaps_ready_ = false;
-  // No path: try again with samples along the obstacles (narrow gaps), unless the last frame
-  // already failed toward this goal (an unreachable goal must not cost this every frame).
-  const bool failed_before =
-      has_failed_goal_ && (goal - failed_goal_m_).norm() <= cfg_.reuse_goal_tolerance_m;
   if (!found && !failed_before) found = retry_after_failure(from, goal, nodes, best_len);
   if (found) retry_for_quality(from, goal, nodes, best_len);
   has_failed_goal_ = !found;
@@ -863,11 +881,29 @@ const std::vector<Vec2>* PathPlanner::plan_new_path(const Vec2& from, const Vec2
     out.status = PlanStatus::kReused;
     return &tmp_;
   }
+  partial_path_.clear();
   if (best_.size() >= 2 && (best_.back() - from).squaredNorm() > 1e-12) {
+    partial_path_.assign(best_.begin(), best_.end());
     out.status = PlanStatus::kPartial;
     return &best_;
   }
   return nullptr;
+}
+
+bool PathPlanner::try_follow_partial(const Vec2& start) {
+  const std::size_t n = partial_path_.size();
+  if (n < 2) return false;
+  // As try_reuse: from the furthest waypoint seen from here, every segment still free.
+  std::size_t j = n - 1;
+  while (j >= 1 && !segment_free(start, partial_path_[j])) --j;
+  if (j == 0) return false;
+  tmp_.clear();
+  tmp_.push_back(start);
+  for (std::size_t k = j; k < n; ++k) {
+    if (k > j && !segment_free(partial_path_[k - 1], partial_path_[k])) return false;
+    tmp_.push_back(partial_path_[k]);
+  }
+  return true;
 }
 
 void PathPlanner::ensure_gaps() {

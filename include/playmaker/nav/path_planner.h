@@ -61,6 +61,13 @@ struct ErrtConfig {
   // When no path is found, up to this many more trees with samples along the obstacles (narrow
   // gaps); not again on the next frame toward the same goal.
   int failure_retries = 2;
+  // A goal no path reached is searched for again only every this many frames while it stays
+  // within failed_goal_hold_m; in between, what was found toward it (the partial path, as
+  // far as it is still free) is followed, or the robot stays. A goal in a pocket (a blocker's
+  // target between the defense area, the goal line and another robot) otherwise cost a full tree
+  // every frame: with 2002's main.plb, half of BM_Tick's planning time. 1: every frame.
+  int failed_goal_replan_frames = 6;
+  double failed_goal_hold_m = 0.02;
   // Our own speed inflates every circle obstacle by speed × own_speed_margin_s, at most
   // max_own_speed_margin_m, so that a fast robot keeps further away (it cannot swerve as quickly).
   double own_speed_margin_s = 0.02;
@@ -206,6 +213,8 @@ class PathPlanner {
   void shortcut(std::vector<Vec2>& path);
   // The previous path from `start` on, if still free and toward nearly the same goal, into tmp_.
   bool try_reuse(const Vec2& start, const Vec2& goal);
+  // The last failed search's partial path from `start` on, if still free, into tmp_.
+  bool try_follow_partial(const Vec2& start);
   void add_to_cache(const std::vector<Vec2>& path);
   // What the path buffers are reserved for: a tree path (max_nodes + 1 points) with every
   // corner cut once.
@@ -221,6 +230,8 @@ class PathPlanner {
   int frames_since_plan_ = 0;
   bool has_failed_goal_ = false;  // the last plan found no path toward failed_goal_m_
   Vec2 failed_goal_m_{0.0, 0.0};
+  int frames_since_failure_ = 0;
+  std::vector<Vec2> partial_path_;  // the last failed search's partial path (may be empty)
 
   // Scratch, kept between calls only to avoid allocation.
   std::vector<double> cx_, cy_, cr2_;                     // inflated circles (SoA)
