@@ -30,7 +30,7 @@ namespace playmaker::scenarios {
 namespace {
 
 struct Tally {
-  int ours = 0, theirs = 0, won = 0, lost = 0, area_frames = 0;
+  int ours = 0, theirs = 0, won = 0, lost = 0, area_frames = 0, pushed_in_frames = 0;
   std::uint64_t safety_violations = 0;
   std::array<sim::RuleCount, sim::kRuleCount> rules{};  // both teams, every match
   std::vector<std::string> first_episodes;              // a few, for the log
@@ -59,6 +59,7 @@ Tally play_division(const char* division, int default_matches, bool gate) {
     t.lost += ours < theirs ? 1 : 0;
     t.won += ours > theirs ? 1 : 0;
     t.area_frames += m.field_in_own_area_frames_blue + m.field_in_own_area_frames_yellow;
+    t.pushed_in_frames += m.field_pushed_in_frames;
     t.safety_violations += m.safety.violations();
     for (const TeamColor c : {TeamColor::kBlue, TeamColor::kYellow}) {
       for (int k = 0; k < sim::kRuleCount; ++k) {
@@ -78,9 +79,9 @@ Tally play_division(const char* division, int default_matches, bool gate) {
                 m.safety.first_violation.c_str());
   }
   std::printf(
-      "division %s total: main %d - %d naive; won %d, lost %d of %d; %d defense-area frames, "
-      "%llu safety violations\n",
-      division, t.ours, t.theirs, t.won, t.lost, matches, t.area_frames,
+      "division %s total: main %d - %d naive; won %d, lost %d of %d; %d defense-area frames "
+      "(and %d of a robot pushed in), %llu safety violations\n",
+      division, t.ours, t.theirs, t.won, t.lost, matches, t.area_frames, t.pushed_in_frames,
       static_cast<unsigned long long>(t.safety_violations));
   std::string rules;
   for (int k = 0; k < sim::kRuleCount; ++k) {

@@ -52,7 +52,8 @@ TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
   const std::vector<CheckedMatch> results =
       run_checked_matches(config, ours_book, "plays/naive.plb", kMatches);
 
-  int ours_total = 0, theirs_total = 0, lost = 0, won = 0, area_frames = 0, goalie_frames = 0;
+  int ours_total = 0, theirs_total = 0, lost = 0, won = 0, area_frames = 0, goalie_frames = 0,
+      pushed_in_frames = 0;
   std::uint64_t safety_violations = 0;
   for (int i = 0; i < kMatches; ++i) {
     const CheckedMatch& m = results[static_cast<std::size_t>(i)];
@@ -64,6 +65,7 @@ TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
     lost += ours < theirs ? 1 : 0;
     won += ours > theirs ? 1 : 0;
     area_frames += m.field_in_own_area_frames_blue + m.field_in_own_area_frames_yellow;
+    pushed_in_frames += m.field_pushed_in_frames;
     goalie_frames += m.goalie_outside_frames_blue + m.goalie_outside_frames_yellow;
     safety_violations += m.safety.violations();
     std::printf("match %2d (seed %2d, ours %s): main %d - %d naive  [%.0f s]%s%s%s%s\n", i + 1,
@@ -74,10 +76,11 @@ TEST(PlaybookWins, MainBeatsNaiveOverTwentySeededMatches) {
                 m.safety.first_violation.c_str());
   }
   std::printf(
-      "total%s: main %d - %d naive; won %d, lost %d of %d; %d defense-area frames, %d "
-      "goalie-outside frames, %llu safety violations\n",
+      "total%s: main %d - %d naive; won %d, lost %d of %d; %d defense-area frames (and %d of a "
+      "robot pushed in), %d goalie-outside frames, %llu safety violations\n",
       realism ? " (realistic preset)" : "", ours_total, theirs_total, won, lost, kMatches,
-      area_frames, goalie_frames, static_cast<unsigned long long>(safety_violations));
+      area_frames, pushed_in_frames, goalie_frames,
+      static_cast<unsigned long long>(safety_violations));
   RecordProperty("main_goals", ours_total);
   RecordProperty("naive_goals", theirs_total);
   RecordProperty("lost", lost);

@@ -42,17 +42,31 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
     if (m.first_violation.empty()) m.first_violation = what;
     if (std::getenv("PLAYMAKER_SCENARIO_VERBOSE")) std::fprintf(stderr, "%s\n", what.c_str());
   };
+  // Per robot (blue ids, then yellow): the last velocity seen and the last time it was pushed.
+  const double push_dv = kPushAccelFactor * config.robot.max_accel_mps2;
+  std::vector<Vec2> last_vel(static_cast<std::size_t>(2 * kRobots), Vec2::Zero());
+  std::vector<double> pushed_at(static_cast<std::size_t>(2 * kRobots), -1e9);
+  double last_t = 0.0;
   while (!sim.match_over() && (duration_s <= 0.0 || sim.time_s() < duration_s)) {
     h.step();
     // The ends change at half time (the simulator carries the robots over).
     const bool blue_positive_now =
         sim.referee().blue_on_positive_half.value_or(blue.defends_positive_x);
     const sim::TruthState truth = sim.truth();
+    const double dt = truth.t_s - last_t;
+    last_t = truth.t_s;
     for (const auto& r : truth.robots) {
       const bool is_blue = r.team == TeamColor::kBlue;
       const bool positive = is_blue ? blue_positive_now : !blue_positive_now;
       const Rect& own = positive ? positive_area : negative_area;
       const bool inside = own.contains(r.pose.pos_m);
+      const std::size_t slot = static_cast<std::size_t>((is_blue ? 0 : kRobots) + r.id);
+      if (slot < last_vel.size()) {
+        if (dt > 0.0 && (r.vel_mps - last_vel[slot]).norm() > push_dv * dt)
+          pushed_at[slot] = truth.t_s;
+        last_vel[slot] = r.vel_mps;
+      }
+      const bool pushed = slot < pushed_at.size() && truth.t_s - pushed_at[slot] <= kPushedForS;
       if (r.id == goalie && !inside && own.grown(kGoaliePushedM).contains(r.pose.pos_m)) {
         ++m.goalie_pushed_frames;
       } else if (r.id == goalie && !inside) {
@@ -60,13 +74,25 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
         note(fmt::format("{:.2f} s: {} goalie ({}) outside at ({:.3f}, {:.3f}), referee {}",
                          truth.t_s, to_string(r.team), tactic_of(r.team, r.id), r.pose.pos_m.x(),
                          r.pose.pos_m.y(), to_string(sim.referee().command)));
+      } else if (r.id != goalie && inside && pushed) {
+        ++m.field_pushed_in_frames;
       } else if (r.id != goalie && inside) {
         ++(is_blue ? m.field_in_own_area_frames_blue : m.field_in_own_area_frames_yellow);
-        note(
-            fmt::format("{:.2f} s: {} robot {} ({}) inside its defense area at ({:.3f}, {:.3f}), "
-                        "referee {}",
-                        truth.t_s, to_string(r.team), r.id, tactic_of(r.team, r.id),
-                        r.pose.pos_m.x(), r.pose.pos_m.y(), to_string(sim.referee().command)));
+        // The nearest other robot: a crowd at the area's line pushes bodies across it.
+        const sim::RobotTruth* near = nullptr;
+        for (const auto& o : truth.robots)
+          if ((o.team != r.team || o.id != r.id) &&
+              (!near ||
+               (o.pose.pos_m - r.pose.pos_m).norm() < (near->pose.pos_m - r.pose.pos_m).norm()))
+            near = &o;
+        note(fmt::format(
+            "{:.2f} s: {} robot {} ({}) inside its defense area at ({:.3f}, {:.3f}) moving "
+            "({:.2f}, "
+            "{:.2f}), nearest {} {} at {:.3f} m, referee {}",
+            truth.t_s, to_string(r.team), r.id, tactic_of(r.team, r.id), r.pose.pos_m.x(),
+            r.pose.pos_m.y(), r.vel_mps.x(), r.vel_mps.y(), near ? to_string(near->team) : "-",
+            near ? near->id : -1, near ? (near->pose.pos_m - r.pose.pos_m).norm() : 0.0,
+            to_string(sim.referee().command)));
       }
     }
   }

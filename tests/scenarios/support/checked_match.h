@@ -14,14 +14,25 @@
 namespace playmaker::scenarios {
 
 inline constexpr double kGoaliePushedM = 0.01;
+// A robot whose velocity changed by more than kPushAccelFactor × its model's acceleration in a
+// frame was pushed (its wheels cannot do that: a contact did); a field robot's centre inside its
+// own area within kPushedForS of that counts apart (field_pushed_in_frames).
+inline constexpr double kPushAccelFactor = 1.3;
+inline constexpr double kPushedForS = 0.5;
 
 struct CheckedMatch {
   int score_blue = 0;
   int score_yellow = 0;
   double sim_seconds = 0.0;
-  // Frames in which a field robot's centre was inside its own defense area, per team.
+  // Frames in which a field robot's centre was inside its own defense area, per team, but for
+  // field_pushed_in_frames: within kPushedForS of a push (a contact that changed its velocity
+  // faster than its wheels can), both teams. A pushed robot at speed beside the area's line
+  // cannot brake before it crosses (seen in Division A: a blocker at 1.2 m/s toward the line
+  // 6 cm from its body's keep-out after a team mate hit it, its centre 3.6 cm inside 0.18 s later);
+  // the controller's own driving is what the first two check.
   int field_in_own_area_frames_blue = 0;
   int field_in_own_area_frames_yellow = 0;
+  int field_pushed_in_frames = 0;
   // Frames in which a goalie's centre was outside its own defense area, per team, by more than
   // kGoaliePushedM; within it, the frames are counted apart (goalie_pushed_frames): a goalie at
   // its area's line that a crowd of robots pushes a few millimetres over it (the realistic
