@@ -164,6 +164,38 @@ TEST(PathPlanner, UnreachableGoalGivesAPartialPathThatGetsCloser) {
   EXPECT_GT(res.nodes, 0);
 }
 
+// An unreachable goal that stays put is searched for again only every failed_goal_replan_frames
+// frames; in between the planner follows the partial path it found (no tree: 0 nodes), and a
+// goal that moves more than failed_goal_hold_m is searched for at once.
+TEST(PathPlanner, AnUnreachableGoalIsNotSearchedForEveryFrame) {
+  PlanRequest req = empty_field();
+  req.start_m = {-1.0, 0.0};
+  req.goal_m = {0.6, 0.0};
+  add_ring(req, req.goal_m, 0.45);
+  ErrtConfig cfg;
+  cfg.failed_goal_replan_frames = 4;
+  PathPlanner planner(cfg);
+  const PlanResult first = planner.plan(req);
+  ASSERT_EQ(first.status, PlanStatus::kPartial);
+  EXPECT_GT(first.nodes, 0);
+  for (int frame = 1; frame < 4; ++frame) {
+    req.start_m.x() += 0.01;  // the robot follows the partial path
+    const PlanResult held = planner.plan(req);
+    EXPECT_EQ(held.status, PlanStatus::kPartial) << frame;
+    EXPECT_EQ(held.nodes, 0) << frame;
+    EXPECT_EQ(first_collision(req, held.waypoints), -1) << frame;
+    EXPECT_EQ(held.waypoints.back(), first.waypoints.back()) << frame;
+  }
+  EXPECT_GT(planner.plan(req).nodes, 0);  // the 4th frame searches again
+  EXPECT_EQ(planner.plan(req).nodes, 0);
+  req.goal_m.y() += 0.05;  // moved: at once
+  EXPECT_GT(planner.plan(req).nodes, 0);
+
+  cfg.failed_goal_replan_frames = 1;  // every frame, as the paper's ERRT
+  PathPlanner every(cfg);
+  for (int frame = 0; frame < 3; ++frame) EXPECT_GT(every.plan(req).nodes, 0) << frame;
+}
+
 TEST(PathPlanner, EnclosedStartStops) {
   PlanRequest req = empty_field();
   req.start_m = {0.0, 0.0};
@@ -303,6 +335,7 @@ TEST(ErrtConfig, ReadsTheShippedFileWithThePaperDefaults) {
   expected.retry_extend_attempts = 400;
   expected.quality_retries = 1;
   expected.failure_retries = 1;
+  expected.failed_goal_replan_frames = 6;  // ours; the paper searched every frame
   EXPECT_EQ(cfg, expected);
   EXPECT_EQ(cfg.max_nodes, 400);
   EXPECT_EQ(cfg.waypoint_cache_size, 100);

@@ -65,8 +65,9 @@ struct ErrtConfig {
   // within failed_goal_hold_m; in between, what was found toward it (the partial path, as
   // far as it is still free) is followed, or the robot stays. A goal in a pocket (a blocker's
   // target between the defense area, the goal line and another robot) otherwise cost a full tree
-  // every frame: with 2002's main.plb, half of BM_Tick's planning time. 1: every frame.
-  int failed_goal_replan_frames = 6;
+  // every frame: with 2002's main.plb, half of BM_Tick's planning time. 1 (the paper's ERRT):
+  // every frame; config/nav.yaml ships 6.
+  int failed_goal_replan_frames = 1;
   double failed_goal_hold_m = 0.02;
   // Our own speed inflates every circle obstacle by speed × own_speed_margin_s, at most
   // max_own_speed_margin_m, so that a fast robot keeps further away (it cannot swerve as quickly).
