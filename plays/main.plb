@@ -13,17 +13,20 @@
 # d_block_three, two blockers and a follower everywhere) are in extended.plb.
 #
 # Against the five benchmark opponents over 40 seeded matches each (plays/opponents/README.md has
-# the tables and the commands; issue 17) this playbook wins more than it loses and scores more
-# than it concedes against every one: naive 214-112 (29 won, 5 lost), press 118-99 (20 won,
-# 11 lost; +0.47 ± 0.66 a match, an interval that still reaches below zero), deep_block 255-184
-# (25 won, 10 lost), counter 172-60 (37 won, 2 lost), passing 196-91 (33 won, 2 lost). The
-# earlier playbook (o_shoot_support, o_dribble_shoot, d_block_three) lost to the press 118-202
-# (6 won, 31 lost) and did better against naive (207-80), deep_block (231-142) and passing
-# (252-111).
+# the tables and the commands; issue 17) this playbook wins more than it loses against every one,
+# its goal difference positive outside its 95 % interval against all five: naive 326-159 (35
+# won, 3 lost, +4.17 ± 1.08 a match), press 152-115 (22 won, 10 lost, +0.93 ± 0.62), deep_block
+# 351-187 (32 won, 5 lost), counter 183-78 (33 won, 6 lost), passing 227-124 (31 won, 3 lost).
+# That is with kicks at a ball beside their defense area taken at the area's margin
+# (tactics/common kick_at_area_edge); before it, naive 214-112, press 118-99 (+0.47 ± 0.66, an
+# interval reaching below zero), deep_block 255-184, counter 172-60, passing 196-91. The earlier
+# playbook (o_shoot_support, o_dribble_shoot, d_block_three) lost to the press 118-202 (6 won,
+# 31 lost) with the tactics before it.
 # Seeded main-vs-naive matches of 2 x 5 min with the teams changing ends at half time, goals
-# for-against (tests/scenarios/matches runs the first 20): 115-53 over those 20 (16 won, 1 lost);
-# the earlier playbook 104-40 (15 won, 2 lost) with issue 17's goalie clear, corner ball and
-# credit of shots on target, 74-41 (15 won, 4 lost) before them.
+# for-against (tests/scenarios/matches runs the first 20): 166-90 over those 20 (16 won, 2 lost);
+# 115-53 (16 won, 1 lost) before the kick at the area's edge; the earlier playbook 104-40 (15
+# won, 2 lost) with issue 17's goalie clear, corner ball and credit of shots on target, 74-41 (15
+# won, 4 lost) before them.
 #
 # History of the earlier playbook, for the next person: before the controllers read their
 # detections as sent (issue 15) it went 109-35 over those 20 (17 won, none lost), 205-72 over 40
