@@ -6,10 +6,13 @@
 # at the press's zones so that both defenses end alike and are weighed on equal terms).
 #
 # Over 40 seeded matches against each benchmark opponent (issue 17; plays/opponents/README.md):
-# naive 222-97 (34 won, 3 lost; main.plb 214-112), press 148-183 (14 won, 25 lost; main 118-99),
-# deep_block 259-173 (28 won, 8 lost; main 255-184), counter 247-148 (29 won, 8 lost; main
-# 172-60), passing 245-105 (33 won, 4 lost; main 196-91): better than main.plb's goal difference
-# against three, within the intervals; it loses to the press, which main beats.
+# naive 277-169 (33 won, 3 lost; main.plb 326-159), press 191-240 (11 won, 25 lost; main
+# 152-115), deep_block 317-198 (31 won, 7 lost; main 351-187), counter 314-196 (28 won, 10 lost;
+# main 183-78), passing 294-139 (33 won, 4 lost; main 227-124): a better goal difference than
+# main.plb's against counter and passing, worse against the other three, all within the
+# intervals; it loses to the press, which main beats. Before the kick at the area's edge
+# (tactics/common kick_at_area_edge) it was better than main against naive, deep_block and
+# passing.
 #
 # The situational plays (passes, deflections, corner dribbles, screens, corner and press
 # defenses) are in situational.plb, which was this playbook until issue 17: they lose in the

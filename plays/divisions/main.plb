@@ -9,8 +9,9 @@
 # goalie clear through the widest gap (tactics/goalie.yaml clear_aim: open), the ball got out of a
 # corner on the dribbler, and in Division A targets 0.12 m off the defense areas
 # (config/div_a.yaml: at 0.05 two of the ten matches had a robot's centre inside its own area):
-#   Division B, 20 matches: main 13 - 9 naive; won 6, lost 4; 0 defense-area frames, 0 safety
-#     violations (the issue's bar: more goals, at most a quarter lost).
+#   Division B, 20 matches: main 12 - 6 naive; won 8, lost 3; 0 defense-area frames (6 of a robot
+#     pushed in, counted apart), 0 safety violations (the issue's bar: more goals, at most a
+#     quarter lost), with nav.yaml's failed-goal hold; 13 - 9, won 6, lost 4 before it.
 #   Division A, 10 matches (the suite): 4 - 2 naive, won 3, lost 1; seeds 1-20: 7 - 3, won 5,
 #     lost 2, 0 defense-area frames; but seeds 21-40 (playmaker league --division a --seed 21
 #     --matches 20): 3 - 12, won 2, lost 9. Not the bar: the seeds' luck, not an edge.

@@ -141,9 +141,10 @@ Trial pass_once(const app::AppConfig& config, std::uint64_t seed, bool verbose) 
   return {Outcome::kLost, kicked ? "kicked, nobody had it after 8 s" : "no kick in 8 s"};
 }
 
-// Today 58 of 100 received, 42 intercepted: the marker touched 25 passes (it marks from the
-// ball's side, on the direct line), the presser 14 (in the lane near the ball), and it took the
-// ball before 3 kicks. (50 before receive_pass stopped following a spurious velocity of the
+// Today 56 of 100 received, 43 intercepted, 1 not kicked in 8 s: the marker touched 25 passes (it
+// marks from the ball's side, on the direct line), the presser 14 (in the lane near the ball),
+// and they took the ball before 4 kicks (58 received before the kick at the area's edge and the
+// planner's failed-goal hold reshuffled the trials). (50 before receive_pass stopped following a spurious velocity of the
 // ball before the kick.)
 constexpr int kGoal = 80;
 constexpr int kFloor = 55;
