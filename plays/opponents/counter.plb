@@ -1,10 +1,12 @@
 # Opponent: the counter-attack. In defense two forwards stay up in their half, wide, with only a
-# ball-winner and one blocker beside the goalie; once the ball is won, a fast break: shoot early,
-# from 0.9 m out, a follower behind the ball, two blockers back. The project's restarts.
+# ball-winner and one blocker beside the goalie; once the ball is won, the break: shoot from
+# 0.7 m out, a follower behind the ball, two blockers back. The project's restarts.
 #
 # Against plays/naive.plb over 20 seeded matches (ends changed at half time):
 #   playmaker league --teams plays/opponents/counter.plb plays/naive.plb --matches 20 --jobs 2
-#   counter 88 - 54 naive; won 14, drawn 2, lost 4 (with issue 17's tactics: 92 - 77; 11, 1, 8).
+#   counter 88 - 54 naive; won 14, drawn 2, lost 4 (with issue 17's tactics: 92 - 77; 11, 1, 8;
+#   with the kick at the area's edge and the nearer spot it then needed, counter_attack.ply:
+#   172 - 101; 18, 0, 2).
 # plays/main.plb against it over 40 (README.md beside this file):
 #   playmaker league --teams plays/main.plb plays/opponents/counter.plb --matches 40 --jobs 2
 #   main 278 - 188 counter; main won 32, drawn 1, lost 7 (with issue 17's tactics: 302 - 193;

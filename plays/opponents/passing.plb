@@ -2,11 +2,16 @@
 # a receiver who carries it on and shoots (passing_build); in their half the carrier draws the
 # defense toward the shooting spot and passes across to the far side for the shot
 # (passing_finish); its free kick is the project's pass (../s_our_freekick_pass). Its defense is
-# the project's general one (../d_block_three), the other restarts the project's.
+# naive's (../naive_block: one at the ball, three between it and the goal), the other restarts
+# the project's. The defense was ../d_block_three until issue 17's kick at the area's edge made
+# naive stronger: 80 - 96 against naive over 20 (8 won, 11 lost) with it; with main's press
+# (../d_high_press, ../d_low_block) 89 - 101 (5 won, 9 lost); with naive's 94 - 87 (10 won, 7
+# lost).
 #
 # Against plays/naive.plb over 20 seeded matches (ends changed at half time):
 #   playmaker league --teams plays/opponents/passing.plb plays/naive.plb --matches 20 --jobs 2
-#   passing 60 - 42 naive; won 12, drawn 6, lost 2 (with issue 17's tactics: 60 - 53; 9, 5, 6).
+#   passing 60 - 42 naive; won 12, drawn 6, lost 2 (with issue 17's tactics: 60 - 53; 9, 5, 6;
+#   with the kick at the area's edge and naive's defense, above: 94 - 87; 10, 3, 7).
 # plays/main.plb against it over 40 (README.md beside this file):
 #   playmaker league --teams plays/main.plb plays/opponents/passing.plb --matches 40 --jobs 2
 #   main 220 - 95 passing; main won 32, drawn 3, lost 5 (with issue 17's tactics: 252 - 111;
@@ -23,7 +28,7 @@ robots 5
 
 1	passing_build
 1	passing_finish
-1	../d_block_three
+1	../naive_block
 
 # Restarts: the project's; the free kick as a pass.
 1	../s_our_kickoff
