@@ -7,8 +7,8 @@
 #
 # Over 40 seeded matches against each benchmark opponent (issue 17; plays/opponents/README.md):
 # naive 277-169 (33 won, 3 lost; main.plb 326-159), press 191-240 (11 won, 25 lost; main
-# 152-115), deep_block 317-198 (31 won, 7 lost; main 351-187), counter 314-196 (28 won, 10 lost;
-# main 183-78), passing 294-139 (33 won, 4 lost; main 227-124): a better goal difference than
+# 152-115), deep_block 293-242 (24 won, 14 lost; main 312-249), counter 329-225 (33 won, 7 lost;
+# main 205-116), passing 305-129 (37 won, 2 lost; main 232-98): a better goal difference than
 # main.plb's against counter and passing, worse against the other three, all within the
 # intervals; it loses to the press, which main beats. Before the kick at the area's edge
 # (tactics/common kick_at_area_edge) it was better than main against naive, deep_block and

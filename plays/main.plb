@@ -16,7 +16,8 @@
 # the tables and the commands; issue 17) this playbook wins more than it loses against every one,
 # its goal difference positive outside its 95 % interval against all five: naive 326-159 (35
 # won, 3 lost, +4.17 ± 1.08 a match), press 152-115 (22 won, 10 lost, +0.93 ± 0.62), deep_block
-# 351-187 (32 won, 5 lost), counter 183-78 (33 won, 6 lost), passing 227-124 (31 won, 3 lost).
+# 312-249 (24 won, 11 lost, +1.57 ± 1.20), counter 205-116 (29 won, 6 lost), passing 232-98 (39
+# won, 1 lost); the last three as changed to beat naive again after the kick below.
 # That is with kicks at a ball beside their defense area taken at the area's margin
 # (tactics/common kick_at_area_edge); before it, naive 214-112, press 118-99 (+0.47 ± 0.66, an
 # interval reaching below zero), deep_block 255-184, counter 172-60, passing 196-91. The earlier
