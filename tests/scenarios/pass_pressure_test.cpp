@@ -144,8 +144,8 @@ Trial pass_once(const app::AppConfig& config, std::uint64_t seed, bool verbose) 
 // Today 56 of 100 received, 43 intercepted, 1 not kicked in 8 s: the marker touched 25 passes (it
 // marks from the ball's side, on the direct line), the presser 14 (in the lane near the ball),
 // and they took the ball before 4 kicks (58 received before the kick at the area's edge and the
-// planner's failed-goal hold reshuffled the trials). (50 before receive_pass stopped following a spurious velocity of the
-// ball before the kick.)
+// planner's failed-goal hold reshuffled the trials; 50 before receive_pass stopped following a
+// spurious velocity of the ball before the kick).
 constexpr int kGoal = 80;
 constexpr int kFloor = 55;
 
