@@ -2,6 +2,8 @@
 position_tolerance_m: 0.02      # a position-type tactic is Completed within 20 mm (CMDragons)
 heading_tolerance_rad: 0.1      # ... and this of its heading, when it was given one
 defense_area_margin_m: 0.05     # field robots' targets this far outside a defense area (beyond the radius)
+kick_at_area_edge: true         # a kick run whose target is in their area stops at its margin, still armed
+kick_run_edge_slack_m: 0.02     # ... when the front reaches the ball from there within this
 goalie_area_margin_m: 0.02      # the goalie's centre this far inside its area's boundary
 stop_ball_clearance_m: 0.5      # STOP: SSL rule
 stop_max_speed_mps: 1.5         # STOP: SSL rule
