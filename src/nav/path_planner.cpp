@@ -164,11 +164,15 @@ bool PathPlanner::point_free(const Vec2& p) const {
 }
 
 bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
-  const double ax = a.x(), ay = a.y(), bx = b.x(), by = b.y();
-  const double dx = bx - ax, dy = by - ay;
   // The bounds are convex: the segment is inside when both ends are.
-  if (!(ax >= bx0_ && ax <= bx1_ && ay >= by0_ && ay <= by1_)) return false;
-  if (!(bx >= bx0_ && bx <= bx1_ && by >= by0_ && by <= by1_)) return false;
+  if (!(a.x() >= bx0_ && a.x() <= bx1_ && a.y() >= by0_ && a.y() <= by1_)) return false;
+  if (!(b.x() >= bx0_ && b.x() <= bx1_ && b.y() >= by0_ && b.y() <= by1_)) return false;
+  return clear_of_circles(a, b) && clear_of_rects(a, b);
+}
+
+bool PathPlanner::clear_of_circles(const Vec2& a, const Vec2& b) const {
+  const double ax = a.x(), ay = a.y();
+  const double dx = b.x() - ax, dy = b.y() - ay;
   const double dd = dx * dx + dy * dy;
   const double inv_dd = dd > 0.0 ? 1.0 / dd : 0.0;
   // Circles: the distance from each centre to the segment, branch-free, two circles at a time
@@ -205,12 +209,20 @@ bool PathPlanner::segment_free(const Vec2& a, const Vec2& b) const {
   }
   if (hit) return false;
 #endif
+  return true;
+}
+
+bool PathPlanner::clear_of_rects(const Vec2& a, const Vec2& b) const {
   // Rectangles, grown by the robot radius with rounded corners. Most are far from the segment:
   // its bounding box misses the grown one. Otherwise a slab test (Liang-Barsky) against the
   // square-cornered growth rejects most; a hit there is a hit when it is in the cross of the two
   // one-axis growths or near a corner.
   const std::size_t nr = rx0_.size();
   if (nr == 0) return true;
+  const double ax = a.x(), ay = a.y(), bx = b.x(), by = b.y();
+  const double dx = bx - ax, dy = by - ay;
+  const double dd = dx * dx + dy * dy;
+  const double inv_dd = dd > 0.0 ? 1.0 / dd : 0.0;
   const double g = rg_;
   const double sx0 = std::min(ax, bx), sx1 = std::max(ax, bx);
   const double sy0 = std::min(ay, by), sy1 = std::max(ay, by);
@@ -714,13 +726,33 @@ void PathPlanner::smooth(std::vector<Vec2>& path) {
   }
 }
 
+std::size_t PathPlanner::furthest_seen(const Vec2& start, const std::vector<Vec2>& path,
+                                       const Vec2& last) const {
+  const std::size_t n = path.size();
+  std::size_t j = n - 1;
+  while (j >= 1 && !segment_free(start, j == n - 1 ? last : path[j])) --j;
+  return j;
+}
+
+bool PathPlanner::resume_into_tmp(const Vec2& start, const std::vector<Vec2>& path,
+                                  std::size_t from, const Vec2& last) {
+  const std::size_t n = path.size();
+  const auto point = [&](std::size_t k) { return k == n - 1 ? last : path[k]; };
+  tmp_.clear();
+  tmp_.push_back(start);
+  for (std::size_t k = from; k < n; ++k) {
+    if (k > from && !segment_free(point(k - 1), point(k))) return false;
+    tmp_.push_back(point(k));
+  }
+  return true;
+}
+
 bool PathPlanner::try_reuse(const Vec2& start, const Vec2& goal) {
   const std::size_t n = previous_path_.size();
   if (n < 2 || (goal - previous_goal_m_).norm() > cfg_.reuse_goal_tolerance_m) return false;
   const auto point = [&](std::size_t j) { return j == n - 1 ? goal : previous_path_[j]; };
   // The furthest waypoint the robot sees from where it is now: the ones before it are passed.
-  std::size_t j = n - 1;
-  while (j >= 1 && !segment_free(start, point(j))) --j;
+  const std::size_t j = furthest_seen(start, previous_path_, goal);
   if (j == 0) return false;
   // Following a path makes what is left of it shorter; it may grow only by how far the robot is
   // off it and how far the goal moved. More than that is not the path the robot is on.
@@ -729,13 +761,7 @@ bool PathPlanner::try_reuse(const Vec2& start, const Vec2& goal) {
   const double allowed = path_length(previous_path_) + (start - previous_path_.front()).norm() +
                          (goal - previous_goal_m_).norm() + 1e-9;
   if (len > allowed) return false;
-  tmp_.clear();
-  tmp_.push_back(start);
-  for (std::size_t k = j; k < n; ++k) {
-    if (k > j && !segment_free(point(k - 1), point(k))) return false;
-    tmp_.push_back(point(k));
-  }
-  return true;
+  return resume_into_tmp(start, previous_path_, j, goal);
 }
 
 void PathPlanner::add_to_cache(const std::vector<Vec2>& path) {
@@ -835,9 +861,7 @@ const std::vector<Vec2>* PathPlanner::choose_path(const Vec2& from, const Vec2& 
 
 const std::vector<Vec2>* PathPlanner::plan_new_path(const Vec2& from, const Vec2& goal, bool reused,
                                                     PlanResult& out) {
-  // No path: try again with samples along the obstacles (narrow gaps), unless the last frame
-  // already failed toward this goal (an unreachable goal must not cost this every frame); and
-  // not even one tree until failed_goal_replan_frames have passed.
+  // A goal that stayed unreachable: no tree until failed_goal_replan_frames have passed.
   const double moved_m = (goal - failed_goal_m_).norm();
   const bool failed_before = has_failed_goal_ && moved_m <= cfg_.reuse_goal_tolerance_m;
   if (has_failed_goal_ && moved_m <= cfg_.failed_goal_hold_m &&
@@ -862,6 +886,8 @@ const std::vector<Vec2>* PathPlanner::plan_new_path(const Vec2& from, const Vec2
   double best_len = path_length(best_);
   gaps_.clear();
   gaps_ready_ = false;
+  // No path: try again with samples along the obstacles (narrow gaps), unless the last frame
+  // already failed toward this goal (an unreachable goal must not cost this every frame).
   if (!found && !failed_before) found = retry_after_failure(from, goal, nodes, best_len);
   if (found) retry_for_quality(from, goal, nodes, best_len);
   has_failed_goal_ = !found;
@@ -891,19 +917,10 @@ const std::vector<Vec2>* PathPlanner::plan_new_path(const Vec2& from, const Vec2
 }
 
 bool PathPlanner::try_follow_partial(const Vec2& start) {
-  const std::size_t n = partial_path_.size();
-  if (n < 2) return false;
+  if (partial_path_.size() < 2) return false;
   // As try_reuse: from the furthest waypoint seen from here, every segment still free.
-  std::size_t j = n - 1;
-  while (j >= 1 && !segment_free(start, partial_path_[j])) --j;
-  if (j == 0) return false;
-  tmp_.clear();
-  tmp_.push_back(start);
-  for (std::size_t k = j; k < n; ++k) {
-    if (k > j && !segment_free(partial_path_[k - 1], partial_path_[k])) return false;
-    tmp_.push_back(partial_path_[k]);
-  }
-  return true;
+  const std::size_t j = furthest_seen(start, partial_path_, partial_path_.back());
+  return j > 0 && resume_into_tmp(start, partial_path_, j, partial_path_.back());
 }
 
 void PathPlanner::ensure_gaps() {

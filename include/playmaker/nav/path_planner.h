@@ -164,6 +164,9 @@ class PathPlanner {
   // The collision model of the current request (see the top of this file).
   [[nodiscard]] bool point_free(const Vec2& p) const;
   [[nodiscard]] bool segment_free(const Vec2& a, const Vec2& b) const;
+  // The two halves of segment_free once both ends are inside the bounds.
+  [[nodiscard]] bool clear_of_circles(const Vec2& a, const Vec2& b) const;
+  [[nodiscard]] bool clear_of_rects(const Vec2& a, const Vec2& b) const;
   void build_obstacles(const PlanRequest& req);
   [[nodiscard]] Vec2 nearest_free_point(const Vec2& p) const;
   enum class Sampler {
@@ -216,6 +219,12 @@ class PathPlanner {
   bool try_reuse(const Vec2& start, const Vec2& goal);
   // The last failed search's partial path from `start` on, if still free, into tmp_.
   bool try_follow_partial(const Vec2& start);
+  // Shared by the two above, with `path`'s last point read as `last`: the furthest point of it
+  // `start` sees (0: none), and tmp_ = start, then the path from there if every segment is free.
+  [[nodiscard]] std::size_t furthest_seen(const Vec2& start, const std::vector<Vec2>& path,
+                                          const Vec2& last) const;
+  bool resume_into_tmp(const Vec2& start, const std::vector<Vec2>& path, std::size_t from,
+                       const Vec2& last);
   void add_to_cache(const std::vector<Vec2>& path);
   // What the path buffers are reserved for: a tree path (max_nodes + 1 points) with every
   // corner cut once.

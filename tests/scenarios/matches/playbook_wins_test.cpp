@@ -19,9 +19,10 @@
 namespace playmaker::scenarios {
 namespace {
 
-// main.plb against naive.plb, the teams changing ends at half time: these 20 matches 115-53,
-// 16 won, 1 lost, 0 defense-area frames, with issue 17's main.plb (two dribbling attacks, one
-// with a screen, and the high press with its low block); the earlier main.plb (o_shoot_support,
+// main.plb against naive.plb, the teams changing ends at half time: these 20 matches 166-90,
+// 16 won, 2 lost, 0 defense-area frames, with issue 17's main.plb (two dribbling attacks, one
+// with a screen, and the high press with its low block) and the kick at the area's edge (115-53,
+// 16 won, 1 lost before it); the earlier main.plb (o_shoot_support,
 // o_dribble_shoot, d_block_three) 104-40, 15 won, 2 lost with issue 17's goalie clear through
 // the widest gap, the ball got out of a corner on the dribbler and the credit of shots on target
 // (plays/README.md "Outcomes"); before them 74-41, 15 won, 4 lost, and 40 seeds

@@ -87,8 +87,7 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
             near = &o;
         note(fmt::format(
             "{:.2f} s: {} robot {} ({}) inside its defense area at ({:.3f}, {:.3f}) moving "
-            "({:.2f}, "
-            "{:.2f}), nearest {} {} at {:.3f} m, referee {}",
+            "({:.2f}, {:.2f}), nearest {} {} at {:.3f} m, referee {}",
             truth.t_s, to_string(r.team), r.id, tactic_of(r.team, r.id), r.pose.pos_m.x(),
             r.pose.pos_m.y(), r.vel_mps.x(), r.vel_mps.y(), near ? to_string(near->team) : "-",
             near ? near->id : -1, near ? (near->pose.pos_m - r.pose.pos_m).norm() : 0.0,
