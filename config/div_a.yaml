@@ -12,13 +12,16 @@ world:
     side_x_m: 1.7
     opponents_our_side_x_m: 1.7
     ball_dead_band_m: 0.15
-nav:
-  errt:
-    # An unreachable goal searched for every frame, as before nav.yaml's 6: with it (and with
-    # kick_at_area_edge, below) the reshuffled matches had field robots cutting the corner of
-    # our area at speed (seeds 2 and 4: centres 4-5 mm inside, the motion layer's keep-out
-    # reacting too late at the corner); on here once that is fixed.
-    failed_goal_replan_frames: 1
+motion:
+  # Braking toward our own area comes first (motion.yaml): eleven robots turning at up to
+  # 12 rad/s while they drive at 2-3 m/s along the area's front (blockers following the ball)
+  # swept their own-frame velocity through the turn within each frame, and a STOP's 1.5 m/s was
+  # commanded at once; the drive shares its grip among all of it, and the brake came too late:
+  # centres up to 0.1 m inside (seeds 2, 4 and 6 of the division matches, with nav.yaml's held
+  # unreachable goals and the kick at their area's edge on). With both, none; and those two are
+  # on here (tests/scenarios/area_brake_test.cpp has the case).
+  region_spin_accel_fraction: 1.0
+  slow_to_speed_limit: true
 strategy:
   credit:
     # 2002's credit for now (plays/README.md, Outcomes): here our attacks shoot on target about
@@ -49,7 +52,4 @@ tactics_overrides:
     # robots crowd the area's edge at restarts, and the ones pushed or cutting its corner there
     # put a centre inside it at 0.05 (seeds 5 and 10 of the division matches).
     defense_area_margin_m: 0.12
-    # Kick runs at a ball beside their area stop at its margin armed on the 2002 field; off here
-    # and in Division B until measured there (the reshuffled matches: see nav above).
-    kick_at_area_edge: false
 playbook: ../plays/divisions/main.plb

@@ -286,6 +286,7 @@ void Controller::build_regions(const world::RobotState& robot, const tactics::In
     keep_in_ = f.our_defense_area().grown(-kGoalieKeepInMargin_m);
     return;
   }
+  // Ours first: drive() limits the turn rate near it alone.
   keep_out_.push_back(nav::our_defense_keep_out(f, config_.robot.radius_m));
   keep_out_.push_back(nav::their_defense_keep_out(f, config_.robot.radius_m));
 }
@@ -349,6 +350,8 @@ void Controller::drive(const world::RobotState& robot, const tactics::Intent& in
       in.keep_out_attack = keep_out;
       in.keep_in_attack = keep_in;
       in.keep_off_attack = keep_off_;
+      // Our own area (build_regions puts it first), not theirs: motion.yaml says why.
+      in.turn_limited_near_attack = keep_out.first(std::min<std::size_t>(1, keep_out.size()));
       // STOP's 1.5 m/s or a tactic's own limit (none when 0).
       in.max_speed_mps = intent.max_speed_mps;
       motion_.update(in, motion_out_);

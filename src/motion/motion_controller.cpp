@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <span>
 
 #include "playmaker/motion/wheel_kinematics.h"
 
@@ -16,6 +18,8 @@ void read(config::Node& n, MotionConfig& c) {
   n.get("accel_fraction", c.accel_fraction, 0.01, 1.0);
   n.get("fill_wheel_speeds", c.fill_wheel_speeds);
   n.get("region_brake_fraction", c.region_brake_fraction, 0.01, 1.0);
+  n.get("region_spin_accel_fraction", c.region_spin_accel_fraction, 0.0, 10.0);
+  n.get("slow_to_speed_limit", c.slow_to_speed_limit);
   n.finish();
 }
 
@@ -29,6 +33,23 @@ constexpr double kRegionReturn_m = 0.02;
 Vec2 with_at_least(const Vec2& v, const Vec2& n, double lo) {
   const double along = v.dot(n);
   return along < lo ? Vec2(v + (lo - along) * n) : v;
+}
+
+// The nearest point of any of `rects` from `pos`: its distance (0 inside one) and the unit
+// vector toward it (zero inside); nullopt without rectangles.
+struct NearestPoint {
+  double distance_m;
+  Vec2 toward;
+};
+std::optional<NearestPoint> nearest_point(const Vec2& pos, std::span<const Rect> rects) {
+  std::optional<NearestPoint> best;
+  for (const Rect& r : rects) {
+    const Vec2 e = r.clamp(pos) - pos;
+    const double d = e.norm();
+    if (!best || d < best->distance_m)
+      best = NearestPoint{d, d > 1e-9 ? Vec2(e / d) : Vec2(0.0, 0.0)};
+  }
+  return best;
 }
 
 }  // namespace
@@ -145,22 +166,40 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   const double dv_max = amax * dt;
   if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
   Vec2 v_cmd = in.vel_attack_mps + dv;
-  if (v_cmd.norm() > vmax) v_cmd *= vmax / v_cmd.norm();
+  // Above a top speed just lowered (STOP's 1.5 m/s): down to it at once, or at the acceleration
+  // limit (slow_to_speed_limit), so that a brake toward a region keeps the wheels' grip.
+  const double top =
+      cfg_.slow_to_speed_limit ? std::max(vmax, in.vel_attack_mps.norm() - dv_max) : vmax;
+  if (v_cmd.norm() > top) v_cmd *= top / v_cmd.norm();
   if (!in.keep_out_attack.empty() || in.keep_in_attack || !in.keep_off_attack.empty()) {
     v_cmd = limit_to_regions(pos, v_cmd,
                              {.keep_out_attack = in.keep_out_attack,
                               .keep_in_attack = in.keep_in_attack,
                               .keep_off_attack = in.keep_off_attack,
-                              .max_speed_mps = vmax,
+                              .max_speed_mps = top,
                               .brake_accel_mps2 = amax * cfg_.region_brake_fraction,
                               .dt_s = dt});
   }
 
-  // Rotation: the same profile in one dimension.
+  // Rotation: the same profile in one dimension, slower at speed near our own area (the config's
+  // region_spin_accel_fraction says why). Near: within what the robot closes on the area while
+  // its spin stops at alpha (and a frame), plus the braking of that closing speed, plus 2 cm.
+  double w_top = wmax;
+  const double speed = v_cmd.norm();
+  if (cfg_.region_spin_accel_fraction > 0.0 && speed > 1e-3) {
+    if (const std::optional<NearestPoint> b = nearest_point(pos, in.turn_limited_near_attack)) {
+      const double closing = std::max(0.0, v_cmd.dot(b->toward));
+      const double near_m = closing * (std::abs(in.angular_radps) / alpha + dt) +
+                            closing * closing / (2.0 * amax * cfg_.region_brake_fraction) +
+                            kRegionReturn_m;
+      if (b->distance_m <= near_m)
+        w_top = std::min(wmax, cfg_.region_spin_accel_fraction * amax / speed);
+    }
+  }
   const double err = angle_diff(in.target_attack.theta_rad, in.pose_attack.theta_rad);
   double w_des = 0.0;
   if (std::abs(err) > cfg_.angle_tolerance_rad)
-    w_des = std::copysign(discrete_profile_speed(std::abs(err), 0.0, wmax, alpha, dt), err);
+    w_des = std::copysign(discrete_profile_speed(std::abs(err), 0.0, w_top, alpha, dt), err);
   const double w_cmd =
       std::clamp(in.angular_radps + std::clamp(w_des - in.angular_radps, -alpha * dt, alpha * dt),
                  -wmax, wmax);

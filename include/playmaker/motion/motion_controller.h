@@ -37,6 +37,22 @@ struct MotionConfig {
   // to rest there at this fraction of max_accel: the rest is left for steering and for holding
   // against a push (the wheels' grip is the same max_accel either way).
   double region_brake_fraction = 0.7;
+  // Near a rectangle of MotionInput::turn_limited_near_attack (within what it takes to stop the
+  // spin, and then to brake what closes on it at region_brake_fraction), the turn rate is
+  // at most this fraction of max_accel over the speed: a robot that turns while it drives sends
+  // velocities in its own frame that sweep through the turn within each frame, and at 2.4 m/s
+  // and 12 rad/s that sweep took most of the wheels' grip, so the brake toward a defense area
+  // came too late (Division A: centres 0.1 m into their own area). 0: no such limit (the
+  // default: on the 2002 field and in Division B no centre crosses without it; config/div_a.yaml
+  // sets 1).
+  double region_spin_accel_fraction = 0.0;
+  // A robot faster than its top speed just lowered (STOP's 1.5 m/s, a tactic's own limit) is
+  // commanded down to it at max_accel rather than at once. At once, the drive (which caps the
+  // change as a vector) shared its grip between that slowing and the brake toward a defense area
+  // in proportion, and the centre went in (Division A, STOP called while a blocker ran along the
+  // area's front at 2.4 m/s). false: at once (the default: as the 2002 field and Division B were
+  // measured; config/div_a.yaml sets true).
+  bool slow_to_speed_limit = false;
 
   bool operator==(const MotionConfig&) const = default;
 };
@@ -63,6 +79,11 @@ struct MotionInput {
   // limit_to_regions().
   std::span<const Rect> keep_out_attack;
   std::optional<Rect> keep_in_attack;
+  // The rectangles near which the turn rate is limited at speed (MotionConfig::
+  // region_spin_accel_fraction; a field robot: our own defense area, where a centre across the
+  // line is a foul by the defence, not theirs, where an attacker must turn to aim at the ball
+  // beside it); empty: none.
+  std::span<const Rect> turn_limited_near_attack;
   // Discs the centre approaches only as fast as it can brake to rest at their edge (other robots:
   // their centre, radius the two bodies' radii); unlike the rectangles, never pushed out of.
   std::span<const Circle> keep_off_attack;

@@ -5,12 +5,55 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <thread>
 
 #include "harness.h"
 #include "support/scenario_setup.h"
 
 namespace playmaker::scenarios {
+
+namespace {
+
+// PLAYMAKER_SCENARIO_TRACE="SEED blue|yellow ID FROM_S TO_S": one robot's truth, our world
+// model's estimate of its velocity, its command and its tactic every frame of that window of
+// match SEED, on stderr (what found the spin that took the brake's grip, area_brake_test.cpp).
+struct TraceRequest {
+  std::uint64_t seed = 0;
+  bool blue = true;
+  int id = -1;
+  double from_s = 0.0, to_s = 0.0;
+};
+
+std::optional<TraceRequest> trace_request() {
+  const char* env = std::getenv("PLAYMAKER_SCENARIO_TRACE");
+  if (!env) return std::nullopt;
+  unsigned long long seed = 0;
+  char team[16] = {};
+  TraceRequest t;
+  if (std::sscanf(env, "%llu %15s %d %lf %lf", &seed, team, &t.id, &t.from_s, &t.to_s) != 5)
+    return std::nullopt;
+  t.seed = seed;
+  t.blue = team[0] == 'b';
+  return t;
+}
+
+void print_trace_line(const app::Harness& h, double t_s, const sim::RobotTruth& r,
+                      const std::string& tactic) {
+  const app::Controller& c = h.controller(r.team);
+  Vec2 est(0.0, 0.0), cmd(0.0, 0.0);
+  for (const auto& u : c.world().us)
+    if (u.id == r.id) est = c.flipped() ? Vec2(-u.vel_mps) : u.vel_mps;  // to the field frame
+  for (const auto& k : c.commands().robots)
+    if (k.id == r.id) cmd = rotate(k.vel_robot_mps, r.pose.theta_rad);  // at the frame's end
+  std::fprintf(stderr,
+               "%.3f s: pos (%.3f, %.3f) vel (%.2f, %.2f) estimated (%.2f, %.2f) command about "
+               "(%.2f, %.2f) turning %.1f rad/s, %s\n",
+               t_s, r.pose.pos_m.x(), r.pose.pos_m.y(), r.vel_mps.x(), r.vel_mps.y(), est.x(),
+               est.y(), cmd.x(), cmd.y(), r.angular_radps, tactic.c_str());
+}
+
+}  // namespace
 
 CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& blue_playbook,
                                const std::string& yellow_playbook, std::uint64_t seed,
@@ -30,6 +73,7 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
   const Rect negative_area = f.our_defense_area();
   const Rect positive_area = f.their_defense_area();
   CheckedMatch m;
+  const std::optional<TraceRequest> trace = trace_request();
   auto tactic_of = [&](TeamColor team, int id) -> std::string {
     for (const auto& rt : h.controller(team).trace().robots)
       if (rt.id == id)
@@ -57,6 +101,9 @@ CheckedMatch run_checked_match(const app::AppConfig& config, const std::string& 
     last_t = truth.t_s;
     for (const auto& r : truth.robots) {
       const bool is_blue = r.team == TeamColor::kBlue;
+      if (trace && trace->seed == seed && trace->id == r.id && trace->blue == is_blue &&
+          truth.t_s >= trace->from_s && truth.t_s <= trace->to_s)
+        print_trace_line(h, truth.t_s, r, tactic_of(r.team, r.id));
       const bool positive = is_blue ? blue_positive_now : !blue_positive_now;
       const Rect& own = positive ? positive_area : negative_area;
       const bool inside = own.contains(r.pose.pos_m);
