@@ -105,7 +105,10 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
   phase_ = next_phase(phase_, l, lim, cfg.capture);
   Out out = command_for(phase_, l, lim, robot, cfg, kick);
   const double now = ctx.world.t_s;
-  if (phase_ == Phase::kHolding && l.cornered && now >= backing_until_t_s_) {
+  // Held facing into a corner, or into a wall without a kick to make (a steal, a dribble's
+  // capture: holding it there pins it): back out with it.
+  if (phase_ == Phase::kHolding && (l.cornered || (l.wall_turned && !kick)) &&
+      now >= backing_until_t_s_) {
     backing_until_t_s_ = now + cfg.capture.corner_back_out_s;
     back_dir_ = l.dir;
   }
@@ -120,11 +123,45 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
     out.intent.max_speed_mps = cfg.capture.corner_back_out_speed_mps;
     return out;
   }
+  // Never out of a kick run or off a held ball.
+  const bool ball_moving = ball.vel_mps.norm() > cfg.common.ball_still_speed_mps;
+  const std::optional<Intent> yield = out.committed || out.holding
+                                          ? std::nullopt
+                                          : wall_yield(l, lim, cfg.capture, now, ball_moving);
+  if (yield) {
+    out = Out{};
+    out.intent = *yield;
+    phase_ = Phase::kApproach;
+    return out;
+  }
   if (out.committed) {
     kick_dir_ = l.dir;
     armed_until_t_s_ = ctx.world.t_s + cfg.common.kick_detect_window_s;
   }
   return out;
+}
+
+std::optional<Intent> BallSkill::wall_yield(const Lineup& l, const Limits& lim,
+                                            const CaptureConfig& cap, double now,
+                                            bool ball_moving) {
+  if (!l.jammed) {
+    jammed_since_t_s_ = -1.0;
+  } else if (jammed_since_t_s_ < 0.0) {
+    jammed_since_t_s_ = now;
+  }
+  if (now >= yield_until_t_s_ && now >= contest_until_t_s_ && jammed_since_t_s_ >= 0.0 &&
+      now - jammed_since_t_s_ >= cap.wall_yield_after_s) {
+    yield_until_t_s_ = now + cap.wall_yield_s;
+    contest_until_t_s_ = yield_until_t_s_ + cap.wall_yield_contest_s;
+    jammed_since_t_s_ = -1.0;
+  }
+  // A ball that moves again is anyone's: the yield ends.
+  if (ball_moving) yield_until_t_s_ = std::min(yield_until_t_s_, now);
+  if (now >= yield_until_t_s_) return std::nullopt;
+  Intent in =
+      go_to_pose({l.contact_m - l.dir * (lim.approach_m + cap.wall_yield_back_m), l.dir_rad});
+  in.avoid_ball = true;
+  return in;
 }
 
 BallSkill::Limits BallSkill::limits_for(const TacticsConfig& cfg,
@@ -179,6 +216,19 @@ BallSkill::Lineup BallSkill::line_up(const Context& ctx, const world::RobotState
   // Before the referee lets us play the ball (a kickoff or penalty not yet started, their
   // restart, STOP), wait behind it, lined up, without touching it.
   l.may_touch = ctx.world.game.we_may_touch_ball();
+  // On a wall: the contact line is not the one wanted (the wall turned it), with the ball still.
+  const CaptureConfig& cap = cfg.capture;
+  l.wall_turned = !l.cornered && l.dir.dot(want) < 1.0 - 1e-9;
+  if (cap.wall_yield_s > 0.0 && l.wall_turned && speed <= cfg.common.ball_still_speed_mps) {
+    const double ours = (robot.pose.pos_m - l.ball_m).norm();
+    const double body = 2.0 * cfg.robot.radius_m + cap.wall_yield_gap_m;
+    for (const world::RobotState& o : ctx.world.them) {
+      if ((o.pose.pos_m - l.contact_m).norm() < body && (o.pose.pos_m - l.ball_m).norm() < ours) {
+        l.jammed = true;
+        break;
+      }
+    }
+  }
   return l;
 }
 

@@ -109,6 +109,11 @@ void read(config::Node& n, CaptureConfig& c) {
   n.get("corner_back_out_m", c.corner_back_out_m, 0.0, 2.0);
   n.get("corner_back_out_speed_mps", c.corner_back_out_speed_mps, 0.05, 5.0);
   n.get("corner_back_out_s", c.corner_back_out_s, 0.0, 5.0);
+  n.get("wall_yield_gap_m", c.wall_yield_gap_m, 0.0, 0.5);
+  n.get("wall_yield_after_s", c.wall_yield_after_s, 0.0, 10.0);
+  n.get("wall_yield_s", c.wall_yield_s, 0.0, 10.0);
+  n.get("wall_yield_back_m", c.wall_yield_back_m, 0.0, 2.0);
+  n.get("wall_yield_contest_s", c.wall_yield_contest_s, 0.0, 10.0);
   n.finish();
   if (c.abort_lateral_m < c.lateral_tolerance_m)
     throw n.error("abort_lateral_m", "must be at least lateral_tolerance_m");

@@ -6,14 +6,18 @@
 // from the wall (got out, by the team that touched it last) or after 8 s with it still there
 // (pinned).
 //
-// Measured, not fixed: 26 of 100 blue got out (in 3.2 s on average), yellow 29, and 45 were still
-// pinned after 8 s: the ball on the wall leaves each robot only kick lines with a component into
-// the wall (BallSkill's reachable_dir), the other robot stands on or beside that line's contact
-// point, and both hover 0.13-0.16 m from the ball, neither touching it. Tried and not kept: the
-// corner's remedy (take the ball on the dribbler facing the wall and back out, Lineup::cornered)
-// for a ball on one wall with an opponent's centre within 0.3 m: 71 pinned, blue 14. Yellow runs
-// the same tactics, so both robots went at the ball facing the wall side by side and pushed it
-// along the wall into the next pin. The test holds today's rates until the pin is fixed.
+// Before: 26 of 100 blue got out (in 3.2 s on average), yellow 29, and 45 were still pinned after
+// 8 s: the ball on the wall leaves each robot only kick lines with a component into the wall
+// (BallSkill's reachable_dir), the two contact points lie 0.10-0.13 m apart, nearer than two
+// bodies, and both robots jammed there body to body, each 3-5 cm short of its own. And a robot
+// that got the ball without a kick to make (active_def's steal in their half) held it on the
+// dribbler facing the wall: pinned by one robot. Now (BallSkill, capture.wall_yield_*) the robot
+// farther from the ball stands back behind its approach point for 1 s after 0.3 s jammed, and a
+// ball held facing a wall without a kick is backed out with, as in a corner: 1 of 100 still
+// pinned, blue 39 (3.2 s), yellow 60 (yellow's steal holds the ball and backs out with it, which
+// counts as yellow's; blue's kick at the reachable angle bounces it out). Tried before and not
+// kept: the corner's back-out for every ball on a wall with an opponent within 0.3 m, kicks too
+// (71 pinned: both robots went at it facing the wall side by side and pushed it along the wall).
 //
 // Run one seed with PLAYMAKER_PINNED_SEED=N (PLAYMAKER_SCENARIO_VERBOSE=1 prints every tenth of a
 // second of it).
@@ -118,8 +122,8 @@ TEST(PinnedBallScenario, ABallTwoRobotsPinAgainstTheWallIsGotOut) {
       "a ball pinned against the wall: blue got it out %d (mean %.1f s), yellow %d, still "
       "pinned after %.0f s %d / 100\n",
       blue, blue > 0 ? blue_s / blue : 0.0, yellow, kTrialS, pinned);
-  EXPECT_GE(blue, 20);
-  EXPECT_LE(pinned, 55);
+  EXPECT_GE(blue, 28);
+  EXPECT_LE(pinned, 5);
 }
 
 }  // namespace

@@ -92,6 +92,11 @@ class BallSkill {
     // into the corner, the robot takes the ball on the dribbler without kicking and backs out
     // with it until a line can be reached again.
     bool cornered = false;
+    // Not cornered, but a wall turned dir from the line to the target (reachable_dir).
+    bool wall_turned = false;
+    // The ball still against a wall and an opponent's body on contact_m, nearer the ball than
+    // ours (capture.wall_yield_*): the two would jam there.
+    bool jammed = false;
   };
 
   [[nodiscard]] Out run(const Context& ctx, const world::RobotState& robot, const Vec2& target_m,
@@ -126,6 +131,12 @@ class BallSkill {
   void reset() { *this = BallSkill{}; }
 
  private:
+  // Standing back from a ball jammed on a wall (Lineup::jammed, capture.wall_yield_*): the
+  // intent while it lasts, nullopt otherwise; keeps the jam's clocks.
+  [[nodiscard]] std::optional<Intent> wall_yield(const Lineup& l, const Limits& lim,
+                                                 const CaptureConfig& cap, double now,
+                                                 bool ball_moving);
+
   Phase phase_ = Phase::kApproach;
   bool kicked_ = false;
   double armed_until_t_s_ = -1.0;  // kicks are detected until this world time after arming
@@ -136,6 +147,11 @@ class BallSkill {
   // whether it is still on the dribbler until it is out.
   double backing_until_t_s_ = -1.0;
   Vec2 back_dir_{1.0, 0.0};
+  // Jammed at a ball on a wall by a nearer opponent (capture.wall_yield_*): since when, standing
+  // back until when, and contesting (no yield) until when; world times.
+  double jammed_since_t_s_ = -1.0;
+  double yield_until_t_s_ = -1.0;
+  double contest_until_t_s_ = -1.0;
 };
 
 // Dribbles a held ball to `target` facing `heading_rad` (slowly, dribbler on).

@@ -197,6 +197,17 @@ struct CaptureConfig {
   double corner_back_out_m = 0.3;
   double corner_back_out_speed_mps = 0.25;
   double corner_back_out_s = 1.2;
+  // A still ball against a wall, an opponent's body on our contact point (its centre nearer it
+  // than two radii plus wall_yield_gap_m) and that opponent nearer the ball than we are: the two
+  // bodies jam at the ball, each short of the only lines the wall leaves it, and the ball stays
+  // pinned. After wall_yield_after_s of that we stand back wall_yield_back_m behind our approach
+  // point for wall_yield_s, so that the nearer robot plays it (where its kick comes off the wall
+  // is our side), then contest it again for at least wall_yield_contest_s. 0 s: never yield.
+  double wall_yield_gap_m = 0.02;
+  double wall_yield_after_s = 0.3;
+  double wall_yield_s = 1.0;
+  double wall_yield_back_m = 0.2;
+  double wall_yield_contest_s = 1.0;
 
   bool operator==(const CaptureConfig&) const = default;
 };
