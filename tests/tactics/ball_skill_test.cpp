@@ -205,3 +205,40 @@ TEST(BallSkillCommand, HoldingTurnsAboutTheBallInSmallStepsAndKicksWhenAligned) 
 
 }  // namespace
 }  // namespace playmaker::tactics
+
+namespace playmaker::tactics {
+namespace {
+
+// A still ball against the +y wall of the 2002 field, to be kicked toward +x: the wall turns the
+// line into it (reachable_dir); an opponent whose body is on our contact point jams it only when
+// it is nearer the ball than we are (capture.wall_yield_*).
+TEST(BallSkillLineup, AnOpponentNearerTheBallOnOurContactPointOnAWallJamsIt) {
+  testing::Ctx c;
+  const double wall_y = c.world.field.half_width_m();
+  const Vec2 ball{0.25, wall_y - c.config.common.ball_radius_m - 0.002};
+  c.world = testing::running_world(ball);
+  const BallSkill::Limits lim = BallSkill::limits_for(c.config, std::nullopt);
+  const world::RobotState us = robot_at(0, ball + Vec2(-0.08, -0.08), 1.0);
+  const Vec2 target = ball + Vec2(1.0, 0.0);
+  // Alone: turned by the wall, not jammed.
+  BallSkill::Lineup l = BallSkill::line_up(c.get(), us, target, lim);
+  EXPECT_TRUE(l.wall_turned);
+  EXPECT_FALSE(l.jammed);
+  // An opponent on the other side of the ball, its centre 0.12 m from ours, nearer the ball.
+  c.world.them.push_back(robot_at(0, ball + Vec2(0.06, -0.07), 2.2));
+  l = BallSkill::line_up(c.get(), us, target, lim);
+  EXPECT_LT((c.world.them[0].pose.pos_m - l.contact_m).norm(), 2.0 * c.config.robot.radius_m);
+  EXPECT_TRUE(l.jammed);
+  // The same opponent farther from the ball than we are: we are the one to play it.
+  const world::RobotState nearer = robot_at(0, ball + Vec2(-0.05, -0.06), 1.0);
+  EXPECT_FALSE(BallSkill::line_up(c.get(), nearer, target, lim).jammed);
+  // In open field nothing is turned or jammed.
+  c.world = testing::running_world({0.0, 0.0});
+  c.world.them.push_back(robot_at(0, {0.06, -0.07}));
+  l = BallSkill::line_up(c.get(), robot_at(0, {-0.08, -0.08}), {1.0, 0.0}, lim);
+  EXPECT_FALSE(l.wall_turned);
+  EXPECT_FALSE(l.jammed);
+}
+
+}  // namespace
+}  // namespace playmaker::tactics
