@@ -13,15 +13,18 @@ world:
     opponents_our_side_x_m: 1.7
     ball_dead_band_m: 0.15
 motion:
-  # Braking toward our own area comes first (motion.yaml): eleven robots turning at up to
-  # 12 rad/s while they drive at 2-3 m/s along the area's front (blockers following the ball)
-  # swept their own-frame velocity through the turn within each frame, and a STOP's 1.5 m/s was
-  # commanded at once; the drive shares its grip among all of it, and the brake came too late:
-  # centres up to 0.1 m inside (seeds 2, 4 and 6 of the division matches, with nav.yaml's held
-  # unreachable goals and the kick at their area's edge on). With both, none; and those two are
-  # on here (tests/scenarios/area_brake_test.cpp has the case).
+  # Near our own area at speed, turn at most max_accel / speed (motion.yaml): eleven robots
+  # turning at up to 12 rad/s while they drive at 2-3 m/s along the area's front (blockers
+  # following the ball) swept their own-frame velocity through the turn within each frame, the
+  # drive shared its grip between that sweep and the brake, and the brake came too late: centres
+  # up to 0.1 m inside (seeds 2, 4 and 6 of the division matches once nav.yaml's held
+  # unreachable goals were on here). With it, none (tests/scenarios/area_brake_test.cpp has the
+  # case, and in it a STOP called on the way that still takes 2 mm in). Slowing to STOP's speed
+  # at max_accel near the area (slow_to_speed_limit) closes that too, but main went 7 - 16
+  # against naive over 20 matches with it (3 - 12 when it slowed so everywhere), 8 - 10 and
+  # 8 - 11 without: off until that is understood.
   region_spin_accel_fraction: 1.0
-  slow_to_speed_limit: true
+  slow_to_speed_limit: false
 strategy:
   credit:
     # 2002's credit for now (plays/README.md, Outcomes): here our attacks shoot on target about
@@ -52,4 +55,8 @@ tactics_overrides:
     # robots crowd the area's edge at restarts, and the ones pushed or cutting its corner there
     # put a centre inside it at 0.05 (seeds 5 and 10 of the division matches).
     defense_area_margin_m: 0.12
+    # Kick runs at a ball beside their area stop at its margin armed on the 2002 field; here it
+    # helped naive (which shoots at once) far more than main: over 20 matches main went 2 - 17
+    # and 4 - 19 with it, 5 - 12 and 8 - 11 without (Division B: 7 - 15 over its 20 with it).
+    kick_at_area_edge: false
 playbook: ../plays/divisions/main.plb

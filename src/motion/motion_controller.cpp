@@ -166,10 +166,25 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   const double dv_max = amax * dt;
   if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
   Vec2 v_cmd = in.vel_attack_mps + dv;
-  // Above a top speed just lowered (STOP's 1.5 m/s): down to it at once, or at the acceleration
-  // limit (slow_to_speed_limit), so that a brake toward a region keeps the wheels' grip.
-  const double top =
-      cfg_.slow_to_speed_limit ? std::max(vmax, in.vel_attack_mps.norm() - dv_max) : vmax;
+  // Near our own area (MotionInput::turn_limited_near_attack): within what the robot closes on
+  // it while its spin stops at alpha (and a frame), plus the braking of that closing speed, plus
+  // 2 cm. There the brake toward it comes first (region_spin_accel_fraction, slow_to_speed_limit
+  // say why).
+  bool near_area = false;
+  if (cfg_.region_spin_accel_fraction > 0.0 || cfg_.slow_to_speed_limit) {
+    if (const std::optional<NearestPoint> b = nearest_point(pos, in.turn_limited_near_attack)) {
+      const double closing = std::max(0.0, in.vel_attack_mps.dot(b->toward));
+      near_area =
+          b->distance_m <= closing * (std::abs(in.angular_radps) / alpha + dt) +
+                               closing * closing / (2.0 * amax * cfg_.region_brake_fraction) +
+                               kRegionReturn_m;
+    }
+  }
+  // Above a top speed just lowered (STOP's 1.5 m/s): down to it at once, or near our area at the
+  // acceleration limit (slow_to_speed_limit), so that the brake toward it keeps the wheels' grip.
+  const double top = cfg_.slow_to_speed_limit && near_area
+                         ? std::max(vmax, in.vel_attack_mps.norm() - dv_max)
+                         : vmax;
   if (v_cmd.norm() > top) v_cmd *= top / v_cmd.norm();
   if (!in.keep_out_attack.empty() || in.keep_in_attack || !in.keep_off_attack.empty()) {
     v_cmd = limit_to_regions(pos, v_cmd,
@@ -181,21 +196,12 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
                               .dt_s = dt});
   }
 
-  // Rotation: the same profile in one dimension, slower at speed near our own area (the config's
-  // region_spin_accel_fraction says why). Near: within what the robot closes on the area while
-  // its spin stops at alpha (and a frame), plus the braking of that closing speed, plus 2 cm.
+  // Rotation: the same profile in one dimension, slower at speed near our own area
+  // (region_spin_accel_fraction).
   double w_top = wmax;
   const double speed = v_cmd.norm();
-  if (cfg_.region_spin_accel_fraction > 0.0 && speed > 1e-3) {
-    if (const std::optional<NearestPoint> b = nearest_point(pos, in.turn_limited_near_attack)) {
-      const double closing = std::max(0.0, v_cmd.dot(b->toward));
-      const double near_m = closing * (std::abs(in.angular_radps) / alpha + dt) +
-                            closing * closing / (2.0 * amax * cfg_.region_brake_fraction) +
-                            kRegionReturn_m;
-      if (b->distance_m <= near_m)
-        w_top = std::min(wmax, cfg_.region_spin_accel_fraction * amax / speed);
-    }
-  }
+  if (cfg_.region_spin_accel_fraction > 0.0 && near_area && speed > 1e-3)
+    w_top = std::min(wmax, cfg_.region_spin_accel_fraction * amax / speed);
   const double err = angle_diff(in.target_attack.theta_rad, in.pose_attack.theta_rad);
   double w_des = 0.0;
   if (std::abs(err) > cfg_.angle_tolerance_rad)

@@ -120,9 +120,10 @@ TEST(DivisionWins, DivisionBMainBeatsNaive) {
 
 // Division A's playbook does not beat naive yet (plays/divisions/main.plb's comment has the
 // numbers): its matches are checked for the rules and the robots' limits and their score is
-// printed; the win is the disabled test below (--gtest_also_run_disabled_tests). Over seeds 1-20
-// it passes today (7 - 3, won 5, lost 2) but over seeds 21-40 main goes 3 - 12 (won 2, lost 9):
-// a gate that a reshuffle of the seeds' luck turns over is not one to hold the suite to.
+// printed; the win is the disabled test below (--gtest_also_run_disabled_tests). Over seeds 1-10
+// it goes 4 - 9 today (won 0, lost 5); before the planner's failed-goal hold and the turn limit
+// near our area it went 4 - 2 there but 3 - 12 over seeds 21-40: a gate that a reshuffle of the
+// seeds' luck turns over is not one to hold the suite to.
 TEST(DivisionMatches, DivisionAKeepsTheRulesAndTheLimits) {
   (void)play_division("a", 10, false);
 }
