@@ -24,9 +24,8 @@
 # playbook (o_shoot_support, o_dribble_shoot, d_block_three) lost to the press 118-202 (6 won,
 # 31 lost) with the tactics before it.
 # Seeded main-vs-naive matches of 2 x 5 min with the teams changing ends at half time, goals
-# for-against (tests/scenarios/matches runs the first 20): 151-85 over those 20 (15 won, 2 lost)
-# with the ball pinned on a wall yielded and backed out of (the tables above are from before it);
-# 166-90 (16 won, 2 lost) before that; 115-53 (16 won, 1 lost) before the kick at the area's edge; the earlier playbook 104-40 (15
+# for-against (tests/scenarios/matches runs the first 20): 166-90 over those 20 (16 won, 2 lost);
+# 115-53 (16 won, 1 lost) before the kick at the area's edge; the earlier playbook 104-40 (15
 # won, 2 lost) with issue 17's goalie clear, corner ball and credit of shots on target, 74-41 (15
 # won, 4 lost) before them.
 #

@@ -107,8 +107,19 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
   const double now = ctx.world.t_s;
   // Held facing into a corner, or into a wall without a kick to make (a steal, a dribble's
   // capture: holding it there pins it): back out with it.
-  if (phase_ == Phase::kHolding && (l.cornered || (l.wall_turned && !kick)) &&
-      now >= backing_until_t_s_) {
+  // Held facing into a corner, or into a wall without a kick to make (a steal, a dribble's
+  // capture) and stuck there, the ball not moving for capture.wall_back_out_after_s: back out
+  // with it.
+  const bool held_at_wall = phase_ == Phase::kHolding && l.wall_turned && !kick &&
+                            ball.vel_mps.norm() <= cfg.common.ball_still_speed_mps;
+  if (!held_at_wall) {
+    held_at_wall_since_t_s_ = -1.0;
+  } else if (held_at_wall_since_t_s_ < 0.0) {
+    held_at_wall_since_t_s_ = now;
+  }
+  const bool stuck_at_wall = cfg.capture.wall_back_out && held_at_wall &&
+                             now - held_at_wall_since_t_s_ >= cfg.capture.wall_back_out_after_s;
+  if (phase_ == Phase::kHolding && (l.cornered || stuck_at_wall) && now >= backing_until_t_s_) {
     backing_until_t_s_ = now + cfg.capture.corner_back_out_s;
     back_dir_ = l.dir;
   }

@@ -114,6 +114,8 @@ void read(config::Node& n, CaptureConfig& c) {
   n.get("wall_yield_s", c.wall_yield_s, 0.0, 10.0);
   n.get("wall_yield_back_m", c.wall_yield_back_m, 0.0, 2.0);
   n.get("wall_yield_contest_s", c.wall_yield_contest_s, 0.0, 10.0);
+  n.get("wall_back_out", c.wall_back_out);
+  n.get("wall_back_out_after_s", c.wall_back_out_after_s, 0.0, 10.0);
   n.finish();
   if (c.abort_lateral_m < c.lateral_tolerance_m)
     throw n.error("abort_lateral_m", "must be at least lateral_tolerance_m");

@@ -6,21 +6,23 @@
 // from the wall (got out, by the team that touched it last) or after 8 s with it still there
 // (pinned).
 //
-// Before: 26 of 100 blue got out (in 3.2 s on average), yellow 29, and 45 were still pinned after
-// 8 s: the ball on the wall leaves each robot only kick lines with a component into the wall
-// (BallSkill's reachable_dir), the two contact points lie 0.10-0.13 m apart, nearer than two
-// bodies, and both robots jammed there body to body, each 3-5 cm short of its own. And a robot
-// that got the ball without a kick to make (active_def's steal in their half) held it on the
-// dribbler facing the wall: pinned by one robot. Now (BallSkill, capture.wall_yield_*) the robot
-// farther from the ball stands back behind its approach point for 1 s after 0.3 s jammed, and a
-// ball held facing a wall without a kick is backed out with, as in a corner: 1 of 100 still
-// pinned, blue 39 (3.2 s), yellow 60 (yellow's steal holds the ball and backs out with it, which
-// counts as yellow's; blue's kick at the reachable angle bounces it out). Tried before and not
-// kept: the corner's back-out for every ball on a wall with an opponent within 0.3 m, kicks too
-// (71 pinned: both robots went at it facing the wall side by side and pushed it along the wall).
+// As shipped: 26 of 100 blue got out (in 3.2 s on average), yellow 29, and 45 were still pinned
+// after 8 s: the ball on the wall leaves each robot only kick lines with a component into the
+// wall (BallSkill's reachable_dir), the two contact points lie 0.10-0.13 m apart, nearer than two
+// bodies, and both robots jam there body to body, each 3-5 cm short of its own. And a robot that
+// got the ball without a kick to make (active_def's steal in their half) holds it on the dribbler
+// facing the wall: pinned by one robot. With capture.wall_yield_s and wall_back_out on (the
+// second half of the test), the robot farther from the ball stands back behind its approach
+// point for 1 s after 0.3 s jammed, and a ball held facing a wall, still for 0.5 s, is backed
+// out with as in a corner: 1 of 100 still pinned, blue 34 (2.9 s), yellow 65 (yellow's steal
+// holds the ball and backs out with it, which counts as yellow's). They are off in
+// tactics/capture.yaml: with them main.plb no longer beat the press over 40 matches (the file
+// says by how much). Tried before and not kept: the corner's back-out for every ball on a wall
+// with an opponent within 0.3 m, kicks too (71 pinned: both robots went at it facing the wall side
+// by side and pushed it along the wall).
 //
-// Run one seed with PLAYMAKER_PINNED_SEED=N (PLAYMAKER_SCENARIO_VERBOSE=1 prints every tenth of a
-// second of it).
+// Run one seed with PLAYMAKER_PINNED_SEED=N (PLAYMAKER_PINNED_REMEDIES=1: with them;
+// PLAYMAKER_SCENARIO_VERBOSE=1 prints every tenth of a second of it).
 
 #include <gtest/gtest.h>
 
@@ -91,11 +93,45 @@ Trial pinned_once(const app::AppConfig& config, std::uint64_t seed, bool verbose
   return {};
 }
 
+struct Rates {
+  int blue = 0, yellow = 0, pinned = 0;
+  double blue_s = 0.0;
+};
+
+Rates pinned_rates(const app::AppConfig& config, bool verbose) {
+  Rates r;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const Trial t = pinned_once(config, seed, verbose);
+    if (t.outcome == Outcome::kBlueOut) {
+      ++r.blue;
+      r.blue_s += t.at_s;
+    }
+    r.yellow += t.outcome == Outcome::kYellowOut ? 1 : 0;
+    r.pinned += t.outcome == Outcome::kPinned ? 1 : 0;
+  }
+  return r;
+}
+
+void print_rates(const char* what, const Rates& r) {
+  std::printf(
+      "a ball pinned against the wall, %s: blue got it out %d (mean %.1f s), yellow %d, still "
+      "pinned after %.0f s %d / 100\n",
+      what, r.blue, r.blue > 0 ? r.blue_s / r.blue : 0.0, r.yellow, kTrialS, r.pinned);
+}
+
+app::AppConfig with_wall_remedies(app::AppConfig config) {
+  config.tactics.capture.wall_yield_s = 1.0;
+  config.tactics.capture.wall_back_out = true;
+  return config;
+}
+
 TEST(PinnedBallScenario, ABallTwoRobotsPinAgainstTheWallIsGotOut) {
   const app::AppConfig config = default_app_config();
   const bool verbose = std::getenv("PLAYMAKER_SCENARIO_VERBOSE") != nullptr;
   if (const char* only = std::getenv("PLAYMAKER_PINNED_SEED")) {
-    const Trial t = pinned_once(config, std::strtoull(only, nullptr, 10), verbose);
+    const bool remedies = std::getenv("PLAYMAKER_PINNED_REMEDIES") != nullptr;
+    const Trial t = pinned_once(remedies ? with_wall_remedies(config) : config,
+                                std::strtoull(only, nullptr, 10), verbose);
     std::printf("outcome: %s at %.1f s\n",
                 t.outcome == Outcome::kBlueOut     ? "blue got it out"
                 : t.outcome == Outcome::kYellowOut ? "yellow got it out"
@@ -104,26 +140,17 @@ TEST(PinnedBallScenario, ABallTwoRobotsPinAgainstTheWallIsGotOut) {
     EXPECT_NE(t.outcome, Outcome::kPinned);
     return;
   }
-  int blue = 0, yellow = 0, pinned = 0;
-  double blue_s = 0.0;
-  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
-    const Trial t = pinned_once(config, seed, verbose);
-    if (t.outcome == Outcome::kBlueOut) {
-      ++blue;
-      blue_s += t.at_s;
-    }
-    yellow += t.outcome == Outcome::kYellowOut ? 1 : 0;
-    pinned += t.outcome == Outcome::kPinned ? 1 : 0;
-  }
-  RecordProperty("blue_out_of_100", blue);
-  RecordProperty("yellow_out_of_100", yellow);
-  RecordProperty("pinned_of_100", pinned);
-  std::printf(
-      "a ball pinned against the wall: blue got it out %d (mean %.1f s), yellow %d, still "
-      "pinned after %.0f s %d / 100\n",
-      blue, blue > 0 ? blue_s / blue : 0.0, yellow, kTrialS, pinned);
-  EXPECT_GE(blue, 28);
-  EXPECT_LE(pinned, 5);
+  const Rates shipped = pinned_rates(config, verbose);
+  const Rates remedies = pinned_rates(with_wall_remedies(config), verbose);
+  print_rates("as shipped", shipped);
+  print_rates("with the wall remedies", remedies);
+  RecordProperty("blue_out_of_100", shipped.blue);
+  RecordProperty("pinned_of_100", shipped.pinned);
+  RecordProperty("pinned_of_100_with_remedies", remedies.pinned);
+  EXPECT_GE(shipped.blue, 20);
+  EXPECT_LE(shipped.pinned, 55);
+  EXPECT_GE(remedies.blue, 28);
+  EXPECT_LE(remedies.pinned, 5);
 }
 
 }  // namespace

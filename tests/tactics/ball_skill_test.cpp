@@ -210,10 +210,11 @@ namespace playmaker::tactics {
 namespace {
 
 // A still ball against the +y wall of the 2002 field, to be kicked toward +x: the wall turns the
-// line into it (reachable_dir); an opponent whose body is on our contact point jams it only when
-// it is nearer the ball than we are (capture.wall_yield_*).
+// line into it (reachable_dir); with the yield on, an opponent whose body is on our contact point
+// jams it only when it is nearer the ball than we are (capture.wall_yield_*).
 TEST(BallSkillLineup, AnOpponentNearerTheBallOnOurContactPointOnAWallJamsIt) {
   testing::Ctx c;
+  c.config.capture.wall_yield_s = 1.0;  // on (off in tactics/capture.yaml, which says why)
   const double wall_y = c.world.field.half_width_m();
   const Vec2 ball{0.25, wall_y - c.config.common.ball_radius_m - 0.002};
   c.world = testing::running_world(ball);

@@ -147,6 +147,7 @@ class BallSkill {
   // whether it is still on the dribbler until it is out.
   double backing_until_t_s_ = -1.0;
   Vec2 back_dir_{1.0, 0.0};
+  double held_at_wall_since_t_s_ = -1.0;  // held facing a wall, still, without a kick: since
   // Jammed at a ball on a wall by a nearer opponent (capture.wall_yield_*): since when, standing
   // back until when, and contesting (no yield) until when; world times.
   double jammed_since_t_s_ = -1.0;

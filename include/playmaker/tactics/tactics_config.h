@@ -203,11 +203,17 @@ struct CaptureConfig {
   // pinned. After wall_yield_after_s of that we stand back wall_yield_back_m behind our approach
   // point for wall_yield_s, so that the nearer robot plays it (where its kick comes off the wall
   // is our side), then contest it again for at least wall_yield_contest_s. 0 s: never yield.
+  // And a ball held facing a wall without a kick to make (a steal, a dribble's capture) and stuck
+  // there (not moving) for wall_back_out_after_s is backed out with as in a corner
+  // (corner_back_out_*) when wall_back_out. Both off today (tactics/capture.yaml says why; with
+  // them a pinned ball gets out in 99 of 100 trials, tests/scenarios/pinned_ball_test.cpp).
   double wall_yield_gap_m = 0.02;
   double wall_yield_after_s = 0.3;
-  double wall_yield_s = 1.0;
+  double wall_yield_s = 0.0;
   double wall_yield_back_m = 0.2;
   double wall_yield_contest_s = 1.0;
+  bool wall_back_out = false;
+  double wall_back_out_after_s = 0.5;
 
   bool operator==(const CaptureConfig&) const = default;
 };

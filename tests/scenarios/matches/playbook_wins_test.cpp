@@ -19,9 +19,8 @@
 namespace playmaker::scenarios {
 namespace {
 
-// main.plb against naive.plb, the teams changing ends at half time: these 20 matches 151-85,
-// 15 won, 2 lost, 0 defense-area frames, with the ball pinned on a wall yielded and backed out
-// of (166-90, 16 won, 2 lost before it), with issue 17's main.plb (two dribbling attacks, one
+// main.plb against naive.plb, the teams changing ends at half time: these 20 matches 166-90,
+// 16 won, 2 lost, 0 defense-area frames, with issue 17's main.plb (two dribbling attacks, one
 // with a screen, and the high press with its low block) and the kick at the area's edge (115-53,
 // 16 won, 1 lost before it); the earlier main.plb (o_shoot_support,
 // o_dribble_shoot, d_block_three) 104-40, 15 won, 2 lost with issue 17's goalie clear through
