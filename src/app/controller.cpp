@@ -350,7 +350,7 @@ void Controller::drive(const world::RobotState& robot, const tactics::Intent& in
       in.keep_out_attack = keep_out;
       in.keep_in_attack = keep_in;
       in.keep_off_attack = keep_off_;
-      // Our own area (build_regions puts it first), not theirs: motion.yaml says why.
+      // Our own area (build_regions puts it first), not theirs: MotionInput says why.
       in.turn_limited_near_attack = keep_out.first(std::min<std::size_t>(1, keep_out.size()));
       // STOP's 1.5 m/s or a tactic's own limit (none when 0).
       in.max_speed_mps = intent.max_speed_mps;
