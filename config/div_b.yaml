@@ -33,5 +33,5 @@ strategy:
 tactics_overrides:
   common:
     kickoff_keep_own_half: true  # today's rule: the whole body in our half until the kick
-    kick_at_area_edge: false  # main 7 - 15 against naive over the 20 seeded matches with it (config/div_a.yaml)
+    kick_at_area_edge: false  # with it main went 7 - 15 over the 20 seeded matches (an early turn limit on; config/div_a.yaml)
 playbook: ../plays/divisions/main.plb
