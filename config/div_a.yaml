@@ -20,11 +20,11 @@ motion:
   # up to 0.1 m inside (seeds 2, 4 and 6 of the division matches once nav.yaml's held
   # unreachable goals were on here). With it, none (tests/scenarios/area_brake_test.cpp has the
   # case, and in it a STOP called on the way that still takes 2 mm in). Slowing to STOP's speed
-  # at max_accel near the area (slow_to_speed_limit) closes that too, but main went 7 - 16
-  # against naive over 20 matches with it (3 - 12 when it slowed so everywhere), 8 - 10 and
-  # 8 - 11 without: off until that is understood.
+  # at max_accel near the area (slow_to_speed_limit) closes that too. Against naive over 60
+  # matches (seeds 1-60) main went 18 - 36 with it and 18 - 36 without; with neither of these
+  # nor the failed-goal hold, 17 - 30 (when it slowed so everywhere, 3 - 12 over seeds 1-20).
   region_spin_accel_fraction: 1.0
-  slow_to_speed_limit: false
+  slow_to_speed_limit: true
 strategy:
   credit:
     # 2002's credit for now (plays/README.md, Outcomes): here our attacks shoot on target about

@@ -9,4 +9,4 @@ accel_fraction: 1.0
 fill_wheel_speeds: true
 region_brake_fraction: 0.7    # of max_accel, braking toward a defense area's edge (keep-out/keep-in)
 region_spin_accel_fraction: 0.0  # near our own area at speed v, turn at most this × max_accel / v rad/s; 0: off (on in config/div_a.yaml)
-slow_to_speed_limit: false       # near our own area above a lowered top speed (STOP): slow at max_accel, not at once (config/div_a.yaml: why off)
+slow_to_speed_limit: false       # near our own area above a lowered top speed (STOP): slow at max_accel, not at once (on in config/div_a.yaml)

@@ -12,13 +12,13 @@
 #   Division B, 20 matches: main 12 - 6 naive; won 8, lost 3; 0 defense-area frames (6 of a robot
 #     pushed in, counted apart), 0 safety violations (the issue's bar: more goals, at most a
 #     quarter lost), with nav.yaml's failed-goal hold; 13 - 9, won 6, lost 4 before it.
-#   Division A, 10 matches (the suite): 4 - 9 naive, won 0, lost 5, 0 defense-area frames, with
-#     nav.yaml's failed-goal hold and the turn limited at speed near our area (config/div_a.yaml);
-#     seeds 1-20 (playmaker league --division a --matches 20): 9 - 17, won 3, lost 9. Before
-#     those two: the suite 4 - 2, won 3, lost 1; league seeds 1-20 7 - 4 (5 won, 3 lost), seeds
-#     21-40 3 - 12. Five configurations of the same tree went between 2 - 17 and 8 - 10 over seeds
-#     1-20 (config/div_a.yaml): main does not beat naive here, and 20 matches cannot tell those
-#     configurations apart.
+#   Division A, 10 matches (the suite): 5 - 9 naive, won 2, lost 3, 0 defense-area frames, with
+#     nav.yaml's failed-goal hold and the brake toward our area first at speed (config/div_a.yaml);
+#     seeds 1-60 (playmaker league --division a --matches 40 --seed 21, and 20 from seed 1):
+#     18 - 36 (seeds 1-20 7 - 16). Before those: the suite 4 - 2, won 3, lost 1; seeds 1-60
+#     17 - 30 (seeds 1-20 7 - 4). Configurations of the same tree went between 2 - 17 and 8 - 10
+#     over seeds 1-20 (config/div_a.yaml): main does not beat naive here, and 20 matches cannot
+#     tell such configurations apart.
 # Before those three: B 10 - 7, won 7, lost 5; A 4 - 6 (20 matches 8 - 12), won 1, lost 3.
 #   ctest --test-dir build-test -L divisions  (tests/scenarios/matches/division_wins_test.cpp)
 # Goals are about one a match and a seed's result swings by a goal with any change, so a

@@ -5,9 +5,9 @@
 // front and in toward a target beside it while its heading target keeps it turning at the
 // model's 12 rad/s, and STOP (1.5 m/s) called on the way. In the division matches such robots'
 // centres ended up to 0.1 m inside; here, with the motion config as it was, 2-4 cm; with the
-// turn limited near the area (motion.region_spin_accel_fraction, on in config/div_a.yaml) 2 mm
-// in one case; with that and slowing to STOP's speed at max_accel near the area
-// (motion.slow_to_speed_limit, off: config/div_a.yaml says why), none.
+// turn limited near the area (motion.region_spin_accel_fraction) 2 mm in one case; with that and
+// slowing to STOP's speed at max_accel near the area (motion.slow_to_speed_limit), as
+// config/div_a.yaml has them, none.
 
 #include <gtest/gtest.h>
 

@@ -51,8 +51,8 @@ struct MotionConfig {
   // once. At once, the drive (which caps the
   // change as a vector) shared its grip between that slowing and the brake toward a defense area
   // in proportion, and the centre went in (Division A, STOP called while a blocker ran along the
-  // area's front at 2.4 m/s). false: at once (everywhere today: config/div_a.yaml says what it
-  // cost in matches; tests/scenarios/area_brake_test.cpp has the case it closes).
+  // area's front at 2.4 m/s). false: at once (the default; config/div_a.yaml sets true, and
+  // tests/scenarios/area_brake_test.cpp has the case it closes).
   bool slow_to_speed_limit = false;
 
   bool operator==(const MotionConfig&) const = default;

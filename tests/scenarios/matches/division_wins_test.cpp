@@ -121,7 +121,7 @@ TEST(DivisionWins, DivisionBMainBeatsNaive) {
 // Division A's playbook does not beat naive yet (plays/divisions/main.plb's comment has the
 // numbers): its matches are checked for the rules and the robots' limits and their score is
 // printed; the win is the disabled test below (--gtest_also_run_disabled_tests). Over seeds 1-10
-// it goes 4 - 9 today (won 0, lost 5); before the planner's failed-goal hold and the turn limit
+// it goes 5 - 9 today (won 2, lost 3); before the planner's failed-goal hold and the brake first
 // near our area it went 4 - 2 there but 3 - 12 over seeds 21-40: a gate that a reshuffle of the
 // seeds' luck turns over is not one to hold the suite to.
 TEST(DivisionMatches, DivisionAKeepsTheRulesAndTheLimits) {
