@@ -52,6 +52,67 @@ std::optional<NearestPoint> nearest_point(const Vec2& pos, std::span<const Rect>
   return best;
 }
 
+// Near our own area (MotionInput::turn_limited_near_attack): within what the robot closes on it
+// while its spin stops at `alpha` (and a frame), plus the braking of that closing speed at
+// `brake`, plus 2 cm. There the brake toward it comes first (MotionConfig's
+// region_spin_accel_fraction and slow_to_speed_limit say why).
+bool near_turn_limited_area(const MotionInput& in, double brake, double alpha, double dt) {
+  const std::optional<NearestPoint> b =
+      nearest_point(in.pose_attack.pos_m, in.turn_limited_near_attack);
+  if (!b) return false;
+  const double closing = std::max(0.0, in.vel_attack_mps.dot(b->toward));
+  return b->distance_m <= closing * (std::abs(in.angular_radps) / alpha + dt) +
+                              closing * closing / (2.0 * brake) + kRegionReturn_m;
+}
+
+// The velocity the path asks for now: along it toward the first waypoint not yet passed, at
+// the speed that still brakes to the end speed over the rest of the path and slows for the turn
+// at that waypoint; `at_end` when within the position tolerance of the end.
+struct PathVelocity {
+  Vec2 v_des{0.0, 0.0};
+  bool at_end = false;
+};
+PathVelocity path_velocity(const MotionInput& in, const MotionConfig& cfg, double vmax, double amax,
+                           double dt) {
+  const Vec2 pos = in.pose_attack.pos_m;
+  const std::span<const Vec2> wps = in.waypoints;
+  const bool has_path = wps.size() >= 2;
+  const Vec2 end = has_path ? wps.back() : in.target_attack.pos_m;
+  std::size_t k = 1;
+  if (has_path) {
+    // Passed: close to it, or already beyond the line through it across the next segment (a
+    // robot that rounded the corner need not go back to it).
+    while (k + 1 < wps.size() && ((wps[k] - pos).norm() <= cfg.waypoint_reached_m ||
+                                  (pos - wps[k]).dot(wps[k + 1] - wps[k]) >= 0.0))
+      ++k;
+  }
+  const Vec2 aim = has_path ? wps[k] : end;
+  double rest_m = (aim - pos).norm();
+  if (has_path) {
+    for (std::size_t i = k + 1; i < wps.size(); ++i) rest_m += (wps[i] - wps[i - 1]).norm();
+  }
+  const double end_speed = std::min(vmax, in.target_vel_attack_mps.norm());
+
+  PathVelocity out;
+  const double to_aim = (aim - pos).norm();
+  out.at_end = rest_m <= cfg.position_tolerance_m;
+  if (out.at_end) {
+    out.v_des = in.target_vel_attack_mps;
+  } else if (to_aim > 1e-9) {
+    const Vec2 dir = (aim - pos) / to_aim;
+    double speed = discrete_profile_speed(rest_m, end_speed, vmax, amax, dt);
+    if (has_path && k + 1 < wps.size()) {
+      // Slow for the corner at `aim` by how sharply the path turns there.
+      const Vec2 next = wps[k + 1] - aim;
+      const double cos_turn = next.norm() > 1e-9 ? dir.dot(next.normalized()) : 1.0;
+      const double corner = vmax * std::max(0.0, cos_turn) * cfg.corner_speed_factor;
+      speed = std::min(speed, discrete_profile_speed(to_aim, corner, vmax, amax, dt));
+    }
+    out.v_des = speed * dir;
+  }
+  return out;
+}
+
 }  // namespace
 
 Vec2 limit_to_regions(const Vec2& pos, Vec2 v, const RegionLimits& limits) {
@@ -126,60 +187,14 @@ void MotionController::update(const MotionInput& in, MotionOutput& out) const {
   const Vec2 pos = in.pose_attack.pos_m;
 
   // The path ahead: the first waypoint not yet reached, then the rest to the end.
-  const std::span<const Vec2> wps = in.waypoints;
-  const bool has_path = wps.size() >= 2;
-  const Vec2 end = has_path ? wps.back() : in.target_attack.pos_m;
-  std::size_t k = 1;
-  if (has_path) {
-    // Passed: close to it, or already beyond the line through it across the next segment (a
-    // robot that rounded the corner need not go back to it).
-    while (k + 1 < wps.size() && ((wps[k] - pos).norm() <= cfg_.waypoint_reached_m ||
-                                  (pos - wps[k]).dot(wps[k + 1] - wps[k]) >= 0.0))
-      ++k;
-  }
-  const Vec2 aim = has_path ? wps[k] : end;
-  double rest_m = (aim - pos).norm();
-  if (has_path) {
-    for (std::size_t i = k + 1; i < wps.size(); ++i) rest_m += (wps[i] - wps[i - 1]).norm();
-  }
-  const double end_speed = std::min(vmax, in.target_vel_attack_mps.norm());
-
-  Vec2 v_des(0.0, 0.0);
-  const double to_aim = (aim - pos).norm();
-  const bool at_end = rest_m <= cfg_.position_tolerance_m;
-  if (at_end) {
-    v_des = in.target_vel_attack_mps;
-  } else if (to_aim > 1e-9) {
-    const Vec2 dir = (aim - pos) / to_aim;
-    double speed = discrete_profile_speed(rest_m, end_speed, vmax, amax, dt);
-    if (has_path && k + 1 < wps.size()) {
-      // Slow for the corner at `aim` by how sharply the path turns there.
-      const Vec2 next = wps[k + 1] - aim;
-      const double cos_turn = next.norm() > 1e-9 ? dir.dot(next.normalized()) : 1.0;
-      const double corner = vmax * std::max(0.0, cos_turn) * cfg_.corner_speed_factor;
-      speed = std::min(speed, discrete_profile_speed(to_aim, corner, vmax, amax, dt));
-    }
-    v_des = speed * dir;
-  }
+  const auto [v_des, at_end] = path_velocity(in, cfg_, vmax, amax, dt);
   // The change of velocity this frame is at most amax·dt, as a vector.
   Vec2 dv = v_des - in.vel_attack_mps;
   const double dv_max = amax * dt;
   if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
   Vec2 v_cmd = in.vel_attack_mps + dv;
-  // Near our own area (MotionInput::turn_limited_near_attack): within what the robot closes on
-  // it while its spin stops at alpha (and a frame), plus the braking of that closing speed, plus
-  // 2 cm. There the brake toward it comes first (region_spin_accel_fraction, slow_to_speed_limit
-  // say why).
-  bool near_area = false;
-  if (cfg_.region_spin_accel_fraction > 0.0 || cfg_.slow_to_speed_limit) {
-    if (const std::optional<NearestPoint> b = nearest_point(pos, in.turn_limited_near_attack)) {
-      const double closing = std::max(0.0, in.vel_attack_mps.dot(b->toward));
-      near_area =
-          b->distance_m <= closing * (std::abs(in.angular_radps) / alpha + dt) +
-                               closing * closing / (2.0 * amax * cfg_.region_brake_fraction) +
-                               kRegionReturn_m;
-    }
-  }
+  const bool near_area = (cfg_.region_spin_accel_fraction > 0.0 || cfg_.slow_to_speed_limit) &&
+                         near_turn_limited_area(in, amax * cfg_.region_brake_fraction, alpha, dt);
   // Above a top speed just lowered (STOP's 1.5 m/s): down to it at once, or near our area at the
   // acceleration limit (slow_to_speed_limit), so that the brake toward it keeps the wheels' grip.
   const double top = cfg_.slow_to_speed_limit && near_area
