@@ -5,3 +5,7 @@ max_kick_speed_mps: 4.0
 aim_tolerance_rad: 0.04
 lateral_tolerance_m: 0.015
 lead_m: 0.0                     # aim this far beyond the receiver's front
+# Waiting for the lane in normal play (PassConfig says how and what it measured; 0: kick at once).
+max_wait_s: 2.0                 # hold the ball at most this long for a safe lane
+safe_lead_s: 0.1                # kick once the ball is this far ahead of every opponent
+opponent_reaction_s: 0.1        # opponents start this late after the kick (one on the lane: at once)

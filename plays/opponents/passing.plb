@@ -11,11 +11,14 @@
 # Against plays/naive.plb over 20 seeded matches (ends changed at half time):
 #   playmaker league --teams plays/opponents/passing.plb plays/naive.plb --matches 20 --jobs 2
 #   passing 60 - 42 naive; won 12, drawn 6, lost 2 (with issue 17's tactics: 60 - 53; 9, 5, 6;
-#   with the kick at the area's edge and naive's defense, above: 94 - 87; 10, 3, 7).
+#   with the kick at the area's edge and naive's defense, above: 94 - 87; 10, 3, 7; with passes
+#   that wait for their lane, tactics/pass.yaml max_wait_s: 85 - 83; 8, 5, 7).
 # plays/main.plb against it over 40 (README.md beside this file):
 #   playmaker league --teams plays/main.plb plays/opponents/passing.plb --matches 40 --jobs 2
 #   main 220 - 95 passing; main won 32, drawn 3, lost 5 (with issue 17's tactics: 252 - 111;
-#   33, 2, 5).
+#   33, 2, 5; with passes that wait for their lane: 243 - 108; 34, 3, 3).
+# Against plays/opponents/deep_block.plb over 40: 166 - 249, won 11, drawn 4, lost 25 with
+#   passes that wait for their lane; 163 - 260, 6, 1, 33 kicking at once.
 # Tried (10 seeds unless said): the first form passed from anywhere to a receiver on the far
 # side, who shot at once, with ../o_corner_pass: 18 - 46 over 20 (2 won, 16 lost; 4 goals in
 # 1614 selections of the pass). The receiver dribbling to shoot after the pass: 9 - 28. The build

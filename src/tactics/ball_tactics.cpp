@@ -122,7 +122,9 @@ class ChargeBall final : public TacticWith<ChargeBall, NoParams> {
 };
 
 // pass <role>: kick to the receiver's front at a speed that arrives at pass.arrival_speed_mps.
-// (Active, fixing the 2002 release's oversight, §1.10 #6.)
+// (Active, fixing the 2002 release's oversight, §1.10 #6.) In normal play, with pass.max_wait_s
+// > 0, the pass waits for its lane (PassConfig): it holds the ball until the ball would be ahead
+// of every opponent all the way (evaluation.h pass_lead_s), at most max_wait_s.
 class Pass final : public TacticWith<Pass, int> {
  public:
   using TacticWith::TacticWith;
@@ -147,20 +149,42 @@ class Pass final : public TacticWith<Pass, int> {
       aim = mate->pose.pos_m + unit_vector(facing(mate->pose.pos_m, ball)) * reach;
     }
     const double d = (aim - ball).norm();
-    const double v = std::sqrt(cfg.pass.arrival_speed_mps * cfg.pass.arrival_speed_mps +
-                               2.0 * cfg.common.ball_rolling_decel_mps2 * d);
-    KickOrder order =
-        shoot_order(cfg, std::clamp(v, cfg.pass.min_kick_speed_mps, cfg.pass.max_kick_speed_mps));
-    order.aim_tolerance_rad = cfg.pass.aim_tolerance_rad;
-    order.lateral_tolerance_m = cfg.pass.lateral_tolerance_m;
-    order.again_after_s = -1.0;  // the receiver has it now
+    const double v = std::clamp(std::sqrt(cfg.pass.arrival_speed_mps * cfg.pass.arrival_speed_mps +
+                                          2.0 * cfg.common.ball_rolling_decel_mps2 * d),
+                                cfg.pass.min_kick_speed_mps, cfg.pass.max_kick_speed_mps);
+    std::optional<KickOrder> order = shoot_order(cfg, v);
+    order->aim_tolerance_rad = cfg.pass.aim_tolerance_rad;
+    order->lateral_tolerance_m = cfg.pass.lateral_tolerance_m;
+    order->again_after_s = -1.0;                         // the receiver has it now
+    if (mate && !lane_open(ctx, aim, v)) order.reset();  // hold it, facing the receiver
     const auto k = skill_.run(ctx, robot, aim, order);
+    committed_ = k.committed;
     return apply_rules(ctx, robot, Result{k.intent, kick_status(k, Status::kCompleted)},
                        AreaRule::kFieldRobot);
   }
 
  private:
+  // Whether to kick now: always for a pass begun at a restart (the kicker may not hold the ball
+  // and touch it again) and without pass.max_wait_s; else once the lane is safe, the kicker
+  // already armed, or max_wait_s after the ball was first held.
+  bool lane_open(const Context& ctx, const Vec2& aim, double speed_mps) {
+    const PassConfig& p = ctx.config.pass;
+    if (!ctx.world.game.running()) restart_ = true;
+    if (p.max_wait_s <= 0.0 || restart_ || committed_ || skill_.kicked()) return true;
+    const double now = ctx.world.t_s;
+    if (holding_since_t_s_ < 0.0 && skill_.phase() == BallSkill::Phase::kHolding)
+      holding_since_t_s_ = now;
+    if (holding_since_t_s_ >= 0.0 && now - holding_since_t_s_ >= p.max_wait_s) return true;
+    const double touch = ctx.config.robot.radius_m + ctx.config.common.ball_radius_m;
+    return pass_lead_s(ctx.world.ball.pos_m, aim, speed_mps,
+                       ctx.config.common.ball_rolling_decel_mps2, ctx.world.them, ctx.config.robot,
+                       touch, p.opponent_reaction_s) >= p.safe_lead_s;
+  }
+
   BallSkill skill_;
+  double holding_since_t_s_ = -1.0;  // when the skill first held the ball (world time)
+  bool committed_ = false;           // the kicker was armed last frame: keep the order
+  bool restart_ = false;             // run before normal play: a restart's kick
 };
 
 // clear: kick the ball upfield, at the widest open point of the far end line.

@@ -105,6 +105,48 @@ Vec2 ball_position_at(const Vec2& pos_m, const Vec2& vel_mps, double decel_mps2,
   return pos_m + vel_mps / speed * (speed * t - 0.5 * a * t * t);
 }
 
+double ball_travel_time_s(double distance_m, double speed_mps, double decel_mps2) {
+  if (distance_m <= 0.0) return 0.0;
+  const double a = std::max(1e-6, decel_mps2);
+  const double disc = speed_mps * speed_mps - 2.0 * a * distance_m;
+  if (disc < 0.0) return std::numeric_limits<double>::infinity();
+  return (speed_mps - std::sqrt(disc)) / a;
+}
+
+double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps, double decel_mps2,
+                   std::span<const world::RobotState> opponents, const RobotModel& model,
+                   double touch_radius_m, double reaction_s, double step_m) {
+  const Vec2 way = to_m - from_m;
+  const double length = way.norm();
+  if (!std::isfinite(ball_travel_time_s(length, speed_mps, decel_mps2)))
+    return -std::numeric_limits<double>::infinity();
+  const Vec2 dir = length > 1e-9 ? Vec2(way / length) : Vec2(1.0, 0.0);
+  const Segment lane{from_m, to_m};
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / std::max(1e-3, step_m))));
+  const double arrive_s = ball_travel_time_s(length, speed_mps, decel_mps2);
+  double lead = std::numeric_limits<double>::infinity();
+  for (const auto& opp : opponents) {
+    // Even at its top speed all the way it could not beat the lead found so far: skip it.
+    const double gap = distance(lane, opp.pose.pos_m) - touch_radius_m;
+    const double fastest = std::max(model.max_speed_mps, opp.vel_mps.norm());
+    if (gap >= (lead + arrive_s - reaction_s) * fastest) continue;
+    // One standing on the lane does not have to react: the ball runs into it.
+    const double react = gap <= 0.0 ? 0.0 : reaction_s;
+    for (int i = 0; i <= steps; ++i) {
+      const double s = length * i / steps;
+      const Vec2 ball = from_m + dir * s;
+      const Vec2 away = opp.pose.pos_m - ball;
+      const double n = away.norm();
+      const double opp_s =
+          n <= touch_radius_m
+              ? 0.0
+              : react + time_to_reach_s(opp, Vec2(ball + away / n * touch_radius_m), model);
+      lead = std::min(lead, opp_s - ball_travel_time_s(s, speed_mps, decel_mps2));
+    }
+  }
+  return lead;
+}
+
 double time_to_reach_s(const world::RobotState& robot, const Vec2& target_m,
                        const RobotModel& model) {
   const Vec2 delta = target_m - robot.pose.pos_m;

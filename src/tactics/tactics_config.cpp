@@ -60,6 +60,9 @@ void read(config::Node& n, PassConfig& c) {
   n.get("aim_tolerance_rad", c.aim_tolerance_rad, 0.001, 1.0);
   n.get("lateral_tolerance_m", c.lateral_tolerance_m, 0.001, 0.2);
   n.get("lead_m", c.lead_m, -0.5, 0.5);
+  n.get("max_wait_s", c.max_wait_s, 0.0, 10.0);
+  n.get("safe_lead_s", c.safe_lead_s, -1.0, 2.0);
+  n.get("opponent_reaction_s", c.opponent_reaction_s, 0.0, 1.0);
   n.finish();
   if (c.max_kick_speed_mps < c.min_kick_speed_mps)
     throw n.error("max_kick_speed_mps", "must be at least min_kick_speed_mps");

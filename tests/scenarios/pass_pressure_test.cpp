@@ -141,13 +141,20 @@ Trial pass_once(const app::AppConfig& config, std::uint64_t seed, bool verbose) 
   return {Outcome::kLost, kicked ? "kicked, nobody had it after 8 s" : "no kick in 8 s"};
 }
 
-// Today 56 of 100 received, 43 intercepted, 1 not kicked in 8 s: the marker touched 25 passes (it
-// marks from the ball's side, on the direct line), the presser 14 (in the lane near the ball),
-// and they took the ball before 4 kicks (58 received before the kick at the area's edge and the
-// planner's failed-goal hold reshuffled the trials; 50 before receive_pass stopped following a
-// spurious velocity of the ball before the kick).
+// Today 68 of 100 received, 31 intercepted, 1 not kicked in 8 s: the marker touched 14 passes and
+// took the ball before 3 kicks, the presser touched 12 and took it before 2. The passer waits for
+// its lane (tactics/pass.yaml max_wait_s 2: it holds the ball until a pass would be ahead of both
+// defenders all the way, evaluation.h pass_lead_s); kicking at once it was 56 (25 touched by the
+// marker, 14 by the presser, 4 taken before the kick). Tried and not kept: aiming up to 0.4 m
+// beside the receiver, picked by the same lead (28: the marker, 0.25 m in front of the receiver,
+// is always nearer the new lane than the receiver is), a faster pass when it leads more (44 with
+// arrival at 2 m/s, 41 at 3 m/s: the receiver's dribbler loses a fast ball), and the receiver
+// getting open around its spot by the same lead (63 within 0.3 m, 47 within 0.6 m with 1 s of
+// waiting: the marker follows it).
+// With equal robots a marker on the lane in front of the receiver leaves a flat pass no lane;
+// the rest of the way to 80 is a chip over it, which the 2002 robot does not have.
 constexpr int kGoal = 80;
-constexpr int kFloor = 55;
+constexpr int kFloor = 65;
 
 TEST(PassUnderPressure, PassPastAPresserAndAMarkerIsReceived) {
   const app::AppConfig config = default_app_config();

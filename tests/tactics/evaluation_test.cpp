@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "playmaker/core/motion_profile.h"
 #include "test_world.h"
 
@@ -64,6 +67,43 @@ TEST(PassLane, ClearWhenRobotsAreAside) {
   EXPECT_TRUE(pass_lane_clear({0.0, 0.0}, {1.5, 0.0}, r));
   EXPECT_NEAR(pass_lane_clearance_m({0.0, 0.0}, {1.5, 0.0}, r), 0.3 - 0.11, 1e-9);
   EXPECT_FALSE(pass_lane_clear({0.0, 0.0}, {1.5, 0.0}, r, 0.25));
+}
+
+TEST(BallTravel, TimeToRollADistanceOrInfinityShortOfIt) {
+  // 2 m/s slowing at 0.4 m/s^2: 1.8 m after 1 s, stops after 5 m.
+  EXPECT_NEAR(ball_travel_time_s(1.8, 2.0, 0.4), 1.0, 1e-9);
+  EXPECT_EQ(ball_travel_time_s(0.0, 2.0, 0.4), 0.0);
+  EXPECT_TRUE(std::isinf(ball_travel_time_s(5.1, 2.0, 0.4)));
+}
+
+TEST(PassLead, AnOpponentOnTheLaneGetsThereFirst) {
+  const RobotModel m;
+  const double touch = m.radius_m + 0.0215;
+  const std::array<world::RobotState, 1> on_lane{robot_at(0, {0.75, 0.02})};
+  EXPECT_LT(pass_lead_s({0.0, 0.0}, {1.5, 0.0}, 2.0, 0.4, on_lane, m, touch), 0.0);
+  EXPECT_TRUE(std::isinf(pass_lead_s({0.0, 0.0}, {1.5, 0.0}, 2.0, 0.4, {}, m, touch)));
+  // A ball too slow to get there is no pass.
+  EXPECT_EQ(pass_lead_s({0.0, 0.0}, {1.5, 0.0}, 1.0, 0.4, {}, m, touch),
+            -std::numeric_limits<double>::infinity());
+}
+
+TEST(PassLead, AFasterBallLeavesAnOpponentBesideTheLaneLessTime) {
+  const RobotModel m;
+  const double touch = m.radius_m + 0.0215;
+  // 0.4 m beside the lane's middle, standing.
+  const std::array<world::RobotState, 1> beside{robot_at(0, {0.75, 0.4})};
+  const double slow = pass_lead_s({0.0, 0.0}, {1.5, 0.0}, 1.6, 0.4, beside, m, touch);
+  const double fast = pass_lead_s({0.0, 0.0}, {1.5, 0.0}, 4.0, 0.4, beside, m, touch);
+  EXPECT_GT(fast, slow);
+  EXPECT_GT(fast, 0.0);
+  // Where it can touch first is where the lane passes nearest it: the lead there is its time to
+  // cover the gap less the ball's time to get there.
+  const double gap_s = time_to_reach_s(beside[0], Vec2{0.75, touch}, m);
+  EXPECT_NEAR(fast, gap_s - ball_travel_time_s(0.75, 4.0, 0.4), 0.02);
+  // Running toward the lane it gets there sooner.
+  auto running = beside;
+  running[0].vel_mps = {0.0, -1.5};
+  EXPECT_LT(pass_lead_s({0.0, 0.0}, {1.5, 0.0}, 4.0, 0.4, running, m, touch), fast);
 }
 
 TEST(BallMotion, StopsAfterVSquaredOverTwoA) {

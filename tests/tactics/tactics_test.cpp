@@ -472,6 +472,34 @@ TEST(Pass, KicksAtTheReceiverAndCompletes) {
   EXPECT_EQ(t->run(c.get(), c.world.us[0]).status, Status::kCompleted);
 }
 
+// pass.max_wait_s: in normal play an opponent standing on the lane holds the kick (the ball is
+// taken onto the dribbler instead), for at most max_wait_s of holding; a free kick goes at once.
+TEST(Pass, WaitsForAnOpenLaneInNormalPlayButNotAtARestart) {
+  Ctx c;
+  c.world = running_world({0.0, 0.0});
+  const double reach = c.config.robot.front_distance_m + c.config.common.ball_radius_m;
+  c.world.us = {robot_at(0, {-reach - c.config.shoot.approach_distance_m, 0.0}),
+                robot_at(1, {1.0, 0.0}, kPi)};
+  c.world.them = {robot_at(0, {0.5, 0.02}, kPi)};
+  c.roles = {0, 1};
+  ASSERT_GT(c.config.pass.max_wait_s, 0.0);
+  auto t = make("pass", {integer(Param::Kind::kRole, 1)});
+  EXPECT_EQ(t->run(c.get(), c.world.us[0]).intent.kick_speed_mps, 0.0);
+  // The opponent steps off the lane: kick.
+  c.world.them[0].pose.pos_m = {0.5, 0.8};
+  EXPECT_GT(t->run(c.get(), c.world.us[0]).intent.kick_speed_mps, 0.0);
+  // At our free kick the same blocked lane is kicked at once.
+  Ctx r;
+  r.world = running_world({0.0, 0.0});
+  r.world.game.phase = world::GamePhase::kFreeKick;
+  r.world.game.restart_owner = world::Side::kUs;
+  r.world.us = c.world.us;
+  r.world.them = {robot_at(0, {0.5, 0.02}, kPi)};
+  r.roles = {0, 1};
+  auto kick = make("pass", {integer(Param::Kind::kRole, 1)});
+  EXPECT_GT(kick->run(r.get(), r.world.us[0]).intent.kick_speed_mps, 0.0);
+}
+
 TEST(Pass, FailsWithoutAReceiver) {
   Ctx c;
   c.world = running_world({0.0, 0.0});

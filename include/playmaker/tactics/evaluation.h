@@ -80,6 +80,20 @@ struct Aim {
 [[nodiscard]] double time_to_turn_s(const world::RobotState& robot, double heading_rad,
                                     const RobotModel& model);
 
+// How long a ball kicked at `speed_mps` and slowing at `decel_mps2` takes to roll `distance_m`;
+// +infinity when it stops short of it.
+[[nodiscard]] double ball_travel_time_s(double distance_m, double speed_mps, double decel_mps2);
+// A pass against interception: by how much the ball, kicked from `from_m` toward `to_m` at
+// `speed_mps`, gets to each point of its way before the quickest of `opponents` can touch it
+// there (its centre within `touch_radius_m` of the ball's, moving as `model` lets it from where it
+// is at its velocity, starting `reaction_s` after the kick unless it already stands on the lane).
+// The smallest such lead over the way, sampled every `step_m` up to `to_m`: negative when an
+// opponent can be at the ball first; -infinity when the ball stops short of `to_m`; +infinity
+// without opponents.
+[[nodiscard]] double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps,
+                                 double decel_mps2, std::span<const world::RobotState> opponents,
+                                 const RobotModel& model, double touch_radius_m,
+                                 double reaction_s = 0.0, double step_m = 0.05);
 // Where `robot` can first meet a ball rolling from `ball_pos_m` at `ball_vel_mps`: the earliest
 // time t at which the robot reaches the ball's position at t, its centre standing `reach_m` back
 // along the ball's path (its front distance plus the ball radius, to take the ball on the front).

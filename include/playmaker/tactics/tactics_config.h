@@ -102,6 +102,17 @@ struct PassConfig {
   double lateral_tolerance_m = 0.015;
   // Aim at this point in front of the receiver's kicker (its centre + front distance + this).
   double lead_m = 0.0;
+  // Waiting for the lane, in normal play (not at a restart, where the kicker may not touch the
+  // ball twice): hold the ball, facing the receiver, until the pass would be safe_lead_s ahead of
+  // every opponent all the way (evaluation.h pass_lead_s; opponents start opponent_reaction_s
+  // after the kick unless one stands on the lane), at most max_wait_s from when the ball is first
+  // held; then kick anyway. 0: kick at once (the paper's pass). Measured in the
+  // pass-under-pressure scenario (pass_pressure_test.cpp, 100 seeds): received 56 at once, 62
+  // waiting up to 0.5 s, 64 up to 1 s, 68 up to 2 s, 63 up to 3 s, 56 up to 5 s; safe_lead_s 0,
+  // 0.1 or 0.2 s the same.
+  double max_wait_s = 2.0;
+  double safe_lead_s = 0.1;
+  double opponent_reaction_s = 0.1;
 
   bool operator==(const PassConfig&) const = default;
 };
