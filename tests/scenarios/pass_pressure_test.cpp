@@ -151,8 +151,14 @@ Trial pass_once(const app::AppConfig& config, std::uint64_t seed, bool verbose) 
 // arrival at 2 m/s, 41 at 3 m/s: the receiver's dribbler loses a fast ball), and the receiver
 // getting open around its spot by the same lead (63 within 0.3 m, 47 within 0.6 m with 1 s of
 // waiting: the marker follows it).
-// With equal robots a marker on the lane in front of the receiver leaves a flat pass no lane;
-// the rest of the way to 80 is a chip over it, which the 2002 robot does not have.
+// With equal robots a marker on the lane in front of the receiver leaves a flat pass no lane, and
+// the lead says so: 66 of the 68 received were kicked when the 2 s ran out with the marker still
+// on the lane (lead about -0.85 s, the ball's time to it). They got through because the marker,
+// made the ball-winner by the yellow executor once the ball came its way, left the lane to get
+// behind the ball (active_def's approach), and because the presser had given up on the held ball
+// by then. So the gain is what holding the ball does to these defenders, not a lane found; the
+// rest of the way to 80 is a chip over the marker, which the 2002 robot does not have, or a
+// receiver who is not marked.
 constexpr int kGoal = 80;
 constexpr int kFloor = 65;
 
