@@ -5,6 +5,7 @@ final_approach_speed_mps: 0.6   # slow enough that the ball does not bounce off
 behind_angle_rad: 0.35
 lead_time_s: 0.1                # a moving ball is met this far ahead in time
 intercept_beyond_m: 0.3         # ... within reach + this; farther, at its interception point
+meet_coming_ball_mps: 0.0       # no kick: a ball this fast rolling at the robot is met facing it (0: off; CaptureConfig says why off)
 # Without a kick order (steal, dribbling): the tolerances of lining up and of giving up.
 aim_tolerance_scale: 2.0        # times common.heading_tolerance_rad
 lateral_tolerance_m: 0.03

@@ -106,8 +106,6 @@ BallSkill::Out BallSkill::run(const Context& ctx, const world::RobotState& robot
   Out out = command_for(phase_, l, lim, robot, cfg, kick);
   const double now = ctx.world.t_s;
   // Held facing into a corner, or into a wall without a kick to make (a steal, a dribble's
-  // capture: holding it there pins it): back out with it.
-  // Held facing into a corner, or into a wall without a kick to make (a steal, a dribble's
   // capture) and stuck there, the ball not moving for capture.wall_back_out_after_s: back out
   // with it.
   const bool held_at_wall = phase_ == Phase::kHolding && l.wall_turned && !kick &&
@@ -186,6 +184,7 @@ BallSkill::Limits BallSkill::limits_for(const TacticsConfig& cfg,
   lim.lateral_tolerance_m = kick ? kick->lateral_tolerance_m : cap.lateral_tolerance_m;
   lim.abort_heading_rad = kick ? kick->abort_heading_rad : cap.abort_heading_rad;
   lim.abort_lateral_m = kick ? kick->abort_lateral_m : cap.abort_lateral_m;
+  lim.kick = kick.has_value();
   return lim;
 }
 
@@ -212,7 +211,15 @@ BallSkill::Lineup BallSkill::line_up(const Context& ctx, const world::RobotState
   }
   const Rect reachable =
       ctx.world.field.walled_area().grown(-(cfg.robot.radius_m + cfg.common.wall_clearance_m));
-  const Vec2 want = unit_or(target_m - l.ball_m, unit_vector(robot.pose.theta_rad));
+  Vec2 want = unit_or(target_m - l.ball_m, unit_vector(robot.pose.theta_rad));
+  const CaptureConfig& cap = cfg.capture;
+  if (!lim.kick && cap.meet_coming_ball_mps > 0.0 && speed > cap.meet_coming_ball_mps) {
+    // Rolling at us: meet it facing it rather than go around it.
+    const Vec2 along = ball.vel_mps / speed;
+    const Vec2 rel = robot.pose.pos_m - ball.pos_m;
+    if (rel.dot(along) > 0.0 && std::abs(cross(along, rel)) < cfg.robot.radius_m + reach)
+      want = -along;
+  }
   l.cornered = (l.ball_m.x() > reachable.max.x() || l.ball_m.x() < reachable.min.x()) &&
                (l.ball_m.y() > reachable.max.y() || l.ball_m.y() < reachable.min.y());
   l.dir = l.cornered ? unit_or(l.ball_m - reachable.clamp(l.ball_m), want)
@@ -228,7 +235,6 @@ BallSkill::Lineup BallSkill::line_up(const Context& ctx, const world::RobotState
   // restart, STOP), wait behind it, lined up, without touching it.
   l.may_touch = ctx.world.game.we_may_touch_ball();
   // On a wall: the contact line is not the one wanted (the wall turned it), with the ball still.
-  const CaptureConfig& cap = cfg.capture;
   l.wall_turned = !l.cornered && l.dir.dot(want) < 1.0 - 1e-9;
   if (cap.wall_yield_s > 0.0 && l.wall_turned && speed <= cfg.common.ball_still_speed_mps) {
     const double ours = (robot.pose.pos_m - l.ball_m).norm();

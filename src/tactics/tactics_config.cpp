@@ -97,6 +97,7 @@ void read(config::Node& n, CaptureConfig& c) {
   n.get("behind_angle_rad", c.behind_angle_rad, 0.01, kPi);
   n.get("lead_time_s", c.lead_time_s, 0.0, 2.0);
   n.get("intercept_beyond_m", c.intercept_beyond_m, 0.0, 5.0);
+  n.get("meet_coming_ball_mps", c.meet_coming_ball_mps, 0.0, 10.0);
   n.get("aim_tolerance_scale", c.aim_tolerance_scale, 0.1, 10.0);
   n.get("lateral_tolerance_m", c.lateral_tolerance_m, 0.001, 0.2);
   n.get("abort_heading_rad", c.abort_heading_rad, 0.001, kPi);

@@ -136,7 +136,8 @@ TEST(BallSkillLimits, AKickOrdersOwnOrTheCapturesWithoutOne) {
                                                                   .aim_tolerance_rad = 0.1,
                                                                   .lateral_tolerance_m = 0.02,
                                                                   .abort_heading_rad = 0.3,
-                                                                  .abort_lateral_m = 0.07}));
+                                                                  .abort_lateral_m = 0.07,
+                                                                  .kick = true}));
 }
 
 const KickOrder kOrder{.speed_mps = 5.0, .run_speed_mps = 0.8};
@@ -239,6 +240,26 @@ TEST(BallSkillLineup, AnOpponentNearerTheBallOnOurContactPointOnAWallJamsIt) {
   l = BallSkill::line_up(c.get(), robot_at(0, {-0.08, -0.08}), {1.0, 0.0}, lim);
   EXPECT_FALSE(l.wall_turned);
   EXPECT_FALSE(l.jammed);
+}
+
+// capture.meet_coming_ball_mps: without a kick, a ball rolling at the robot is met facing it;
+// with a kick order, or off, the robot lines up behind it toward the target as before.
+TEST(BallSkillLineup, ABallRollingAtTheRobotIsMetFacingItWithoutAKick) {
+  testing::Ctx c;
+  c.world = testing::running_world({0.0, 0.0}, {1.5, 0.0});  // rolling toward +x
+  const world::RobotState us = robot_at(0, {0.8, 0.05}, kPi);
+  const Vec2 target{2.0, 0.0};  // beyond the robot: from behind the ball means going around it
+  const BallSkill::Limits steal = BallSkill::limits_for(c.config, std::nullopt);
+  ASSERT_EQ(c.config.capture.meet_coming_ball_mps, 0.0);  // off as shipped
+  EXPECT_GT(BallSkill::line_up(c.get(), us, target, steal).dir.x(), 0.99);
+  c.config.capture.meet_coming_ball_mps = 0.5;
+  const BallSkill::Lineup met = BallSkill::line_up(c.get(), us, target, steal);
+  EXPECT_LT(met.dir.x(), -0.99);                 // facing the ball
+  EXPECT_GT(met.contact_m.x(), met.ball_m.x());  // on its path, ahead of it
+  const BallSkill::Limits kick = BallSkill::limits_for(c.config, KickOrder{.speed_mps = 3.0});
+  EXPECT_GT(BallSkill::line_up(c.get(), us, target, kick).dir.x(), 0.99);
+  // A ball rolling past, well beside the robot, is not coming at it.
+  EXPECT_GT(BallSkill::line_up(c.get(), robot_at(0, {0.8, 0.5}, kPi), target, steal).dir.x(), 0.99);
 }
 
 }  // namespace

@@ -72,6 +72,7 @@ class BallSkill {
     double lateral_tolerance_m = 0.0;
     double abort_heading_rad = 0.0;
     double abort_lateral_m = 0.0;
+    bool kick = false;  // with a kick order
     bool operator==(const Limits&) const = default;
   };
   // Where the robot stands against the ball in one frame (attack frame, as the World): what the

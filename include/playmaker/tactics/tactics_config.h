@@ -176,6 +176,16 @@ struct CaptureConfig {
   double lead_time_s = 0.1;
   // ... when it is within the robot's reach plus this; farther, at its interception point.
   double intercept_beyond_m = 0.3;
+  // Without a kick order (steal, dribbling, collecting): a ball faster than this rolling at the
+  // robot (its path within the robot's radius plus the reach of the centre, ahead of it) is met
+  // facing it, on its path, and turned toward the target once on the dribbler; the robot does not
+  // walk around it to come from behind (off its path, letting it by). 0: off. Off because it
+  // cost main.plb the press (40 matches, seeds 1-40): at 0.5 m/s main 140 - 151 the press
+  // (17-6-17), at 1.5 m/s 128 - 136 (15-4-21), against 152 - 115 (22-8-10) off; at 0.5 the 20
+  // acceptance matches went 153 - 68 (17 won, 3 lost; 166 - 90 off), deep_block 349 - 231
+  // (312 - 249 off), counter 223 - 152 (205 - 116 off), and the pass under pressure's defenders
+  // let 60 of 100 through (68 off).
+  double meet_coming_ball_mps = 0.0;
   // Without a kick order (steal, dribbling, collecting): line up within this multiple of
   // common.heading_tolerance_rad and within lateral_tolerance_m of the ball->target line, and
   // give up the final approach past abort_heading_rad / abort_lateral_m.
