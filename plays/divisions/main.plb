@@ -68,6 +68,13 @@
 #   twenty (PLAYMAKER_MATCHES=20) before it is believed. The defense-area frames in A are either
 #   team's robots cutting the corner of their own area on the way to a target beside it (naive's
 #   defend_point in seed 16 of the twenty); that is the tactics' and the planner's, not the plays'.
+#   Over seeds 1-60 (playmaker league --division a --matches 60), against this playbook's
+#   18 - 36: without the free-kick plays (s_our_freekick, s_our_freekick_pass, s_their_freekick;
+#   the general plays left to the restarts, as naive's are) 6 - 40, won 2 lost 29; their free
+#   kick contested (an active_def at the ball's 0.5 m, two blockers and a goal-side marker, in
+#   place of the two markers) 16 - 48, won 9 lost 27. The restarts are half the game here (about
+#   60 free kicks a match), and naive shoots far more often: over seeds 1-7, 87 shots on target
+#   by naive_shoot against 20 by our three attacks and 22 by our free kicks.
 #   (before this work) dribble_to_shoot spot at their_defense - 200: B 8 - 9; at - 1300: 4 - 10;
 #     at - 2200: 3 - 6; a far-post attacker for a blocker: 4 - 8 and 9 - 9; a deflection play with
 #     one blocker at home: 18 - 16, won 6 lost 10.
