@@ -51,6 +51,7 @@ strategy:
 tactics_overrides:
   common:
     kickoff_keep_own_half: true  # today's rule: the whole body in our half until the kick
+    goalie_keeps_stop_clearance: true  # today's rule: the keeper too keeps 0.5 m from the ball in a STOP
     # Targets 0.12 m beyond the body outside a defense area (0.05 on the smaller fields): eleven
     # robots crowd the area's edge at restarts, and the ones pushed or cutting its corner there
     # put a centre inside it at 0.05 (seeds 5 and 10 of the division matches).

@@ -33,5 +33,6 @@ strategy:
 tactics_overrides:
   common:
     kickoff_keep_own_half: true  # today's rule: the whole body in our half until the kick
+    goalie_keeps_stop_clearance: true  # today's rule: the keeper too keeps 0.5 m from the ball in a STOP
     kick_at_area_edge: false  # with it main went 7 - 15 over the 20 seeded matches (an early turn limit on; config/div_a.yaml)
 playbook: ../plays/divisions/main.plb

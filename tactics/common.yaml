@@ -14,3 +14,4 @@ kick_detect_window_s: 0.3         # ... within this long after arming it
 ball_still_speed_mps: 0.1       # below this the ball lies still
 wall_clearance_m: 0.01          # robot centres stay radius + this from the walls (nav boundary margin 0.005 + tracking)
 kickoff_keep_own_half: false    # today's rule for the body at a kickoff (on in config/div_*.yaml; the 2002 matches were measured without it)
+goalie_keeps_stop_clearance: false  # the keeper 0.5 m from the ball in a STOP too (on in config/div_*.yaml; off for 2002, TacticsConfig says why)

@@ -5,6 +5,24 @@
 # division configuration's extra_robot_tactics (config/div_b.yaml, config/div_a.yaml); the
 # five-role one fills all of Division B's field robots.
 #
+# Since session 15 its defense is naive's (naive_block: one at the ball, two blockers, one on the
+# goal's line; it also plays their kickoffs and free kicks beside s_their_freekick) and its free
+# kick is naive's way (s_our_freekick_home: shoot at once, one for the loose ball, two blockers at
+# home) instead of d_block_three, s_our_freekick and s_our_freekick_pass. Found by taking naive
+# and adding main's parts one at a time, 60 matches each in Division A (playmaker league
+# --division a --matches 60, seeds 1-60): naive + our restart plays 14 - 21 (won 9, lost 15);
+# + only s_their_freekick 19 - 17 (11, 11); + only our two free kicks 15 - 21 (10, 15); our
+# o_shoot_support and d_block_three with our restarts 18 - 34. Our free kicks sent two robots
+# toward their area and kept one at home, and the counter after the shot went in. With both
+# changes: 18 - 13 (won 13, lost 7); with them and the keeper keeping 0.5 m from the ball in a
+# STOP (tactics common.goalie_keeps_stop_clearance, on in the divisions: Division B's gate had a
+# keeper 0.35 m from the ball through an 8 s STOP with this playbook) **20 - 15, won 14, drawn
+# 35, lost 11** (ctest -L league: divisions.a_beats_naive). Over seeds 1-20 alone 6 - 10 (won 4,
+# lost 7), seeds 1-10 5 - 4 (3, 2): the 20-match gate is still noise here. Division B, 20
+# matches (the gate): **13 - 3, won 6, lost 0**, 0 defense-area frames, 0 STOP distance (17 - 8,
+# won 8, lost 2 before the keeper's clearance, with its one STOP-distance episode). Before this
+# change the numbers below.
+#
 # Against plays/divisions/naive.plb (ours blue in odd seeds, yellow in even), with issue 17's
 # goalie clear through the widest gap (tactics/goalie.yaml clear_aim: open), the ball got out of a
 # corner on the dribbler, and in Division A targets 0.12 m off the defense areas
@@ -84,13 +102,12 @@ robots 6-11
 1	o_shoot_support
 1	o_dribble_shoot
 1	o_deflect_five
-1	d_block_three
+1	naive_block
 
 # Special plays
 1	s_our_kickoff
 1	s_their_kickoff
-1	s_our_freekick
-1	s_our_freekick_pass
+1	s_our_freekick_home
 1	s_their_freekick
 1	../s_our_penalty
 1	../s_their_penalty

@@ -96,6 +96,31 @@ void keep_target_clear_of_ball(const Context& ctx, const world::RobotState& robo
   }
 }
 
+// The goalie's target, once kept inside our area, may be back within the ball's circle (a ball in
+// or near the area: the circle pushed the target out over the goal line, the area pulled it
+// back; seen in Division B, the goalie 0.35 m from the ball through an 8 s STOP). Then the
+// point of the circle inside the area nearest the target, if the area has one.
+void keep_goalie_clear_of_ball(const Context& ctx, Intent& in) {
+  const TacticsConfig& cfg = ctx.config;
+  const double keep =
+      cfg.common.stop_ball_clearance_m + cfg.robot.radius_m + cfg.common.defense_area_margin_m;
+  const Vec2 ball = ctx.world.ball.pos_m;
+  if ((in.target.pos_m - ball).norm() >= keep) return;
+  const FieldGeometry& f = ctx.world.field;
+  const double min_x = -f.half_length_m() + cfg.robot.radius_m + cfg.common.goalie_area_margin_m;
+  constexpr int kAround = 48;
+  std::optional<Vec2> best;
+  for (int k = 0; k < kAround; ++k) {
+    const Vec2 p = ball + unit_vector(2.0 * kPi * k / kAround) * (keep + 1e-3);
+    const Vec2 inside = inside_our_defense_area(f, p, cfg.common.goalie_area_margin_m);
+    if ((inside - p).norm() > 1e-9 || p.x() < min_x) continue;
+    if (!best || (p - in.target.pos_m).norm() < (*best - in.target.pos_m).norm()) best = p;
+  }
+  if (!best) return;
+  in.target.pos_m = *best;
+  in.target_vel_mps = Vec2::Zero();
+}
+
 // Where the segment from `from` (outside `r`) first enters `r`, as a fraction of its length
 // (Liang-Barsky); 1 when it stays out.
 double entry_fraction(const Vec2& from, const Vec2& to, const Rect& r) {
@@ -237,6 +262,10 @@ Result apply_rules(const Context& ctx, const world::RobotState& robot, Result r,
       in.vel_mps = in.vel_mps.normalized() * cfg.common.stop_max_speed_mps;
   }
   keep_area_rule(ctx, robot, rule, in);
+  if (rule == AreaRule::kGoalie && cfg.common.goalie_keeps_stop_clearance &&
+      (stop || their_restart_pending(game)) && ctx.world.ball.valid &&
+      in.mode == Intent::Mode::kPosition)
+    keep_goalie_clear_of_ball(ctx, in);
   return r;
 }
 

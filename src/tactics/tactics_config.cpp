@@ -23,6 +23,7 @@ void read(config::Node& n, CommonConfig& c) {
   n.get("ball_still_speed_mps", c.ball_still_speed_mps, 0.0, 2.0);
   n.get("wall_clearance_m", c.wall_clearance_m, 0.0, 1.0);
   n.get("kickoff_keep_own_half", c.kickoff_keep_own_half);
+  n.get("goalie_keeps_stop_clearance", c.goalie_keeps_stop_clearance);
   n.finish();
 }
 

@@ -324,6 +324,27 @@ TEST(Goalie, StaysInsideTheDefenseArea) {
   }
 }
 
+// common.goalie_keeps_stop_clearance: in a STOP with the ball in our area near the goal line the
+// ball's circle pushes the goalie's target over the line and the area pulls it back within it;
+// with the option on the goalie finds a point of the circle inside the area instead.
+TEST(Goalie, KeepsClearOfTheBallInAStopWhenTheRulesSaySo) {
+  Ctx c;
+  c.world = running_world({-1.25, 0.3});
+  c.world.game.phase = world::GamePhase::kStop;
+  const double keep = c.config.common.stop_ball_clearance_m + c.config.robot.radius_m +
+                      c.config.common.defense_area_margin_m;
+  const Rect area = c.world.field.our_defense_area();
+  ASSERT_FALSE(c.config.common.goalie_keeps_stop_clearance);  // off for the 2002 matches
+  auto old = make("goalie");
+  const Vec2 before = old->run(c.get(), robot_at(4, {-1.3, 0.0})).intent.target.pos_m;
+  EXPECT_LT((before - c.world.ball.pos_m).norm(), keep);
+  c.config.common.goalie_keeps_stop_clearance = true;
+  auto t = make("goalie");
+  const Vec2 after = t->run(c.get(), robot_at(4, {-1.3, 0.0})).intent.target.pos_m;
+  EXPECT_GE((after - c.world.ball.pos_m).norm(), keep);
+  EXPECT_TRUE(area.contains(after)) << after.transpose();
+}
+
 TEST(Goalie, CoversTheBallsLineToTheGoal) {
   Ctx c;
   c.world = running_world({0.0, 0.4});

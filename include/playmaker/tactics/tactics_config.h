@@ -50,6 +50,12 @@ struct CommonConfig {
   // the halfway line). Off in the 2002 configuration, whose seeded matches were measured without
   // it; on in the divisions' (config/div_a.yaml, div_b.yaml).
   bool kickoff_keep_own_half = false;
+  // Today's rule for the keeper in a STOP or before their restart: 0.5 m from the ball like
+  // everyone, found on the ball's circle inside our area when the area pulled its target back
+  // within it (tactic_base keep_goalie_clear_of_ball). On in config/div_*.yaml; off for the 2002
+  // matches, where it took the 20 acceptance matches from 166 - 90 (16 won, 2 lost) to 130 - 93
+  // (13 won, 7 lost): on that field the circle's points inside the small area leave the goal.
+  bool goalie_keeps_stop_clearance = false;
 
   bool operator==(const CommonConfig&) const = default;
 };

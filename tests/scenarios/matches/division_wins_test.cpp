@@ -118,12 +118,13 @@ TEST(DivisionWins, DivisionBMainBeatsNaive) {
   (void)play_division("b", 20, true);
 }
 
-// Division A's playbook does not beat naive yet (plays/divisions/main.plb's comment has the
-// numbers): its matches are checked for the rules and the robots' limits and their score is
-// printed; the win is the disabled test below (--gtest_also_run_disabled_tests). Over seeds 1-10
-// it goes 5 - 9 today (won 2, lost 3); before the planner's failed-goal hold and the brake first
-// near our area it went 4 - 2 there but 3 - 12 over seeds 21-40: a gate that a reshuffle of the
-// seeds' luck turns over is not one to hold the suite to.
+// Division A: its matches are checked for the rules and the robots' limits and their score is
+// printed; the win over 10 or 20 seeds is the disabled test below (--gtest_also_run_disabled_
+// tests, PLAYMAKER_MATCHES=20). Over seeds 1-10 it goes 5 - 4 today (won 3, lost 2), over 1-20
+// 6 - 10 (won 4, lost 7), over 1-60 20 - 15 (won 14, lost 11; plays/divisions/main.plb's
+// comment): at about a goal a match 20 seeds are noise, so the win is checked over 60 in
+// `ctest -L league` (tests/app/division_a_league_test.py), outside the default suite. Before
+// session 15's playbook: 5 - 9 over seeds 1-10, 18 - 36 over 1-60.
 TEST(DivisionMatches, DivisionAKeepsTheRulesAndTheLimits) {
   (void)play_division("a", 10, false);
 }
