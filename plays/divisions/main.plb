@@ -17,7 +17,8 @@
 # changes: 18 - 13 (won 13, lost 7); with them and the keeper keeping 0.5 m from the ball in a
 # STOP (tactics common.goalie_keeps_stop_clearance, on in the divisions: Division B's gate had a
 # keeper 0.35 m from the ball through an 8 s STOP with this playbook) **20 - 15, won 14, drawn
-# 35, lost 11** (ctest -L league: divisions.a_beats_naive). Over seeds 1-20 alone 6 - 10 (won 4,
+# 35, lost 11** (ctest -L league: divisions.a_beats_naive); seeds 61-120 (--seed 61) 22 - 19 (won
+# 13, drawn 36, lost 11): a thin win, but two of two. Over seeds 1-20 alone 6 - 10 (won 4,
 # lost 7), seeds 1-10 5 - 4 (3, 2): the 20-match gate is still noise here. Division B, 20
 # matches (the gate): **13 - 3, won 6, lost 0**, 0 defense-area frames, 0 STOP distance (17 - 8,
 # won 8, lost 2 before the keeper's clearance, with its one STOP-distance episode). Before this
