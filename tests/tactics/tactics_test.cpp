@@ -475,13 +475,18 @@ TEST(Shoot, EstimatedTimeGrowsWithDistance) {
             t->estimated_time_s(c.get(), robot_at(1, {0.7, 0.0})));
 }
 
-TEST(Pass, KicksAtTheReceiverAndCompletes) {
-  Ctx c;
+// A passer at its approach point behind a ball at the centre, the receiver (role 1) 1 m ahead.
+void place_passer_and_receiver(Ctx& c) {
   c.world = running_world({0.0, 0.0});
   const double reach = c.config.robot.front_distance_m + c.config.common.ball_radius_m;
   c.world.us = {robot_at(0, {-reach - c.config.shoot.approach_distance_m, 0.0}),
                 robot_at(1, {1.0, 0.0}, kPi)};
   c.roles = {0, 1};
+}
+
+TEST(Pass, KicksAtTheReceiverAndCompletes) {
+  Ctx c;
+  place_passer_and_receiver(c);
   auto t = make("pass", {integer(Param::Kind::kRole, 1)});
   Result r = t->run(c.get(), c.world.us[0]);
   EXPECT_EQ(r.status, Status::kBusy);
@@ -497,12 +502,8 @@ TEST(Pass, KicksAtTheReceiverAndCompletes) {
 // taken onto the dribbler instead), for at most max_wait_s of holding; a free kick goes at once.
 TEST(Pass, WaitsForAnOpenLaneInNormalPlayButNotAtARestart) {
   Ctx c;
-  c.world = running_world({0.0, 0.0});
-  const double reach = c.config.robot.front_distance_m + c.config.common.ball_radius_m;
-  c.world.us = {robot_at(0, {-reach - c.config.shoot.approach_distance_m, 0.0}),
-                robot_at(1, {1.0, 0.0}, kPi)};
+  place_passer_and_receiver(c);
   c.world.them = {robot_at(0, {0.5, 0.02}, kPi)};
-  c.roles = {0, 1};
   ASSERT_GT(c.config.pass.max_wait_s, 0.0);
   auto t = make("pass", {integer(Param::Kind::kRole, 1)});
   EXPECT_EQ(t->run(c.get(), c.world.us[0]).intent.kick_speed_mps, 0.0);
@@ -511,12 +512,10 @@ TEST(Pass, WaitsForAnOpenLaneInNormalPlayButNotAtARestart) {
   EXPECT_GT(t->run(c.get(), c.world.us[0]).intent.kick_speed_mps, 0.0);
   // At our free kick the same blocked lane is kicked at once.
   Ctx r;
-  r.world = running_world({0.0, 0.0});
+  place_passer_and_receiver(r);
   r.world.game.phase = world::GamePhase::kFreeKick;
   r.world.game.restart_owner = world::Side::kUs;
-  r.world.us = c.world.us;
   r.world.them = {robot_at(0, {0.5, 0.02}, kPi)};
-  r.roles = {0, 1};
   auto kick = make("pass", {integer(Param::Kind::kRole, 1)});
   EXPECT_GT(kick->run(r.get(), r.world.us[0]).intent.kick_speed_mps, 0.0);
 }
