@@ -115,7 +115,8 @@ struct PassConfig {
   // held; then kick anyway. 0: kick at once (the paper's pass). Measured in the
   // pass-under-pressure scenario (pass_pressure_test.cpp, 100 seeds): received 56 at once, 62
   // waiting up to 0.5 s, 64 up to 1 s, 68 up to 2 s, 63 up to 3 s, 56 up to 5 s; safe_lead_s 0,
-  // 0.1 or 0.2 s the same.
+  // 0.1 or 0.2 s the same. There the lane itself seldom opens (the marker stands on it): the
+  // gain is what the held ball does to the defenders, as the test's comment says.
   double max_wait_s = 2.0;
   double safe_lead_s = 0.1;
   double opponent_reaction_s = 0.1;
