@@ -13,7 +13,8 @@
 # --division a --matches 60, seeds 1-60): naive + our restart plays 14 - 21 (won 9, lost 15);
 # + only s_their_freekick 19 - 17 (11, 11); + only our two free kicks 15 - 21 (10, 15); our
 # o_shoot_support and d_block_three with our restarts 18 - 34. Our free kicks sent two robots
-# toward their area and kept one at home, and the counter after the shot went in. With both
+# toward their area and kept one at home; the counter after the shot is the likely cost (not
+# traced). With both
 # changes: 18 - 13 (won 13, lost 7); with them and the keeper keeping 0.5 m from the ball in a
 # STOP (tactics common.goalie_keeps_stop_clearance, on in the divisions: Division B's gate had a
 # keeper 0.35 m from the ball through an 8 s STOP with this playbook) **20 - 15, won 14, drawn
