@@ -155,8 +155,8 @@ class Pass final : public TacticWith<Pass, int> {
     std::optional<KickOrder> order = shoot_order(cfg, v);
     order->aim_tolerance_rad = cfg.pass.aim_tolerance_rad;
     order->lateral_tolerance_m = cfg.pass.lateral_tolerance_m;
-    order->again_after_s = -1.0;                         // the receiver has it now
-    if (mate && !lane_open(ctx, aim, v)) order.reset();  // hold it, facing the receiver
+    order->again_after_s = -1.0;                        // the receiver has it now
+    if (mate && !kick_now(ctx, aim, v)) order.reset();  // hold it, facing the receiver
     const auto k = skill_.run(ctx, robot, aim, order);
     committed_ = k.committed;
     return apply_rules(ctx, robot, Result{k.intent, kick_status(k, Status::kCompleted)},
@@ -167,7 +167,7 @@ class Pass final : public TacticWith<Pass, int> {
   // Whether to kick now: always for a pass begun at a restart (the kicker may not hold the ball
   // and touch it again) and without pass.max_wait_s; else once the lane is safe, the kicker
   // already armed, or max_wait_s after the ball was first held.
-  bool lane_open(const Context& ctx, const Vec2& aim, double speed_mps) {
+  bool kick_now(const Context& ctx, const Vec2& aim, double speed_mps) {
     const PassConfig& p = ctx.config.pass;
     if (!ctx.world.game.running()) restart_ = true;
     if (p.max_wait_s <= 0.0 || restart_ || committed_ || skill_.kicked()) return true;

@@ -118,12 +118,11 @@ double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps, doubl
                    double touch_radius_m, double reaction_s, double step_m) {
   const Vec2 way = to_m - from_m;
   const double length = way.norm();
-  if (!std::isfinite(ball_travel_time_s(length, speed_mps, decel_mps2)))
-    return -std::numeric_limits<double>::infinity();
+  const double arrive_s = ball_travel_time_s(length, speed_mps, decel_mps2);
+  if (!std::isfinite(arrive_s)) return -std::numeric_limits<double>::infinity();
   const Vec2 dir = length > 1e-9 ? Vec2(way / length) : Vec2(1.0, 0.0);
   const Segment lane{from_m, to_m};
   const int steps = std::max(1, static_cast<int>(std::ceil(length / std::max(1e-3, step_m))));
-  const double arrive_s = ball_travel_time_s(length, speed_mps, decel_mps2);
   double lead = std::numeric_limits<double>::infinity();
   for (const auto& opp : opponents) {
     // Even at its top speed all the way it could not beat the lead found so far: skip it.

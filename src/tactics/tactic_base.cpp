@@ -69,6 +69,17 @@ Vec2 away_from_segment(const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& 
   return q + d.normalized() * keep_m;
 }
 
+// The centre's distance from the ball in a STOP or before their restart: the rule's 0.5 m to the
+// body, and the defense-area margin for tracking.
+double stop_keep_m(const TacticsConfig& cfg) {
+  return cfg.common.stop_ball_clearance_m + cfg.robot.radius_m + cfg.common.defense_area_margin_m;
+}
+
+// The goalie's centre no nearer our goal line than this x (the goal behind it is solid).
+double goalie_min_x(const FieldGeometry& field, const TacticsConfig& cfg) {
+  return -field.half_length_m() + cfg.robot.radius_m + cfg.common.goalie_area_margin_m;
+}
+
 // A position target out of the circle the robot's body must keep clear of in a STOP or before
 // their restart (with the defense-area margin), and out of the band along their placement's
 // segment.
@@ -76,8 +87,7 @@ void keep_target_clear_of_ball(const Context& ctx, const world::RobotState& robo
                                bool their_placement, Intent& in) {
   const TacticsConfig& cfg = ctx.config;
   const world::GameState& game = ctx.world.game;
-  const double keep =
-      cfg.common.stop_ball_clearance_m + cfg.robot.radius_m + cfg.common.defense_area_margin_m;
+  const double keep = stop_keep_m(cfg);
   const Vec2 ball = ctx.world.ball.pos_m;
   Vec2 d = in.target.pos_m - ball;
   if (d.norm() < keep) {
@@ -102,12 +112,11 @@ void keep_target_clear_of_ball(const Context& ctx, const world::RobotState& robo
 // point of the circle inside the area nearest the target, if the area has one.
 void keep_goalie_clear_of_ball(const Context& ctx, Intent& in) {
   const TacticsConfig& cfg = ctx.config;
-  const double keep =
-      cfg.common.stop_ball_clearance_m + cfg.robot.radius_m + cfg.common.defense_area_margin_m;
+  const double keep = stop_keep_m(cfg);
   const Vec2 ball = ctx.world.ball.pos_m;
   if ((in.target.pos_m - ball).norm() >= keep) return;
   const FieldGeometry& f = ctx.world.field;
-  const double min_x = -f.half_length_m() + cfg.robot.radius_m + cfg.common.goalie_area_margin_m;
+  const double min_x = goalie_min_x(f, cfg);
   constexpr int kAround = 48;
   std::optional<Vec2> best;
   for (int k = 0; k < kAround; ++k) {
@@ -177,8 +186,7 @@ void keep_area_rule(const Context& ctx, const world::RobotState& robot, AreaRule
       // nearer the goal line than a body radius is unreachable, and the planner's fallback for
       // an unreachable goal walked the goalie out of its area, as far as midfield (seeded
       // matches, STOP near our goal: targets at x = line + 0.02 m).
-      const double min_x =
-          -ctx.world.field.half_length_m() + cfg.robot.radius_m + cfg.common.goalie_area_margin_m;
+      const double min_x = goalie_min_x(ctx.world.field, cfg);
       if (in.target.pos_m.x() < min_x) in.target.pos_m.x() = min_x;
       // Never arrive at speed: a kick run near the area's edge would carry the goalie out.
       in.target_vel_mps = Vec2::Zero();

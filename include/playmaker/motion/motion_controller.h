@@ -48,11 +48,11 @@ struct MotionConfig {
   double region_spin_accel_fraction = 0.0;
   // Near such a rectangle (as for the turn rate), a robot faster than its top speed just lowered
   // (STOP's 1.5 m/s, a tactic's own limit) is commanded down to it at max_accel rather than at
-  // once. At once, the drive (which caps the
-  // change as a vector) shared its grip between that slowing and the brake toward a defense area
-  // in proportion, and the centre went in (Division A, STOP called while a blocker ran along the
-  // area's front at 2.4 m/s). false: at once (the default; config/div_a.yaml sets true, and
-  // tests/scenarios/area_brake_test.cpp has the case it closes).
+  // once. At once, the drive (which caps the change as a vector) shared its grip between that
+  // slowing and the brake toward a defense area in proportion, and the centre went in (Division
+  // A, STOP called while a blocker ran along the area's front at 2.4 m/s). false: at once (the
+  // default; config/div_a.yaml sets true, and tests/scenarios/area_brake_test.cpp has the case it
+  // closes).
   bool slow_to_speed_limit = false;
 
   bool operator==(const MotionConfig&) const = default;
