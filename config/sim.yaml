@@ -17,10 +17,14 @@ ball:
   wall_restitution: 0.6      # bounce off the walls and goal walls
   robot_restitution: 0.4     # bounce off a robot's body (not off a dribbler holding it)
   friction: 0.1              # against walls and robots
+  bounce_restitution: 0.5    # a chipped ball's bounce keeps this of its vertical speed ...
+  bounce_speed_keep: 0.8     # ... and this of its speed along the floor
+  min_bounce_mps: 0.3        # a slower bounce ends the flight: it rolls
 
 robot:
   kicker_zone_depth_m: 0.01          # the ball's surface this close to the front counts as touching
   dribbler_release_distance_m: 0.02  # a held ball pulled further than this is lost
+  reach_height_m: 0.03               # kicker and dribbler reach a ball in the air this low
   kick_speed_sigma_mps: 0.0          # spread of the kick speed
 
 camera:

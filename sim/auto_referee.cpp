@@ -59,10 +59,10 @@ bool AutoReferee::in_play() const {
   return phase_ == Phase::kRunning || phase_ == Phase::kKickoffReady || phase_ == Phase::kFreeKick;
 }
 
-std::optional<GoalEvent> AutoReferee::observe_ball(double t_s, const Vec2& ball_m) {
+std::optional<GoalEvent> AutoReferee::observe_ball(double t_s, const Vec2& ball_m, bool over_goal) {
   const double hl = field_.half_length_m();
   if (std::abs(ball_m.x()) < hl - ball_radius_m_) goal_armed_ = true;
-  if (!goal_armed_) return std::nullopt;
+  if (!goal_armed_ || over_goal) return std::nullopt;
   // Fully over the line (the whole ball behind it), between the posts and not behind the goal's
   // back wall (where a ball can be when there is a boundary).
   if (std::abs(ball_m.x()) <= hl + ball_radius_m_ ||
@@ -164,7 +164,7 @@ std::optional<Vec2> AutoReferee::step(double t_s, const BallTruth& ball,
   if (next.frame_done) return next.place;
   if (phase_ != Phase::kRunning && phase_ != Phase::kKickoffReady && phase_ != Phase::kFreeKick)
     return std::nullopt;
-  watch_ball(t_s, ball_m);
+  watch_ball(t_s, ball_m, ball.over_goal);
   return std::nullopt;
 }
 
@@ -412,11 +412,12 @@ std::optional<Vec2> AutoReferee::take_restart(double t_s, const Vec2& ball_m) {
   return std::nullopt;
 }
 
-void AutoReferee::watch_ball(double t_s, const Vec2& ball_m) {
+void AutoReferee::watch_ball(double t_s, const Vec2& ball_m, bool over_goal) {
   const double hl = field_.half_length_m(), hw = field_.half_width_m();
   const bool past_touch_line = std::abs(ball_m.y()) > hw + ball_radius_m_;
+  // Over the goal is over the goal line.
   const bool past_goal_line = std::abs(ball_m.x()) > hl + ball_radius_m_ &&
-                              std::abs(ball_m.y()) >= 0.5 * field_.goal_width_m;
+                              (over_goal || std::abs(ball_m.y()) >= 0.5 * field_.goal_width_m);
   if (past_touch_line || past_goal_line) {
     ball_out(t_s, ball_m);
     return;

@@ -19,7 +19,7 @@ bool CameraModel::in_view(int camera, const Vec2& p_m) const {
   return camera == 0 ? p_m.x() <= config_.overlap_m : p_m.x() >= -config_.overlap_m;
 }
 
-bool CameraModel::occluded(int camera, const Vec2& ball_m,
+bool CameraModel::occluded(int camera, const Vec2& ball_m, double ball_height_m,
                            const std::vector<RobotTruth>& robots) const {
   // The ray from the camera (height h) to the ball's centre (height r) crosses the robots' top
   // plane (height hr) at `top`; between `top` and the ball it is below the robots' height, so it
@@ -27,8 +27,8 @@ bool CameraModel::occluded(int camera, const Vec2& ball_m,
   const Vec2 cam = ground_point(camera);
   const double h = config_.height_m;
   const double hr = robot_.height_m;
-  const double zb = ball_radius_m_;
-  if (h <= hr) return false;
+  const double zb = ball_radius_m_ + ball_height_m;
+  if (h <= hr || zb >= hr) return false;
   const Vec2 top = cam + (ball_m - cam) * ((h - hr) / (h - zb));
   const Segment ray{top, ball_m};
   const double reach = (ball_m - top).norm() + robot_.radius_m;
@@ -63,10 +63,18 @@ DetectionFrame CameraModel::capture(int camera, const TruthState& truth) {
   const double bx = rng_.gaussian(config_.ball_pos_sigma_m);
   const double by = rng_.gaussian(config_.ball_pos_sigma_m);
   const bool ball_missed = rng_.bernoulli(config_.ball_miss_probability);
+  const double height_m = truth.ball.height_m;
   if (!ball_missed && in_view(camera, truth.ball.pos_m) &&
-      !(config_.occlusion && occluded(camera, truth.ball.pos_m, truth.robots))) {
+      !(config_.occlusion && occluded(camera, truth.ball.pos_m, height_m, truth.robots))) {
     BallDetection b;
     b.pos_m = truth.ball.pos_m + Vec2(bx, by);
+    // SSL-Vision places every ball on the floor (at its radius): one in the air is seen where
+    // the camera's ray through it meets that plane, farther from the camera.
+    if (height_m > 0.0 && config_.height_m > ball_radius_m_ + height_m) {
+      const Vec2 cam = ground_point(camera);
+      b.pos_m = cam + (b.pos_m - cam) * ((config_.height_m - ball_radius_m_) /
+                                         (config_.height_m - ball_radius_m_ - height_m));
+    }
     f.balls.push_back(b);
   }
   for (const RobotTruth& r : truth.robots) {

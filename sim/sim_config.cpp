@@ -19,12 +19,16 @@ void read(config::Node& n, BallConfig& c) {
   n.get("wall_restitution", c.wall_restitution, 0.0, 1.0);
   n.get("robot_restitution", c.robot_restitution, 0.0, 1.0);
   n.get("friction", c.friction, 0.0, 2.0);
+  n.get("bounce_restitution", c.bounce_restitution, 0.0, 0.95);
+  n.get("bounce_speed_keep", c.bounce_speed_keep, 0.0, 1.0);
+  n.get("min_bounce_mps", c.min_bounce_mps, 0.01, 10.0);
   n.finish();
 }
 
 void read(config::Node& n, RobotSimConfig& c) {
   n.get("kicker_zone_depth_m", c.kicker_zone_depth_m, 0.0, 0.1);
   n.get("dribbler_release_distance_m", c.dribbler_release_distance_m, 0.001, 0.2);
+  n.get("reach_height_m", c.reach_height_m, 0.0, 0.2);
   n.get("kick_speed_sigma_mps", c.kick_speed_sigma_mps, 0.0, 5.0);
   n.finish();
 }

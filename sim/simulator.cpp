@@ -22,6 +22,7 @@ constexpr double kUnitsPerMetre = 10.0;
 constexpr double kWallThickness_m = 0.1;
 // Robots against robots and walls: plastic on plastic (no bounce).
 constexpr float kRobotFriction = 0.3f;
+constexpr double kGravity_mps2 = 9.81;
 
 // What a Box2D body is, in its user data.
 enum BodyTag : std::uintptr_t { kTagWall = 0, kTagBall = 1, kTagBlue = 2, kTagYellow = 3 };
@@ -60,10 +61,15 @@ bool robot_less(const SimRobot& a, TeamColor team, int id) {
 
 // Contact callbacks: sets each pair's restitution and friction (Box2D's max/sqrt mixing cannot
 // express "the ball bounces off walls, robots do not") and records who touched the ball last.
+// A chipped ball higher than a robot or a wall passes over it: no contact, no touch.
 class SimContactListener final : public b2ContactListener {
  public:
-  SimContactListener(const BallConfig& ball, AutoReferee* referee)
-      : ball_(ball), referee_(referee) {}
+  SimContactListener(const BallConfig& ball, AutoReferee* referee, double robot_height_m,
+                     double wall_height_m)
+      : ball_(ball),
+        referee_(referee),
+        robot_height_m_(robot_height_m),
+        wall_height_m_(wall_height_m) {}
 
   void BeginContact(b2Contact* contact) override {
     const BodyTag a = tag_of(contact->GetFixtureA()), b = tag_of(contact->GetFixtureB());
@@ -79,12 +85,20 @@ class SimContactListener final : public b2ContactListener {
       contact->SetRestitution(static_cast<float>(ball_.wall_restitution));
     } else {
       contact->SetRestitution(static_cast<float>(ball_.robot_restitution));
-      referee_->touched(other == kTagBlue ? TeamColor::kBlue : TeamColor::kYellow);
+      if (!over(other))
+        referee_->touched(other == kTagBlue ? TeamColor::kBlue : TeamColor::kYellow);
     }
   }
 
-  // A held ball does not bounce off its dribbler: the spinning bar soaks the bounce up.
   void PreSolve(b2Contact* contact, const b2Manifold*) override {
+    if (ball_height_m_ > 0.0) {
+      const BodyTag a = tag_of(contact->GetFixtureA()), b = tag_of(contact->GetFixtureB());
+      if ((a == kTagBall && over(b)) || (b == kTagBall && over(a))) {
+        contact->SetEnabled(false);  // for this step only: asked again in the next
+        return;
+      }
+    }
+    // A held ball does not bounce off its dribbler: the spinning bar soaks the bounce up.
     if (holder_ == nullptr) return;
     const b2Body* a = contact->GetFixtureA()->GetBody();
     const b2Body* b = contact->GetFixtureB()->GetBody();
@@ -95,10 +109,21 @@ class SimContactListener final : public b2ContactListener {
   }
   // The robot whose dribbler holds the ball, or null.
   void set_holder(const b2Body* holder) { holder_ = holder; }
+  // The gap under the ball (0 on the floor).
+  void set_ball_height(double height_m) { ball_height_m_ = height_m; }
 
  private:
+  // The ball is above this body.
+  [[nodiscard]] bool over(BodyTag body) const {
+    if (ball_height_m_ <= 0.0) return false;
+    return ball_height_m_ > (body == kTagWall ? wall_height_m_ : robot_height_m_);
+  }
+
   BallConfig ball_;
   AutoReferee* referee_;
+  double robot_height_m_;
+  double wall_height_m_;
+  double ball_height_m_ = 0.0;
   const b2Body* holder_ = nullptr;
 };
 
@@ -111,7 +136,7 @@ struct Simulator::Impl {
         radio_rng(Rng(seed).fork(3)),
         camera(c.camera, f, m, c.ball.radius_m, Rng(seed).fork(2)),
         referee(c.referee, f, c.ball.radius_m, m.radius_m),
-        listener(c.ball, &referee),
+        listener(c.ball, &referee, m.height_m, f.wall_height_m),
         world(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
     world->SetContactListener(&listener);
     world->SetAllowSleeping(false);
@@ -128,6 +153,9 @@ struct Simulator::Impl {
   }
   [[nodiscard]] Vec2 ball_pos() const { return from_b2(ball->GetPosition()); }
   [[nodiscard]] Vec2 ball_vel() const { return from_b2(ball->GetLinearVelocity()); }
+  [[nodiscard]] BallTruth ball_truth() const {
+    return {ball_pos(), ball_vel(), ball_z, ball_vz, over_goal};
+  }
   [[nodiscard]] bool ball_at_front(const SimRobot& r) const;
   [[nodiscard]] Vec2 held_ball_point(const Pose2& robot) const {
     return robot_to_field_point(robot, {model.front_distance_m + config.ball.radius_m, 0.0});
@@ -141,13 +169,20 @@ struct Simulator::Impl {
     ball->SetLinearVelocity(to_b2(vel_mps));
     ball->SetAwake(true);
     sliding = false;
+    ball_z = 0.0;
+    ball_vz = 0.0;
+    over_goal = false;
     release_ball();
   }
+  [[nodiscard]] bool airborne() const { return ball_z > 0.0 || ball_vz > 0.0; }
+  // The ball in reach of a kicker or dribbler: on the floor or low enough.
+  [[nodiscard]] bool ball_reachable() const { return ball_z <= config.robot.reach_height_m; }
   void clear_spot(const Vec2& spot_m);
   void change_ends();
   void drive(SimRobot& r, double dt_s);
   void dribble(SimRobot& r, double dt_s);
   void roll_ball(double dt_s);
+  void fly_ball(double dt_s);
   void kick_and_capture();
   void substep(const Simulator& owner);
   [[nodiscard]] TruthState truth() const;
@@ -169,6 +204,9 @@ struct Simulator::Impl {
   std::uint64_t frame = 0;
   bool sliding = false;           // the ball slides after a kick until it rolls
   double rolling_from_mps = 0.0;  // the speed at which it starts rolling
+  double ball_z = 0.0;            // a chipped ball: the gap under it ...
+  double ball_vz = 0.0;           // ... and its vertical speed
+  bool over_goal = false;         // it crossed a goal line above the goal
   std::vector<GoalEvent> goals;
   std::uint64_t lost_commands = 0;  // packets the simulated radio lost
   std::vector<RefereeMessage> referee_messages;
@@ -332,6 +370,7 @@ void Simulator::Impl::dribble(SimRobot& r, double dt_s) {
 }
 
 void Simulator::Impl::roll_ball(double dt_s) {
+  if (airborne()) return;  // no floor under it
   // Floor friction as a constant deceleration (Coulomb rolling resistance), which stops the ball
   // at v^2 / (2 a) as on a carpet; Box2D's linear damping would be proportional to speed instead.
   const Vec2 v = ball_vel();
@@ -343,7 +382,20 @@ void Simulator::Impl::roll_ball(double dt_s) {
   ball->SetLinearVelocity(to_b2(v * (new_speed / speed)));
 }
 
+void Simulator::Impl::fly_ball(double dt_s) {
+  if (!airborne()) return;
+  // Exact for constant gravity within the step; the landing is at the step's end.
+  ball_z += ball_vz * dt_s - 0.5 * kGravity_mps2 * dt_s * dt_s;
+  ball_vz -= kGravity_mps2 * dt_s;
+  if (ball_z > 0.0) return;
+  ball_z = 0.0;
+  const double up_mps = -ball_vz * config.ball.bounce_restitution;
+  ball_vz = up_mps >= config.ball.min_bounce_mps ? up_mps : 0.0;
+  ball->SetLinearVelocity(to_b2(ball_vel() * config.ball.bounce_speed_keep));
+}
+
 void Simulator::Impl::kick_and_capture() {
+  if (!ball_reachable()) return;  // over every kicker and dribbler
   bool held = false;
   for (const SimRobot& r : robots) held = held || r.holding;
   for (SimRobot& r : robots) {
@@ -360,9 +412,12 @@ void Simulator::Impl::kick_and_capture() {
     }
     referee.touched(r.team);
     if (kick) {
-      // A flat kick (chip kicks are flat too: the simulation is 2-D): the ball leaves along the
-      // heading at the commanded speed, from just in front of the robot.
-      double speed = std::min(c.kick_speed_mps, model.max_kick_speed_mps);
+      // The ball leaves along the heading at the commanded speed, from just in front of the
+      // robot: flat, or chipped (when the robot has a chipper) at its angle, the speed split
+      // between along the floor and up. A chip without a chipper is a flat kick.
+      const bool chip = c.chip && model.max_chip_speed_mps > 0.0;
+      double speed =
+          std::min(c.kick_speed_mps, chip ? model.max_chip_speed_mps : model.max_kick_speed_mps);
       if (config.robot.kick_speed_sigma_mps > 0.0)
         speed = std::max(0.0, speed + rng.gaussian(config.robot.kick_speed_sigma_mps));
       const Pose2 p = pose_of(r.body);
@@ -370,10 +425,17 @@ void Simulator::Impl::kick_and_capture() {
       const Vec2 b = field_to_robot_point(p, ball_pos());
       const double min_x = model.front_distance_m + config.ball.radius_m + 0.001;
       if (b.x() < min_x) ball->SetTransform(to_b2(robot_to_field_point(p, {min_x, b.y()})), 0.0f);
-      ball->SetLinearVelocity(to_b2(heading * speed));
       release_ball();
-      sliding = config.ball.sliding_decel_mps2 > 0.0;
-      rolling_from_mps = speed * config.ball.rolling_speed_ratio;
+      if (chip) {
+        const double angle = model.chip_angle_deg * kPi / 180.0;
+        ball->SetLinearVelocity(to_b2(heading * (speed * std::cos(angle))));
+        ball_vz = speed * std::sin(angle);
+        sliding = false;
+      } else {
+        ball->SetLinearVelocity(to_b2(heading * speed));
+        sliding = config.ball.sliding_decel_mps2 > 0.0;
+        rolling_from_mps = speed * config.ball.rolling_speed_ratio;
+      }
       r.kick_ready_s = t_s + model.kick_cooldown_s;
       return;  // one kick per step
     }
@@ -387,10 +449,12 @@ void Simulator::Impl::substep(const Simulator& owner) {
   for (SimRobot& r : robots) drive(r, dt_s);
   for (SimRobot& r : robots) dribble(r, dt_s);
   roll_ball(dt_s);
+  fly_ball(dt_s);
   const b2Body* holder = nullptr;
   for (const SimRobot& r : robots)
     if (r.holding) holder = r.body;
   listener.set_holder(holder);
+  listener.set_ball_height(ball_z);
   // A held ball moves with its robot: continuous collision between the two would rewind the robot
   // to the time of impact in every step (Box2D's TOI sub-stepping) and shake its turn.
   ball->SetBullet(holder == nullptr);
@@ -398,14 +462,21 @@ void Simulator::Impl::substep(const Simulator& owner) {
               config.physics.position_iterations);
   t_s += dt_s;
   kick_and_capture();
-  if (auto goal = referee.observe_ball(t_s, ball_pos())) goals.push_back(*goal);
+  const Vec2 b = ball_pos();
+  if (std::abs(b.x()) < field.half_length_m()) {
+    over_goal = false;
+  } else if (ball_z > field.wall_height_m &&
+             std::abs(b.y()) < 0.5 * field.goal_width_m + field.goal_wall_thickness_m) {
+    over_goal = true;
+  }
+  if (auto goal = referee.observe_ball(t_s, b, over_goal)) goals.push_back(*goal);
   if (observer) observer(owner);
 }
 
 TruthState Simulator::Impl::truth() const {
   TruthState s;
   s.t_s = t_s;
-  s.ball = {ball_pos(), ball_vel()};
+  s.ball = ball_truth();
   s.robots.reserve(robots.size());
   for (const SimRobot& r : robots) {
     s.robots.push_back({r.team, r.id, pose_of(r.body), from_b2(r.body->GetLinearVelocity()),
@@ -564,8 +635,7 @@ void Simulator::step() {
   const bool blue_positive = s.referee.defends_positive_x(TeamColor::kBlue);
   // The robots only while a placement is watched (truth() allocates).
   const TruthState truth = s.referee.watching_placement() ? s.truth() : TruthState{};
-  const std::optional<Vec2> spot =
-      s.referee.update(s.t_s, BallTruth{s.ball_pos(), s.ball_vel()}, truth.robots);
+  const std::optional<Vec2> spot = s.referee.update(s.t_s, s.ball_truth(), truth.robots);
   if (s.referee.defends_positive_x(TeamColor::kBlue) != blue_positive) s.change_ends();
   if (spot) {
     s.clear_spot(*spot);
@@ -585,7 +655,7 @@ TruthState Simulator::truth() const {
   return impl_->truth();
 }
 BallTruth Simulator::ball() const {
-  return {impl_->ball_pos(), impl_->ball_vel()};
+  return impl_->ball_truth();
 }
 
 std::optional<RobotTruth> Simulator::robot(TeamColor team, int id) const {

@@ -12,6 +12,10 @@ max_angular_accel_radps2: 50.0
 # Under the rules' 6.5 m/s with margin for the kicker's spread (sim.robot.kick_speed_sigma_mps).
 max_kick_speed_mps: 6.2
 kick_cooldown_s: 0.25
+# A chip kicker: 45 degrees up at up to 5.5 m/s lands 3.1 m away (v^2 / g), over a robot
+# from about 0.3 m on; the first bounce keeps half its vertical speed (sim.yaml ball).
+max_chip_speed_mps: 5.5
+chip_angle_deg: 45.0
 dribbler_hold_force_n: 1.0
 dribbler_max_turn_radps: 6.0
 wheel_angles_deg: [57, 135, 225, 303]

@@ -13,6 +13,8 @@ void read(config::Node& n, RobotModel& m) {
   n.get("max_angular_accel_radps2", m.max_angular_accel_radps2, 0.1, 1000.0);
   n.get("max_kick_speed_mps", m.max_kick_speed_mps, 0.0, 15.0);
   n.get("kick_cooldown_s", m.kick_cooldown_s, 0.0, 10.0);
+  n.get("max_chip_speed_mps", m.max_chip_speed_mps, 0.0, 15.0);
+  n.get("chip_angle_deg", m.chip_angle_deg, 5.0, 85.0);
   n.get("dribbler_hold_force_n", m.dribbler_hold_force_n, 0.0, 20.0);
   n.get("dribbler_max_turn_radps", m.dribbler_max_turn_radps, 0.0, 100.0);
   n.get("wheel_angles_deg", m.wheel_angles_deg);

@@ -128,18 +128,18 @@ TEST(CameraModel, BallUnderOrBehindARobotIsNotSeen) {
       {TeamColor::kBlue, 0, {{1.0, 0.0}, 0.0}, {0.0, 0.0}, 0.0, false}};
   const double touching = model.radius_m + kBallRadius_m + 0.002;
   // Under the robot.
-  EXPECT_TRUE(camera.occluded(0, {1.03, 0.01}, robots));
+  EXPECT_TRUE(camera.occluded(0, {1.03, 0.01}, 0.0, robots));
   // Just behind it as seen from the camera above the centre: in its shadow.
-  EXPECT_TRUE(camera.occluded(0, {1.0 + touching, 0.0}, robots));
+  EXPECT_TRUE(camera.occluded(0, {1.0 + touching, 0.0}, 0.0, robots));
   // In front of it, beside it, far from it.
-  EXPECT_FALSE(camera.occluded(0, {1.0 - touching, 0.0}, robots));
-  EXPECT_FALSE(camera.occluded(0, {1.0, touching + 0.03}, robots));
-  EXPECT_FALSE(camera.occluded(0, {-0.5, 0.4}, robots));
+  EXPECT_FALSE(camera.occluded(0, {1.0 - touching, 0.0}, 0.0, robots));
+  EXPECT_FALSE(camera.occluded(0, {1.0, touching + 0.03}, 0.0, robots));
+  EXPECT_FALSE(camera.occluded(0, {-0.5, 0.4}, 0.0, robots));
   // A camera straight above the robot sees a ball touching it on any side.
   CameraModel low(config, FieldGeometry{}, model, kBallRadius_m, Rng(1));
   const std::vector<RobotTruth> centre{
       {TeamColor::kBlue, 0, {{0.0, 0.0}, 0.0}, {0.0, 0.0}, 0.0, false}};
-  EXPECT_FALSE(low.occluded(0, {touching, 0.0}, centre));
+  EXPECT_FALSE(low.occluded(0, {touching, 0.0}, 0.0, centre));
 
   // And the frames leave the hidden ball out, unless occlusion is off.
   TruthState s;

@@ -19,8 +19,13 @@ struct RobotModel {
   double max_accel_mps2 = 3.0;
   double max_angular_speed_radps = 8.0;
   double max_angular_accel_radps2 = 30.0;
-  double max_kick_speed_mps = 6.0;       // the SSL limit is 6.5 m/s
-  double kick_cooldown_s = 0.3;          // kicker recharge between kicks
+  double max_kick_speed_mps = 6.0;  // the SSL limit is 6.5 m/s
+  double kick_cooldown_s = 0.3;     // kicker recharge between kicks
+  // The chip kicker: the ball leaves at chip_angle_deg above the floor at up to this speed (along
+  // its flight; it lands v^2 sin(2a) / g away). 0: no chipper (the 2002 robot), a chip command
+  // kicks flat.
+  double max_chip_speed_mps = 0.0;
+  double chip_angle_deg = 45.0;
   double dribbler_hold_force_n = 0.6;    // the pull the dribbler resists before it loses the ball
   double dribbler_max_turn_radps = 4.0;  // turn rate at which a dribbled ball is still held
   // Omni wheels: angle of each wheel's axle position from the robot's +x, counter-clockwise.

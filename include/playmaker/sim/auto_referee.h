@@ -56,7 +56,8 @@ class AutoReferee {
   // The ball after a physics step. Returns the goal when the ball has just fully crossed a goal
   // line inside the goal and the goal counts (in play; or always when the referee is off, once
   // per entry into a goal).
-  std::optional<GoalEvent> observe_ball(double t_s, const Vec2& ball_m);
+  // A ball `over_goal` (it crossed the line above the goal: BallTruth::over_goal) is no goal.
+  std::optional<GoalEvent> observe_ball(double t_s, const Vec2& ball_m, bool over_goal = false);
   // A robot of `team` touched the ball (for free kicks after the ball out).
   void touched(TeamColor team) { last_touch_ = team; }
   // The team that touched the ball last since the last restart; nullopt: nobody yet.
@@ -139,7 +140,7 @@ class AutoReferee {
   // The end of a STOP: the restart it was for; the placement when the ball is off its spot.
   [[nodiscard]] std::optional<Vec2> take_restart(double t_s, const Vec2& ball_m);
   // The ball in play: out of the field, or no progress for too long.
-  void watch_ball(double t_s, const Vec2& ball_m);
+  void watch_ball(double t_s, const Vec2& ball_m, bool over_goal);
   void issue(double t_s, RefereeCommand command, std::optional<Vec2> designated = std::nullopt);
   // A NORMAL_START or FORCE_START in a stage before a half: the half begins.
   void begin_half_if_before(double t_s);

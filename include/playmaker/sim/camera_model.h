@@ -29,7 +29,8 @@ class CameraModel {
 
   // True when a robot hides the ball from camera `camera` (the segment from the camera to the
   // ball's centre passes through a robot's body, taken as a cylinder of the robot's radius).
-  [[nodiscard]] bool occluded(int camera, const Vec2& ball_m,
+  // `ball_height_m`: the gap under a ball in the air (0 on the floor).
+  [[nodiscard]] bool occluded(int camera, const Vec2& ball_m, double ball_height_m,
                               const std::vector<RobotTruth>& robots) const;
   // Whether camera `camera` sees the point (two cameras: each its half plus the overlap).
   [[nodiscard]] bool in_view(int camera, const Vec2& p_m) const;

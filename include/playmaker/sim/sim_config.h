@@ -31,6 +31,13 @@ struct BallConfig {
   double wall_restitution = 0.6;   // ball against walls and goal walls, 0..1
   double robot_restitution = 0.4;  // ball against a robot's body, 0..1
   double friction = 0.1;           // Coulomb friction of the ball against walls and robots
+  // A chipped ball in the air: it flies over robots and goals lower than it (RobotModel::height_m,
+  // FieldGeometry::wall_height_m) and meets the floor again keeping `bounce_restitution` of its
+  // vertical speed and `bounce_speed_keep` of its speed along the floor, until a bounce would be
+  // slower than `min_bounce_mps`, when it rolls.
+  double bounce_restitution = 0.5;
+  double bounce_speed_keep = 0.8;
+  double min_bounce_mps = 0.3;
 
   bool operator==(const BallConfig&) const = default;
 };
@@ -40,6 +47,8 @@ struct RobotSimConfig {
   double kicker_zone_depth_m = 0.01;
   // A dribbled ball pulled further than this from its held position is lost.
   double dribbler_release_distance_m = 0.02;
+  // The kicker and dribbler reach a ball in the air only this low (the gap under it, m).
+  double reach_height_m = 0.03;
   // Gaussian spread of the kick speed (0: every kick at exactly the commanded speed).
   double kick_speed_sigma_mps = 0.0;
 

@@ -23,6 +23,11 @@ struct RobotTruth {
 struct BallTruth {
   Vec2 pos_m{0.0, 0.0};
   Vec2 vel_mps{0.0, 0.0};
+  // A chipped ball in the air: the gap under it (0 on the floor) and its vertical speed; and
+  // whether it crossed a goal line above the goal (out of play, not a goal).
+  double height_m = 0.0;
+  double vel_z_mps = 0.0;
+  bool over_goal = false;
 
   bool operator==(const BallTruth&) const = default;
 };
