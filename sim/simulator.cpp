@@ -22,7 +22,6 @@ constexpr double kUnitsPerMetre = 10.0;
 constexpr double kWallThickness_m = 0.1;
 // Robots against robots and walls: plastic on plastic (no bounce).
 constexpr float kRobotFriction = 0.3f;
-constexpr double kGravity_mps2 = 9.81;
 
 // What a Box2D body is, in its user data.
 enum BodyTag : std::uintptr_t { kTagWall = 0, kTagBall = 1, kTagBlue = 2, kTagYellow = 3 };
@@ -385,11 +384,25 @@ void Simulator::Impl::roll_ball(double dt_s) {
 void Simulator::Impl::fly_ball(double dt_s) {
   if (!airborne()) return;
   // Exact for constant gravity within the step; the landing is at the step's end.
+  const double was_m = ball_z;
   ball_z += ball_vz * dt_s - 0.5 * kGravity_mps2 * dt_s * dt_s;
   ball_vz -= kGravity_mps2 * dt_s;
-  if (ball_z > 0.0) return;
-  ball_z = 0.0;
+  // Coming down onto a robot's top (its centre over the robot's disc) it bounces off the top.
+  double floor_m = 0.0;
+  const double top_m = model.height_m;
+  if (was_m >= top_m && ball_z < top_m) {
+    const Vec2 b = ball_pos();
+    for (const SimRobot& r : robots)
+      if ((from_b2(r.body->GetPosition()) - b).squaredNorm() < model.radius_m * model.radius_m)
+        floor_m = top_m;
+  }
+  if (ball_z > floor_m) return;
+  ball_z = floor_m;
   const double up_mps = -ball_vz * config.ball.bounce_restitution;
+  if (floor_m > 0.0) {
+    ball_vz = up_mps;  // off a robot's top it keeps its speed along: it rolls off
+    return;
+  }
   ball_vz = up_mps >= config.ball.min_bounce_mps ? up_mps : 0.0;
   ball->SetLinearVelocity(to_b2(ball_vel() * config.ball.bounce_speed_keep));
 }

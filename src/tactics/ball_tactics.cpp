@@ -155,8 +155,15 @@ class Pass final : public TacticWith<Pass, int> {
     std::optional<KickOrder> order = shoot_order(cfg, v);
     order->aim_tolerance_rad = cfg.pass.aim_tolerance_rad;
     order->lateral_tolerance_m = cfg.pass.lateral_tolerance_m;
-    order->again_after_s = -1.0;                        // the receiver has it now
-    if (mate && !kick_now(ctx, aim, v)) order.reset();  // hold it, facing the receiver
+    order->again_after_s = -1.0;  // the receiver has it now
+    // Until the kicker is armed, chip when that is the way (kept through the kick run).
+    if (mate && !committed_ && !skill_.kicked()) chip_ = chip_plan(ctx, aim, v);
+    if (chip_) {
+      order->speed_mps = chip_->speed_mps;
+      order->chip = true;
+    } else if (mate && !kick_now(ctx, aim, v)) {
+      order.reset();  // hold it, facing the receiver
+    }
     const auto k = skill_.run(ctx, robot, aim, order);
     committed_ = k.committed;
     return apply_rules(ctx, robot, Result{k.intent, kick_status(k, Status::kCompleted)},
@@ -175,13 +182,29 @@ class Pass final : public TacticWith<Pass, int> {
     if (holding_since_t_s_ < 0.0 && skill_.phase() == BallSkill::Phase::kHolding)
       holding_since_t_s_ = now;
     if (holding_since_t_s_ >= 0.0 && now - holding_since_t_s_ >= p.max_wait_s) return true;
+    return flat_safe(ctx, aim, speed_mps);
+  }
+  // The flat pass would be pass.safe_lead_s ahead of every opponent all the way.
+  static bool flat_safe(const Context& ctx, const Vec2& aim, double speed_mps) {
     const double touch = ctx.config.robot.radius_m + ctx.config.common.ball_radius_m;
     return pass_lead_s(ctx.world.ball.pos_m, aim, speed_mps,
                        ctx.config.common.ball_rolling_decel_mps2, ctx.world.them, ctx.config.robot,
-                       touch, p.opponent_reaction_s) >= p.safe_lead_s;
+                       touch, ctx.config.pass.opponent_reaction_s) >= ctx.config.pass.safe_lead_s;
+  }
+  // A chip over the opponent on the way, when the robot has a chipper and the flat pass is not
+  // safe (PassConfig::chip_over_blockers).
+  static std::optional<ChipPlan> chip_plan(const Context& ctx, const Vec2& aim, double speed_mps) {
+    const TacticsConfig& cfg = ctx.config;
+    if (!cfg.pass.chip_over_blockers || cfg.robot.max_chip_speed_mps <= 0.0) return std::nullopt;
+    if (flat_safe(ctx, aim, speed_mps)) return std::nullopt;
+    const Vec2 ball = ctx.world.ball.pos_m;
+    return chip_over(ball, aim, ctx.world.them, cfg.robot,
+                     cfg.robot.radius_m + cfg.common.ball_radius_m, cfg.pass.chip_clearance_m,
+                     (aim - ball).norm() + cfg.pass.chip_max_beyond_m);
   }
 
   BallSkill skill_;
+  std::optional<ChipPlan> chip_;     // this pass is a chip
   double holding_since_t_s_ = -1.0;  // when the skill first held the ball (world time)
   bool committed_ = false;           // the kicker was armed last frame: keep the order
   bool restart_ = false;             // run before normal play: a restart's kick

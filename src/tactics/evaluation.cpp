@@ -146,6 +146,41 @@ double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps, doubl
   return lead;
 }
 
+std::optional<ChipPlan> chip_over(const Vec2& from_m, const Vec2& to_m,
+                                  std::span<const world::RobotState> opponents,
+                                  const RobotModel& model, double touch_radius_m,
+                                  double clearance_m, double max_landing_m) {
+  if (model.max_chip_speed_mps <= 0.0) return std::nullopt;
+  const Vec2 delta = to_m - from_m;
+  const double d = delta.norm();
+  if (d < 1e-6) return std::nullopt;
+  const Vec2 dir = delta / d;
+  const double tan_a = std::tan(model.chip_angle_deg * kPi / 180.0);
+  const double over_m = model.height_m + clearance_m;
+  // The flight x tan(a) (1 - x / D) is at least `over_m` at x when D >= x / (1 - over_m / (x tan
+  // a)).
+  const auto landing_over = [&](double x) {
+    const double rest = 1.0 - over_m / (x * tan_a);
+    return rest > 0.0 ? x / rest : std::numeric_limits<double>::infinity();
+  };
+  double landing = 0.0;
+  for (const auto& o : opponents) {
+    const Vec2 rel = o.pose.pos_m - from_m;
+    const double s = rel.dot(dir), l = std::abs(cross(dir, rel));
+    if (l >= touch_radius_m || s + touch_radius_m <= 0.0 || s - touch_radius_m >= d) continue;
+    // Its touch circle spans [s - w, s + w] of the track; the flight is concave, so the two ends
+    // ask the most of it.
+    const double w = std::sqrt(touch_radius_m * touch_radius_m - l * l);
+    const double near = s - w, far = s + w;
+    if (near <= 0.0) return std::nullopt;  // at the kicker: the ball cannot rise over it
+    landing = std::max({landing, landing_over(near), landing_over(far)});
+  }
+  if (landing <= 0.0) return std::nullopt;
+  const double max_m = std::min(max_landing_m, chip_distance_m(model, model.max_chip_speed_mps));
+  if (!(landing <= max_m)) return std::nullopt;
+  return ChipPlan{landing, chip_speed_mps(model, landing)};
+}
+
 double time_to_reach_s(const world::RobotState& robot, const Vec2& target_m,
                        const RobotModel& model) {
   const Vec2 delta = target_m - robot.pose.pos_m;

@@ -326,6 +326,7 @@ BallSkill::Out BallSkill::command_for(Phase phase, const Lineup& l, const Limits
   }
   if (armed) {
     in.kick_speed_mps = kick->speed_mps;
+    in.chip = kick->chip;
     out.committed = true;
   }
   return out;

@@ -64,6 +64,9 @@ void read(config::Node& n, PassConfig& c) {
   n.get("max_wait_s", c.max_wait_s, 0.0, 10.0);
   n.get("safe_lead_s", c.safe_lead_s, -1.0, 2.0);
   n.get("opponent_reaction_s", c.opponent_reaction_s, 0.0, 1.0);
+  n.get("chip_over_blockers", c.chip_over_blockers);
+  n.get("chip_clearance_m", c.chip_clearance_m, 0.0, 1.0);
+  n.get("chip_max_beyond_m", c.chip_max_beyond_m, 0.0, 5.0);
   n.finish();
   if (c.max_kick_speed_mps < c.min_kick_speed_mps)
     throw n.error("max_kick_speed_mps", "must be at least min_kick_speed_mps");

@@ -20,6 +20,7 @@
 #include <limits>
 #include <string>
 
+#include "app_config.h"
 #include "harness.h"
 #include "playmaker/core/random.h"
 #include "playmaker/play/ast.h"
@@ -54,8 +55,8 @@ bool inside(const FieldGeometry& f, const Vec2& p, double margin_m) {
 void print_frame(app::Harness& loop, std::uint64_t seed, int frame, bool kicked) {
   const auto b = loop.sim().ball();
   const auto touch = loop.sim().last_touch();
-  std::printf("seed %llu f%3d ball (%.2f %.2f) v %.2f kicked %d touch %s |",
-              static_cast<unsigned long long>(seed), frame, b.pos_m.x(), b.pos_m.y(),
+  std::printf("seed %llu f%3d ball (%.2f %.2f) z %.2f v %.2f kicked %d touch %s |",
+              static_cast<unsigned long long>(seed), frame, b.pos_m.x(), b.pos_m.y(), b.height_m,
               b.vel_mps.norm(), kicked ? 1 : 0,
               touch ? std::string(to_string(*touch)).c_str() : "-");
   for (const auto& t : loop.sim().truth().robots)
@@ -64,8 +65,9 @@ void print_frame(app::Harness& loop, std::uint64_t seed, int frame, bool kicked)
   for (const auto& t : loop.controller(TeamColor::kYellow).trace().robots)
     std::printf(" | Y%d %s", t.id, t.tactic.c_str());
   for (const auto& t : loop.controller(TeamColor::kBlue).trace().robots)
-    std::printf(" | B%d %s tgt (%.2f %.2f) k%.1f", t.id, t.tactic.c_str(),
-                t.intent.target.pos_m.x(), t.intent.target.pos_m.y(), t.intent.kick_speed_mps);
+    std::printf(" | B%d %s tgt (%.2f %.2f) k%.1f%s", t.id, t.tactic.c_str(),
+                t.intent.target.pos_m.x(), t.intent.target.pos_m.y(), t.intent.kick_speed_mps,
+                t.intent.chip ? " chip" : "");
   std::printf("\n");
 }
 
@@ -162,33 +164,70 @@ Trial pass_once(const app::AppConfig& config, std::uint64_t seed, bool verbose) 
 constexpr int kGoal = 80;
 constexpr int kFloor = 65;
 
-TEST(PassUnderPressure, PassPastAPresserAndAMarkerIsReceived) {
-  const app::AppConfig config = default_app_config();
+struct Tally {
+  int received = 0, intercepted = 0, lost = 0;
+};
+
+// The 100 seeds (or PLAYMAKER_PRESSURE_SEED's one, which must be received).
+Tally run_trials(const app::AppConfig& config, const char* label) {
   const bool verbose = std::getenv("PLAYMAKER_SCENARIO_VERBOSE") != nullptr;
   const bool list = std::getenv("PLAYMAKER_PRESSURE_LIST") != nullptr;
-  if (const char* only = std::getenv("PLAYMAKER_PRESSURE_SEED")) {
-    const Trial t = pass_once(config, std::strtoull(only, nullptr, 10), verbose);
-    std::printf("outcome: %s\n", t.outcome == Outcome::kReceived ? "received" : t.why.c_str());
-    EXPECT_EQ(t.outcome, Outcome::kReceived);
+  Tally n;
+  std::uint64_t first = 1, last = 100;
+  if (const char* only = std::getenv("PLAYMAKER_PRESSURE_SEED"))
+    first = last = std::strtoull(only, nullptr, 10);
+  for (std::uint64_t seed = first; seed <= last; ++seed) {
+    const Trial t = pass_once(config, seed, verbose);
+    n.received += t.outcome == Outcome::kReceived ? 1 : 0;
+    n.intercepted += t.outcome == Outcome::kIntercepted ? 1 : 0;
+    n.lost += t.outcome == Outcome::kLost ? 1 : 0;
+    if (list && t.outcome != Outcome::kReceived)
+      std::printf("%s seed %llu: %s\n", label, static_cast<unsigned long long>(seed),
+                  t.why.c_str());
+  }
+  std::printf(
+      "%s passes under pressure: received %d, intercepted %d, lost %d / %d (issue 17 asks "
+      "%d %%)\n",
+      label, n.received, n.intercepted, n.lost, static_cast<int>(last - first + 1), kGoal);
+  ::testing::Test::RecordProperty("received", n.received);
+  ::testing::Test::RecordProperty("intercepted", n.intercepted);
+  ::testing::Test::RecordProperty("lost", n.lost);
+  return n;
+}
+
+TEST(PassUnderPressure, PassPastAPresserAndAMarkerIsReceived) {
+  const Tally n = run_trials(default_app_config(), "2002");
+  if (std::getenv("PLAYMAKER_PRESSURE_SEED")) {
+    EXPECT_EQ(n.received, 1);
     return;
   }
-  int received = 0, intercepted = 0, lost = 0;
-  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
-    const Trial t = pass_once(config, seed, verbose);
-    received += t.outcome == Outcome::kReceived ? 1 : 0;
-    intercepted += t.outcome == Outcome::kIntercepted ? 1 : 0;
-    lost += t.outcome == Outcome::kLost ? 1 : 0;
-    if (list && t.outcome != Outcome::kReceived)
-      std::printf("seed %llu: %s\n", static_cast<unsigned long long>(seed), t.why.c_str());
-  }
-  RecordProperty("received_of_100", received);
-  RecordProperty("intercepted_of_100", intercepted);
-  RecordProperty("lost_of_100", lost);
-  std::printf(
-      "passes under pressure: received %d, intercepted %d, lost %d / 100 (issue 17 asks %d)\n",
-      received, intercepted, lost, kGoal);
-  // The issue's 80 is not reached yet: this holds today's rate so that it does not slip back.
-  EXPECT_GE(received, kFloor);
+  // The issue's 80 is not reached with the 2002 robot: this holds today's rate so that it does
+  // not slip back.
+  EXPECT_GE(n.received, kFloor);
+}
+
+// The same trials with today's Division B robot (config/div_b.yaml: 3 m/s at 3.5 m/s², a 5 m/s
+// chipper) in the middle of its field, passing flat as shipped and chipping over the opponent on
+// the lane (tactics/pass.yaml chip_over_blockers, evaluation.h chip_over). Today flat 58 of 100
+// (the marker touched 19 passes and took the ball before 6 kicks, the presser 8 and 4, 5 not
+// kicked), chipped 60: the chip goes at once, so no ball is taken before the kick, but it clears
+// the marker only to come down on the receiver (the marker stands 0.25-0.35 m in front of it: a
+// 45-degree chip over the marker lands within a few centimetres of the receiver's front), and the
+// marker touched 29 of the bounces. Chipping once the 2 s wait ran out instead: 50. The receiver
+// does not see the flight: vision puts a ball in the air where the camera's ray through it meets
+// the floor (with the camera 20 m up instead of 4: chipped 67), and the world model tracks it as
+// rolling. A 3-D ball estimate and a receiver that meets a chip after its bounce are what it
+// needs; so the chip ships off.
+TEST(PassUnderPressure, WithTodaysDivisionBRobotFlatOrChipped) {
+  app::AppConfig config = app::load_app_config(*app::division_config_path("b"));
+  ASSERT_GT(config.robot.max_chip_speed_mps, 0.0);
+  ASSERT_FALSE(config.tactics.pass.chip_over_blockers);
+  const Tally flat = run_trials(config, "division b, flat");
+  config.tactics.pass.chip_over_blockers = true;
+  const Tally chipped = run_trials(config, "division b, chipped");
+  if (std::getenv("PLAYMAKER_PRESSURE_SEED")) return;
+  EXPECT_GE(flat.received, 55);
+  EXPECT_GE(chipped.received, 55);
 }
 
 }  // namespace

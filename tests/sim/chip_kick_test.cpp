@@ -146,6 +146,37 @@ TEST(ChipKick, ClearsARobotInItsFlightThatAFlatKickHits) {
   }
 }
 
+TEST(ChipKick, ComingDownOnARobotItBouncesOffItsTop) {
+  const RobotModel model = chipper();
+  const SimConfig config = quiet_config();
+  Simulator sim(config, big_field(), model, 1);
+  const Pose2 pose{{-2.0, 0.0}, 0.0};
+  sim.add_robot(TeamColor::kBlue, 0, pose);
+  const Vec2 start = front_ball(model, config, pose);
+  // A robot standing where a 4 m/s chip comes down through the height of its top (at 45 degrees
+  // the ball is x (1 - x / D) up, D the landing).
+  const double landing = 4.0 * 4.0 / kG, top = model.height_m;
+  const double at = 0.5 * landing * (1.0 + std::sqrt(1.0 - 4.0 * top / landing));
+  sim.add_robot(TeamColor::kYellow, 0, {start + Vec2(at, 0.0), kPi});
+  sim.place_ball(start);
+  sim.set_commands(one_command(TeamColor::kBlue, chip(4.0)));
+  kick(sim);
+  double lowest_over_m = 1.0;
+  bool was_over = false;
+  for (int i = 0; i < 120; ++i) {
+    sim.step();
+    const BallTruth b = sim.ball();
+    const auto r = sim.robot(TeamColor::kYellow, 0);
+    if ((b.pos_m - r->pose.pos_m).norm() < model.radius_m) {
+      was_over = true;
+      lowest_over_m = std::min(lowest_over_m, b.height_m);
+    }
+  }
+  EXPECT_TRUE(was_over);
+  EXPECT_GE(lowest_over_m, model.height_m - 1e-9) << "never inside the robot";
+  EXPECT_GT(sim.ball().pos_m.x(), start.x() + at + model.radius_m) << "went on over its top";
+}
+
 TEST(ChipKick, NoChipperKicksFlat) {
   const RobotModel model;  // the 2002 robot: max_chip_speed_mps 0
   ASSERT_EQ(model.max_chip_speed_mps, 0.0);

@@ -76,6 +76,47 @@ TEST(BallTravel, TimeToRollADistanceOrInfinityShortOfIt) {
   EXPECT_TRUE(std::isinf(ball_travel_time_s(5.1, 2.0, 0.4)));
 }
 
+RobotModel chipper() {
+  RobotModel m;
+  m.max_chip_speed_mps = 5.0;
+  m.chip_angle_deg = 45.0;
+  return m;
+}
+
+TEST(ChipOver, ClearsAnOpponentOnTheWayWithTheShortestLanding) {
+  const RobotModel m = chipper();
+  const double touch = m.radius_m + 0.0215, clearance = 0.03;
+  const std::array<world::RobotState, 1> on_lane{robot_at(0, {1.0, 0.03})};
+  const auto plan = chip_over({0.0, 0.0}, {1.5, 0.0}, on_lane, m, touch, clearance, 2.0);
+  ASSERT_TRUE(plan.has_value());
+  // Over the opponent's touch circle from end to end, just: at its far end the ball is exactly
+  // the clearance above its top.
+  const double w = std::sqrt(touch * touch - 0.03 * 0.03);
+  EXPECT_GE(chip_height_m(m, plan->landing_m, 1.0 - w), m.height_m + clearance - 1e-9);
+  EXPECT_NEAR(chip_height_m(m, plan->landing_m, 1.0 + w), m.height_m + clearance, 1e-9);
+  EXPECT_NEAR(chip_distance_m(m, plan->speed_mps), plan->landing_m, 1e-9);
+  EXPECT_GT(plan->landing_m, 1.0 + w);
+}
+
+TEST(ChipOver, NoChipWhereNoneIsNeededOrNoneCanClear) {
+  const RobotModel m = chipper();
+  const double touch = m.radius_m + 0.0215;
+  // Nobody on the way (one beside it, one behind the kicker, one past the target).
+  const std::array<world::RobotState, 3> clear{robot_at(0, {0.7, 0.5}), robot_at(1, {-0.4, 0.0}),
+                                               robot_at(2, {2.0, 0.0})};
+  EXPECT_FALSE(chip_over({0.0, 0.0}, {1.5, 0.0}, clear, m, touch, 0.03, 2.0).has_value());
+  // One right at the kick: the ball cannot rise over it.
+  const std::array<world::RobotState, 1> at_kick{robot_at(0, {0.15, 0.0})};
+  EXPECT_FALSE(chip_over({0.0, 0.0}, {1.5, 0.0}, at_kick, m, touch, 0.03, 2.0).has_value());
+  // One on the way that only a landing beyond the limit clears.
+  const std::array<world::RobotState, 1> far{robot_at(0, {1.4, 0.0})};
+  EXPECT_FALSE(chip_over({0.0, 0.0}, {1.5, 0.0}, far, m, touch, 0.03, 1.6).has_value());
+  EXPECT_TRUE(chip_over({0.0, 0.0}, {1.5, 0.0}, far, m, touch, 0.03, 2.5).has_value());
+  // The 2002 robot has no chipper.
+  const std::array<world::RobotState, 1> on_lane{robot_at(0, {1.0, 0.0})};
+  EXPECT_FALSE(chip_over({0.0, 0.0}, {1.5, 0.0}, on_lane, RobotModel{}, touch, 0.03, 2.0));
+}
+
 TEST(PassLead, AnOpponentOnTheLaneGetsThereFirst) {
   const RobotModel m;
   const double touch = m.radius_m + 0.0215;

@@ -520,6 +520,36 @@ TEST(Pass, WaitsForAnOpenLaneInNormalPlayButNotAtARestart) {
   EXPECT_GT(kick->run(r.get(), r.world.us[0]).intent.kick_speed_mps, 0.0);
 }
 
+// pass.chip_over_blockers with a chipper: the blocked lane of the test above is chipped over the
+// opponent at once, at the speed that lands just past it; without a chipper it waits as above.
+TEST(Pass, ChipsOverAnOpponentOnTheLaneWhenTheRobotHasAChipper) {
+  Ctx c;
+  place_passer_and_receiver(c);
+  c.config.pass.chip_over_blockers = true;
+  c.config.robot.max_chip_speed_mps = 5.0;
+  c.world.them = {robot_at(0, {0.6, 0.02}, kPi)};
+  auto t = make("pass", {integer(Param::Kind::kRole, 1)});
+  const Intent in = t->run(c.get(), c.world.us[0]).intent;
+  EXPECT_TRUE(in.chip);
+  ASSERT_GT(in.kick_speed_mps, 0.0);
+  const double landing = chip_distance_m(c.config.robot, in.kick_speed_mps);
+  EXPECT_GT(landing, 0.6 + c.config.robot.radius_m);
+  EXPECT_LT(landing, 1.0 + c.config.pass.chip_max_beyond_m);
+  // An open lane is passed flat.
+  c.world.them[0].pose.pos_m = {0.5, 0.8};
+  auto open = make("pass", {integer(Param::Kind::kRole, 1)});
+  const Intent flat = open->run(c.get(), c.world.us[0]).intent;
+  EXPECT_FALSE(flat.chip);
+  EXPECT_GT(flat.kick_speed_mps, 0.0);
+  // Without a chipper the blocked lane waits.
+  c.config.robot.max_chip_speed_mps = 0.0;
+  c.world.them[0].pose.pos_m = {0.6, 0.02};
+  auto none = make("pass", {integer(Param::Kind::kRole, 1)});
+  const Intent wait = none->run(c.get(), c.world.us[0]).intent;
+  EXPECT_FALSE(wait.chip);
+  EXPECT_EQ(wait.kick_speed_mps, 0.0);
+}
+
 TEST(Pass, FailsWithoutAReceiver) {
   Ctx c;
   c.world = running_world({0.0, 0.0});

@@ -4,9 +4,11 @@
 // (which estimate times from them). Defaults: a typical 2002-era F180 robot, scaled to the
 // SSL rules' 180 mm × 150 mm envelope (ssl-protocols.md §4).
 
+#include <cmath>
 #include <vector>
 
 #include "playmaker/core/config.h"
+#include "playmaker/core/geometry.h"
 
 namespace playmaker {
 
@@ -37,5 +39,20 @@ struct RobotModel {
 };
 
 void read(config::Node& node, RobotModel& model);
+
+inline constexpr double kGravity_mps2 = 9.81;
+
+// A chip at `speed_mps` along its flight first lands this far along the floor: v^2 sin(2a) / g.
+[[nodiscard]] inline double chip_distance_m(const RobotModel& m, double speed_mps) {
+  return speed_mps * speed_mps * std::sin(2.0 * m.chip_angle_deg * kPi / 180.0) / kGravity_mps2;
+}
+// The chip speed that first lands `distance_m` away.
+[[nodiscard]] inline double chip_speed_mps(const RobotModel& m, double distance_m) {
+  return std::sqrt(distance_m * kGravity_mps2 / std::sin(2.0 * m.chip_angle_deg * kPi / 180.0));
+}
+// The height of the gap under a chip that first lands `landing_m` away, `x_m` along the floor.
+[[nodiscard]] inline double chip_height_m(const RobotModel& m, double landing_m, double x_m) {
+  return x_m * std::tan(m.chip_angle_deg * kPi / 180.0) * (1.0 - x_m / landing_m);
+}
 
 }  // namespace playmaker

@@ -5,6 +5,7 @@
 // Pure functions on core types and the World; nothing here allocates.
 
 #include <array>
+#include <optional>
 #include <span>
 
 #include "playmaker/core/geometry.h"
@@ -94,6 +95,19 @@ struct Aim {
                                  double decel_mps2, std::span<const world::RobotState> opponents,
                                  const RobotModel& model, double touch_radius_m,
                                  double reaction_s = 0.0, double step_m = 0.05);
+// A chip over the opponents on the way from `from_m` toward `to_m`: the first landing, as short as
+// it can be, at which the ball's flight (at `model`'s chip angle) is at least `clearance_m` above
+// every opponent whose centre comes within `touch_radius_m` of its ground track before it lands.
+// nullopt when none is on the way (a flat pass), when one stands too near the kick to be cleared,
+// or when clearing them needs a landing beyond `max_landing_m` or the chipper's reach.
+struct ChipPlan {
+  double landing_m = 0.0;
+  double speed_mps = 0.0;
+};
+[[nodiscard]] std::optional<ChipPlan> chip_over(const Vec2& from_m, const Vec2& to_m,
+                                                std::span<const world::RobotState> opponents,
+                                                const RobotModel& model, double touch_radius_m,
+                                                double clearance_m, double max_landing_m);
 // Where `robot` can first meet a ball rolling from `ball_pos_m` at `ball_vel_mps`: the earliest
 // time t at which the robot reaches the ball's position at t, its centre standing `reach_m` back
 // along the ball's path (its front distance plus the ball radius, to take the ball on the front).

@@ -41,6 +41,7 @@ struct KickOrder {
   // After the kick, start over (approach the ball again) this long after it; negative: stay
   // kicked, the tactic is done (a pass: the receiver has the ball now).
   double again_after_s = -1.0;
+  bool chip = false;  // a chip kick (where the robot has a chipper: RobotModel)
 };
 
 // Gets behind the ball relative to a target point and then either kicks it at the target

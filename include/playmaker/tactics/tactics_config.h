@@ -120,6 +120,16 @@ struct PassConfig {
   double max_wait_s = 2.0;
   double safe_lead_s = 0.1;
   double opponent_reaction_s = 0.1;
+  // With a chipper (RobotModel::max_chip_speed_mps > 0): a pass that is not safe flat, with an
+  // opponent on its way, is chipped over it at once (evaluation.h chip_over: the ball
+  // chip_clearance_m above the opponents' tops, landing at most chip_max_beyond_m past the aim
+  // point in front of the receiver). false: flat passes only, as shipped: in the pass-under-
+  // pressure scenario with the Division B robot (pass_pressure_test.cpp) chipping received 60 of
+  // 100 against 58 flat, the chips clearing the marker only to come down on the receiver, which
+  // cannot see the flight (the test's comment has the account).
+  bool chip_over_blockers = false;
+  double chip_clearance_m = 0.03;
+  double chip_max_beyond_m = 0.5;
 
   bool operator==(const PassConfig&) const = default;
 };
