@@ -367,6 +367,12 @@ ReceiveOut receive_ball(const Context& ctx, const world::RobotState& robot,
       heading = to_target;
     centre = out.meet.ball_m - unit_vector(heading) * reach;
   }
+  // Our chip in the air: wait for it where it comes down low after its first bounce, facing it.
+  if (ball.chip_landing_m && ball.vel_mps.norm() > 1e-6) {
+    const Vec2 dir = ball.vel_mps.normalized();
+    heading = angle_of(-dir);
+    centre = *ball.chip_landing_m + dir * (cfg.receive.chip_meet_after_landing_m + reach);
+  }
   out.intent = go_to_pose({centre, heading});
   out.intent.avoid_ball = false;
   out.intent.dribbler = cfg.receive.dribbler;

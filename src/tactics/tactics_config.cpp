@@ -78,6 +78,7 @@ void read(config::Node& n, ReceiveConfig& c) {
   n.get("pass_min_speed_mps", c.pass_min_speed_mps, 0.0, 5.0);
   n.get("deflect_kick_speed_mps", c.deflect_kick_speed_mps, 0.1, 10.0);
   n.get("passer_near_ball_m", c.passer_near_ball_m, 0.0, 2.0);
+  n.get("chip_meet_after_landing_m", c.chip_meet_after_landing_m, 0.0, 5.0);
   n.get("deflect_touch_m", c.deflect_touch_m, 0.0, 0.5);
   n.get("deflect_max_turn_rad", c.deflect_max_turn_rad, 0.0, kPi);
   n.finish();

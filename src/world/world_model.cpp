@@ -9,8 +9,16 @@
 #include "playmaker/world/high_level.h"
 
 namespace playmaker::world {
-
 namespace {
+// Our chip, seen leaving a robot commanded to chip within kChipCommandWindowS: the ball faster
+// than kChipMinSpeedMps, within kChipDetectReachM of its front and moving within acos(
+// kChipDetectCos) of its heading.
+constexpr double kChipCommandWindowS = 0.3;
+constexpr double kChipMinSpeedMps = 1.0;
+constexpr double kChipDetectReachM = 0.6;
+constexpr double kChipDetectCos = 0.9;
+// A ball in the air higher than this is on nobody's dribbler.
+constexpr double kReachHeightM = 0.03;
 
 constexpr std::string_view kComponent = "world";
 constexpr int kBlue = 0;
@@ -127,6 +135,7 @@ const World& WorldModel::update_impl(const WorldInput& in) {
   else
     t_ref_s_ = in.now_s;
   expire(t_ref_s_);
+  track_chip(t_ref_s_);
 
   World& w = next_;
   predict_into(t_ref_s_ + config_.latency_s, w);
@@ -165,6 +174,9 @@ void WorldModel::record_commands(const TeamCommands& commands) {
       logger_.warn(kComponent, "ignoring a malformed command for robot {}", c.id);
       continue;
     }
+    if (c.chip && c.kick_speed_mps > 0.0 && robot_model_.max_chip_speed_mps > 0.0)
+      chip_commands_[static_cast<std::size_t>(c.id)] = {
+          effect_s, std::min(c.kick_speed_mps, robot_model_.max_chip_speed_mps)};
     CommandHistory& h = commands_[static_cast<std::size_t>(c.id)];
     const CommandRecord rec{effect_s, {c.vel_robot_mps, c.angular_radps}};
     if (h.count > 0) {
@@ -462,6 +474,44 @@ void WorldModel::update_ball(std::span<const BallDetection* const> balls, double
     }
 }
 
+void WorldModel::track_chip(double t_s) {
+  if (robot_model_.max_chip_speed_mps <= 0.0) return;
+  if (flight_.active) {
+    if (!ball_.live || ball_.held_team >= 0 || t_s >= flight_.landing_s()) flight_.active = false;
+    return;
+  }
+  if (!ball_.live || ball_.held_team >= 0) return;
+  const Vec2 ball = ball_.filter.pos_m(), vel = ball_.filter.vel_mps();
+  const double speed = vel.norm();
+  if (speed < kChipMinSpeedMps) return;
+  const int ours = our_team_index();
+  for (int id = 0; id < kMaxIds; ++id) {
+    ChipCommand& c = chip_commands_[static_cast<std::size_t>(id)];
+    if (t_s - c.t_s > kChipCommandWindowS) continue;
+    const RobotTrack& tr = robots_[static_cast<std::size_t>(ours)][static_cast<std::size_t>(id)];
+    if (!tr.live) continue;
+    const Pose2 pose = tr.filter.pose();
+    const Vec2 dir = unit_vector(pose.theta_rad);
+    const Vec2 front = pose.pos_m + (robot_model_.front_distance_m + config_.ball.radius_m) * dir;
+    const double along_m = (ball - front).dot(dir);
+    // Just left this robot's front, along its heading.
+    if (along_m < 0.0 || (ball - front).norm() > kChipDetectReachM ||
+        vel.dot(dir) < kChipDetectCos * speed)
+      continue;
+    const double a = robot_model_.chip_angle_deg * kPi / 180.0;
+    flight_ = {.active = true,
+               .start_m = front,
+               .dir = dir,
+               .along_mps = c.speed_mps * std::cos(a),
+               .up_mps = c.speed_mps * std::sin(a),
+               .t0_s = 0.0};
+    flight_.t0_s = t_s - along_m / flight_.along_mps;
+    c.t_s = -1e9;  // one flight per command
+    logger_.debug(kComponent, "robot {} chipped at {:.1f} m/s", id, c.speed_mps);
+    return;
+  }
+}
+
 void WorldModel::expire(double t_ref_s) {
   for (int team = 0; team < 2; ++team)
     for (int id = 0; id < kMaxIds; ++id) {
@@ -546,8 +596,20 @@ void WorldModel::predict_into(double t_s, World& w) const {
       w.ball.pos_m = flip_point(b.pos_m(), flip);
       w.ball.vel_mps = flip_point(b.vel_mps(), flip);
     }
+    const double tau = t_s - flight_.t0_s;
+    if (flight_.active && ball_.held_team < 0 && tau >= 0.0 && t_s < flight_.landing_s()) {
+      // The camera puts a ball in the air off its ground track: our own chip's is predicted.
+      const double land_tau = flight_.landing_s() - flight_.t0_s;
+      w.ball.pos_m = flip_point(flight_.start_m + flight_.dir * (flight_.along_mps * tau), flip);
+      w.ball.vel_mps = flip_point(flight_.dir * flight_.along_mps, flip);
+      w.ball.height_m = std::max(0.0, tau * (flight_.up_mps - 0.5 * kGravity_mps2 * tau));
+      w.ball.chip_landing_m =
+          flip_point(flight_.start_m + flight_.dir * (flight_.along_mps * land_tau), flip);
+      w.ball.chip_landing_t_s = flight_.landing_s();
+    }
     for (auto* team : {&w.us, &w.them})
-      for (RobotState& r : *team) r.has_ball = in_dribbler_zone(w.ball.pos_m, r.pose);
+      for (RobotState& r : *team)
+        r.has_ball = w.ball.height_m <= kReachHeightM && in_dribbler_zone(w.ball.pos_m, r.pose);
   }
 }
 

@@ -22,6 +22,7 @@
 
 #include "app_config.h"
 #include "harness.h"
+#include "match.h"
 #include "playmaker/core/random.h"
 #include "playmaker/play/ast.h"
 #include "support/scenario_setup.h"
@@ -207,27 +208,34 @@ TEST(PassUnderPressure, PassPastAPresserAndAMarkerIsReceived) {
 }
 
 // The same trials with today's Division B robot (config/div_b.yaml: 3 m/s at 3.5 m/s², a 5 m/s
-// chipper) in the middle of its field, passing flat as shipped and chipping over the opponent on
-// the lane (tactics/pass.yaml chip_over_blockers, evaluation.h chip_over). Today flat 58 of 100
-// (the marker touched 19 passes and took the ball before 6 kicks, the presser 8 and 4, 5 not
-// kicked), chipped 60: the chip goes at once, so no ball is taken before the kick, but it clears
-// the marker only to come down on the receiver (the marker stands 0.25-0.35 m in front of it: a
-// 45-degree chip over the marker lands within a few centimetres of the receiver's front), and the
-// marker touched 29 of the bounces. Chipping once the 2 s wait ran out instead: 50. The receiver
-// does not see the flight: vision puts a ball in the air where the camera's ray through it meets
-// the floor (with the camera 20 m up instead of 4: chipped 67), and the world model tracks it as
-// rolling. A 3-D ball estimate and a receiver that meets a chip after its bounce are what it
-// needs; so the chip ships off.
-TEST(PassUnderPressure, WithTodaysDivisionBRobotFlatOrChipped) {
+// chipper) in the middle of its field: as shipped a pass the marker stands on is chipped over it
+// (tactics/pass.yaml chip_over_blockers, evaluation.h chip_over); the world model predicts our
+// chip's flight from the command and the ball leaving the robot (vision alone puts a ball in the
+// air off its track, where the camera's ray through it meets the floor), and receive_pass meets it
+// just past its landing (tactics/receive.yaml chip_meet_after_landing_m). Today 91 of 100 received
+// (the presser touched 6 passes, the marker 1; 1 not kicked, 1 lost); passing flat, 58 (the marker
+// touched 19 and took the ball before 6 kicks, the presser 8 and 4, 5 not kicked). Before the
+// receiver knew the flight, chipping gave 60: the chip cleared the marker and came down on the
+// receiver, and the marker touched 29 of the bounces. Under the realistic simulation
+// (config/sim_realistic.yaml: 35 ms latency, missed detections, two cameras, lost commands,
+// kick-speed spread) 73 chipped (the marker touched 14: the spread moves the landing), 41 flat.
+TEST(PassUnderPressure, WithTodaysDivisionBRobotThePassIsChippedOverTheMarker) {
   app::AppConfig config = app::load_app_config(*app::division_config_path("b"));
   ASSERT_GT(config.robot.max_chip_speed_mps, 0.0);
-  ASSERT_FALSE(config.tactics.pass.chip_over_blockers);
-  const Tally flat = run_trials(config, "division b, flat");
-  config.tactics.pass.chip_over_blockers = true;
+  ASSERT_TRUE(config.tactics.pass.chip_over_blockers);
   const Tally chipped = run_trials(config, "division b, chipped");
+  app::AppConfig realistic = config;
+  realistic.sim = sim::load_sim_config(app::realistic_sim_config_path(), config.sim);
+  const Tally chipped_realistic = run_trials(realistic, "division b, chipped, realistic");
+  config.tactics.pass.chip_over_blockers = false;
+  const Tally flat = run_trials(config, "division b, flat");
+  realistic.tactics.pass.chip_over_blockers = false;
+  const Tally flat_realistic = run_trials(realistic, "division b, flat, realistic");
   if (std::getenv("PLAYMAKER_PRESSURE_SEED")) return;
+  EXPECT_GE(chipped.received, kGoal);
   EXPECT_GE(flat.received, 55);
-  EXPECT_GE(chipped.received, 55);
+  EXPECT_GE(chipped_realistic.received, 65);
+  EXPECT_GT(chipped_realistic.received, flat_realistic.received);
 }
 
 }  // namespace

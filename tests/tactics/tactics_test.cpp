@@ -573,6 +573,23 @@ TEST(ReceivePass, GoesOnTheBallsLineFacingItAndCompletesWithTheBall) {
   EXPECT_EQ(t->run(c.get(), holding).status, Status::kCompleted);
 }
 
+// Our chip in the air (the world model's flight): the receiver waits just past its landing with
+// its front there, facing the ball, instead of on the ball's seen line.
+TEST(ReceivePass, MeetsOurChipJustPastItsLanding) {
+  Ctx c;
+  c.world = running_world({-0.5, 0.0}, {3.0, 0.0});
+  c.world.ball.height_m = 0.3;
+  c.world.ball.chip_landing_m = Vec2{1.2, 0.0};
+  auto t = make("receive_pass");
+  const Result res = t->run(c.get(), robot_at(1, {1.0, 0.4}, kPi));
+  const double reach = c.config.robot.front_distance_m + c.config.common.ball_radius_m;
+  EXPECT_NEAR(res.intent.target.pos_m.x(), 1.2 + c.config.receive.chip_meet_after_landing_m + reach,
+              1e-6);
+  EXPECT_NEAR(res.intent.target.pos_m.y(), 0.0, 1e-6);
+  EXPECT_NEAR(std::abs(res.intent.target.theta_rad), kPi, 1e-6);
+  EXPECT_EQ(res.status, Status::kInProgress);
+}
+
 TEST(Steal, CompletesWithTheBallOnTheFront) {
   Ctx c;
   c.world = running_world({0.0, 0.0});

@@ -123,11 +123,11 @@ struct PassConfig {
   // With a chipper (RobotModel::max_chip_speed_mps > 0): a pass that is not safe flat, with an
   // opponent on its way, is chipped over it at once (evaluation.h chip_over: the ball
   // chip_clearance_m above the opponents' tops, landing at most chip_max_beyond_m past the aim
-  // point in front of the receiver). false: flat passes only, as shipped: in the pass-under-
-  // pressure scenario with the Division B robot (pass_pressure_test.cpp) chipping received 60 of
-  // 100 against 58 flat, the chips clearing the marker only to come down on the receiver, which
-  // cannot see the flight (the test's comment has the account).
-  bool chip_over_blockers = false;
+  // point in front of the receiver). false: flat passes only. The world model predicts our chip's
+  // flight and the receiver meets it after its landing (ReceiveConfig::chip_meet_after_landing_m):
+  // in the pass-under-pressure scenario with the Division B robot (pass_pressure_test.cpp) 91 of
+  // 100 received, 58 flat.
+  bool chip_over_blockers = true;
   double chip_clearance_m = 0.03;
   double chip_max_beyond_m = 0.5;
 
@@ -147,6 +147,11 @@ struct ReceiveConfig {
   // ball is the passer, and the receiver waits for it (bb8b6ae, hand-tuned in the simulator's
   // 1.5 m pass scenario).
   double passer_near_ball_m = 0.2;
+  // Our chip in the air (World's chip_landing_m): meet it, facing it, with the front this far past
+  // its first landing. Measured in the Division B pass-under-pressure scenario (100 seeds): 0 m 92
+  // received, 0.1 91, 0.2 89, 0.3 91, 0.5 83, 0.7 82 (the second bounce's end, 0.4 D past a
+  // landing D away with the simulator's ball), 0.9 76; 0.3 leaves room for a chip that lands long.
+  double chip_meet_after_landing_m = 0.3;
   // receive_deflection: the ball within the robot's reach plus this of its centre has been
   // touched (from then on a fast ball toward their goal completes the tactic). Hand-tuned in the
   // simulator (00423e3).

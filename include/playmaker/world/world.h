@@ -24,6 +24,12 @@ struct BallState {
   double age_s = 0.0;    // since the last detection
   // The robot holding the ball on its dribbler while the camera lost it, if any.
   std::optional<int> held_by_our_id;
+  // Our own chip in its first flight (WorldModel: from the chip we commanded and the ball leaving
+  // that robot): pos_m and vel_mps are then its predicted ground track, height_m the gap under
+  // it, and it first lands at chip_landing_m at chip_landing_t_s (World::t_s's clock).
+  double height_m = 0.0;
+  std::optional<Vec2> chip_landing_m;
+  double chip_landing_t_s = 0.0;
 
   bool operator==(const BallState&) const = default;
 };

@@ -122,6 +122,9 @@ class WorldModel {
   void place_held_ball(BallFilter& ball, int team, int id, const RobotFilter& robot) const;
   [[nodiscard]] bool in_dribbler_zone(const Vec2& ball_m, const Pose2& robot) const;
   void expire(double t_ref_s);
+  // Our chip kicks: a flight begins when the ball leaves one of our robots that was commanded to
+  // chip, and ends at its first landing (or when the ball is held or re-acquired elsewhere).
+  void track_chip(double t_s);
   [[nodiscard]] int our_team_index() const { return our_color_ == TeamColor::kBlue ? 0 : 1; }
 
   WorldConfig config_;
@@ -137,6 +140,22 @@ class WorldModel {
   std::array<std::array<RobotTrack, kMaxIds>, 2> robots_{};
   std::array<CommandHistory, kMaxIds> commands_{};
   BallTrack ball_;
+  // The last chip each of our robots was commanded (its time and speed), the vision frame.
+  struct ChipCommand {
+    double t_s = -1e9;
+    double speed_mps = 0.0;
+  };
+  std::array<ChipCommand, kMaxIds> chip_commands_{};
+  struct ChipFlight {
+    bool active = false;
+    Vec2 start_m{0.0, 0.0};
+    Vec2 dir{1.0, 0.0};
+    double along_mps = 0.0;  // along the floor
+    double up_mps = 0.0;     // vertical, at the kick
+    double t0_s = 0.0;
+    [[nodiscard]] double landing_s() const { return t0_s + 2.0 * up_mps / kGravity_mps2; }
+  };
+  ChipFlight flight_;
 
   double latest_capture_s_;
   double t_ref_s_ = 0.0;        // the time the tracks describe: the latest capture, or later
