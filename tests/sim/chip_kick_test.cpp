@@ -41,6 +41,12 @@ Vec2 front_ball(const RobotModel& m, const SimConfig& c, const Pose2& pose) {
   return robot_to_field_point(pose, {m.front_distance_m + c.ball.radius_m, 0.0});
 }
 
+// Blue robot 0 at `pose` with the ball on its front.
+void place_kicker(Simulator& sim, const RobotModel& m, const SimConfig& c, const Pose2& pose) {
+  sim.add_robot(TeamColor::kBlue, 0, pose);
+  sim.place_ball(front_ball(m, c, pose));
+}
+
 TeamCommands one_command(TeamColor team, const RobotCommand& c) {
   TeamCommands t;
   t.team = team;
@@ -94,8 +100,7 @@ TEST(ChipKick, BouncesLowerEachTimeThenRolls) {
   const SimConfig config = quiet_config();
   Simulator sim(config, big_field(), model, 1);
   const Pose2 pose{{-3.0, 0.0}, 0.0};
-  sim.add_robot(TeamColor::kBlue, 0, pose);
-  sim.place_ball(front_ball(model, config, pose));
+  place_kicker(sim, model, config, pose);
   sim.set_commands(one_command(TeamColor::kBlue, chip(4.0)));
   kick(sim);
   std::vector<double> peaks;
@@ -183,8 +188,7 @@ TEST(ChipKick, NoChipperKicksFlat) {
   const SimConfig config = quiet_config();
   Simulator sim(config, big_field(), model, 1);
   const Pose2 pose{{0.0, 0.0}, 0.0};
-  sim.add_robot(TeamColor::kBlue, 0, pose);
-  sim.place_ball(front_ball(model, config, pose));
+  place_kicker(sim, model, config, pose);
   sim.set_commands(one_command(TeamColor::kBlue, chip(3.0)));
   kick(sim);
   EXPECT_EQ(sim.ball().height_m, 0.0);
@@ -252,8 +256,7 @@ TEST(ChipKick, ALowChipThatLandsInFrontOfTheGoalRollsIn) {
   const FieldGeometry field = big_field();
   Simulator sim(config, field, model, 1);
   const Pose2 pose{{field.half_length_m() - 2.0, 0.0}, 0.0};
-  sim.add_robot(TeamColor::kBlue, 0, pose);
-  sim.place_ball(front_ball(model, config, pose));
+  place_kicker(sim, model, config, pose);
   sim.set_commands(one_command(TeamColor::kBlue, chip(3.5)));  // lands 1.25 m out
   for (int i = 0; i < 240 && sim.goals().empty(); ++i) sim.step();
   EXPECT_EQ(sim.goals().size(), 1u);
@@ -264,8 +267,7 @@ TEST(ChipKick, TheCameraSeesABallInTheAirFartherFromItself) {
   const SimConfig config = quiet_config();
   Simulator sim(config, big_field(), model, 1);
   const Pose2 pose{{1.0, 0.0}, 0.0};
-  sim.add_robot(TeamColor::kBlue, 0, pose);
-  sim.place_ball(front_ball(model, config, pose));
+  place_kicker(sim, model, config, pose);
   sim.set_commands(one_command(TeamColor::kBlue, chip(5.0)));
   kick(sim);
   for (int i = 0; i < 20; ++i) sim.step();  // about the top of the flight
