@@ -238,5 +238,18 @@ TEST(PassUnderPressure, WithTodaysDivisionBRobotThePassIsChippedOverTheMarker) {
   EXPECT_GT(chipped_realistic.received, flat_realistic.received);
 }
 
+// And with the Division A robot (3.5 m/s at 4 m/s², a 5.5 m/s chipper) on its field: today 89
+// chipped, 54 flat.
+TEST(PassUnderPressure, WithTodaysDivisionARobotToo) {
+  app::AppConfig config = app::load_app_config(*app::division_config_path("a"));
+  ASSERT_TRUE(config.tactics.pass.chip_over_blockers);
+  const Tally chipped = run_trials(config, "division a, chipped");
+  config.tactics.pass.chip_over_blockers = false;
+  const Tally flat = run_trials(config, "division a, flat");
+  if (std::getenv("PLAYMAKER_PRESSURE_SEED")) return;
+  EXPECT_GE(chipped.received, kGoal);
+  EXPECT_GT(chipped.received, flat.received);
+}
+
 }  // namespace
 }  // namespace playmaker::scenarios
