@@ -367,7 +367,8 @@ ReceiveOut receive_ball(const Context& ctx, const world::RobotState& robot,
       heading = to_target;
     centre = out.meet.ball_m - unit_vector(heading) * reach;
   }
-  // Our chip in the air: wait for it where it comes down low after its first bounce, facing it.
+  // Our chip in the air (the world model's flight): wait for it facing it, the front just past
+  // its landing (receive.chip_meet_after_landing_m), not on the line the camera shows.
   if (ball.chip_landing_m && ball.vel_mps.norm() > 1e-6) {
     const Vec2 dir = ball.vel_mps.normalized();
     heading = angle_of(-dir);

@@ -123,7 +123,9 @@ class WorldModel {
   [[nodiscard]] bool in_dribbler_zone(const Vec2& ball_m, const Pose2& robot) const;
   void expire(double t_ref_s);
   // Our chip kicks: a flight begins when the ball leaves one of our robots that was commanded to
-  // chip, and ends at its first landing (or when the ball is held or re-acquired elsewhere).
+  // chip, and ends at its first landing (or when the ball is held or lost). A chip deflected in
+  // the air stays predicted until then: telling a deflection from the camera's projection would
+  // need the cameras' positions.
   void track_chip(double t_s);
   [[nodiscard]] int our_team_index() const { return our_color_ == TeamColor::kBlue ? 0 : 1; }
 
@@ -140,7 +142,7 @@ class WorldModel {
   std::array<std::array<RobotTrack, kMaxIds>, 2> robots_{};
   std::array<CommandHistory, kMaxIds> commands_{};
   BallTrack ball_;
-  // The last chip each of our robots was commanded (its time and speed), the vision frame.
+  // The last chip each of our robots was commanded: when it took effect, and its speed.
   struct ChipCommand {
     double t_s = -1e9;
     double speed_mps = 0.0;
