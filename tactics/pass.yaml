@@ -11,5 +11,5 @@ safe_lead_s: 0.1                # kick once the ball is this far ahead of every 
 opponent_reaction_s: 0.1        # opponents start this late after the kick (one on the lane: at once)
 # Chipping over an opponent on the way, where the robot has a chipper (robots/*.yaml).
 chip_over_blockers: true        # a pass not safe flat is chipped over the opponent on its way (where the robot has a chipper)
-chip_clearance_m: 0.03          # the ball this far above the opponents' tops
+chip_clearance_m: 0.15          # the ball this far above the opponents' tops (margin for the kick-speed spread)
 chip_max_beyond_m: 0.5          # landing at most this far past the aim point

@@ -212,13 +212,18 @@ TEST(PassUnderPressure, PassPastAPresserAndAMarkerIsReceived) {
 // (tactics/pass.yaml chip_over_blockers, evaluation.h chip_over); the world model predicts our
 // chip's flight from the command and the ball leaving the robot (vision alone puts a ball in the
 // air off its track, where the camera's ray through it meets the floor), and receive_pass meets it
-// just past its landing (tactics/receive.yaml chip_meet_after_landing_m). Today 91 of 100 received
-// (the presser touched 6 passes, the marker 1; 1 not kicked, 1 lost); passing flat, 58 (the marker
+// just past its landing (tactics/receive.yaml chip_meet_after_landing_m). Today 90 of 100 received
+// (the presser touched 6 passes, the marker 1 and took the ball before 1 kick; 1 not kicked, 1
+// lost); passing flat, 58 (the marker
 // touched 19 and took the ball before 6 kicks, the presser 8 and 4, 5 not kicked). Before the
 // receiver knew the flight, chipping gave 60: the chip cleared the marker and came down on the
 // receiver, and the marker touched 29 of the bounces. Under the realistic simulation
 // (config/sim_realistic.yaml: 35 ms latency, missed detections, two cameras, lost commands,
-// kick-speed spread) 73 chipped (the marker touched 14: the spread moves the landing), 41 flat.
+// kick-speed spread) 82 chipped (the presser touched 8, the marker 5), 41 flat. The chip's
+// clearance over the opponents (tactics/pass.yaml chip_clearance_m) is set for the spread:
+// ideal / realistic / Division A received 91 / 73 / 89 at 0.03 m, 92 / 78 / 90 at 0.1, 90 / 82 /
+// 88 at 0.15 (shipped), 87 / 85 / 85 at 0.2, and at 0.25 most clearings need a landing past the
+// limit (63 / 45 / 62: flat passes).
 TEST(PassUnderPressure, WithTodaysDivisionBRobotThePassIsChippedOverTheMarker) {
   app::AppConfig config = app::load_app_config(*app::division_config_path("b"));
   ASSERT_GT(config.robot.max_chip_speed_mps, 0.0);
@@ -234,11 +239,11 @@ TEST(PassUnderPressure, WithTodaysDivisionBRobotThePassIsChippedOverTheMarker) {
   if (std::getenv("PLAYMAKER_PRESSURE_SEED")) return;
   EXPECT_GE(chipped.received, kGoal);
   EXPECT_GE(flat.received, 55);
-  EXPECT_GE(chipped_realistic.received, 65);
+  EXPECT_GE(chipped_realistic.received, 75);
   EXPECT_GT(chipped_realistic.received, flat_realistic.received);
 }
 
-// And with the Division A robot (3.5 m/s at 4 m/s², a 5.5 m/s chipper) on its field: today 89
+// And with the Division A robot (3.5 m/s at 4 m/s², a 5.5 m/s chipper) on its field: today 88
 // chipped, 54 flat.
 TEST(PassUnderPressure, WithTodaysDivisionARobotToo) {
   app::AppConfig config = app::load_app_config(*app::division_config_path("a"));

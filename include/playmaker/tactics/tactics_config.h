@@ -125,10 +125,11 @@ struct PassConfig {
   // chip_clearance_m above the opponents' tops, landing at most chip_max_beyond_m past the aim
   // point in front of the receiver). false: flat passes only. The world model predicts our chip's
   // flight and the receiver meets it after its landing (ReceiveConfig::chip_meet_after_landing_m):
-  // in the pass-under-pressure scenario with the Division B robot (pass_pressure_test.cpp) 91 of
-  // 100 received, 58 flat.
+  // in the pass-under-pressure scenario with the Division B robot (pass_pressure_test.cpp) 90 of
+  // 100 received, 58 flat; 82 and 41 under the realistic preset. The clearance is set for the
+  // kicker's spread there (0.03 m: 91 ideal, 73 realistic; the test lists the others).
   bool chip_over_blockers = true;
-  double chip_clearance_m = 0.03;
+  double chip_clearance_m = 0.15;
   double chip_max_beyond_m = 0.5;
 
   bool operator==(const PassConfig&) const = default;
@@ -148,7 +149,8 @@ struct ReceiveConfig {
   // 1.5 m pass scenario).
   double passer_near_ball_m = 0.2;
   // Our chip in the air (World's chip_landing_m): meet it, facing it, with the front this far past
-  // its first landing. Measured in the Division B pass-under-pressure scenario (100 seeds): 0 m 92
+  // its first landing. Measured in the Division B pass-under-pressure scenario (100 seeds, the
+  // chip's clearance at 0.03 m): 0 m 92
   // received, 0.1 91, 0.2 89, 0.3 91, 0.5 83, 0.7 82 (the second bounce's end, 0.4 D past a
   // landing D away with the simulator's ball), 0.9 76; 0.3 leaves room for a chip that lands long.
   double chip_meet_after_landing_m = 0.3;
