@@ -128,6 +128,9 @@ TEST_F(SnapshotOfAMatch, JsonHasWhatThePageDraws) {
   EXPECT_EQ(j.at("teams").size(), 2u);
   EXPECT_EQ(j.at("teams").at(0).at("color"), "blue");
   EXPECT_EQ(j.at("teams").at(0).at("play"), s.teams[0].play);
+  EXPECT_EQ(j.at("ball_height").get<double>(), 0.0);  // the 2002 robot does not chip
+  s.ball_height_m = 0.25;                             // a chip in the air
+  EXPECT_EQ(nlohmann::json::parse(to_json(s)).at("ball_height").get<double>(), 250.0);
   EXPECT_EQ(j.at("teams").at(1).at("robots").size(), s.teams[1].robots.size());
   EXPECT_EQ(j.at("score").at("blue"), h_.sim().referee().score_blue);
   EXPECT_EQ(j.at("referee").at("command"), std::string(to_string(h_.sim().referee().command)));

@@ -430,10 +430,24 @@ function drawBall(s, scale) {
     line(t[i - 1][0], t[i - 1][1], t[i][0], t[i][1]);
   }
   if (!s.ball) return;
+  const r = Math.max(s.field.ball_radius, 3 / scale);
+  const h = s.ball_height || 0;
+  if (h > 0) {
+    // A chip in the air: its shadow on the floor, the ball drawn larger the higher it is.
+    ctx.beginPath();
+    ctx.arc(s.ball[0], s.ball[1], r, 0, 2 * Math.PI);
+    ctx.fillStyle = 'rgba(0, 0, 0, 0.35)';
+    ctx.fill();
+  }
   ctx.beginPath();
-  ctx.arc(s.ball[0], s.ball[1], Math.max(s.field.ball_radius, 3 / scale), 0, 2 * Math.PI);
+  ctx.arc(s.ball[0], s.ball[1], r * (1 + h / 250), 0, 2 * Math.PI);
   ctx.fillStyle = '#ff8c00';
   ctx.fill();
+  if (h > 0) {
+    ctx.strokeStyle = '#ffffff';
+    ctx.lineWidth = Math.max(4, 1 / scale);
+    ctx.stroke();
+  }
 }
 
 // A team's planned paths and targets, under its robots.

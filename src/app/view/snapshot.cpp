@@ -213,6 +213,7 @@ void fill_snapshot(const Harness& h, std::span<const TeamColor> ours, ViewSnapsh
   s.ball_radius_m = sim.config().ball.radius_m;
   s.ball_valid = true;
   s.ball_m = truth.ball.pos_m;
+  s.ball_height_m = truth.ball.height_m;
   s.robots.resize(truth.robots.size());
   for (std::size_t i = 0; i < truth.robots.size(); ++i) {
     s.robots[i] = {
@@ -244,6 +245,7 @@ void fill_snapshot(const Controller& c, double now_s, std::span<const float> rec
   s.robot_radius_m = c.config().robot.radius_m;
   s.ball_valid = w.ball.valid;
   s.ball_m = to_vision(w.ball.pos_m, flipped);
+  s.ball_height_m = w.ball.height_m;
   const TeamColor us = c.color();
   s.robots.resize(w.us.size() + w.them.size());
   std::size_t n = 0;
@@ -274,6 +276,7 @@ void fill_snapshot(const LogMoment& m, ViewSnapshot& s) {
   s.field = m.field;
   s.ball_valid = m.ball_m.has_value();
   s.ball_m = m.ball_m.value_or(Vec2{0.0, 0.0});
+  s.ball_height_m = 0.0;  // a log's vision puts every ball on the floor
   s.robots.resize(m.robots.size());
   for (std::size_t i = 0; i < m.robots.size(); ++i) {
     const SeenRobot& r = m.robots[i];
@@ -410,6 +413,7 @@ std::string to_json(const ViewSnapshot& s) {
         {"robot_radius", mm(s.robot_radius_m)},
         {"ball_radius", mm(s.ball_radius_m)}}},
       {"ball", s.ball_valid ? point_mm(s.ball_m) : nlohmann::json()},
+      {"ball_height", mm(s.ball_height_m)},
       {"robots", robots},
       {"teams", teams},
       {"referee",

@@ -114,6 +114,7 @@ struct ViewSnapshot {
   double ball_radius_m = 0.0215;
   bool ball_valid = false;
   Vec2 ball_m{0.0, 0.0};
+  double ball_height_m = 0.0;     // a chipped ball in the air: the gap under it
   std::vector<ViewRobot> robots;  // every robot on the field, from the simulator's truth
   std::vector<ViewTeam> teams;
   RefereeCommand command = RefereeCommand::kHalt;
