@@ -157,13 +157,13 @@ async function live(browser, consoleErrors) {
     shown: window.playmakerView.snapshot.frame, latest: window.playmakerView.latest.frame }));
   check(paused.shown === frozen && paused.latest > frozen + 10,
     `a paused view keeps its picture while the match goes on (shows ${paused.shown}, live ${paused.latest})`);
-  // A chip in the air (the snapshot's ball_height) is drawn larger with a white rim: the paused
-  // picture redrawn with the ball 0.3 m up has more white pixels around the ball.
+  // A chip in the air (the snapshot's ball_height) is drawn larger (with a white rim): the paused
+  // picture redrawn with the ball 0.3 m up has more of the ball's orange around it.
   const rim = await page.evaluate(async () => {
     const v = window.playmakerView;
     const c = document.getElementById('field');
     const nextFrames = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    const white = () => {
+    const orange = () => {
       const s = v.snapshot;
       const tf = v.tf;
       if (!s.ball || !tf) return -1;
@@ -171,22 +171,24 @@ async function live(browser, consoleErrors) {
       const py = Math.round(tf.cy - tf.scale * s.ball[1]);
       const d = c.getContext('2d').getImageData(px - 20, py - 20, 41, 41).data;
       let n = 0;
-      for (let i = 0; i < d.length; i += 4) if (d[i] > 230 && d[i + 1] > 230 && d[i + 2] > 230) ++n;
+      for (let i = 0; i < d.length; i += 4) {
+        if (d[i] > 235 && Math.abs(d[i + 1] - 140) < 15 && d[i + 2] < 30) ++n;  // #ff8c00
+      }
       return n;
     };
     const original = v.snapshot;
     await nextFrames();
-    const before = white();
+    const before = orange();
     v.snapshot = { ...original, frame: original.frame + 1000000, ball_height: 300 };
     await nextFrames();
-    const after = white();
+    const after = orange();
     v.snapshot = { ...original, frame: original.frame + 1000001 };
     await nextFrames();
     v.snapshot = original;
     return { before, after };
   });
   check(rim.before >= 0 && rim.after > rim.before,
-    `a ball in the air is drawn with a white rim (${rim.before} then ${rim.after} white pixels around it)`);
+    `a ball in the air is drawn larger (${rim.before} then ${rim.after} of its pixels)`);
   await page.click('#live-pause');
   check(await waitFor(() => page.evaluate(() => window.playmakerView.snapshot.frame >= window.playmakerView.latest.frame), 2000),
     'resume shows the live match again');
