@@ -440,7 +440,7 @@ void Simulator::Impl::kick_and_capture() {
       if (b.x() < min_x) ball->SetTransform(to_b2(robot_to_field_point(p, {min_x, b.y()})), 0.0f);
       release_ball();
       if (chip) {
-        const double angle = model.chip_angle_deg * kPi / 180.0;
+        const double angle = chip_angle_rad(model);
         ball->SetLinearVelocity(to_b2(heading * (speed * std::cos(angle))));
         ball_vz = speed * std::sin(angle);
         sliding = false;

@@ -156,12 +156,13 @@ class Pass final : public TacticWith<Pass, int> {
     order->aim_tolerance_rad = cfg.pass.aim_tolerance_rad;
     order->lateral_tolerance_m = cfg.pass.lateral_tolerance_m;
     order->again_after_s = -1.0;  // the receiver has it now
+    std::optional<bool> safe;     // the flat lane's safety this frame, once asked (flat_safe)
     // Until the kicker is armed, chip when that is the way (kept through the kick run).
-    if (mate && !committed_ && !skill_.kicked()) chip_ = chip_plan(ctx, aim, v);
+    if (mate && !committed_ && !skill_.kicked()) chip_ = chip_plan(ctx, aim, v, safe);
     if (chip_) {
       order->speed_mps = chip_->speed_mps;
       order->chip = true;
-    } else if (mate && !kick_now(ctx, aim, v)) {
+    } else if (mate && !kick_now(ctx, aim, v, safe)) {
       order.reset();  // hold it, facing the receiver
     }
     const auto k = skill_.run(ctx, robot, aim, order);
@@ -174,7 +175,7 @@ class Pass final : public TacticWith<Pass, int> {
   // Whether to kick now: always for a pass begun at a restart (the kicker may not hold the ball
   // and touch it again) and without pass.max_wait_s; else once the lane is safe, the kicker
   // already armed, or max_wait_s after the ball was first held.
-  bool kick_now(const Context& ctx, const Vec2& aim, double speed_mps) {
+  bool kick_now(const Context& ctx, const Vec2& aim, double speed_mps, std::optional<bool>& safe) {
     const PassConfig& p = ctx.config.pass;
     if (!ctx.world.game.running()) restart_ = true;
     if (p.max_wait_s <= 0.0 || restart_ || committed_ || skill_.kicked()) return true;
@@ -182,21 +183,28 @@ class Pass final : public TacticWith<Pass, int> {
     if (holding_since_t_s_ < 0.0 && skill_.phase() == BallSkill::Phase::kHolding)
       holding_since_t_s_ = now;
     if (holding_since_t_s_ >= 0.0 && now - holding_since_t_s_ >= p.max_wait_s) return true;
-    return flat_safe(ctx, aim, speed_mps);
+    return flat_safe(ctx, aim, speed_mps, safe);
   }
-  // The flat pass would be pass.safe_lead_s ahead of every opponent all the way.
-  static bool flat_safe(const Context& ctx, const Vec2& aim, double speed_mps) {
-    const double touch = ctx.config.robot.radius_m + ctx.config.common.ball_radius_m;
-    return pass_lead_s(ctx.world.ball.pos_m, aim, speed_mps,
-                       ctx.config.common.ball_rolling_decel_mps2, ctx.world.them, ctx.config.robot,
-                       touch, ctx.config.pass.opponent_reaction_s) >= ctx.config.pass.safe_lead_s;
+  // The flat pass would be pass.safe_lead_s ahead of every opponent all the way; `safe` keeps
+  // the answer for the rest of the frame.
+  static bool flat_safe(const Context& ctx, const Vec2& aim, double speed_mps,
+                        std::optional<bool>& safe) {
+    if (!safe) {
+      const double touch = ctx.config.robot.radius_m + ctx.config.common.ball_radius_m;
+      safe =
+          pass_lead_s(ctx.world.ball.pos_m, aim, speed_mps,
+                      ctx.config.common.ball_rolling_decel_mps2, ctx.world.them, ctx.config.robot,
+                      touch, ctx.config.pass.opponent_reaction_s) >= ctx.config.pass.safe_lead_s;
+    }
+    return *safe;
   }
   // A chip over the opponent on the way, when the robot has a chipper and the flat pass is not
   // safe (PassConfig::chip_over_blockers).
-  static std::optional<ChipPlan> chip_plan(const Context& ctx, const Vec2& aim, double speed_mps) {
+  static std::optional<ChipPlan> chip_plan(const Context& ctx, const Vec2& aim, double speed_mps,
+                                           std::optional<bool>& safe) {
     const TacticsConfig& cfg = ctx.config;
     if (!cfg.pass.chip_over_blockers || cfg.robot.max_chip_speed_mps <= 0.0) return std::nullopt;
-    if (flat_safe(ctx, aim, speed_mps)) return std::nullopt;
+    if (flat_safe(ctx, aim, speed_mps, safe)) return std::nullopt;
     const Vec2 ball = ctx.world.ball.pos_m;
     return chip_over(ball, aim, ctx.world.them, cfg.robot,
                      cfg.robot.radius_m + cfg.common.ball_radius_m, cfg.pass.chip_clearance_m,

@@ -155,7 +155,7 @@ std::optional<ChipPlan> chip_over(const Vec2& from_m, const Vec2& to_m,
   const double d = delta.norm();
   if (d < 1e-6) return std::nullopt;
   const Vec2 dir = delta / d;
-  const double tan_a = std::tan(model.chip_angle_deg * kPi / 180.0);
+  const double tan_a = std::tan(chip_angle_rad(model));
   const double over_m = model.height_m + clearance_m;
   // The flight x tan(a) (1 - x / D) is at least `over_m` at x when D >= x / (1 - over_m / (x tan
   // a)).

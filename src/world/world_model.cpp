@@ -498,7 +498,7 @@ void WorldModel::track_chip(double t_s) {
     if (along_m < 0.0 || (ball - front).norm() > kChipDetectReachM ||
         vel.dot(dir) < kChipDetectCos * speed)
       continue;
-    const double a = robot_model_.chip_angle_deg * kPi / 180.0;
+    const double a = chip_angle_rad(robot_model_);
     flight_ = {.active = true,
                .start_m = front,
                .dir = dir,

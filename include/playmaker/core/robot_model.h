@@ -42,17 +42,21 @@ void read(config::Node& node, RobotModel& model);
 
 inline constexpr double kGravity_mps2 = 9.81;
 
+[[nodiscard]] inline double chip_angle_rad(const RobotModel& m) {
+  return m.chip_angle_deg * kPi / 180.0;
+}
+
 // A chip at `speed_mps` along its flight first lands this far along the floor: v^2 sin(2a) / g.
 [[nodiscard]] inline double chip_distance_m(const RobotModel& m, double speed_mps) {
-  return speed_mps * speed_mps * std::sin(2.0 * m.chip_angle_deg * kPi / 180.0) / kGravity_mps2;
+  return speed_mps * speed_mps * std::sin(2.0 * chip_angle_rad(m)) / kGravity_mps2;
 }
 // The chip speed that first lands `distance_m` away.
 [[nodiscard]] inline double chip_speed_mps(const RobotModel& m, double distance_m) {
-  return std::sqrt(distance_m * kGravity_mps2 / std::sin(2.0 * m.chip_angle_deg * kPi / 180.0));
+  return std::sqrt(distance_m * kGravity_mps2 / std::sin(2.0 * chip_angle_rad(m)));
 }
 // The height of the gap under a chip that first lands `landing_m` away, `x_m` along the floor.
 [[nodiscard]] inline double chip_height_m(const RobotModel& m, double landing_m, double x_m) {
-  return x_m * std::tan(m.chip_angle_deg * kPi / 180.0) * (1.0 - x_m / landing_m);
+  return x_m * std::tan(chip_angle_rad(m)) * (1.0 - x_m / landing_m);
 }
 
 }  // namespace playmaker

@@ -329,6 +329,68 @@ void fill_snapshot(const LogMoment& m, ViewSnapshot& s) {
   }
 }
 
+namespace {
+
+// One robot's plan in a team's `robots` (web/view/README.md).
+nlohmann::json plan_json(const ViewPlan& p) {
+  nlohmann::json path = nlohmann::json::array();
+  for (const Vec2& q : p.path_m) path.push_back(point_mm(q));
+  nlohmann::json plan = {{"id", p.id},
+                         {"tactic", p.tactic},
+                         {"params", p.params},
+                         {"role", p.role_index},
+                         {"target", p.target_m ? point_mm(*p.target_m) : nlohmann::json()},
+                         {"path", path},
+                         {"job", p.job},
+                         {"opportunist", p.opportunist},
+                         {"held", p.held},
+                         {"status", p.status},
+                         {"plan", p.plan},
+                         {"vel", p.vel_mps ? point_mm(*p.vel_mps) : nlohmann::json()},
+                         {"angular", std::round(p.angular_radps * 100.0) / 100.0}};
+  if (p.command) {
+    const ViewCommand& c = *p.command;
+    plan["command"] = {{"vel", point_mm(c.vel_robot_mps)},
+                       {"angular", std::round(c.angular_radps * 100.0) / 100.0},
+                       {"kick", std::round(c.kick_speed_mps * 100.0) / 100.0},
+                       {"chip", c.chip},
+                       {"dribbler", std::round(c.dribbler * 100.0) / 100.0},
+                       {"halt", c.halt}};
+  } else {
+    plan["command"] = nullptr;
+  }
+  return plan;
+}
+
+// One team of the snapshot's `teams` (web/view/README.md).
+nlohmann::json team_json(const ViewTeam& t) {
+  nlohmann::json plans = nlohmann::json::array();
+  for (const ViewPlan& p : t.robots) plans.push_back(plan_json(p));
+  nlohmann::json weights = nlohmann::json::array();
+  for (const ViewWeight& w : t.weights) {
+    weights.push_back({{"play", w.play}, {"weight", std::round(w.weight * 1e4) / 1e4}});
+  }
+  nlohmann::json predicates = nlohmann::json::array();
+  for (std::size_t i = 0; i < world::kPredicates.size() && i < 32; ++i) {
+    if ((t.predicates & (1u << i)) != 0) predicates.push_back(world::kPredicates[i].name);
+  }
+  return {
+      {"color", to_string(t.color)},
+      {"play", t.play},
+      {"step", t.step},
+      {"phase", t.phase},
+      {"vision_stale", t.vision_stale},
+      {"defends_positive_x", t.defends_positive_x},
+      {"predicates", predicates},
+      {"tick_ms", t.tick_s * 1e3},
+      {"play_elapsed_s", std::round(t.play_elapsed_s * 100.0) / 100.0},
+      {"vision_age_ms", t.vision_age_s ? nlohmann::json(*t.vision_age_s * 1e3) : nlohmann::json()},
+      {"weights", weights},
+      {"robots", plans}};
+}
+
+}  // namespace
+
 std::string to_json(const ViewSnapshot& s) {
   nlohmann::json robots = nlohmann::json::array();
   for (const ViewRobot& r : s.robots) {
@@ -339,59 +401,7 @@ std::string to_json(const ViewSnapshot& s) {
                       {"theta", std::round(r.pose.theta_rad * 1000.0) / 1000.0}});
   }
   nlohmann::json teams = nlohmann::json::array();
-  for (const ViewTeam& t : s.teams) {
-    nlohmann::json plans = nlohmann::json::array();
-    for (const ViewPlan& p : t.robots) {
-      nlohmann::json path = nlohmann::json::array();
-      for (const Vec2& q : p.path_m) path.push_back(point_mm(q));
-      nlohmann::json plan = {{"id", p.id},
-                             {"tactic", p.tactic},
-                             {"params", p.params},
-                             {"role", p.role_index},
-                             {"target", p.target_m ? point_mm(*p.target_m) : nlohmann::json()},
-                             {"path", path},
-                             {"job", p.job},
-                             {"opportunist", p.opportunist},
-                             {"held", p.held},
-                             {"status", p.status},
-                             {"plan", p.plan},
-                             {"vel", p.vel_mps ? point_mm(*p.vel_mps) : nlohmann::json()},
-                             {"angular", std::round(p.angular_radps * 100.0) / 100.0}};
-      if (p.command) {
-        const ViewCommand& c = *p.command;
-        plan["command"] = {{"vel", point_mm(c.vel_robot_mps)},
-                           {"angular", std::round(c.angular_radps * 100.0) / 100.0},
-                           {"kick", std::round(c.kick_speed_mps * 100.0) / 100.0},
-                           {"chip", c.chip},
-                           {"dribbler", std::round(c.dribbler * 100.0) / 100.0},
-                           {"halt", c.halt}};
-      } else {
-        plan["command"] = nullptr;
-      }
-      plans.push_back(std::move(plan));
-    }
-    nlohmann::json weights = nlohmann::json::array();
-    for (const ViewWeight& w : t.weights) {
-      weights.push_back({{"play", w.play}, {"weight", std::round(w.weight * 1e4) / 1e4}});
-    }
-    nlohmann::json predicates = nlohmann::json::array();
-    for (std::size_t i = 0; i < world::kPredicates.size() && i < 32; ++i) {
-      if ((t.predicates & (1u << i)) != 0) predicates.push_back(world::kPredicates[i].name);
-    }
-    teams.push_back({{"color", to_string(t.color)},
-                     {"play", t.play},
-                     {"step", t.step},
-                     {"phase", t.phase},
-                     {"vision_stale", t.vision_stale},
-                     {"defends_positive_x", t.defends_positive_x},
-                     {"predicates", predicates},
-                     {"tick_ms", t.tick_s * 1e3},
-                     {"play_elapsed_s", std::round(t.play_elapsed_s * 100.0) / 100.0},
-                     {"vision_age_ms",
-                      t.vision_age_s ? nlohmann::json(*t.vision_age_s * 1e3) : nlohmann::json()},
-                     {"weights", weights},
-                     {"robots", plans}});
-  }
+  for (const ViewTeam& t : s.teams) teams.push_back(team_json(t));
   std::vector<double> ticks = s.recent_tick_s;
   const double p50_ms = 1e3 * quantile(ticks, 0.5);
   const double p99_ms = 1e3 * quantile(ticks, 0.99);
