@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "playmaker/core/motion_profile.h"
+#include "playmaker/tactics/tactics_config.h"
 
 namespace playmaker::tactics {
 
@@ -27,19 +28,32 @@ Segment their_goal_target(const FieldGeometry& field, double ball_radius_m) {
   return s;
 }
 
-Aim best_aim(const Vec2& from_m, const Segment& target, std::span<const Circle> obstacles) {
-  Aim out;
+namespace {
+
+// The open angular intervals of `target` seen from `from_m`, as angles relative to the direction
+// of the segment's midpoint (`ref_rad`), so that the segment's interval never wraps around +-pi.
+struct OpenIntervals {
+  double ref_rad = 0.0;
+  double lo = 0.0, hi = 0.0;  // what the segment subtends
+  std::array<std::pair<double, double>, Obstacles::kMax + 1> open{};
+  int count = 0;
+  bool valid = false;  // false: degenerate (from on the segment, or a zero segment)
+};
+
+OpenIntervals open_intervals(const Vec2& from_m, const Segment& target,
+                             std::span<const Circle> obstacles) {
+  OpenIntervals out;
   const Vec2 mid = 0.5 * (target.a + target.b);
-  out.point_m = mid;
   const Vec2 line = target.b - target.a;
   if ((mid - from_m).norm() < 1e-9 || line.norm() < 1e-9) return out;
-  // Angles relative to the direction of the segment's midpoint, so that the segment's interval
-  // never wraps around +-pi.
+  out.valid = true;
   const double ref = angle_of(mid - from_m);
+  out.ref_rad = ref;
   const double ta = angle_diff(angle_of(target.a - from_m), ref);
   const double tb = angle_diff(angle_of(target.b - from_m), ref);
   const double lo = std::min(ta, tb), hi = std::max(ta, tb);
-  out.total_angle_rad = hi - lo;
+  out.lo = lo;
+  out.hi = hi;
 
   std::array<std::pair<double, double>, Obstacles::kMax> blocked{};
   int n = 0;
@@ -65,23 +79,102 @@ Aim best_aim(const Vec2& from_m, const Segment& target, std::span<const Circle> 
     }
     blocked[static_cast<std::size_t>(k)] = {b0, b1};
   }
-  double cur = lo, best_w = 0.0, best_c = 0.0;
-  auto consider = [&](double a, double b) {
+  double cur = lo;
+  auto add = [&](double a, double b) { out.open[static_cast<std::size_t>(out.count++)] = {a, b}; };
+  for (int i = 0; i < n; ++i) {
+    const auto& [b0, b1] = blocked[static_cast<std::size_t>(i)];
+    if (b0 > cur) add(cur, b0);
+    cur = std::max(cur, b1);
+  }
+  if (hi > cur) add(cur, hi);
+  return out;
+}
+
+// Where the ray from `from_m` at `ref_rad + angle_rad` meets the target line.
+std::optional<Vec2> on_target(const Vec2& from_m, const Segment& target, double ref_rad,
+                              double angle_rad) {
+  return intersect_lines(from_m, unit_vector(ref_rad + angle_rad), target.a, target.b - target.a);
+}
+
+}  // namespace
+
+Aim best_aim(const Vec2& from_m, const Segment& target, std::span<const Circle> obstacles) {
+  Aim out;
+  out.point_m = 0.5 * (target.a + target.b);
+  const OpenIntervals iv = open_intervals(from_m, target, obstacles);
+  if (!iv.valid) return out;
+  out.total_angle_rad = iv.hi - iv.lo;
+  double best_w = 0.0, best_c = 0.0;
+  for (int i = 0; i < iv.count; ++i) {
+    const auto& [a, b] = iv.open[static_cast<std::size_t>(i)];
     if (b - a > best_w) {
       best_w = b - a;
       best_c = 0.5 * (a + b);
     }
-  };
-  for (int i = 0; i < n; ++i) {
-    const auto& [b0, b1] = blocked[static_cast<std::size_t>(i)];
-    if (b0 > cur) consider(cur, b0);
-    cur = std::max(cur, b1);
   }
-  if (hi > cur) consider(cur, hi);
   out.open_angle_rad = best_w;
   if (best_w <= 0.0) return out;
-  if (const auto p = intersect_lines(from_m, unit_vector(ref + best_c), target.a, line))
-    out.point_m = *p;
+  if (const auto p = on_target(from_m, target, iv.ref_rad, best_c)) out.point_m = *p;
+  return out;
+}
+
+ShotOptions shot_options(const TacticsConfig& config, double speed_mps) {
+  return {.speed_mps = speed_mps,
+          .decel_mps2 = config.common.ball_rolling_decel_mps2,
+          .touch_radius_m = config.robot.radius_m + config.common.ball_radius_m,
+          .reaction_s = config.shoot.lead_reaction_s,
+          .edge_margin_rad = config.shoot.lead_edge_margin_rad,
+          .samples = config.shoot.lead_samples};
+}
+
+ShotAim best_shot(const Vec2& from_m, const Segment& target, std::span<const Circle> obstacles,
+                  const ShotOptions& shot, std::span<const world::RobotState> opponents,
+                  const RobotModel& model) {
+  ShotAim out;
+  out.aim = best_aim(from_m, target, obstacles);
+  const OpenIntervals iv = open_intervals(from_m, target, obstacles);
+  if (!iv.valid || out.aim.open_angle_rad <= 0.0) return out;
+  const double spacing = (iv.hi - iv.lo) / std::max(1, shot.samples);
+  double widest_c = 0.0, widest_w = 0.0;
+  for (int i = 0; i < iv.count; ++i) {
+    const auto& [a, b] = iv.open[static_cast<std::size_t>(i)];
+    if (b - a > widest_w) {
+      widest_w = b - a;
+      widest_c = 0.5 * (a + b);
+    }
+  }
+  bool found = false;
+  double best_lead = 0.0, best_off = 0.0;
+  for (int i = 0; i < iv.count; ++i) {
+    const auto& [a0, b0] = iv.open[static_cast<std::size_t>(i)];
+    // The kicker's spread either side: an aim nearer an edge than that may hit the post or the
+    // robot beside the gap.
+    const double a = a0 + shot.edge_margin_rad, b = b0 - shot.edge_margin_rad;
+    if (a > b) continue;
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a) / std::max(1e-6, spacing))));
+    for (int k = 0; k <= n; ++k) {
+      const double ang = a + (b - a) * k / n;
+      const auto p = on_target(from_m, target, iv.ref_rad, ang);
+      if (!p) continue;
+      // Leads beyond the cap are all safe: among them the point nearest the widest gap's
+      // centre (with no keeper, the middle of the goal).
+      // A point that falls below the best lead so far is not taken: its sampling stops there.
+      const double lead =
+          pass_lead_s(from_m, *p, shot.speed_mps, shot.decel_mps2, opponents, model,
+                      shot.touch_radius_m, shot.reaction_s, shot.step_m, shot.lead_cap_s,
+                      found ? best_lead - 1e-9 : -std::numeric_limits<double>::infinity());
+      const double off = std::abs(ang - widest_c);
+      if (!found || lead > best_lead + 1e-9 || (lead > best_lead - 1e-9 && off < best_off)) {
+        found = true;
+        best_lead = lead;
+        best_off = off;
+        out.aim.point_m = *p;
+        out.aim.open_angle_rad = b0 - a0;
+      }
+    }
+  }
+  out.led = found;
+  out.lead_s = best_lead;
   return out;
 }
 
@@ -115,7 +208,8 @@ double ball_travel_time_s(double distance_m, double speed_mps, double decel_mps2
 
 double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps, double decel_mps2,
                    std::span<const world::RobotState> opponents, const RobotModel& model,
-                   double touch_radius_m, double reaction_s, double step_m) {
+                   double touch_radius_m, double reaction_s, double step_m, double ceiling_s,
+                   double floor_s) {
   const Vec2 way = to_m - from_m;
   const double length = way.norm();
   const double arrive_s = ball_travel_time_s(length, speed_mps, decel_mps2);
@@ -123,15 +217,26 @@ double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps, doubl
   const Vec2 dir = length > 1e-9 ? Vec2(way / length) : Vec2(1.0, 0.0);
   const Segment lane{from_m, to_m};
   const int steps = std::max(1, static_cast<int>(std::ceil(length / std::max(1e-3, step_m))));
-  double lead = std::numeric_limits<double>::infinity();
+  double lead = ceiling_s;
+  // Nearest the lane first, so that the lead found early lets the far ones be skipped.
+  std::array<std::pair<double, int>, Obstacles::kMax> order{};
+  int count = 0;
   for (const auto& opp : opponents) {
+    if (count >= Obstacles::kMax) break;
+    order[static_cast<std::size_t>(count)] = {distance(lane, opp.pose.pos_m) - touch_radius_m,
+                                              count};
+    ++count;
+  }
+  std::sort(order.begin(), order.begin() + count);
+  for (int k = 0; k < count; ++k) {
+    const auto& [gap, index] = order[static_cast<std::size_t>(k)];
+    const world::RobotState& opp = opponents[static_cast<std::size_t>(index)];
     // Even at its top speed all the way it could not beat the lead found so far: skip it.
-    const double gap = distance(lane, opp.pose.pos_m) - touch_radius_m;
     const double fastest = std::max(model.max_speed_mps, opp.vel_mps.norm());
     if (gap >= (lead + arrive_s - reaction_s) * fastest) continue;
     // One standing on the lane does not have to react: the ball runs into it.
     const double react = gap <= 0.0 ? 0.0 : reaction_s;
-    for (int i = 0; i <= steps; ++i) {
+    const auto lead_at = [&](int i) {
       const double s = length * i / steps;
       const Vec2 ball = from_m + dir * s;
       const Vec2 away = opp.pose.pos_m - ball;
@@ -140,7 +245,18 @@ double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps, doubl
           n <= touch_radius_m
               ? 0.0
               : react + time_to_reach_s(opp, Vec2(ball + away / n * touch_radius_m), model);
-      lead = std::min(lead, opp_s - ball_travel_time_s(s, speed_mps, decel_mps2));
+      return opp_s - ball_travel_time_s(s, speed_mps, decel_mps2);
+    };
+    // Where the lane passes nearest it first: usually the least lead there or near it, and so
+    // the soonest below a floor.
+    const double along = std::clamp((opp.pose.pos_m - from_m).dot(dir), 0.0, length);
+    const int nearest = static_cast<int>(std::lround(along / length * steps));
+    lead = std::min(lead, lead_at(nearest));
+    if (lead < floor_s) return lead;
+    for (int i = 0; i <= steps; ++i) {
+      if (i == nearest) continue;
+      lead = std::min(lead, lead_at(i));
+      if (lead < floor_s) return lead;
     }
   }
   return lead;

@@ -56,6 +56,61 @@ TEST(BestAim, TwoRobotsLeaveTheWidestGapBetweenOrBeside) {
   EXPECT_NEAR(a.point_m.y(), 0.0, 0.05);  // the gap in the middle is the widest
 }
 
+// A Division A goal (1.8 m) and its keeper on the goal line, the shooter 4 m out.
+const Segment kWideGoal{{6.0, -0.868}, {6.0, 0.868}};
+
+std::array<Circle, 1> as_obstacle(const world::RobotState& r) {
+  return {{{r.pose.pos_m, 0.12}}};
+}
+
+TEST(BestShot, AimsNearerThePostThanTheGapsCentrePastAKeeperOnItsLine) {
+  RobotModel m;
+  m.max_speed_mps = 3.5;
+  m.max_accel_mps2 = 4.0;
+  const std::array<world::RobotState, 1> keeper{robot_at(0, {5.89, 0.05})};
+  const Vec2 from{2.0, 0.0};
+  const ShotOptions opt{.speed_mps = 6.0, .touch_radius_m = 0.11};
+  const ShotAim s = best_shot(from, kWideGoal, as_obstacle(keeper[0]), opt, keeper, m);
+  const Aim widest = best_aim(from, kWideGoal, as_obstacle(keeper[0]));
+  ASSERT_TRUE(s.led);
+  // The keeper stands a little to +y: the far side, nearer its post than the gap's centre, yet
+  // the margin's angle inside it.
+  EXPECT_LT(widest.point_m.y(), 0.0);
+  EXPECT_LT(s.aim.point_m.y(), widest.point_m.y() - 0.1);
+  EXPECT_GT(s.aim.point_m.y(), kWideGoal.a.y() + 4.0 * opt.edge_margin_rad * 0.9);
+  // ... and the keeper is slower there than at the centre of the gap.
+  EXPECT_GT(s.lead_s, pass_lead_s(from, widest.point_m, 6.0, 0.4, keeper, m, 0.11));
+}
+
+TEST(BestShot, AKeeperRunningOneWayIsBeatenTheOther) {
+  RobotModel m;
+  m.max_speed_mps = 3.5;
+  m.max_accel_mps2 = 4.0;
+  std::array<world::RobotState, 1> keeper{robot_at(0, {5.89, -0.1})};
+  keeper[0].vel_mps = {0.0, 1.2};  // running to +y, though it stands on the -y side
+  const ShotOptions opt{.speed_mps = 6.0, .touch_radius_m = 0.11};
+  const ShotAim s = best_shot({2.0, 0.0}, kWideGoal, as_obstacle(keeper[0]), opt, keeper, m);
+  ASSERT_TRUE(s.led);
+  EXPECT_LT(s.aim.point_m.y(), -0.3);
+}
+
+TEST(BestShot, AnOpenGoalIsShotAtItsMiddle) {
+  const ShotAim s = best_shot({2.0, 0.3}, kWideGoal, {}, ShotOptions{}, {}, RobotModel{});
+  ASSERT_TRUE(s.led);
+  EXPECT_NEAR(s.aim.point_m.y(), 0.0, 0.12);  // the sample nearest it
+  EXPECT_DOUBLE_EQ(s.lead_s, ShotOptions{}.lead_cap_s);
+}
+
+TEST(BestShot, NoGapWiderThanTheMarginsFallsBackToTheWidestGap) {
+  // Two robots leave only slits.
+  const std::array<Circle, 3> wall{{{{5.5, -0.5}, 0.3}, {{5.5, 0.25}, 0.35}, {{5.5, 0.8}, 0.1}}};
+  const ShotOptions opt{.edge_margin_rad = 0.3};
+  const ShotAim s = best_shot({2.0, 0.0}, kWideGoal, wall, opt, {}, RobotModel{});
+  EXPECT_FALSE(s.led);
+  const Aim widest = best_aim({2.0, 0.0}, kWideGoal, wall);
+  EXPECT_EQ(s.aim.point_m, widest.point_m);
+}
+
 TEST(PassLane, BlockedByARobotOnTheLine) {
   const std::array<Circle, 1> r{{{{0.75, 0.02}, 0.11}}};
   EXPECT_FALSE(pass_lane_clear({0.0, 0.0}, {1.5, 0.0}, r));

@@ -5,6 +5,7 @@
 // Pure functions on core types and the World; nothing here allocates.
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <span>
 
@@ -90,11 +91,47 @@ struct Aim {
 // is at its velocity, starting `reaction_s` after the kick unless it already stands on the lane).
 // The smallest such lead over the way, sampled every `step_m` up to `to_m`: negative when an
 // opponent can be at the ball first; -infinity when the ball stops short of `to_m`; +infinity
-// without opponents.
+// without opponents. A caller that needs no lead above `ceiling_s` gets min(lead, ceiling_s)
+// sooner (opponents that cannot beat it are not sampled); one that only needs to know whether
+// the lead reaches `floor_s` gets some value below it as soon as the sampling finds one.
 [[nodiscard]] double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps,
                                  double decel_mps2, std::span<const world::RobotState> opponents,
                                  const RobotModel& model, double touch_radius_m,
-                                 double reaction_s = 0.0, double step_m = 0.05);
+                                 double reaction_s = 0.0, double step_m = 0.05,
+                                 double ceiling_s = std::numeric_limits<double>::infinity(),
+                                 double floor_s = -std::numeric_limits<double>::infinity());
+// A shot against the keeper: of the aim points on `target` that no obstacle disc covers from
+// `from_m`, at least `edge_margin_rad` inside their open interval's ends (the kicker's spread:
+// a post or the robot beside the gap), the one the ball kicked at `speed_mps` reaches with the
+// largest lead over every opponent (pass_lead_s, sampled every `step_m`). A strong SSL team's shot
+// rating: the centre of the widest gap leaves a keeper on its goal line half a gap to cover, the
+// point the keeper is slowest to reach is usually near the far post. `samples` points across the
+// whole target's angle. Leads are capped at `lead_cap_s` (beyond it a shot is as safe as it gets):
+// among equal leads the point nearest the widest gap's centre, so that an open goal is shot at
+// its middle. `led` false: no gap is wider than the margins, and `aim` is best_aim's.
+struct ShotOptions {
+  double speed_mps = 5.5;
+  double decel_mps2 = 0.4;
+  double touch_radius_m = 0.11;
+  double reaction_s = 0.0;
+  double edge_margin_rad = 0.04;
+  double step_m = 0.1;
+  int samples = 16;
+  double lead_cap_s = 0.5;
+};
+struct ShotAim {
+  Aim aim;              // point_m: where to aim; open_angle_rad: the width of the gap it lies in
+  double lead_s = 0.0;  // the chosen point's lead (at most lead_cap_s)
+  bool led = false;
+};
+struct TacticsConfig;
+// The shot options of the tactics configuration (shoot.lead_*, the ball, our robot's radius as
+// every robot's) for a kick at `speed_mps`.
+[[nodiscard]] ShotOptions shot_options(const TacticsConfig& config, double speed_mps);
+[[nodiscard]] ShotAim best_shot(const Vec2& from_m, const Segment& target,
+                                std::span<const Circle> obstacles, const ShotOptions& shot,
+                                std::span<const world::RobotState> opponents,
+                                const RobotModel& model);
 // A chip over the opponents on the way from `from_m` toward `to_m`: the first landing, as short as
 // it can be, at which the ball's flight (at `model`'s chip angle) is at least `clearance_m` above
 // every opponent whose centre comes within `touch_radius_m` of its ground track before it lands.
