@@ -78,7 +78,7 @@ class Shoot final : public TacticWith<Shoot, ShootParams> {
         if (aim_ && lining_up && ray_open(ball, *aim_, obs.view())) {
           aim = *aim_;
         } else {
-          const Aim a = best_aim(ball, their_goal_target(ctx), obs.view());
+          const Aim a = shot_aim(ctx, ball, speed, obs);
           if (a.open_angle_rad >= cfg.shoot.min_open_angle_rad) aim = a.point_m;
         }
         aim_ = aim;

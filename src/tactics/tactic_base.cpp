@@ -298,6 +298,15 @@ Obstacles aim_obstacles(const Context& ctx, const world::RobotState& robot) {
       ctx.world, ctx.config.robot.radius_m + ctx.config.shoot.aim_obstacle_margin_m, robot.id);
 }
 
+Aim shot_aim(const Context& ctx, const Vec2& from_m, double speed_mps, const Obstacles& obstacles) {
+  const TacticsConfig& cfg = ctx.config;
+  const Segment goal = their_goal_target(ctx);
+  if (cfg.shoot.aim == ShootConfig::Aim::kWidest) return best_aim(from_m, goal, obstacles.view());
+  return best_shot(from_m, goal, obstacles.view(), shot_options(cfg, speed_mps), ctx.world.them,
+                   cfg.robot)
+      .aim;
+}
+
 Aim far_end_line_aim(const Context& ctx, const world::RobotState& robot) {
   const FieldGeometry& f = ctx.world.field;
   const double margin = ctx.config.clear.end_line_margin_m;

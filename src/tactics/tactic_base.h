@@ -47,6 +47,10 @@ enum class AreaRule { kFieldRobot, kGoalie, kPlacer };
 
 // Every robot but `robot` as a disc an aimed kick must miss (radius + shoot.aim_obstacle_margin_m).
 [[nodiscard]] Obstacles aim_obstacles(const Context& ctx, const world::RobotState& robot);
+// A shot's aim at their goal from `from_m` at `speed_mps` past `obstacles` (aim_obstacles), as
+// shoot.aim says: the widest gap's centre, or the point with the most lead over their robots.
+[[nodiscard]] Aim shot_aim(const Context& ctx, const Vec2& from_m, double speed_mps,
+                           const Obstacles& obstacles);
 // A clear's aim from the ball: the widest gap between the robots on the far end line (less
 // clear.end_line_margin_m at each end).
 [[nodiscard]] Aim far_end_line_aim(const Context& ctx, const world::RobotState& robot);

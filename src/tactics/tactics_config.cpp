@@ -37,6 +37,11 @@ void read(config::Node& n, ShootConfig& c) {
   n.get("kick_run_speed_mps", c.kick_run_speed_mps, 0.05, 5.0);
   n.get("min_open_angle_rad", c.min_open_angle_rad, 0.0, 1.0);
   n.get("aim_obstacle_margin_m", c.aim_obstacle_margin_m, 0.0, 0.5);
+  n.get_enum("aim", c.aim,
+             {{"widest", ShootConfig::Aim::kWidest}, {"lead", ShootConfig::Aim::kLead}});
+  n.get("lead_edge_margin_rad", c.lead_edge_margin_rad, 0.0, 0.5);
+  n.get("lead_samples", c.lead_samples, 1, 100);
+  n.get("lead_reaction_s", c.lead_reaction_s, 0.0, 2.0);
   n.get("deflect_kick_speed_mps", c.deflect_kick_speed_mps, 0.1, 10.0);
   n.get("charge_aim_tolerance_rad", c.charge_aim_tolerance_rad, 0.001, 1.5);
   n.get("charge_lateral_tolerance_m", c.charge_lateral_tolerance_m, 0.001, 0.2);

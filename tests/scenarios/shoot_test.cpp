@@ -7,6 +7,7 @@
 
 #include <cstdio>
 
+#include "app_config.h"
 #include "harness.h"
 #include "playmaker/core/random.h"
 #include "support/scenario_setup.h"
@@ -22,9 +23,11 @@ std::string shoot_play(const std::string& mode) {
 // runs the goalie tactic for robot 0.
 const char* kGoalieOnly = "PLAY Test Goalie Only\nROLE 1\n\tstop\n\tnone\n";
 
-// One shot from around `ball` (blue attacks +x), the shooter starting behind or beside it.
+// One shot from around `ball` (blue attacks +x), the shooter starting behind or beside it: a goal
+// within 8 s, or with `first_shot_only` the first kick's own (it ends once the kicked ball turns
+// back from the goal, a save, or stops).
 bool shoot_once(const app::AppConfig& config, std::uint64_t seed, const std::string& mode,
-                bool goalie, Vec2 ball) {
+                bool goalie, Vec2 ball, bool first_shot_only = false) {
   app::Harness loop(config, {.seed = seed, .referee = false});
   Rng rng(seed);
   const double around = rng.uniform(-2.0, 2.0);  // rad from straight behind
@@ -40,7 +43,17 @@ bool shoot_once(const app::AppConfig& config, std::uint64_t seed, const std::str
         playbook_from_text({kGoalieOnly}));
   }
   loop.sim().place_ball(ball);
-  for (int i = 0; i < 8 * 60 && goals(loop.sim(), TeamColor::kBlue, true) == 0; ++i) loop.step();
+  bool kicked = false;
+  for (int i = 0; i < 8 * 60 && goals(loop.sim(), TeamColor::kBlue, true) == 0; ++i) {
+    loop.step();
+    if (!first_shot_only) continue;
+    const Vec2 v = loop.sim().truth().ball.vel_mps;
+    if (!kicked) {
+      kicked = v.x() > 2.0;
+    } else if (v.x() <= 0.0 || v.norm() < 0.5) {
+      break;
+    }
+  }
   return goals(loop.sim(), TeamColor::kBlue, true) > 0;
 }
 
@@ -70,6 +83,35 @@ TEST(StackShoot, AgainstABlockingGoalieAimingBeatsNotAiming) {
   RecordProperty("not_aimed_goals_of_100", straight);
   std::printf("against a goalie: aimed %d / 100, not aimed %d / 100\n", aimed, straight);
   EXPECT_GT(aimed, straight);
+}
+
+// Division A (12 x 9 m, a 1.8 m goal, today's robots) against its keeper on the goal line, the
+// first kick only (no rebound): the centre of the widest gap leaves the keeper half a gap to cover
+// and it saves almost every shot from beyond 2-3 m; the point it is slowest to reach (`shoot.aim:
+// lead`) scores from farther.
+TEST(StackShoot, DivisionAAimingAtTheKeepersSlowestPointScoresFromFarther) {
+  app::AppConfig config = app::load_app_config(*app::division_config_path("a"));
+  const auto tally = [&](tactics::ShootConfig::Aim aim, double from_goal_m) {
+    config.tactics.shoot.aim = aim;
+    int scored = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      Rng rng(seed * 15485863);
+      const Vec2 ball{config.field.half_length_m() - from_goal_m, rng.uniform(-1.0, 1.0)};
+      scored += shoot_once(config, seed, "A", true, ball, true) ? 1 : 0;
+    }
+    return scored;
+  };
+  int widest_total = 0, lead_total = 0;
+  for (const double d : {2.5, 3.0, 3.5, 4.0, 5.0}) {
+    const int widest = tally(tactics::ShootConfig::Aim::kWidest, d);
+    const int lead = tally(tactics::ShootConfig::Aim::kLead, d);
+    std::printf("division a, %.1f m out: widest gap %d / 40, most lead %d / 40\n", d, widest, lead);
+    widest_total += widest;
+    lead_total += lead;
+  }
+  RecordProperty("widest_goals_of_200", widest_total);
+  RecordProperty("lead_goals_of_200", lead_total);
+  EXPECT_GT(lead_total, widest_total);
 }
 
 }  // namespace

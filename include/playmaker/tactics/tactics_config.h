@@ -81,6 +81,16 @@ struct ShootConfig {
   double min_open_angle_rad = 0.02;
   // Obstacles are grown by this (the ball's radius and some tracking error) for the aim.
   double aim_obstacle_margin_m = 0.03;
+  // How `A` picks its point in the open gaps (evaluation.h best_shot). kWidest: the centre of the
+  // widest (CMDragons', the 2002 field's). kLead: the point the ball reaches with the most time to
+  // spare over every opponent's quickest touch (the keeper's above all), at least
+  // lead_edge_margin_rad inside its gap, lead_samples points across the goal; opponents start
+  // lead_reaction_s after the kick.
+  enum class Aim { kWidest, kLead };
+  Aim aim = Aim::kWidest;
+  double lead_edge_margin_rad = 0.05;
+  int lead_samples = 16;
+  double lead_reaction_s = 0.05;
   // shoot D: the pass speed at the deflector.
   double deflect_kick_speed_mps = 3.5;
   // charge_ball: the loose alignment of a run straight through the ball at full speed (it
