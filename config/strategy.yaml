@@ -12,6 +12,7 @@ executor:
   opportunism_time_s: 0.5       # a robot that can shoot (offense) / clear (defense) within this
   opportunism_bias_s: 0.2       # hysteresis for the current opportunist
   opportunism_min_open_angle_rad: 0.1  # ours: a pass or dribble gives way to the shot only at a goal this open (0: always, 2002)
+  # opportunism_min_shot_lead_s: 0.0  # ... and only to a shot that beats the keeper by this (evaluation.h best_shot); unset here, set in the divisions
   offense_opportunity: "shoot A"
   defense_opportunity: "clear"
   goalie_tactic: "goalie"

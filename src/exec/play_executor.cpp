@@ -334,7 +334,13 @@ bool PlayExecutor::shot_is_open(const world::World& world) const {
       world, tactics_config_.robot.radius_m + tactics_config_.shoot.aim_obstacle_margin_m, shooter);
   const Segment goal =
       tactics::their_goal_target(world.field, tactics_config_.common.ball_radius_m);
-  return tactics::open_angle_rad(world.ball.pos_m, goal, obs.view()) >= need;
+  if (!cfg_.opportunism_min_shot_lead_s)
+    return tactics::open_angle_rad(world.ball.pos_m, goal, obs.view()) >= need;
+  const tactics::ShotAim s = tactics::best_shot(
+      world.ball.pos_m, goal, obs.view(),
+      tactics::shot_options(tactics_config_, tactics_config_.shoot.kick_speed_mps), world.them,
+      tactics_config_.robot);
+  return s.led && s.aim.open_angle_rad >= need && s.lead_s >= *cfg_.opportunism_min_shot_lead_s;
 }
 
 void PlayExecutor::choose_opportunist(const world::World& world,

@@ -31,6 +31,11 @@ void read(config::Node& node, ExecutorConfig& cfg) {
   node.get("opportunism_time_s", cfg.opportunism_time_s, 0.0, 100.0);
   node.get("opportunism_bias_s", cfg.opportunism_bias_s, 0.0, 100.0);
   node.get("opportunism_min_open_angle_rad", cfg.opportunism_min_open_angle_rad, 0.0, 3.2);
+  if (node.has("opportunism_min_shot_lead_s")) {
+    double lead = 0.0;
+    node.get("opportunism_min_shot_lead_s", lead, -5.0, 5.0);
+    cfg.opportunism_min_shot_lead_s = lead;
+  }
   node.get("offense_opportunity", cfg.offense_opportunity);
   check_tactic(node, "offense_opportunity", cfg.offense_opportunity);
   node.get("defense_opportunity", cfg.defense_opportunity);

@@ -1,4 +1,5 @@
 #include "playmaker/exec/play_executor.h"
+#include "playmaker/tactics/evaluation.h"
 
 #include <gtest/gtest.h>
 
@@ -595,6 +596,39 @@ TEST(PlayExecutor, APassGivesWayToTheShotOnlyWhenTheGoalIsOpen) {
   PlayExecutor as_2002(cfg, tcfg, Logger::null(), testing::real_factory());
   as_2002.start(pass_play, w.t_s);
   EXPECT_EQ(find(as_2002.update(w).robots, 0)->tactic, "shoot") << "0: any shot, as in 2002";
+}
+
+TEST(PlayExecutor, WithAShotLeadGateAPassGivesWayOnlyToAShotWithThatLeadOverTheKeeper) {
+  const play::Play pass_play = parse(far_play("pass 1"));
+  ExecutorConfig cfg;
+  cfg.opportunism_min_shot_lead_s = 0.2;
+  tactics::TacticsConfig tcfg;
+  world::World w = opportunity_world();
+  w.ball.pos_m = {-0.9, 0.0};  // 2.3 m out
+  *find(w, 0) = robot(0, -1.0, 0.0, 0.0);
+  const auto shoots = [&](const ExecutorConfig& c) {
+    PlayExecutor ex(c, tcfg, Logger::null(), testing::real_factory());
+    ex.start(pass_play, w.t_s);
+    return find(ex.update(w).robots, 0)->tactic == "shoot";
+  };
+  EXPECT_TRUE(shoots(cfg)) << "no keeper: the shot";
+
+  // Their keeper on its line a little to +y: the goal is open past it on the -y side (wider than
+  // opportunism_min_open_angle_rad), and the best shot there beats it by 0.1 s.
+  w.them.push_back(robot(0, 1.4 - 0.11, 0.12));
+  const tactics::Obstacles obs =
+      tactics::robot_obstacles(w, tcfg.robot.radius_m + tcfg.shoot.aim_obstacle_margin_m, 0);
+  const tactics::ShotAim shot = tactics::best_shot(
+      w.ball.pos_m, tactics::their_goal_target(w.field, tcfg.common.ball_radius_m), obs.view(),
+      tactics::shot_options(tcfg, tcfg.shoot.kick_speed_mps), w.them, tcfg.robot);
+  ASSERT_GT(shot.aim.open_angle_rad, cfg.opportunism_min_open_angle_rad);
+  ASSERT_GT(shot.lead_s, 0.0);
+  ASSERT_LT(shot.lead_s, 0.2);
+  EXPECT_FALSE(shoots(cfg)) << "a 0.2 s gate: the pass goes on";
+  cfg.opportunism_min_shot_lead_s = 0.0;
+  EXPECT_TRUE(shoots(cfg)) << "a 0 s gate: the shot";
+  cfg.opportunism_min_shot_lead_s.reset();
+  EXPECT_TRUE(shoots(cfg)) << "the open angle alone";
 }
 
 TEST(PlayExecutor, NoOpportunityWhenNobodyCanShootSoon) {

@@ -3,6 +3,7 @@
 // value as its default (play-language-facts.md §1.1, §1.8, §1.9; config/strategy.yaml). Tactic
 // settings are play-language text ("shoot A"), parsed as a tactic line of a play would be.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ struct ExecutorConfig {
   // angle past every robot but the one at the ball. In 2002 every robot at the ball shot, so no
   // play's pass or dribble was ever carried out. 0: as in 2002.
   double opportunism_min_open_angle_rad = 0.1;
+  // ... and, when set, only when the shot has at least this lead over every opponent's touch
+  // (tactics evaluation.h best_shot at shoot.kick_speed_mps, the keeper's reach above all): a
+  // dribble carries on until its shot would beat the keeper. Unset: the angle alone (2002).
+  std::optional<double> opportunism_min_shot_lead_s;
   std::string offense_opportunity = "shoot A";
   std::string defense_opportunity = "clear";
   // The goalie (World::game.our_goalie_id) is outside the play and runs this.
