@@ -33,6 +33,11 @@ strategy:
     # gate. To be measured over more matches with the league.
     shot_on_target_completes: false
   executor:
+    # A dribble or pass gives way to the opportunist's shot only when that shot beats the keeper
+    # (tactics evaluation.h best_shot: the ball's lead over every opponent's touch, at least 0 s).
+    # Over seeds 1-120 against naive, with the shot at the keeper's slowest point below: 42 - 35
+    # with it, 30 - 35 without it (the open angle alone).
+    opportunism_min_shot_lead_s: 0.0
     # The prioritised greedy order is the paper's for five robots; with more, the Hungarian method
     # within priority tiers (role 1 alone, then the rest) gives the least total time.
     assignment: optimal
@@ -49,6 +54,13 @@ strategy:
       - "position {(0.35 hl) (0.3 hw)}"
       - "position {(0.35 hl) (-0.3 hw)}"
 tactics_overrides:
+  shoot:
+    # At the point the keeper is slowest to reach rather than the widest gap's centre, and at
+    # 6 m/s (the robot's 6.2 less the kicker's spread, under the rules' 6.5): against a keeper on
+    # its line the first kick scores from 3.5 m 40 of 40 times, against 1 of 40 at the gap's
+    # centre (tests/scenarios/shoot_test.cpp).
+    aim: lead
+    kick_speed_mps: 6.0
   common:
     kickoff_keep_own_half: true  # today's rule: the whole body in our half until the kick
     goalie_keeps_stop_clearance: true  # today's rule: the keeper too keeps 0.5 m from the ball in a STOP

@@ -20,6 +20,8 @@ strategy:
     # gate. To be measured over more matches with the league.
     shot_on_target_completes: false
   executor:
+    # As in Division A (config/div_a.yaml): the dribble shoots only when its shot beats the keeper.
+    opportunism_min_shot_lead_s: 0.0
     # The prioritised greedy order is the paper's for five robots; with more, the Hungarian method
     # within priority tiers (role 1 alone, then the rest) gives the least total time.
     assignment: optimal
@@ -31,6 +33,11 @@ strategy:
       - "position {(-0.45 hl) (0.45 hw)}"
       - "position {(-0.45 hl) (-0.45 hw)}"
 tactics_overrides:
+  shoot:
+    # At the keeper's slowest point at 6 m/s, as in Division A (config/div_a.yaml): the 20 seeded
+    # matches went 19 - 6 (won 8, lost 2) with it, 13 - 3 (won 6, lost 0) before.
+    aim: lead
+    kick_speed_mps: 6.0
   common:
     kickoff_keep_own_half: true  # today's rule: the whole body in our half until the kick
     goalie_keeps_stop_clearance: true  # today's rule: the keeper too keeps 0.5 m from the ball in a STOP

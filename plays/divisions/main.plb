@@ -5,6 +5,16 @@
 # division configuration's extra_robot_tactics (config/div_b.yaml, config/div_a.yaml); the
 # five-role one fills all of Division B's field robots.
 #
+# Session 17: the shot (tactics, not plays) aims where the ball beats the keeper by the most, at
+# 6 m/s (config/div_*.yaml shoot.aim: lead), and a dribble gives way to the opportunist's shot
+# only when that shot beats the keeper (executor.opportunism_min_shot_lead_s: 0). Division A
+# (playmaker league --division a --matches 120): seeds 1-20 **7 - 6** (won 4, drawn 12, lost 4;
+# the suite's gate, DivisionWins.DivisionAMainBeatsNaive), 1-60 **26 - 18** (won 17, lost 10;
+# ctest -L league), 61-120 16 - 17: ahead, within the noise. With the aim alone (no lead gate)
+# 13 - 15 over 1-60 and 17 - 20 over 61-120; before both, 20 - 15 and 22 - 19 (6 - 10 over 1-20).
+# Division B, 20 matches (the gate): **19 - 6** (won 8, lost 2); seeds 1-60 52 - 16 (won 25,
+# lost 7). The playbook is unchanged.
+#
 # Since session 15 its defense is naive's (naive_block: one at the ball, two blockers, one on the
 # goal's line; it also plays their kickoffs and free kicks beside s_their_freekick) and its free
 # kick is naive's way (s_our_freekick_home: shoot at once, one for the loose ball, two blockers at

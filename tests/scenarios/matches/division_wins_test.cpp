@@ -2,13 +2,13 @@
 // simulated minutes of plays/divisions/main.plb against plays/divisions/naive.plb, in Division B
 // (six a side on 9 x 6 m, config/div_b.yaml) and Division A (eleven a side on 12 x 9 m,
 // config/div_a.yaml), ours scores more goals in total and loses no more than a quarter of the
-// matches (Division B; Division A does not yet, see below), and the robots keep to the defense-area
-// rules and the robot model's limits every frame. Ours plays blue in even matches and yellow in odd
+// matches, and the robots keep to the defense-area rules and the robot model's limits every
+// frame. Ours plays blue in even matches and yellow in odd
 // ones. The numbers of each run are in plays/divisions/main.plb's comment.
 //
 // Its own executable and CTest label (`ctest -L divisions`). PLAYMAKER_MATCHES sets how many
-// matches each division plays (default: DivisionB 20, DivisionA 10 in the default suite: an
-// eleven-a-side match costs about three of the 2002 ones); PLAYMAKER_MATCH_PLAYBOOK tries another
+// matches each division plays (default 20 each; an eleven-a-side match costs about three of the
+// 2002 ones); PLAYMAKER_MATCH_PLAYBOOK tries another
 // playbook against the same opponent (without it, ours is the division configuration's
 // `playbook:`).
 
@@ -118,18 +118,14 @@ TEST(DivisionWins, DivisionBMainBeatsNaive) {
   (void)play_division("b", 20, true);
 }
 
-// Division A: its matches are checked for the rules and the robots' limits and their score is
-// printed; the win over 10 or 20 seeds is the disabled test below (--gtest_also_run_disabled_
-// tests, PLAYMAKER_MATCHES=20). Over seeds 1-10 it goes 5 - 4 today (won 3, lost 2), over 1-20
-// 6 - 10 (won 4, lost 7), over 1-60 20 - 15 (won 14, lost 11; plays/divisions/main.plb's
-// comment): at about a goal a match 20 seeds are noise, so the win is checked over 60 in
-// `ctest -L league` (tests/app/division_a_league_test.py), outside the default suite. Before
-// session 15's playbook: 5 - 9 over seeds 1-10, 18 - 36 over 1-60.
-TEST(DivisionMatches, DivisionAKeepsTheRulesAndTheLimits) {
-  (void)play_division("a", 10, false);
-}
-TEST(DivisionWins, DISABLED_DivisionAMainBeatsNaive) {
-  (void)play_division("a", 10, true);
+// Division A, the 20 seeded matches, with the shot at the keeper's slowest point and the
+// dribble that shoots only when it beats the keeper (config/div_a.yaml): 7 - 6 (won 4, lost 4).
+// A thin margin: at under a goal a match 20 seeds are noisy here (over seeds 1-60 26 - 18, over
+// 61-120 16 - 17; plays/divisions/main.plb's comment), so `ctest -L league` also checks the win
+// over 60 (tests/app/division_a_league_test.py). Before this session: 6 - 10 over seeds 1-20,
+// 20 - 15 over 1-60.
+TEST(DivisionWins, DivisionAMainBeatsNaive) {
+  (void)play_division("a", 20, true);
 }
 
 }  // namespace
