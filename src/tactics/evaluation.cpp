@@ -90,20 +90,8 @@ OpenIntervals open_intervals(const Vec2& from_m, const Segment& target,
   return out;
 }
 
-// Where the ray from `from_m` at `ref_rad + angle_rad` meets the target line.
-std::optional<Vec2> on_target(const Vec2& from_m, const Segment& target, double ref_rad,
-                              double angle_rad) {
-  return intersect_lines(from_m, unit_vector(ref_rad + angle_rad), target.a, target.b - target.a);
-}
-
-}  // namespace
-
-Aim best_aim(const Vec2& from_m, const Segment& target, std::span<const Circle> obstacles) {
-  Aim out;
-  out.point_m = 0.5 * (target.a + target.b);
-  const OpenIntervals iv = open_intervals(from_m, target, obstacles);
-  if (!iv.valid) return out;
-  out.total_angle_rad = iv.hi - iv.lo;
+// The widest open interval: its width and its centre (0, 0 when nothing is open).
+std::pair<double, double> widest_interval(const OpenIntervals& iv) {
   double best_w = 0.0, best_c = 0.0;
   for (int i = 0; i < iv.count; ++i) {
     const auto& [a, b] = iv.open[static_cast<std::size_t>(i)];
@@ -112,10 +100,32 @@ Aim best_aim(const Vec2& from_m, const Segment& target, std::span<const Circle> 
       best_c = 0.5 * (a + b);
     }
   }
+  return {best_w, best_c};
+}
+
+// Where the ray from `from_m` at `ref_rad + angle_rad` meets the target line.
+std::optional<Vec2> on_target(const Vec2& from_m, const Segment& target, double ref_rad,
+                              double angle_rad) {
+  return intersect_lines(from_m, unit_vector(ref_rad + angle_rad), target.a, target.b - target.a);
+}
+
+// best_aim from the open intervals.
+Aim widest_aim(const Vec2& from_m, const Segment& target, const OpenIntervals& iv) {
+  Aim out;
+  out.point_m = 0.5 * (target.a + target.b);
+  if (!iv.valid) return out;
+  out.total_angle_rad = iv.hi - iv.lo;
+  const auto [best_w, best_c] = widest_interval(iv);
   out.open_angle_rad = best_w;
   if (best_w <= 0.0) return out;
   if (const auto p = on_target(from_m, target, iv.ref_rad, best_c)) out.point_m = *p;
   return out;
+}
+
+}  // namespace
+
+Aim best_aim(const Vec2& from_m, const Segment& target, std::span<const Circle> obstacles) {
+  return widest_aim(from_m, target, open_intervals(from_m, target, obstacles));
 }
 
 ShotOptions shot_options(const TacticsConfig& config, double speed_mps) {
@@ -131,18 +141,11 @@ ShotAim best_shot(const Vec2& from_m, const Segment& target, std::span<const Cir
                   const ShotOptions& shot, std::span<const world::RobotState> opponents,
                   const RobotModel& model) {
   ShotAim out;
-  out.aim = best_aim(from_m, target, obstacles);
   const OpenIntervals iv = open_intervals(from_m, target, obstacles);
+  out.aim = widest_aim(from_m, target, iv);
   if (!iv.valid || out.aim.open_angle_rad <= 0.0) return out;
   const double spacing = (iv.hi - iv.lo) / std::max(1, shot.samples);
-  double widest_c = 0.0, widest_w = 0.0;
-  for (int i = 0; i < iv.count; ++i) {
-    const auto& [a, b] = iv.open[static_cast<std::size_t>(i)];
-    if (b - a > widest_w) {
-      widest_w = b - a;
-      widest_c = 0.5 * (a + b);
-    }
-  }
+  const double widest_c = widest_interval(iv).second;
   bool found = false;
   double best_lead = 0.0, best_off = 0.0;
   for (int i = 0; i < iv.count; ++i) {
@@ -156,9 +159,9 @@ ShotAim best_shot(const Vec2& from_m, const Segment& target, std::span<const Cir
       const double ang = a + (b - a) * k / n;
       const auto p = on_target(from_m, target, iv.ref_rad, ang);
       if (!p) continue;
+      // A point that falls below the best lead so far is not taken: its sampling stops there.
       // Leads beyond the cap are all safe: among them the point nearest the widest gap's
       // centre (with no keeper, the middle of the goal).
-      // A point that falls below the best lead so far is not taken: its sampling stops there.
       const double lead =
           pass_lead_s(from_m, *p, shot.speed_mps, shot.decel_mps2, opponents, model,
                       shot.touch_radius_m, shot.reaction_s, shot.step_m, shot.lead_cap_s,
