@@ -81,8 +81,10 @@ TEST(ShootScenario, AgainstABlockingGoalieAimingBeatsNotAiming) {
 // along the area's edge for the whole 8 s without kicking; now the run stops at the area's margin
 // with the kicker armed (tactic_base: kick_run_stop). Every trial now kicks; the misses are shots
 // the goalie stands in (from there the goal is narrower than its body), the goals mostly off it.
-TEST(ShootScenario, FromASharpAngleBesideTheirDefenseAreaAgainstTheGoalie) {
-  const app::AppConfig config = default_app_config();
+// Aimed at the keeper's slowest point instead (shoot.aim: lead, the divisions'): 46, printed
+// beside it, not held: from there the gaps past the keeper are narrower than the kicker's spread
+// margin and the aim falls back to the widest gap's centre, or to a point no better.
+int sharp_angle_goals(const app::AppConfig& config) {
   const FieldGeometry& f = config.field;
   int goals = 0;
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {
@@ -92,9 +94,19 @@ TEST(ShootScenario, FromASharpAngleBesideTheirDefenseAreaAgainstTheGoalie) {
                     side * (0.5 * f.defense_width_m + rng.uniform(0.05, 0.25))};
     goals += shoot_once(config, seed, "A", true, ball) ? 1 : 0;
   }
+  return goals;
+}
+
+TEST(ShootScenario, FromASharpAngleBesideTheirDefenseAreaAgainstTheGoalie) {
+  app::AppConfig config = default_app_config();
+  const int goals = sharp_angle_goals(config);
   std::printf("sharp angle beside their area, against a goalie: %d / 100\n", goals);
   RecordProperty("goals_of_100", goals);
   EXPECT_GE(goals, 42);
+  config.tactics.shoot.aim = tactics::ShootConfig::Aim::kLead;
+  const int lead = sharp_angle_goals(config);
+  std::printf("... aimed at the keeper's slowest point (shoot.aim: lead): %d / 100\n", lead);
+  RecordProperty("lead_goals_of_100", lead);
 }
 
 }  // namespace
