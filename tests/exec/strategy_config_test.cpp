@@ -30,12 +30,15 @@ TEST(StrategyConfig, TheShippedFileHoldsThe2002Defaults) {
 TEST(StrategyConfig, ReadsChoicesAndRejectsUnknownKeys) {
   auto node = config::Node::load_string(
       "executor:\n  assignment: optimal\n  optimal_tier_ends: [1, 3]\n"
+      "  opportunism_min_shot_lead_s: 0.1\n"
       "credit:\n  shot_on_target_completes: false\n  shot_min_speed_mps: 2\n"
       "adaptation:\n  rule: normalized\nweights_path: logs/blue.plb\n");
   StrategyConfig cfg;
   read(node, cfg);
   EXPECT_EQ(cfg.executor.assignment, AssignmentMethod::kOptimal);
   EXPECT_EQ(cfg.executor.optimal_tier_ends, (std::vector<int>{1, 3}));
+  EXPECT_EQ(cfg.executor.opportunism_min_shot_lead_s, 0.1);
+  EXPECT_FALSE(StrategyConfig{}.executor.opportunism_min_shot_lead_s) << "unset in 2002";
   EXPECT_EQ(cfg.adaptation.rule, play::AdaptationRule::kNormalized);
   EXPECT_FALSE(cfg.credit.shot_on_target_completes);
   EXPECT_DOUBLE_EQ(cfg.credit.shot_min_speed_mps, 2.0);

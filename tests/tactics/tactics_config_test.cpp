@@ -86,9 +86,12 @@ TEST(TacticsConfig, AbsentFilesKeepDefaultsAndTheRobotIsCopied) {
 
 TEST(TacticsConfig, ReadsValues) {
   const fs::path dir = fresh_folder("values");
-  write(dir / "shoot.yaml", "kick_speed_mps: 4.0\naim_tolerance_rad: 0.05\n");
+  write(dir / "shoot.yaml",
+        "kick_speed_mps: 4.0\naim_tolerance_rad: 0.05\naim: lead\nlead_edge_margin_rad: 0.03\n");
   write(dir / "goalie.yaml", "depth_m: 0.05\n");
   const TacticsConfig c = load_tactics_config(dir);
+  EXPECT_EQ(c.shoot.aim, ShootConfig::Aim::kLead);
+  EXPECT_EQ(c.shoot.lead_edge_margin_rad, 0.03);
   EXPECT_EQ(c.shoot.kick_speed_mps, 4.0);
   EXPECT_EQ(c.shoot.aim_tolerance_rad, 0.05);
   EXPECT_EQ(c.goalie.depth_m, 0.05);
@@ -141,6 +144,8 @@ TEST(TacticsConfig, BadValuesAreErrorsAtTheirKey) {
        "charge_abort_heading_rad"},
       {"shoot", "charge_lateral_tolerance_m: 0.09\ncharge_abort_lateral_m: 0.06\n", 2,
        "charge_abort_lateral_m"},
+      {"shoot", "aim: sideways\n", 1, "aim"},
+      {"shoot", "aim: lead\nlead_samples: 0\n", 2, "lead_samples"},
       {"receive", "deflect_max_turn_rad: 4\n", 1, "deflect_max_turn_rad"},
       {"clear", "abort_tolerance_scale: 0.5\n", 1, "abort_tolerance_scale"},
       {"dribble", "held_turn_step_rad: 0\n", 1, "held_turn_step_rad"},
