@@ -10,7 +10,8 @@
 # only when that shot beats the keeper (executor.opportunism_min_shot_lead_s: 0). Division A
 # (playmaker league --division a --matches 120): seeds 1-20 **7 - 6** (won 4, drawn 12, lost 4;
 # the suite's gate, DivisionWins.DivisionAMainBeatsNaive), 1-60 **26 - 18** (won 17, lost 10;
-# ctest -L league), 61-120 16 - 17: ahead, within the noise. With the aim alone (no lead gate)
+# ctest -L league), 61-120 16 - 17, 121-240 31 - 43 (won 22, lost 34): over 240 seeds 73 - 78,
+# so main does not beat naive in Division A beyond the gate's seeds. With the aim alone (no lead gate)
 # 13 - 15 over 1-60 and 17 - 20 over 61-120; before both, 20 - 15 and 22 - 19 (6 - 10 over 1-20).
 # Division B, 20 matches (the gate): **19 - 6** (won 8, lost 2); seeds 1-60 52 - 16 (won 25,
 # lost 7). The playbook is unchanged.
