@@ -5,6 +5,12 @@
 # division configuration's extra_robot_tactics (config/div_b.yaml, config/div_a.yaml); the
 # five-role one fills all of Division B's field robots.
 #
+# Session 17, last: without o_shoot_support (an immediate shot from anywhere, naive's way), so
+# that every attack carries the ball until its shot beats the keeper: Division A seeds 1-240
+# **90 - 76** (won 57, drawn 137, lost 46; 1-20 **9 - 4**, won 6 lost 2; 1-60 20 - 14; 61-120
+# 24 - 20; 121-240 46 - 42) against 73 - 78 with it (below); Division B's 20 **23 - 5** (won
+# 13, lost 3) against 19 - 6. Within the noise over 240, but ahead in every slice.
+#
 # Session 17: the shot (tactics, not plays) aims where the ball beats the keeper by the most, at
 # 6 m/s (config/div_*.yaml shoot.aim: lead), and a dribble gives way to the opportunist's shot
 # only when that shot beats the keeper (executor.opportunism_min_shot_lead_s: 0). Division A
@@ -112,7 +118,6 @@
 robots 6-11
 
 # General plays
-1	o_shoot_support
 1	o_dribble_shoot
 1	o_deflect_five
 1	naive_block

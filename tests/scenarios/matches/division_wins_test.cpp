@@ -118,13 +118,12 @@ TEST(DivisionWins, DivisionBMainBeatsNaive) {
   (void)play_division("b", 20, true);
 }
 
-// Division A, the 20 seeded matches, with the shot at the keeper's slowest point and the
-// dribble that shoots only when it beats the keeper (config/div_a.yaml): 7 - 6 (won 4, lost 4).
-// A thin margin: at under a goal a match 20 seeds are noisy here (over seeds 1-60 26 - 18, over
-// 61-120 16 - 17, over 121-240 31 - 43: main does not beat naive beyond these seeds;
-// plays/divisions/main.plb's comment); `ctest -L league` also checks the win over 60
-// (tests/app/division_a_league_test.py). Before this session: 6 - 10 over seeds 1-20,
-// 20 - 15 over 1-60.
+// Division A, the 20 seeded matches, with the shot at the keeper's slowest point, the
+// dribble that shoots only when it beats the keeper (config/div_a.yaml) and no immediate-shot
+// attack in the playbook: 9 - 4 (won 6, lost 2). Over seeds 1-240 90 - 76 (won 57, lost 46;
+// plays/divisions/main.plb's comment): ahead in every slice of them but within the noise, since
+// at under half a goal a match 20 seeds are noisy here; `ctest -L league` also checks the win
+// over 60 (tests/app/division_a_league_test.py). Before this session: 6 - 10 over seeds 1-20.
 TEST(DivisionWins, DivisionAMainBeatsNaive) {
   (void)play_division("a", 20, true);
 }
