@@ -261,19 +261,10 @@ void WorldModel::place_held_ball(BallFilter& ball, int team, int id,
   ball.reset(front, vel, robots_[static_cast<std::size_t>(team)][static_cast<std::size_t>(id)].t_s);
 }
 
-void WorldModel::process_group(std::span<const DetectionFrame* const> group, double t_s) {
-  for (int team = 0; team < 2; ++team)
-    for (int id = 0; id < kMaxIds; ++id) {
-      RobotTrack& tr = robots_[static_cast<std::size_t>(team)][static_cast<std::size_t>(id)];
-      if (tr.live) predict_robot(team, id, tr, t_s, true);
-    }
-  if (ball_.live && ball_.held_team < 0 && t_s > ball_.t_s) {
-    ball_.filter.predict(t_s - ball_.t_s);
-    ball_.t_s = t_s;
-  }
-
-  // Robots: the detections of one id in this group, merged when they are the same robot seen by
-  // two cameras, else the one nearer the track.
+// The detections of each robot id in one group of camera frames, merged when they are the same
+// robot seen by two cameras, else the one nearer the track.
+std::array<std::array<WorldModel::RobotObs, WorldModel::kMaxIds>, 2>
+WorldModel::merge_robot_detections(std::span<const DetectionFrame* const> group) const {
   std::array<std::array<RobotObs, kMaxIds>, 2> obs{};
   for (const DetectionFrame* f : group) {
     for (int team = 0; team < 2; ++team) {
@@ -311,6 +302,21 @@ void WorldModel::process_group(std::span<const DetectionFrame* const> group, dou
       }
     }
   }
+  return obs;
+}
+
+void WorldModel::process_group(std::span<const DetectionFrame* const> group, double t_s) {
+  for (int team = 0; team < 2; ++team)
+    for (int id = 0; id < kMaxIds; ++id) {
+      RobotTrack& tr = robots_[static_cast<std::size_t>(team)][static_cast<std::size_t>(id)];
+      if (tr.live) predict_robot(team, id, tr, t_s, true);
+    }
+  if (ball_.live && ball_.held_team < 0 && t_s > ball_.t_s) {
+    ball_.filter.predict(t_s - ball_.t_s);
+    ball_.t_s = t_s;
+  }
+
+  const std::array<std::array<RobotObs, kMaxIds>, 2> obs = merge_robot_detections(group);
   for (int team = 0; team < 2; ++team)
     for (int id = 0; id < kMaxIds; ++id) {
       const RobotObs& o = obs[static_cast<std::size_t>(team)][static_cast<std::size_t>(id)];

@@ -113,6 +113,8 @@ class WorldModel {
   const World& update_impl(const WorldInput& input);
   void record_commands(const TeamCommands& commands);
   void process_group(std::span<const DetectionFrame* const> group, double t_s);
+  [[nodiscard]] std::array<std::array<RobotObs, kMaxIds>, 2> merge_robot_detections(
+      std::span<const DetectionFrame* const> group) const;
   void predict_robot(int team, int id, RobotTrack& track, double t_s, bool with_covariance) const;
   void update_robot(int team, int id, RobotTrack& track, const Vec2& pos_m, double theta_rad,
                     double weight, double t_s);
