@@ -1,9 +1,37 @@
 # Playmaker's main playbook for Divisions A and B (6 robots on 9 x 6 m, 11 on 12 x 9 m; we
 # attack +x): main.plb's plays in field lengths (plays/README.md), so that one playbook plays
-# both fields, and o_deflect_five, the five-role deflection across their defense area with three
-# at home. The four-role plays leave the robots beyond them (one in Division B, six in A) to the
-# division configuration's extra_robot_tactics (config/div_b.yaml, config/div_a.yaml); the
-# five-role one fills all of Division B's field robots.
+# both fields. Its one attack carries the ball until its shot beats the keeper (o_dribble_shoot,
+# with executor.opportunism_min_shot_lead_s and shoot.aim: lead in config/div_*.yaml); its
+# defense and its own free kick are naive's (naive_block, s_our_freekick_home), its restarts
+# otherwise main.plb's. The four-role plays leave the robots beyond them (one in Division B, six
+# in A, the goalie apart) to the division configuration's extra_robot_tactics (config/div_b.yaml,
+# config/div_a.yaml).
+#
+# Against plays/divisions/naive.plb (shoot at once from anywhere; the same defense), today:
+#   Division A, seeds 1-240: **111 - 70**, won 72, drawn 127, lost 41; goal difference a match
+#     +0.17, 95 % interval +0.06 to +0.28 (seeds 1-120 56 - 35, 121-240 55 - 35);
+#       playmaker league --division a --teams plays/divisions/main.plb plays/divisions/naive.plb \
+#         --matches 240        (ctest -L league: divisions.a_beats_naive, about 19 minutes)
+#     seeds 1-20 (the suite's gate, DivisionWins.DivisionAMainBeatsNaive): **12 - 4**, won 7,
+#     lost 4.
+#   Division B, seeds 1-60: **105 - 19**, won 40, drawn 18, lost 2 (playmaker league --division b
+#     ... --matches 60); seeds 1-20 (DivisionWins.DivisionBMainBeatsNaive): **43 - 7**, won 14,
+#     lost 0.
+#
+# Session 18: without o_deflect_five (the five-role deflection across their defense area with
+# three at home, `offense their_side`). Over seeds 1-120 in Division A it had been 44 - 34 with it
+# and 56 - 35 without; 121-240 46 - 42 and 55 - 35; Division B's 20 went from 23 - 5 (won 13,
+# lost 3) to 43 - 7, its 60 from 52 - 16 to 105 - 19. What the logs said (playmaker report on
+# seeds 1-20, Division A): o_dribble_shoot scored 7 goals in 3875 s of play, o_deflect_five 2 in
+# 1785 s, naive_shoot 4 in 5632 s; none of our free kicks scored (568 of them, 516 s). Also
+# tried this session, seeds 1-120 in Division A, and not kept: our free kick as a pass to a
+# receiver 0.7-1.3 m inside the ball that then dribbles to shoot (keeping the ball instead of
+# shooting at the keeper from anywhere): 42 - 62, so most of our free kicks, taken in our half,
+# are better kicked long; a fifth role in o_dribble_shoot waiting for the rebound on the far side
+# of their area (position_for_rebound): 37 - 40.
+#
+# The history below is of the playbook as it was (with o_deflect_five, and before session 17 with
+# o_shoot_support), kept for what was tried.
 #
 # Session 17, last: without o_shoot_support (an immediate shot from anywhere, naive's way), so
 # that every attack carries the ball until its shot beats the keeper: Division A seeds 1-240
@@ -119,7 +147,6 @@ robots 6-11
 
 # General plays
 1	o_dribble_shoot
-1	o_deflect_five
 1	naive_block
 
 # Special plays

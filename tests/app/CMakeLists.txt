@@ -71,8 +71,9 @@ add_test(NAME opponents.beat_naive
                  $<TARGET_FILE:playmaker> ${PROJECT_SOURCE_DIR})
 set_tests_properties(opponents.beat_naive PROPERTIES TIMEOUT 3600 LABELS league)
 
-# Issue 20: Division A's main playbook beats the division's naive over 60 seeded matches (20 are
-# noise there; the script says why): 4-5 minutes on two cores, label `league` as above.
+# Issue 20: Division A's main playbook beats the division's naive over 240 seeded matches, its
+# goal difference's 95 % interval above zero (20 or 60 are noise there; the script says why):
+# about 19 minutes on two cores, label `league` as above.
 add_test(NAME divisions.a_beats_naive
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/division_a_league_test.py
                  $<TARGET_FILE:playmaker> ${PROJECT_SOURCE_DIR})

@@ -119,11 +119,12 @@ TEST(DivisionWins, DivisionBMainBeatsNaive) {
 }
 
 // Division A, the 20 seeded matches, with the shot at the keeper's slowest point, the
-// dribble that shoots only when it beats the keeper (config/div_a.yaml) and no immediate-shot
-// attack in the playbook: 9 - 4 (won 6, lost 2). Over seeds 1-240 90 - 76 (won 57, lost 46;
-// plays/divisions/main.plb's comment): ahead in every slice of them but within the noise, since
-// at under half a goal a match 20 seeds are noisy here; `ctest -L league` also checks the win
-// over 60 (tests/app/division_a_league_test.py). Before this session: 6 - 10 over seeds 1-20.
+// dribble that shoots only when it beats the keeper (config/div_a.yaml) and that dribble as the
+// playbook's one attack: 12 - 4 (won 7, lost 4). Over seeds 1-240 111 - 70 (won 72, lost 41),
+// a goal difference of +0.17 a match with its 95 % interval +0.06 to +0.28, which `ctest -L
+// league` checks (tests/app/division_a_league_test.py); 20 seeds alone are noisy here at under
+// a goal a match (plays/divisions/main.plb's comment has the history: 6 - 10 over these seeds
+// two sessions ago, 9 - 4 and 90 - 76 over 240 with the deflection play still in).
 TEST(DivisionWins, DivisionAMainBeatsNaive) {
   (void)play_division("a", 20, true);
 }
