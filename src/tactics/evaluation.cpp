@@ -221,22 +221,11 @@ double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps, doubl
   const Segment lane{from_m, to_m};
   const int steps = std::max(1, static_cast<int>(std::ceil(length / std::max(1e-3, step_m))));
   double lead = ceiling_s;
-  // Nearest the lane first, so that the lead found early lets the far ones be skipped.
-  std::array<std::pair<double, int>, Obstacles::kMax> order{};
-  int count = 0;
-  for (const auto& opp : opponents) {
-    if (count >= Obstacles::kMax) break;
-    order[static_cast<std::size_t>(count)] = {distance(lane, opp.pose.pos_m) - touch_radius_m,
-                                              count};
-    ++count;
-  }
-  std::sort(order.begin(), order.begin() + count);
-  for (int k = 0; k < count; ++k) {
-    const auto& [gap, index] = order[static_cast<std::size_t>(k)];
-    const world::RobotState& opp = opponents[static_cast<std::size_t>(index)];
+  // One opponent's least lead along the lane into `lead`; true once it is below the floor.
+  const auto below_floor = [&](const world::RobotState& opp, double gap) {
     // Even at its top speed all the way it could not beat the lead found so far: skip it.
     const double fastest = std::max(model.max_speed_mps, opp.vel_mps.norm());
-    if (gap >= (lead + arrive_s - reaction_s) * fastest) continue;
+    if (gap >= (lead + arrive_s - reaction_s) * fastest) return false;
     // One standing on the lane does not have to react: the ball runs into it.
     const double react = gap <= 0.0 ? 0.0 : reaction_s;
     const auto lead_at = [&](int i) {
@@ -253,15 +242,30 @@ double pass_lead_s(const Vec2& from_m, const Vec2& to_m, double speed_mps, doubl
     // Where the lane passes nearest it first: usually the least lead there or near it, and so
     // the soonest below a floor.
     const double along = std::clamp((opp.pose.pos_m - from_m).dot(dir), 0.0, length);
-    const int nearest = static_cast<int>(std::lround(along / length * steps));
+    const int nearest = length > 1e-9 ? static_cast<int>(std::lround(along / length * steps)) : 0;
     lead = std::min(lead, lead_at(nearest));
-    if (lead < floor_s) return lead;
+    if (lead < floor_s) return true;
     for (int i = 0; i <= steps; ++i) {
       if (i == nearest) continue;
       lead = std::min(lead, lead_at(i));
-      if (lead < floor_s) return lead;
+      if (lead < floor_s) return true;
     }
-  }
+    return false;
+  };
+  const auto gap_of = [&](const world::RobotState& opp) {
+    return distance(lane, opp.pose.pos_m) - touch_radius_m;
+  };
+  // Nearest the lane first, so that the lead found early lets the far ones be skipped (the first
+  // kMaxSorted; any beyond them, more than two teams' robots, after them as they come).
+  constexpr std::size_t kMaxSorted = Obstacles::kMax;
+  std::array<std::pair<double, std::size_t>, kMaxSorted> order{};
+  const std::size_t sorted = std::min(opponents.size(), kMaxSorted);
+  for (std::size_t i = 0; i < sorted; ++i) order[i] = {gap_of(opponents[i]), i};
+  std::sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(sorted));
+  for (std::size_t k = 0; k < sorted; ++k)
+    if (below_floor(opponents[order[k].second], order[k].first)) return lead;
+  for (std::size_t i = sorted; i < opponents.size(); ++i)
+    if (below_floor(opponents[i], gap_of(opponents[i]))) return lead;
   return lead;
 }
 

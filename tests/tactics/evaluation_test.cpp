@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "playmaker/core/motion_profile.h"
 #include "test_world.h"
@@ -181,6 +182,21 @@ TEST(PassLead, AnOpponentOnTheLaneGetsThereFirst) {
   // A ball too slow to get there is no pass.
   EXPECT_EQ(pass_lead_s({0.0, 0.0}, {1.5, 0.0}, 1.0, 0.4, {}, m, touch),
             -std::numeric_limits<double>::infinity());
+}
+
+TEST(PassLead, EveryOpponentCountsHoweverManyAndAZeroLaneIsNoNaN) {
+  const RobotModel m;
+  const double touch = m.radius_m + 0.0215;
+  // Forty opponents far off the lane and the last one on it: past the sorted ones it still counts.
+  std::vector<world::RobotState> many;
+  for (int i = 0; i < 39; ++i) many.push_back(robot_at(i, {0.1 * i, 3.0}));
+  many.push_back(robot_at(39, {0.75, 0.02}));
+  EXPECT_LT(pass_lead_s({0.0, 0.0}, {1.5, 0.0}, 2.0, 0.4, many, m, touch), 0.0);
+  // A lane of no length: the ball is there at once, the opponent 1 m off is not.
+  const std::array<world::RobotState, 1> off{robot_at(0, {1.0, 0.0})};
+  const double zero = pass_lead_s({0.0, 0.0}, {0.0, 0.0}, 2.0, 0.4, off, m, touch);
+  EXPECT_FALSE(std::isnan(zero));
+  EXPECT_GT(zero, 0.0);
 }
 
 TEST(PassLead, AFasterBallLeavesAnOpponentBesideTheLaneLessTime) {
